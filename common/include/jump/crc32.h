@@ -1,0 +1,8 @@
+#pragma once
+// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320) used by the trajectory file format.
+#include <cstddef>
+#include <cstdint>
+
+namespace jump {
+uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc = 0);
+}

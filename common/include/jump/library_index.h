@@ -1,0 +1,63 @@
+#pragma once
+// The pre-motion library's YAML index (paper III-E, DESIGN.md section 7; docs/file-formats.md).
+// Field names follow the authors' controller fork where it had them (pos_d, rpy_d, optimal_energy_cost,
+// optimal_3phase_time, ...).
+#include <string>
+#include <vector>
+
+#include "jump/jump_task.h"
+
+namespace jump {
+
+// Closed-loop result of playing the entry in the simulator (filled by the certification pass).
+struct CertificationRecord {
+  bool certified = false;
+  double landing_position_error_m = 0;
+  double landing_orientation_error_rad = 0;
+  int non_foot_contacts = 0;
+  bool stood_after = false;
+  double peak_torque_nm = 0;
+};
+
+struct LibraryEntry {
+  std::string id;        // unique within the library
+  JumpTask task;         // family, distance, rotation, landing surface, obstacles
+  std::string file;      // trajectory file name, relative to the library directory
+  bool feasible = false; // the planner found a plan satisfying every constraint group
+  std::vector<std::string> violated;  // groups still violated when not feasible
+  Vec3 pos_d = Vec3::Zero();          // m, target landing CoM position, world
+  Vec3 rpy_d = Vec3::Zero();          // rad, target landing orientation
+  double optimal_energy_cost = 0;     // J, integral of |tau qd| over all joints
+  std::vector<double> optimal_design; // the optimum design vector D
+  Vec3 optimal_3phase_time = Vec3::Zero();  // s, (d1, d2, d3) phase durations
+  std::string solver;                 // solver that produced it
+  uint64_t seed = 0;
+  long evaluations = 0;
+  double seconds = 0;
+  bool has_certification = false;
+  CertificationRecord certification;
+};
+
+struct LibraryIndex {
+  int version = 1;
+  std::string robot;                  // robot model name the library was planned for
+  std::vector<LibraryEntry> entries;  // sorted by optimal_energy_cost, infeasible entries last
+  void sortByEnergy();
+};
+
+// Problems found while reading: the valid entries are kept, each bad one is reported here.
+struct IndexLoadReport {
+  std::vector<std::string> errors;  // one line per refused entry, naming the entry and the problem
+};
+
+void writeLibraryIndex(const std::string& path, const LibraryIndex& index);  // atomic
+std::string encodeLibraryIndex(const LibraryIndex& index);
+// Reads the index. Entries missing a field, with an unknown family or duplicate id are refused and listed
+// in the report; with `library_dir` given, entries naming a missing file are refused too. Throws
+// ConfigError only when the file itself cannot be read or parsed.
+LibraryIndex readLibraryIndex(const std::string& path, IndexLoadReport* report,
+                              const std::string& library_dir = "");
+LibraryIndex decodeLibraryIndex(const std::string& yaml_text, IndexLoadReport* report,
+                                const std::string& library_dir = "");
+
+}  // namespace jump

@@ -1,0 +1,229 @@
+#include "jump/library_index.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <sys/stat.h>
+
+#include "jump/atomic_file.h"
+
+namespace jump {
+namespace {
+
+void emitVec(YAML::Emitter& e, const Vec3& v) {
+  e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+}
+
+Vec3 readVec3(const YAML::Node& n, const char* key) {
+  const YAML::Node v = n[key];
+  if (!v) throw std::runtime_error(std::string("missing field '") + key + "'");
+  if (!v.IsSequence() || v.size() != 3) throw std::runtime_error(std::string("field '") + key + "' must hold 3 numbers");
+  Vec3 out(v[0].as<double>(), v[1].as<double>(), v[2].as<double>());
+  if (!out.allFinite()) throw std::runtime_error(std::string("field '") + key + "' is not finite");
+  return out;
+}
+
+template <typename T>
+T require(const YAML::Node& n, const char* key) {
+  const YAML::Node v = n[key];
+  if (!v) throw std::runtime_error(std::string("missing field '") + key + "'");
+  try {
+    return v.as<T>();
+  } catch (const YAML::Exception&) {
+    throw std::runtime_error(std::string("field '") + key + "' has the wrong type");
+  }
+}
+
+double requireFinite(const YAML::Node& n, const char* key) {
+  const double v = require<double>(n, key);
+  if (!std::isfinite(v)) throw std::runtime_error(std::string("field '") + key + "' is not finite");
+  return v;
+}
+
+bool fileExists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+LibraryEntry parseEntry(const YAML::Node& n, const std::string& library_dir) {
+  LibraryEntry e;
+  e.id = require<std::string>(n, "id");
+  const std::string family = require<std::string>(n, "family");
+  const auto f = familyFromName(family);
+  if (!f) throw std::runtime_error("unknown family '" + family + "'");
+  e.task.family = *f;
+  e.file = require<std::string>(n, "file");
+  if (e.file.empty() || e.file.find("..") != std::string::npos || e.file.front() == '/')
+    throw std::runtime_error("file '" + e.file + "' must be a plain name inside the library directory");
+  e.feasible = require<bool>(n, "feasible");
+  if (n["violated"])
+    for (const auto& v : n["violated"]) e.violated.push_back(v.as<std::string>());
+  const YAML::Node task = n["task"];
+  if (!task) throw std::runtime_error("missing field 'task'");
+  e.task.distance = requireFinite(task, "distance");
+  e.task.rotation = requireFinite(task, "rotation");
+  e.task.landing_height = requireFinite(task, "landing_height");
+  e.task.landing_surface_start = requireFinite(task, "landing_surface_start");
+  if (task["obstacles"]) {
+    for (const auto& o : task["obstacles"]) {
+      Obstacle ob;
+      const std::string kind = require<std::string>(o, "kind");
+      if (kind == "ground") ob.kind = Obstacle::Kind::kGround;
+      else if (kind == "aerial") ob.kind = Obstacle::Kind::kAerial;
+      else throw std::runtime_error("unknown obstacle kind '" + kind + "'");
+      ob.start = requireFinite(o, "start");
+      ob.end = requireFinite(o, "end");
+      ob.height = requireFinite(o, "height");
+      if (!e.task.addObstacle(ob)) throw std::runtime_error("more than " + std::to_string(kMaxObstacles) + " obstacles");
+    }
+  }
+  const std::string why = validateTask(e.task);
+  if (!why.empty()) throw std::runtime_error("invalid task: " + why);
+  e.pos_d = readVec3(n, "pos_d");
+  e.rpy_d = readVec3(n, "rpy_d");
+  e.optimal_energy_cost = requireFinite(n, "optimal_energy_cost");
+  const YAML::Node d = n["optimal_design"];
+  if (!d || !d.IsSequence()) throw std::runtime_error("missing field 'optimal_design'");
+  for (const auto& x : d) e.optimal_design.push_back(x.as<double>());
+  e.optimal_3phase_time = readVec3(n, "optimal_3phase_time");
+  if (n["solver"]) e.solver = n["solver"].as<std::string>();
+  if (n["seed"]) e.seed = n["seed"].as<uint64_t>();
+  if (n["evaluations"]) e.evaluations = n["evaluations"].as<long>();
+  if (n["seconds"]) e.seconds = n["seconds"].as<double>();
+  if (const YAML::Node c = n["certification"]) {
+    e.has_certification = true;
+    e.certification.certified = require<bool>(c, "certified");
+    e.certification.landing_position_error_m = requireFinite(c, "landing_position_error_m");
+    e.certification.landing_orientation_error_rad = requireFinite(c, "landing_orientation_error_rad");
+    e.certification.non_foot_contacts = require<int>(c, "non_foot_contacts");
+    e.certification.stood_after = require<bool>(c, "stood_after");
+    e.certification.peak_torque_nm = requireFinite(c, "peak_torque_nm");
+  }
+  if (!library_dir.empty() && !fileExists(library_dir + "/" + e.file))
+    throw std::runtime_error("names missing file '" + e.file + "'");
+  return e;
+}
+
+}  // namespace
+
+void LibraryIndex::sortByEnergy() {
+  std::stable_sort(entries.begin(), entries.end(), [](const LibraryEntry& a, const LibraryEntry& b) {
+    if (a.feasible != b.feasible) return a.feasible;  // feasible first
+    if (a.optimal_energy_cost != b.optimal_energy_cost) return a.optimal_energy_cost < b.optimal_energy_cost;
+    return a.id < b.id;
+  });
+}
+
+std::string encodeLibraryIndex(const LibraryIndex& index) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "format" << YAML::Value << "jump_library_index";
+  e << YAML::Key << "version" << YAML::Value << index.version;
+  e << YAML::Key << "robot" << YAML::Value << index.robot;
+  e << YAML::Key << "entries" << YAML::Value << YAML::BeginSeq;
+  for (const auto& en : index.entries) {
+    e << YAML::BeginMap;
+    e << YAML::Key << "id" << YAML::Value << en.id;
+    e << YAML::Key << "family" << YAML::Value << familyName(en.task.family);
+    e << YAML::Key << "file" << YAML::Value << en.file;
+    e << YAML::Key << "feasible" << YAML::Value << en.feasible;
+    e << YAML::Key << "violated" << YAML::Value << YAML::Flow << en.violated;
+    e << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "distance" << YAML::Value << en.task.distance;
+    e << YAML::Key << "rotation" << YAML::Value << en.task.rotation;
+    e << YAML::Key << "landing_height" << YAML::Value << en.task.landing_height;
+    e << YAML::Key << "landing_surface_start" << YAML::Value << en.task.landing_surface_start;
+    e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+    for (int i = 0; i < en.task.num_obstacles; ++i) {
+      const Obstacle& o = en.task.obstacles[i];
+      e << YAML::Flow << YAML::BeginMap;
+      e << YAML::Key << "kind" << YAML::Value << (o.kind == Obstacle::Kind::kGround ? "ground" : "aerial");
+      e << YAML::Key << "start" << YAML::Value << o.start;
+      e << YAML::Key << "end" << YAML::Value << o.end;
+      e << YAML::Key << "height" << YAML::Value << o.height;
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq << YAML::EndMap;
+    e << YAML::Key << "pos_d" << YAML::Value;
+    emitVec(e, en.pos_d);
+    e << YAML::Key << "rpy_d" << YAML::Value;
+    emitVec(e, en.rpy_d);
+    e << YAML::Key << "optimal_energy_cost" << YAML::Value << en.optimal_energy_cost;
+    e << YAML::Key << "optimal_design" << YAML::Value << YAML::Flow << en.optimal_design;
+    e << YAML::Key << "optimal_3phase_time" << YAML::Value;
+    emitVec(e, en.optimal_3phase_time);
+    e << YAML::Key << "solver" << YAML::Value << en.solver;
+    e << YAML::Key << "seed" << YAML::Value << en.seed;
+    e << YAML::Key << "evaluations" << YAML::Value << en.evaluations;
+    e << YAML::Key << "seconds" << YAML::Value << en.seconds;
+    if (en.has_certification) {
+      const CertificationRecord& c = en.certification;
+      e << YAML::Key << "certification" << YAML::Value << YAML::BeginMap;
+      e << YAML::Key << "certified" << YAML::Value << c.certified;
+      e << YAML::Key << "landing_position_error_m" << YAML::Value << c.landing_position_error_m;
+      e << YAML::Key << "landing_orientation_error_rad" << YAML::Value << c.landing_orientation_error_rad;
+      e << YAML::Key << "non_foot_contacts" << YAML::Value << c.non_foot_contacts;
+      e << YAML::Key << "stood_after" << YAML::Value << c.stood_after;
+      e << YAML::Key << "peak_torque_nm" << YAML::Value << c.peak_torque_nm;
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+void writeLibraryIndex(const std::string& path, const LibraryIndex& index) {
+  const std::string text = encodeLibraryIndex(index);
+  writeFileAtomically(path, text.data(), text.size());
+}
+
+LibraryIndex decodeLibraryIndex(const std::string& yaml_text, IndexLoadReport* report, const std::string& library_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& ex) {
+    throw ConfigError(std::string("library index is not valid YAML: ") + ex.what());
+  }
+  if (!root.IsMap() || !root["format"] || root["format"].as<std::string>() != "jump_library_index")
+    throw ConfigError("not a library index (format: jump_library_index missing)");
+  LibraryIndex index;
+  index.version = root["version"] ? root["version"].as<int>() : 0;
+  if (index.version != 1) throw ConfigError("unsupported library index version " + std::to_string(index.version));
+  if (root["robot"]) index.robot = root["robot"].as<std::string>();
+  const YAML::Node entries = root["entries"];
+  if (!entries || !entries.IsSequence()) throw ConfigError("library index has no 'entries' list");
+  std::set<std::string> ids;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const YAML::Node n = entries[i];
+    std::string label = "entry " + std::to_string(i);
+    try {
+      if (n["id"]) label += " '" + n["id"].as<std::string>() + "'";
+      LibraryEntry e = parseEntry(n, library_dir);
+      if (!ids.insert(e.id).second) throw std::runtime_error("duplicate id");
+      index.entries.push_back(std::move(e));
+    } catch (const std::exception& ex) {
+      if (report) report->errors.push_back(label + ": " + ex.what());
+    }
+  }
+  return index;
+}
+
+LibraryIndex readLibraryIndex(const std::string& path, IndexLoadReport* report, const std::string& library_dir) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot open library index " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return decodeLibraryIndex(ss.str(), report, library_dir);
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
+
+}  // namespace jump

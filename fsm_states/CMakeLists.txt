@@ -1,0 +1,1 @@
+# fsm_states: filled in by its issue.

@@ -1,0 +1,1 @@
+# lcm-types: filled in by its issue.

@@ -1,0 +1,1 @@
+# robot_interface: filled in by its issue.

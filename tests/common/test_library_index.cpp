@@ -1,0 +1,113 @@
+// Library index: round trip, sort order, and bad entries refused one by one while the rest stay usable.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "jump/library_index.h"
+
+namespace jump {
+namespace {
+
+LibraryEntry makeEntry(const std::string& id, JumpFamily fam, double energy) {
+  LibraryEntry e;
+  e.id = id;
+  e.task = defaultTask(fam);
+  e.file = id + ".traj";
+  e.feasible = true;
+  e.pos_d = Vec3(0.4, 0, 0.3);
+  e.rpy_d = Vec3(0, -6.283185307179586, 0);
+  e.optimal_energy_cost = energy;
+  e.optimal_design = {0.1, 0.2, 0.3, 0.4};
+  e.optimal_3phase_time = Vec3(0.25, 0.2, 0.4);
+  e.solver = "lshade";
+  e.seed = 42;
+  e.evaluations = 1234;
+  e.seconds = 0.5;
+  return e;
+}
+
+TEST(LibraryIndex, RoundTripKeepsEveryField) {
+  LibraryIndex idx;
+  idx.robot = "mini_cheetah";
+  LibraryEntry a = makeEntry("a", JumpFamily::kBackFlip, 60.5);
+  Obstacle o;
+  o.kind = Obstacle::Kind::kAerial;
+  o.start = 0.2;
+  o.end = 0.3;
+  o.height = 0.5;
+  a.task.family = JumpFamily::kFrontJump;
+  a.task.rotation = 0;
+  a.task.distance = 0.6;
+  a.task.addObstacle(o);
+  a.has_certification = true;
+  a.certification.certified = true;
+  a.certification.landing_position_error_m = 0.03;
+  idx.entries.push_back(a);
+  idx.entries.push_back(makeEntry("b", JumpFamily::kYawSpin, 20));
+  IndexLoadReport report;
+  const LibraryIndex r = decodeLibraryIndex(encodeLibraryIndex(idx), &report);
+  EXPECT_TRUE(report.errors.empty());
+  ASSERT_EQ(r.entries.size(), 2u);
+  const LibraryEntry& e = r.entries[0];
+  EXPECT_EQ(e.id, "a");
+  EXPECT_EQ(e.task.family, JumpFamily::kFrontJump);
+  ASSERT_EQ(e.task.num_obstacles, 1);
+  EXPECT_EQ(e.task.obstacles[0].kind, Obstacle::Kind::kAerial);
+  EXPECT_EQ(e.task.obstacles[0].height, 0.5);
+  EXPECT_EQ(e.optimal_design, a.optimal_design);
+  EXPECT_EQ(e.rpy_d, a.rpy_d);
+  EXPECT_EQ(e.optimal_energy_cost, 60.5);
+  EXPECT_TRUE(e.has_certification);
+  EXPECT_TRUE(e.certification.certified);
+  EXPECT_EQ(e.certification.landing_position_error_m, 0.03);
+  EXPECT_FALSE(r.entries[1].has_certification);
+}
+
+TEST(LibraryIndex, SortPutsFeasibleFirstByEnergy) {
+  LibraryIndex idx;
+  idx.entries = {makeEntry("x", JumpFamily::kBackFlip, 50), makeEntry("y", JumpFamily::kBackFlip, 10),
+                 makeEntry("z", JumpFamily::kBackFlip, 5)};
+  idx.entries[2].feasible = false;
+  idx.sortByEnergy();
+  EXPECT_EQ(idx.entries[0].id, "y");
+  EXPECT_EQ(idx.entries[1].id, "x");
+  EXPECT_EQ(idx.entries[2].id, "z");
+}
+
+TEST(LibraryIndex, BadEntriesAreRefusedAndTheRestKept) {
+  LibraryIndex idx;
+  idx.entries = {makeEntry("good", JumpFamily::kBackFlip, 1), makeEntry("dup", JumpFamily::kBackFlip, 2),
+                 makeEntry("dup", JumpFamily::kBackFlip, 3), makeEntry("nofield", JumpFamily::kBackFlip, 4),
+                 makeEntry("badfam", JumpFamily::kBackFlip, 5), makeEntry("missingfile", JumpFamily::kBackFlip, 6)};
+  std::string text = encodeLibraryIndex(idx);
+  // Remove one required field of entry 'nofield' and give 'badfam' an unknown family.
+  const size_t at = text.find("id: nofield");
+  const size_t line = text.rfind('\n', text.find("optimal_energy_cost", at));
+  text.erase(line, text.find('\n', line + 1) - line);
+  const size_t bf = text.find("family: back_flip", text.find("id: badfam"));
+  text.replace(bf, 17, "family: moon_walk");
+  const std::string dir = ::testing::TempDir() + "/lib_index_test";
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  for (const char* f : {"good.traj", "dup.traj", "nofield.traj", "badfam.traj"}) std::ofstream(dir + "/" + f) << "x";
+  IndexLoadReport report;
+  const LibraryIndex r = decodeLibraryIndex(text, &report, dir);
+  ASSERT_EQ(r.entries.size(), 2u);
+  EXPECT_EQ(r.entries[0].id, "good");
+  EXPECT_EQ(r.entries[1].id, "dup");
+  ASSERT_EQ(report.errors.size(), 4u);
+  EXPECT_NE(report.errors[0].find("'dup': duplicate id"), std::string::npos) << report.errors[0];
+  EXPECT_NE(report.errors[1].find("'nofield': missing field 'optimal_energy_cost'"), std::string::npos)
+      << report.errors[1];
+  EXPECT_NE(report.errors[2].find("unknown family 'moon_walk'"), std::string::npos) << report.errors[2];
+  EXPECT_NE(report.errors[3].find("names missing file 'missingfile.traj'"), std::string::npos) << report.errors[3];
+}
+
+TEST(LibraryIndex, NotAnIndexThrows) {
+  IndexLoadReport report;
+  EXPECT_THROW(decodeLibraryIndex("just: text", &report), ConfigError);
+  EXPECT_THROW(decodeLibraryIndex("{{{", &report), ConfigError);
+  EXPECT_THROW(readLibraryIndex("/nonexistent/index.yaml", &report), ConfigError);
+}
+
+}  // namespace
+}  // namespace jump

@@ -1,0 +1,55 @@
+// Robot YAML: the shipped file loads with paper Table I values; a broken file is refused with every
+// problem named.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "jump/robot_model.h"
+
+namespace jump {
+namespace {
+
+TEST(RobotModel, ShippedConfigHasPaperTableOneValues) {
+  const RobotModel m = loadRobotModel(defaultRobotConfigPath());
+  EXPECT_DOUBLE_EQ(m.mass, 10.4);
+  EXPECT_EQ(m.body_inertia_B, Vec3(0.07, 0.26, 0.242));
+  EXPECT_DOUBLE_EQ(m.abad_link_length, 0.072);
+  EXPECT_DOUBLE_EQ(m.thigh_link_length, 0.211);
+  EXPECT_DOUBLE_EQ(m.shank_link_length, 0.2);
+  EXPECT_DOUBLE_EQ(m.tau_max.maxCoeff(), 24.0);
+  EXPECT_EQ(m.hipOffset(kFR), Vec3(0.19, -0.049, 0));
+  EXPECT_EQ(m.hipOffset(kRL), Vec3(-0.19, 0.049, 0));
+  EXPECT_GT(m.standHeight(), 0.25);
+  EXPECT_LT(m.standHeight(), 0.35);
+}
+
+TEST(RobotModel, BrokenConfigNamesEveryProblem) {
+  const std::string path = ::testing::TempDir() + "/bad_robot.yaml";
+  {
+    std::ifstream in(defaultRobotConfigPath());
+    std::ofstream out(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("mass:", 0) == 0) continue;                        // missing field
+      if (line.rfind("gear_ratio:", 0) == 0) line = "gear_ratio: [6, 6]";  // wrong shape
+      if (line.rfind("friction_coefficient:", 0) == 0) line = "friction_coefficient: -1";
+      out << line << "\n";
+    }
+  }
+  try {
+    loadRobotModel(path);
+    FAIL() << "accepted a broken config";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("missing field 'mass'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("gear_ratio must be a list of 3"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("friction_coefficient"), std::string::npos) << msg;
+  }
+}
+
+TEST(RobotModel, MissingFileIsAClearError) {
+  EXPECT_THROW(loadRobotModel("/nonexistent/robot.yaml"), ConfigError);
+}
+
+}  // namespace
+}  // namespace jump
