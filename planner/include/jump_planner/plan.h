@@ -1,0 +1,63 @@
+#pragma once
+// Planning one jump: the task's problem, its optimisation, and the executable trajectory.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "jump/library_index.h"
+#include "jump/trajectory.h"
+#include "jump_planner/optimizer.h"
+
+namespace jump::planner {
+
+// How constraint violations become one scalar (docs/formulation.md):
+//  kPriority          paper Eq. 13 / Algorithm 2: sum of 10^k_ij (beta + f_ij) over violated (i, j), else energy
+//  kFlatPenalty       energy-free sum of weighted violations while infeasible, else energy
+//  kFeasibilityRules  Deb's rules as a scalar: feasible -> energy; infeasible -> offset + total violation
+enum class FitnessMode { kPriority, kFlatPenalty, kFeasibilityRules };
+const char* fitnessModeName(FitnessMode m);
+FitnessMode fitnessModeFromName(const std::string& name);  // throws std::invalid_argument
+
+// Planner configuration (config/planner/default.yaml): tier order, margins, bounds, solver defaults.
+// Read once and validated; opaque to callers.
+struct PlannerConfig;
+std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path);
+std::string defaultPlannerConfigPath();  // $JUMP_CONFIG_DIR/planner/default.yaml
+
+struct PlanOptions {
+  std::string solver = "lshade";  // see optimizerNames()
+  long budget = 0;                // evaluations; 0 = the config's default
+  uint64_t seed = 1;
+  int threads = 0;                // 0 = all hardware threads; results do not depend on it
+  FitnessMode fitness_mode = FitnessMode::kPriority;
+  std::function<void(const ConvergencePoint&)> progress;
+};
+
+struct PlanResult {
+  bool feasible = false;
+  double energy_j = 0;
+  long evaluations = 0;
+  double seconds = 0;
+  std::vector<std::string> violated;       // constraint groups still violated by the best design
+  std::vector<double> design;              // best design vector D
+  Vec3 phase_durations = Vec3::Zero();     // s, (d1, d2, d3)
+  Trajectory trajectory;                   // 200 Hz frames of all 12 joints (empty when infeasible)
+  // Validation: the SRB ODE integrated forward (RK4, 1 ms) from the planned GRFs against the plan.
+  double landing_position_error_m = 0;
+  double landing_orientation_error_rad = 0;
+  OptimizerResult optimizer;               // history, first-feasible figures, stop reason
+  std::string solver;
+  uint64_t seed = 0;
+  // Index record for the library (id and file chosen by the caller).
+  LibraryEntry toLibraryEntry(const JumpTask& task, const std::string& id, const std::string& file) const;
+};
+
+// The task's optimisation problem on its own (the solver study runs every optimiser on it).
+std::unique_ptr<Problem> makeJumpProblem(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config,
+                                         const JumpTask& task, FitnessMode mode = FitnessMode::kPriority);
+
+// Plans one jump. Throws std::invalid_argument for an invalid task or option.
+PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
+                    const PlanOptions& options);
+
+}  // namespace jump::planner
