@@ -1,14 +1,6 @@
 # common: robot model, kinematics, dynamics, task, trajectory and library formats. Depends on nothing of ours.
-add_library(jump_common
-  src/robot_model.cpp
-  src/leg_kinematics.cpp
-  src/srb_dynamics.cpp
-  src/jump_task.cpp
-  src/trajectory.cpp
-  src/library_index.cpp
-  src/crc32.cpp
-  src/atomic_file.cpp
-)
+file(GLOB JUMP_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(jump_common ${JUMP_COMMON_SOURCES})
 add_library(jump::common ALIAS jump_common)
 target_include_directories(jump_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(jump_common PUBLIC Eigen3::Eigen yaml-cpp)
