@@ -1,0 +1,90 @@
+#pragma once
+// Controller parameters, read once from YAML (config/controller/controller.yaml) and validated: a missing
+// or invalid field is collected and the load fails once with the whole list (ConfigError).
+// Durations in seconds, gains per joint type (ab/ad, hip, knee) applied to every leg.
+#include <string>
+
+#include "jump/types.h"
+
+namespace jump::fsm {
+
+struct PdGains {
+  Vec3 kp = Vec3::Zero();  // Nm/rad
+  Vec3 kd = Vec3::Zero();  // Nm s/rad
+};
+
+struct ControllerConfig {
+  // Loop.
+  double control_rate_hz = 1000.0;  // 1 kHz default; 500 Hz works the same (all durations in s)
+
+  // Passive / Damping (e-stop).
+  double damping_kd = 1.0;  // Nm s/rad, joint damping in the Damping state (kp = 0, tau_ff = 0)
+
+  // StandUp: from wherever the legs are to the stand over a smooth ramp.
+  double stand_up_duration = 1.0;  // s
+  PdGains stand_up_gains;
+  // BalanceStand: joint PD to the stand with a small CoM height/attitude correction.
+  PdGains stand_gains;
+  double stand_height_gain = 0.5;    // m of foot shift per m of CoM height error (stance correction)
+  double stand_attitude_gain = 0.3;  // m of foot height shift per rad of roll/pitch error
+
+  // Standing check (gate for a jump and for leaving the jump state).
+  double standing_max_joint_error = 0.15;  // rad, |q - q_stand| per joint
+  double standing_max_joint_speed = 1.0;   // rad/s
+  double standing_max_tilt = 0.15;         // rad, roll and pitch
+  double standing_min_time = 0.2;          // s quiet in BalanceStand before a jump is accepted
+
+  // Jump state.
+  double blend_duration = 0.3;             // s, stand -> first frame
+  PdGains jump_stance_gains;               // during the planned push (Eq. 15)
+  PdGains flight_gains;                    // tuck and untuck
+  PdGains landing_gains;                   // after touchdown (paper IV-C: kp diag(25,45,45), kd diag(1.5,2.5,2.5))
+  bool use_plan_flight = false;            // true: follow the plan's flight joint references
+  double tuck_ramp_duration = 0.08;        // s, take-off posture -> tuck
+  // Tuck per joint type, front and rear legs (ab/ad as for a left leg), used when !use_plan_flight.
+  Vec3 tuck_front_q = Vec3(0.0, -1.2, 2.6);
+  Vec3 tuck_rear_q = Vec3(0.0, 0.4, 2.6);
+  double untuck_lead_time = 0.15;          // s before the planned touchdown
+  double untuck_duration = 0.08;           // s, tuck -> landing posture
+  // Landing posture: hips relative to the stand, knee angle, foot placement from measured velocity.
+  double landing_front_hip_offset = 0.3;   // rad added to the stand hip (positive: foot forward)
+  double landing_rear_hip_offset = -0.2;   // rad
+  double landing_knee = 1.2;               // rad (straighter than the stand's 1.6)
+  double landing_velocity_gain = 0.05;     // m of foot shift per m/s of body velocity (direction of travel)
+  double landing_max_foot_shift = 0.10;    // m, bound on that shift
+  // Touchdown detection from the measured leg state.
+  double touchdown_force_threshold = 30.0;   // N, estimated vertical foot force (from tau_est, J^-T)
+  double touchdown_knee_deflection = 0.15;   // rad, knee pushed past its command (second cue)
+  double touchdown_min_flight_time = 0.05;   // s after take-off before contact counts
+  double touchdown_confirm_time = 0.002;     // s a cue must persist
+  double touchdown_late_timeout = 0.25;      // s after the planned touchdown: assume contact
+  // Landing (Eq. 16 low-pass) and settle.
+  double landing_filter_time_constant = 0.05;  // s, t in alpha = exp(-Ts / t)
+  double landing_stand_blend_duration = 0.4;   // s, landing posture -> stand (the filter's input)
+  double settle_duration = 0.5;                // s after touchdown before the stand check may hand over
+  double settle_timeout = 3.0;                 // s after touchdown: not standing by then -> Damping
+
+  // Library selection.
+  double selector_tolerance = 1.0;  // normalised feature distance
+  bool allow_uncertified = true;    // false: refuse entries the simulator has not certified
+
+  // Jump command validation (besides jump::validateTask).
+  double max_command_distance = 1.5;   // m, |distance|
+  double max_command_rotation = 7.0;   // rad, |rotation|
+  double max_landing_height = 0.5;     // m
+
+  // Safety.
+  double max_tilt_outside_rotation = 0.8;  // rad, roll/pitch limit when no rotation is planned
+  double max_rotation_error_landing = 1.2; // rad, |measured - planned| attitude limit at landing/settle
+  double joint_limit_margin = 0.0;         // rad, q_des clamped to [q_min + m, q_max - m]
+  double max_joint_speed_factor = 1.5;     // measured |qd| > factor * qd_max -> Damping
+};
+
+// Reads and validates; throws jump::ConfigError listing every problem.
+ControllerConfig loadControllerConfig(const std::string& path);
+// Validates a config built in code; returns the list of problems (empty = valid).
+std::string validateControllerConfig(const ControllerConfig& config);
+// $JUMP_CONFIG_DIR/controller/controller.yaml
+std::string defaultControllerConfigPath();
+
+}  // namespace jump::fsm
