@@ -2,7 +2,9 @@
 // The pre-motion library in memory: index + every trajectory, loaded and checksum-verified once at start-up.
 // Selecting (paper III-E) is nearest neighbour on normalised task features within the family; among the
 // entries within tolerance the least energy wins; certified entries are preferred. select() does no file
-// I/O and no heap allocation, so the controller may call it from its loop.
+// I/O and no heap allocation, so the controller may call it from its loop. Features, normalisation and the
+// refusal reasons are documented in docs/library.md.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,16 @@ namespace jump {
 struct SelectorOptions {
   double tolerance = 1.0;          // max normalised feature distance accepted
   bool require_certified = false;  // refuse entries the simulator has not certified
+  // Normalisation: a feature difference of one scale counts as distance 1 (docs/library.md).
+  double distance_scale_m = 0.10;    // landing distance along the family's axis
+  double rotation_scale_rad = 0.50;  // rotation about the family's axis
+  double height_scale_m = 0.05;      // landing height, obstacle heights
+  double position_scale_m = 0.10;    // obstacle extents and the desk edge along the axis
+  // Conservative obstacles: an entry is only chosen when its ground obstacle is at least as tall and its
+  // aerial obstacle's lower edge at least as low as the task's (less this slack), so the planned swing clears
+  // the real obstacle.
+  bool conservative_obstacles = true;
+  double obstacle_height_slack_m = 0.0;
 };
 
 struct Selection {
@@ -24,28 +36,50 @@ struct Selection {
   const char* reason = "";                   // static string when !ok: "no entry for family", "too far", ...
 };
 
+// Selector features of a task, raw SI values (normalised at select time by SelectorOptions' scales):
+//   0 distance, 1 rotation, 2 landing height, 3 desk edge (0 without a desk), 4 tallest ground obstacle
+//   height, 5-6 its start/end, 7 lowest aerial obstacle's lower edge, 8-9 its start/end (zeros when absent).
+// `layout` = obstacle layout key (desk present, number of ground and aerial obstacles): entries are only
+// compared with tasks of the same family and layout.
+constexpr int kNumTaskFeatures = 10;
+struct TaskFeatures {
+  int layout = 0;
+  std::array<double, kNumTaskFeatures> value{};
+};
+TaskFeatures taskFeatures(const JumpTask& task);
+
 class TrajectoryLibrary {
  public:
   // Loads <dir>/index.yaml and every feasible entry's trajectory file. Bad entries (corrupt file, missing
-  // file, duplicate id, unknown family) are reported and skipped; the rest stay usable. Throws ConfigError
-  // when the index itself is unreadable.
+  // file, duplicate id, unknown family) are reported and skipped; the rest stay usable. Infeasible entries
+  // are skipped silently (they are a record of the build, not a trajectory). Throws ConfigError when the
+  // index itself is unreadable.
   static TrajectoryLibrary load(const std::string& dir, IndexLoadReport* report);
-  // Builds from entries already in memory (tests, benchmarks).
+  // Builds from entries already in memory (tests, benchmarks); trajectories[i] belongs to entries[i].
+  // Throws std::invalid_argument when the sizes differ. Infeasible entries are kept but never selected.
   static TrajectoryLibrary fromEntries(std::vector<LibraryEntry> entries, std::vector<Trajectory> trajectories);
 
   Selection select(const JumpTask& task, const SelectorOptions& options) const;
   size_t size() const { return entries_.size(); }
   const std::vector<LibraryEntry>& entries() const { return entries_; }
 
+  // An empty library (every select() refuses with "no entry for family"). Copies and moves are allowed;
+  // a Selection's pointers refer into the library it came from.
+
  private:
+  enum class Certification : int { kUnknown = 0, kCertified = 1, kFailed = 2 };
+  // One selectable (feasible) entry, grouped by family and sorted by energy within it.
+  struct FeatureRow {
+    int entry = 0;  // index into entries_ / trajectories_
+    int layout = 0;
+    Certification certification = Certification::kUnknown;
+    double energy = 0;
+    std::array<double, kNumTaskFeatures> features{};
+  };
   std::vector<LibraryEntry> entries_;
   std::vector<Trajectory> trajectories_;
-  // Implementation detail (feature vectors, per-family buckets) is the implementer's choice.
-  struct FeatureRow {
-    int family = 0;
-    double features[8] = {};
-  };
   std::vector<FeatureRow> features_;
+  std::array<int, kNumFamilies + 1> family_begin_{};  // rows of family f: [family_begin_[f], family_begin_[f+1])
   void buildFeatures();
 };
 
