@@ -59,20 +59,26 @@ class RunRecorder {
       : problem_(problem), settings_(settings), start_(std::chrono::steady_clock::now()),
         last_x_(static_cast<size_t>(problem.dimension()), std::numeric_limits<double>::quiet_NaN()) {}
 
-  // Evaluates x once; the constraint callback at the same x reuses the cached evaluation.
+  // Every objective call is one evaluation, counted against the budget (as the DE counts every trial),
+  // even when a solver asks for the same point twice.
   const Evaluation& evaluate(const double* x) {
-    const size_t n = last_x_.size();
-    if (have_last_ && std::equal(x, x + n, last_x_.begin())) return last_;
     if (result_.evaluations >= settings_.max_evaluations) {
       stop_reason_ = "budget";
       throw nlopt::forced_stop();
     }
     last_ = problem_.evaluate(x);
-    std::copy(x, x + n, last_x_.begin());
+    std::copy(x, x + last_x_.size(), last_x_.begin());
     have_last_ = true;
     ++result_.evaluations;
     record(x, last_);
     return last_;
+  }
+
+  // The constraint callback: NLopt asks for it at the point it just evaluated the objective at, so the
+  // cached evaluation answers without a second rollout; any other point is evaluated (and counted).
+  const Evaluation& evaluateForConstraint(const double* x) {
+    if (have_last_ && std::equal(x, x + last_x_.size(), last_x_.begin())) return last_;
+    return evaluate(x);
   }
 
   OptimizerResult finish(const std::string& stop_reason) {
@@ -128,7 +134,7 @@ double energyObjective(unsigned, const double* x, double*, void* data) {
   return static_cast<RunRecorder*>(data)->evaluate(x).energy;
 }
 double violationConstraint(unsigned, const double* x, double*, void* data) {
-  return static_cast<RunRecorder*>(data)->evaluate(x).total_violation;
+  return static_cast<RunRecorder*>(data)->evaluateForConstraint(x).total_violation;
 }
 
 std::string resultName(nlopt::result r) {
