@@ -1,0 +1,28 @@
+# MuJoCo 2.2 simulation of the Mini Cheetah (sim/, docs/simulation.md). SI units.
+# The robot itself (masses, links, limits, rotor inertia) comes from config/robot/mini_cheetah.yaml.
+
+timestep: 0.0005            # s, physics step; the joint PD law runs at this rate (as motor drivers do)
+integrator: euler           # euler | implicit
+
+contact:
+  # Friction cone. MuJoCo's default pyramidal cone lets feet creep under hard pushes near mu (DESIGN.md
+  # section 12); an elliptic cone with a high impratio holds them. Measured in docs/simulation.md.
+  cone: elliptic            # elliptic | pyramidal
+  impratio: 10              # ratio of frictional to normal constraint impedance (1 = MuJoCo default)
+  friction: 0.7             # sliding mu of ground, obstacles and feet (robot YAML: 0.7)
+  condim: 3                 # 3 = sliding friction only
+  solref: [0.005, 1.0]      # contact time constant (s) and damping ratio; stiffer than MuJoCo's 0.02
+  solimp: [0.9, 0.95, 0.001]
+
+robot:
+  ground_clearance: 0.0005  # m, feet start this far above the ground
+  thigh_radius: 0.015       # m, capsule radius of a thigh collision geom
+  shank_radius: 0.010       # m, capsule radius of a shank collision geom (the foot sphere is separate)
+  # Motor torque-speed limit (Cheetah-Software ActuatorModel shape): torque available falls linearly from
+  # tau_max at |qd| = 0 ... to 0 at joint_speed_max from the robot YAML. false = constant clamp.
+  torque_speed_limit: false
+
+scene:
+  obstacle_width: 2.0       # m, extent of a box across the family's axis
+  aerial_thickness: 0.3     # m, vertical size of an aerial box above its lower edge
+  desk_length: 2.0          # m, length of a desk along the family's axis

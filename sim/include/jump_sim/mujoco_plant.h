@@ -1,0 +1,104 @@
+#pragma once
+// The plain MuJoCo plant: a Mini Cheetah (and optionally a task's scene) stepped with given joint torques.
+// It is what the RobotBridge (mujoco_bridge.h), the CAN motor emulators and the tests drive.
+// Not thread-safe; one plant per thread. MuJoCo errors never exit the process: they mark the plant failed
+// (failed(), error()) and step() returns false from then on.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "jump/jump_task.h"
+#include "jump/robot_bridge.h"
+#include "jump/robot_model.h"
+#include "jump_sim/sim_config.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace jump::sim {
+
+// One contact between a robot geom and the world (ground, obstacle, desk).
+struct ContactPoint {
+  int leg = -1;            // leg of the robot geom, -1 for the trunk
+  bool is_foot = false;    // the robot geom is a foot sphere
+  std::string robot_geom;  // e.g. "FR_foot", "RL_shank", "trunk"
+  std::string world_geom;  // e.g. "ground", "obstacle0", "desk"
+  Vec3 position_W = Vec3::Zero();
+  Vec3 force_W = Vec3::Zero();  // N, force of the world on the robot
+};
+
+struct PlantState {
+  double time = 0;                 // s
+  Vec3 base_pos_W = Vec3::Zero();  // m, origin of B (trunk frame; the whole CoM at the stand)
+  Quat base_quat = Quat::Identity();  // body -> world
+  Vec3 base_vel_W = Vec3::Zero();  // m/s, velocity of B's origin, world
+  Vec3 omega_B = Vec3::Zero();     // rad/s, body frame
+  Vec3 accel_B = Vec3::Zero();     // m/s^2, IMU specific force in B (from the last step)
+  Vec3 com_W = Vec3::Zero();       // m, whole-robot CoM
+  Vec3 com_vel_W = Vec3::Zero();   // m/s, whole-robot CoM velocity
+  Vec3 angular_momentum_W = Vec3::Zero();  // kg m^2/s, about the whole CoM
+  JointVector q{}, qd{}, tau{};    // rad, rad/s, Nm (tau = torque applied in the last step)
+  std::array<bool, kNumLegs> foot_contact{};  // foot touches the world
+  std::array<Vec3, kNumLegs> foot_force_W{};  // N, total world force on each foot
+  std::array<Vec3, kNumLegs> foot_pos_W{};    // m, foot sphere centres
+  int non_foot_contact_count = 0;  // robot geoms other than feet touching the world now
+};
+
+class MujocoPlant {
+ public:
+  // Builds the MJCF from `robot` (mjcf_builder.h), loads it from memory and places the robot standing.
+  // Throws jump::ConfigError when MuJoCo refuses the model.
+  MujocoPlant(const RobotModel& robot, const SimConfig& config, const JumpTask* task = nullptr);
+  ~MujocoPlant();
+  MujocoPlant(const MujocoPlant&) = delete;
+  MujocoPlant& operator=(const MujocoPlant&) = delete;
+
+  // Robot at rest in the stand posture, level, feet just above the ground at B = (0, 0, standHeight).
+  void resetToStand();
+  // Sets the whole state (positions, orientation body->world, velocities: base linear in W, angular in B).
+  void setState(const Vec3& base_pos_W, const Quat& base_quat, const JointVector& q, const Vec3& base_vel_W,
+                const Vec3& omega_B, const JointVector& qd);
+
+  // One physics step with joint torques `tau` (Nm, clamped to the motor limits). False once failed.
+  bool step(const JointVector& tau);
+  // One physics step applying the motor-driver law tau = tau_ff + kp (q_des - q) + kd (qd_des - qd),
+  // clamped, computed from the state at the start of the step.
+  bool stepPd(const JointCommands& commands);
+  // The clamped PD torque for the current state.
+  JointVector pdTorque(const JointCommands& commands) const;
+  // Torque limit of each joint at its current speed (constant or torque-speed curve, sim config).
+  JointVector torqueLimit() const;
+
+  PlantState state() const;
+  void state(PlantState* out) const;  // no allocation
+  std::vector<ContactPoint> contacts() const;
+
+  double time() const;
+  double timestep() const;
+  bool failed() const { return failed_; }
+  const std::string& error() const { return error_; }
+  const RobotModel& robot() const { return robot_; }
+  const SimConfig& config() const { return config_; }
+  const std::string& mjcf() const { return mjcf_; }
+  // Raw MuJoCo access (rendering, tests). The model/data stay owned by the plant.
+  const mjModel_* mjModel() const { return model_; }
+  mjData_* mjData() const { return data_; }
+
+ private:
+  bool checkAfterStep();
+  RobotModel robot_;
+  SimConfig config_;
+  std::string mjcf_;
+  mjModel_* model_ = nullptr;
+  mjData_* data_ = nullptr;
+  std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{};
+  std::array<int, kNumLegs> foot_geom_{};
+  int trunk_body_ = -1;
+  int accel_sensor_adr_ = -1;
+  JointVector last_tau_{};
+  bool failed_ = false;
+  std::string error_;
+};
+
+}  // namespace jump::sim

@@ -1,0 +1,35 @@
+#pragma once
+// Simulation parameters read once from config/sim/mujoco.yaml (validated: every problem listed at once).
+#include <string>
+
+#include "jump/types.h"
+
+namespace jump::sim {
+
+struct SimConfig {
+  double timestep = 0.0005;      // s, physics step (the joint PD runs at this rate)
+  std::string integrator = "euler";  // euler | implicit
+  // Contact model (docs/simulation.md measures the effect of the cone).
+  std::string cone = "elliptic";     // elliptic | pyramidal
+  double impratio = 10.0;
+  double friction = 0.7;             // sliding mu of every contact
+  int condim = 3;
+  double solref[2] = {0.005, 1.0};
+  double solimp[3] = {0.9, 0.95, 0.001};
+  // Robot geometry not in the robot YAML.
+  double ground_clearance = 0.0005;  // m
+  double thigh_radius = 0.015;       // m
+  double shank_radius = 0.010;       // m
+  bool torque_speed_limit = false;
+  // Scene.
+  double obstacle_width = 2.0;       // m
+  double aerial_thickness = 0.3;     // m
+  double desk_length = 2.0;          // m
+};
+
+// Throws jump::ConfigError naming every missing or invalid field.
+SimConfig loadSimConfig(const std::string& path);
+// $JUMP_CONFIG_DIR/sim/mujoco.yaml
+std::string defaultSimConfigPath();
+
+}  // namespace jump::sim

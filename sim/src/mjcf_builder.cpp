@@ -1,0 +1,193 @@
+#include "jump_sim/mjcf_builder.h"
+
+#include "jump/composite_inertia.h"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace jump::sim {
+namespace {
+
+constexpr const char* kJointNames[kJointsPerLeg] = {"abad", "hip", "knee"};
+
+// One rigid link of a leg: mass, CoM and principal inertia in the link's own frame.
+struct Link {
+  double mass;
+  Vec3 com;      // in the link frame
+  Vec3 inertia;  // diagonal, link frame
+};
+
+// Links of one leg in their own frames (ab/ad, thigh, shank), the mass model of jump::compositeInertia
+// (common/include/jump/composite_inertia.h): the ab/ad link is a point mass at the hip pitch joint (it
+// carries the hip motor), thigh and shank are uniform rods between their joints.
+std::array<Link, 3> legLinks(const RobotModel& r, int leg) {
+  const double s = sideSign(leg);
+  const double l0 = r.abad_link_length, l1 = r.thigh_link_length, l2 = r.shank_link_length;
+  const double ma = r.abad_link_mass, mt = r.thigh_mass, ms = r.shank_mass;
+  constexpr double kTiny = 1e-8;  // MuJoCo needs positive principal inertias
+  return {Link{ma, Vec3(0, s * l0, 0), Vec3(kTiny, kTiny, kTiny)},
+          Link{mt, Vec3(0, 0, -l1 * 0.5), Vec3(mt * l1 * l1 / 12.0, mt * l1 * l1 / 12.0, kTiny)},
+          Link{ms, Vec3(0, 0, -l2 * 0.5), Vec3(ms * l2 * l2 / 12.0, ms * l2 * l2 / 12.0, kTiny)}};
+}
+
+std::string v3(const Vec3& v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v.x() << " " << v.y() << " " << v.z();
+  return os.str();
+}
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
+void addBox(std::ostringstream& os, const std::string& name, const Vec3& centre, const Vec3& half,
+            const char* rgba, const SimConfig& c) {
+  os << "    <geom name=\"" << name << "\" type=\"box\" pos=\"" << v3(centre) << "\" size=\"" << v3(half)
+     << "\" rgba=\"" << rgba << "\" contype=\"0\" conaffinity=\"1\" condim=\"" << c.condim << "\" friction=\""
+     << num(c.friction) << " 0.005 0.0001\"/>\n";
+}
+
+// A box occupying [lo, hi] along the family's axis, across it +-width/2, and [z0, z1] vertically.
+void addSpan(std::ostringstream& os, const std::string& name, bool frontal, double lo, double hi, double z0,
+             double z1, const char* rgba, const SimConfig& c) {
+  const double along = 0.5 * (lo + hi), half_along = 0.5 * (hi - lo);
+  const Vec3 centre = frontal ? Vec3(0, along, 0.5 * (z0 + z1)) : Vec3(along, 0, 0.5 * (z0 + z1));
+  const Vec3 half = frontal ? Vec3(0.5 * c.obstacle_width, half_along, 0.5 * (z1 - z0))
+                            : Vec3(half_along, 0.5 * c.obstacle_width, 0.5 * (z1 - z0));
+  addBox(os, name, centre, half, rgba, c);
+}
+
+}  // namespace
+
+std::string jointName(int leg, int joint) { return std::string(legName(leg)) + "_" + kJointNames[joint]; }
+std::string footGeomName(int leg) { return std::string(legName(leg)) + "_foot"; }
+
+TrunkInertial trunkInertial(const RobotModel& r) {
+  TrunkInertial out;
+  out.com_B = Vec3::Zero();  // the trunk is centred at B (composite_inertia.h)
+  Vec3 d = trunkInertia(r).diagonal();
+  // A rigid body's principal inertias obey the triangle inequality (MuJoCo refuses others). Table I with
+  // the YAML's mass split asks for an impossible trunk (Iyy > Ixx + Izz: the legs give much roll inertia);
+  // keep roll and pitch exact (flips) and raise yaw, or else the larger remaining axis, just enough.
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    const double deficit = d[i] - d[j] - d[k];
+    if (deficit <= 0) continue;
+    const int raise = (j == 2 || k == 2) ? 2 : (d[j] > d[k] ? j : k);
+    d[raise] += deficit + 1e-6;
+  }
+  out.inertia_adjustment = d - trunkInertia(r).diagonal();
+  out.inertia_diag = d;
+  const JointVector stand = r.standJointVector();
+  out.whole_robot_inertia = compositeInertia(r, stand) + Mat3(out.inertia_adjustment.asDiagonal());
+  out.whole_robot_com_B = compositeComOffset(r, stand);
+  return out;
+}
+
+std::string buildMjcf(const RobotModel& r, const SimConfig& c, const JumpTask* task) {
+  const TrunkInertial trunk = trunkInertial(r);
+  std::ostringstream os;
+  os << "<mujoco model=\"" << r.name << "\">\n";
+  os << "  <compiler angle=\"radian\" autolimits=\"true\" inertiafromgeom=\"false\"/>\n";
+  os << "  <option timestep=\"" << num(c.timestep) << "\" gravity=\"0 0 " << num(-r.gravity)
+     << "\" integrator=\"" << (c.integrator == "euler" ? "Euler" : "implicit")
+     << "\" cone=\"" << c.cone << "\" impratio=\"" << num(c.impratio) << "\"/>\n";
+  os << "  <size nconmax=\"200\" njmax=\"1000\"/>\n";
+  os << "  <visual><global offwidth=\"1280\" offheight=\"960\"/><quality shadowsize=\"4096\"/>"
+        "<headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.6 0.6 0.6\"/></visual>\n";
+  os << "  <asset>\n"
+        "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.85 0.85 0.85\" rgb2=\"0.7 0.7 0.72\""
+        " width=\"512\" height=\"512\"/>\n"
+        "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0.05\"/>\n"
+        "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"1 1 1\" rgb2=\"0.8 0.85 0.9\""
+        " width=\"64\" height=\"64\"/>\n"
+        "  </asset>\n";
+  os << "  <default>\n"
+        "    <geom contype=\"1\" conaffinity=\"0\" condim=\"" << c.condim << "\" friction=\"" << num(c.friction)
+     << " 0.005 0.0001\" solref=\"" << num(c.solref[0]) << " " << num(c.solref[1]) << "\" solimp=\""
+     << num(c.solimp[0]) << " " << num(c.solimp[1]) << " " << num(c.solimp[2]) << "\"/>\n"
+        "  </default>\n";
+  os << "  <worldbody>\n";
+  os << "    <light name=\"sun\" pos=\"0 -2 4\" dir=\"0 0.4 -1\" directional=\"true\" castshadow=\"true\"/>\n";
+  os << "    <geom name=\"" << kGroundGeom << "\" type=\"plane\" size=\"20 20 0.05\" material=\"grid\""
+     << " contype=\"0\" conaffinity=\"1\"/>\n";
+  if (task) {
+    const bool frontal = isFrontal(task->family);
+    for (int i = 0; i < task->num_obstacles; ++i) {
+      const Obstacle& o = task->obstacles[i];
+      const std::string name = "obstacle" + std::to_string(i);
+      if (o.kind == Obstacle::Kind::kGround)
+        addSpan(os, name, frontal, o.start, o.end, 0.0, o.height, "0.8 0.45 0.2 1", c);
+      else
+        addSpan(os, name, frontal, o.start, o.end, o.height, o.height + c.aerial_thickness, "0.3 0.5 0.8 1", c);
+    }
+    if (task->landing_height > 0) {
+      const double dir = task->distance < 0 ? -1.0 : 1.0;
+      const double a = task->landing_surface_start, b = a + dir * c.desk_length;
+      addSpan(os, "desk", frontal, std::min(a, b), std::max(a, b), 0.0, task->landing_height,
+              "0.55 0.4 0.3 1", c);
+    }
+  }
+  // Robot.
+  const double z0 = r.standHeight() + c.ground_clearance;
+  os << "    <body name=\"" << kTrunkBody << "\" pos=\"0 0 " << num(z0) << "\">\n";
+  os << "      <freejoint name=\"base\"/>\n";
+  os << "      <inertial pos=\"" << v3(trunk.com_B) << "\" mass=\"" << num(r.trunk_mass) << "\" diaginertia=\""
+     << v3(trunk.inertia_diag) << "\"/>\n";
+  os << "      <geom name=\"trunk\" type=\"box\" size=\"" << v3(0.5 * r.trunk_size) << "\" rgba=\"0.2 0.2 0.22 1\"/>\n";
+  os << "      <site name=\"imu\" pos=\"0 0 0\" size=\"0.01\"/>\n";
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double s = sideSign(leg);
+    const auto links = legLinks(r, leg);
+    const std::string L = legName(leg);
+    auto joint = [&](int j, const char* axis) {
+      const double armature = r.rotor_inertia * r.gear_ratio[j] * r.gear_ratio[j];
+      os << "<joint name=\"" << jointName(leg, j) << "\" type=\"hinge\" axis=\"" << axis << "\" range=\""
+         << num(r.q_min[j]) << " " << num(r.q_max[j]) << "\" damping=\"" << num(r.joint_damping)
+         << "\" armature=\"" << num(armature) << "\"/>\n";
+    };
+    auto inertial = [&](const Link& l) {
+      os << "<inertial pos=\"" << v3(l.com) << "\" mass=\"" << num(l.mass) << "\" diaginertia=\""
+         << v3(l.inertia) << "\"/>\n";
+    };
+    os << "      <body name=\"" << L << "_abad\" pos=\"" << v3(r.hipOffset(leg)) << "\">\n        ";
+    joint(kAbad, "1 0 0");
+    os << "        ";
+    inertial(links[0]);
+    os << "        <geom name=\"" << L << "_abad\" type=\"cylinder\" size=\"0.04 0.025\" pos=\"0 "
+       << num(s * r.abad_link_length * 0.5) << " 0\" euler=\"1.5707963 0 0\" rgba=\"0.5 0.5 0.55 1\"/>\n";
+    os << "        <body name=\"" << L << "_thigh\" pos=\"0 " << num(s * r.abad_link_length) << " 0\">\n          ";
+    joint(kHip, "0 -1 0");
+    os << "          ";
+    inertial(links[1]);
+    os << "          <geom name=\"" << L << "_thigh\" type=\"capsule\" fromto=\"0 0 0 0 0 "
+       << num(-r.thigh_link_length) << "\" size=\"" << num(c.thigh_radius) << "\" rgba=\"0.75 0.1 0.1 1\"/>\n";
+    os << "          <body name=\"" << L << "_shank\" pos=\"0 0 " << num(-r.thigh_link_length) << "\">\n            ";
+    joint(kKnee, "0 -1 0");
+    os << "            ";
+    inertial(links[2]);
+    // The shank capsule stops short of the foot sphere so that a foot contact is never a shank contact.
+    const double shank_end = r.shank_link_length - r.foot_radius - c.shank_radius;
+    os << "            <geom name=\"" << L << "_shank\" type=\"capsule\" fromto=\"0 0 0 0 0 " << num(-shank_end)
+       << "\" size=\"" << num(c.shank_radius) << "\" rgba=\"0.3 0.3 0.3 1\"/>\n";
+    os << "            <geom name=\"" << footGeomName(leg) << "\" type=\"sphere\" pos=\"0 0 "
+       << num(-r.shank_link_length) << "\" size=\"" << num(r.foot_radius) << "\" rgba=\"0.1 0.1 0.1 1\"/>\n";
+    os << "          </body>\n        </body>\n      </body>\n";
+  }
+  os << "    </body>\n  </worldbody>\n";
+  os << "  <actuator>\n";
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      os << "    <motor name=\"" << jointName(leg, j) << "\" joint=\"" << jointName(leg, j) << "\" gear=\"1\" ctrlrange=\""
+         << num(-r.tau_max[j]) << " " << num(r.tau_max[j]) << "\"/>\n";
+  os << "  </actuator>\n";
+  os << "  <sensor>\n    <accelerometer name=\"imu_accel\" site=\"imu\"/>\n  </sensor>\n";
+  os << "</mujoco>\n";
+  return os.str();
+}
+
+}  // namespace jump::sim

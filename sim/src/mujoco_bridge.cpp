@@ -1,0 +1,65 @@
+#include "jump_sim/mujoco_bridge.h"
+
+#include <cmath>
+
+namespace jump::sim {
+namespace {
+
+class MujocoBridge final : public RobotBridge {
+ public:
+  explicit MujocoBridge(std::shared_ptr<MujocoPlant> plant) : plant_(std::move(plant)) {
+    // Until the controller writes, the motors hold zero torque (kp = kd = 0), as drivers out of motor mode.
+  }
+  std::string name() const override { return "mujoco"; }
+
+  bool read(RobotSensors* s) override {
+    plant_->state(&state_);
+    s->time = state_.time;
+    s->q = state_.q;
+    s->qd = state_.qd;
+    s->tau_est = state_.tau;
+    s->orientation = state_.base_quat;
+    s->gyro_B = state_.omega_B;
+    s->accel_B = state_.accel_B;
+    s->has_body_position = true;
+    s->pos_W = state_.base_pos_W;
+    s->vel_W = state_.base_vel_W;
+    s->motors_ok = !plant_->failed();
+    return !plant_->failed();
+  }
+
+  void write(const JointCommands& commands) override { commands_ = commands; }
+
+  void advance(double dt) override {
+    const double h = plant_->timestep();
+    // Steps are counted from the accumulated target time so that periods that are not a multiple of the
+    // physics step do not drift.
+    target_time_ = std::max(target_time_, plant_->time()) + dt;
+    while (plant_->time() + 0.5 * h < target_time_) {
+      if (!plant_->stepPd(commands_)) return;
+    }
+  }
+
+ private:
+  std::shared_ptr<MujocoPlant> plant_;
+  JointCommands commands_{};
+  PlantState state_;
+  double target_time_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<RobotBridge> makeMujocoBridge(std::shared_ptr<MujocoPlant> plant) {
+  return std::make_unique<MujocoBridge>(std::move(plant));
+}
+
+std::unique_ptr<RobotBridge> makeMujocoBridge(const RobotModel& robot, const SimConfig& config,
+                                              const JumpTask* task) {
+  return makeMujocoBridge(std::make_shared<MujocoPlant>(robot, config, task));
+}
+
+std::unique_ptr<RobotBridge> makeMujocoBridge() {
+  return makeMujocoBridge(loadRobotModel(defaultRobotConfigPath()), loadSimConfig(defaultSimConfigPath()));
+}
+
+}  // namespace jump::sim

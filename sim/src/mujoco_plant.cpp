@@ -1,0 +1,283 @@
+#include "jump_sim/mujoco_plant.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "jump_sim/mjcf_builder.h"
+
+namespace jump::sim {
+namespace {
+
+// MuJoCo's default error handler exits the process. Ours records the message; the plant checks it after
+// every call into MuJoCo and marks itself failed.
+thread_local std::string t_mujoco_error;
+thread_local std::string t_mujoco_warning;
+void onMujocoError(const char* msg) { t_mujoco_error = msg ? msg : "unknown MuJoCo error"; }
+void onMujocoWarning(const char* msg) { t_mujoco_warning = msg ? msg : ""; }
+void installHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = onMujocoError;
+    mju_user_warning = onMujocoWarning;
+  });
+}
+
+mjModel* loadFromMemory(const std::string& xml) {
+  installHandlers();
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* kName = "mini_cheetah.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) != 0)
+    throw ConfigError("MuJoCo VFS: cannot create the model file");
+  const int idx = mj_findFileVFS(vfs.get(), kName);
+  std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
+  char err[1024] = {0};
+  t_mujoco_error.clear();
+  mjModel* m = mj_loadXML(kName, vfs.get(), err, sizeof(err));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw ConfigError(std::string("MuJoCo refused the generated MJCF: ") + err + " " + t_mujoco_error);
+  return m;
+}
+
+int requireId(const mjModel* m, int type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw ConfigError("MuJoCo model has no object named " + name);
+  return id;
+}
+
+}  // namespace
+
+MujocoPlant::MujocoPlant(const RobotModel& robot, const SimConfig& config, const JumpTask* task)
+    : robot_(robot), config_(config), mjcf_(buildMjcf(robot, config, task)) {
+  model_ = loadFromMemory(mjcf_);
+  data_ = mj_makeData(model_);
+  if (!data_) {
+    mj_deleteModel(model_);
+    throw ConfigError("MuJoCo: cannot allocate mjData");
+  }
+  try {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      for (int j = 0; j < kJointsPerLeg; ++j) {
+        const int jid = requireId(model_, mjOBJ_JOINT, jointName(leg, j));
+        qpos_adr_[leg * 3 + j] = model_->jnt_qposadr[jid];
+        dof_adr_[leg * 3 + j] = model_->jnt_dofadr[jid];
+        const int aid = requireId(model_, mjOBJ_ACTUATOR, jointName(leg, j));
+        if (aid != leg * 3 + j) throw ConfigError("MuJoCo actuator order differs from the joint order");
+      }
+      foot_geom_[leg] = requireId(model_, mjOBJ_GEOM, footGeomName(leg));
+    }
+    trunk_body_ = requireId(model_, mjOBJ_BODY, kTrunkBody);
+    const int sid = requireId(model_, mjOBJ_SENSOR, "imu_accel");
+    accel_sensor_adr_ = model_->sensor_adr[sid];
+  } catch (...) {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+    throw;
+  }
+  resetToStand();
+}
+
+MujocoPlant::~MujocoPlant() {
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void MujocoPlant::resetToStand() {
+  mj_resetData(model_, data_);
+  const JointVector q = robot_.standJointVector();
+  setState(Vec3(0, 0, robot_.standHeight() + config_.ground_clearance), Quat::Identity(), q, Vec3::Zero(),
+           Vec3::Zero(), JointVector{});
+  failed_ = false;
+  error_.clear();
+}
+
+void MujocoPlant::setState(const Vec3& p, const Quat& quat, const JointVector& q, const Vec3& v_W,
+                           const Vec3& omega_B, const JointVector& qd) {
+  const Quat qn = quat.normalized();
+  for (int i = 0; i < 3; ++i) data_->qpos[i] = p[i];
+  data_->qpos[3] = qn.w();
+  data_->qpos[4] = qn.x();
+  data_->qpos[5] = qn.y();
+  data_->qpos[6] = qn.z();
+  for (int i = 0; i < 3; ++i) {
+    data_->qvel[i] = v_W[i];
+    data_->qvel[3 + i] = omega_B[i];
+  }
+  for (int i = 0; i < kNumJoints; ++i) {
+    data_->qpos[qpos_adr_[i]] = q[i];
+    data_->qvel[dof_adr_[i]] = qd[i];
+  }
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = 0;
+  last_tau_ = JointVector{};
+  t_mujoco_error.clear();
+  mj_forward(model_, data_);
+  checkAfterStep();
+}
+
+JointVector MujocoPlant::torqueLimit() const {
+  JointVector lim{};
+  for (int i = 0; i < kNumJoints; ++i) {
+    const int j = i % 3;
+    double l = robot_.tau_max[j];
+    if (config_.torque_speed_limit) {
+      // Full torque below half the speed limit, falling linearly to zero at the limit.
+      const double qd = std::abs(data_->qvel[dof_adr_[i]]), qd_max = robot_.qd_max[j];
+      l *= std::clamp((qd_max - qd) / (0.5 * qd_max), 0.0, 1.0);
+    }
+    lim[i] = l;
+  }
+  return lim;
+}
+
+bool MujocoPlant::step(const JointVector& tau) {
+  if (failed_) return false;
+  const JointVector lim = torqueLimit();
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double t = std::isfinite(tau[i]) ? std::clamp(tau[i], -lim[i], lim[i]) : 0.0;
+    last_tau_[i] = t;
+    data_->ctrl[i] = t;
+  }
+  t_mujoco_error.clear();
+  mj_step(model_, data_);
+  return checkAfterStep();
+}
+
+JointVector MujocoPlant::pdTorque(const JointCommands& c) const {
+  const JointVector lim = torqueLimit();
+  JointVector tau{};
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double q = data_->qpos[qpos_adr_[i]], qd = data_->qvel[dof_adr_[i]];
+    const double t = c.tau_ff[i] + c.kp[i] * (c.q_des[i] - q) + c.kd[i] * (c.qd_des[i] - qd);
+    tau[i] = std::isfinite(t) ? std::clamp(t, -lim[i], lim[i]) : 0.0;
+  }
+  return tau;
+}
+
+bool MujocoPlant::stepPd(const JointCommands& commands) { return step(pdTorque(commands)); }
+
+bool MujocoPlant::checkAfterStep() {
+  if (!t_mujoco_error.empty()) {
+    failed_ = true;
+    error_ = "MuJoCo error: " + t_mujoco_error;
+    return false;
+  }
+  if (data_->warning[mjWARN_BADQACC].number > 0 || data_->warning[mjWARN_BADQPOS].number > 0 ||
+      data_->warning[mjWARN_BADQVEL].number > 0) {
+    failed_ = true;
+    error_ = "MuJoCo: simulation diverged (bad qacc/qpos/qvel)";
+    return false;
+  }
+  if (data_->warning[mjWARN_CONTACTFULL].number > 0 || data_->warning[mjWARN_CNSTRFULL].number > 0) {
+    failed_ = true;
+    error_ = "MuJoCo: contact/constraint buffer full";
+    return false;
+  }
+  for (int i = 0; i < model_->nq; ++i)
+    if (!std::isfinite(data_->qpos[i])) {
+      failed_ = true;
+      error_ = "MuJoCo: non-finite state";
+      return false;
+    }
+  return true;
+}
+
+double MujocoPlant::time() const { return data_->time; }
+double MujocoPlant::timestep() const { return model_->opt.timestep; }
+
+PlantState MujocoPlant::state() const {
+  PlantState s;
+  state(&s);
+  return s;
+}
+
+void MujocoPlant::state(PlantState* s) const {
+  s->time = data_->time;
+  s->base_pos_W = Vec3(data_->qpos[0], data_->qpos[1], data_->qpos[2]);
+  s->base_quat = Quat(data_->qpos[3], data_->qpos[4], data_->qpos[5], data_->qpos[6]).normalized();
+  s->base_vel_W = Vec3(data_->qvel[0], data_->qvel[1], data_->qvel[2]);
+  s->omega_B = Vec3(data_->qvel[3], data_->qvel[4], data_->qvel[5]);
+  s->accel_B = Vec3(data_->sensordata[accel_sensor_adr_], data_->sensordata[accel_sensor_adr_ + 1],
+                    data_->sensordata[accel_sensor_adr_ + 2]);
+  for (int i = 0; i < kNumJoints; ++i) {
+    s->q[i] = data_->qpos[qpos_adr_[i]];
+    s->qd[i] = data_->qvel[dof_adr_[i]];
+    s->tau[i] = last_tau_[i];
+  }
+  mj_subtreeVel(model_, data_);
+  for (int i = 0; i < 3; ++i) {
+    s->com_W[i] = data_->subtree_com[3 * trunk_body_ + i];
+    s->com_vel_W[i] = data_->subtree_linvel[3 * trunk_body_ + i];
+    s->angular_momentum_W[i] = data_->subtree_angmom[3 * trunk_body_ + i];
+  }
+  s->foot_contact.fill(false);
+  for (auto& f : s->foot_force_W) f.setZero();
+  s->non_foot_contact_count = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int g = foot_geom_[leg];
+    s->foot_pos_W[leg] = Vec3(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]);
+  }
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& con = data_->contact[i];
+    const int b1 = model_->body_rootid[model_->geom_bodyid[con.geom1]];
+    const int b2 = model_->body_rootid[model_->geom_bodyid[con.geom2]];
+    const bool r1 = b1 == trunk_body_, r2 = b2 == trunk_body_;
+    if (r1 == r2) continue;  // robot-robot or world-world
+    const int robot_geom = r1 ? con.geom1 : con.geom2;
+    int leg = -1;
+    for (int l = 0; l < kNumLegs; ++l)
+      if (foot_geom_[l] == robot_geom) leg = l;
+    if (leg < 0) {
+      ++s->non_foot_contact_count;
+      continue;
+    }
+    mjtNum f6[6];
+    mj_contactForce(model_, data_, i, f6);
+    // f6 is in the contact frame (normal first), force of geom1 on geom2... as the contact frame rows.
+    Vec3 f_c(f6[0], f6[1], f6[2]);
+    Mat3 frame;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) frame(r, c) = con.frame[3 * r + c];
+    Vec3 f_W = frame.transpose() * f_c;  // force on geom2 from geom1 (contact normal points 1 -> 2)
+    if (!r2) f_W = -f_W;                  // we want the force of the world on the robot geom
+    s->foot_contact[leg] = true;
+    s->foot_force_W[leg] += f_W;
+  }
+}
+
+std::vector<ContactPoint> MujocoPlant::contacts() const {
+  std::vector<ContactPoint> out;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& con = data_->contact[i];
+    const int b1 = model_->body_rootid[model_->geom_bodyid[con.geom1]];
+    const int b2 = model_->body_rootid[model_->geom_bodyid[con.geom2]];
+    const bool r1 = b1 == trunk_body_, r2 = b2 == trunk_body_;
+    if (r1 == r2) continue;
+    const int rg = r1 ? con.geom1 : con.geom2, wg = r1 ? con.geom2 : con.geom1;
+    ContactPoint p;
+    const char* rn = mj_id2name(model_, mjOBJ_GEOM, rg);
+    const char* wn = mj_id2name(model_, mjOBJ_GEOM, wg);
+    p.robot_geom = rn ? rn : "?";
+    p.world_geom = wn ? wn : "?";
+    for (int l = 0; l < kNumLegs; ++l) {
+      if (foot_geom_[l] == rg) p.is_foot = true;
+      if (p.robot_geom.rfind(legName(l), 0) == 0) p.leg = l;
+    }
+    p.position_W = Vec3(con.pos[0], con.pos[1], con.pos[2]);
+    mjtNum f6[6];
+    mj_contactForce(model_, data_, i, f6);
+    Mat3 frame;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) frame(r, c) = con.frame[3 * r + c];
+    Vec3 f_W = frame.transpose() * Vec3(f6[0], f6[1], f6[2]);
+    if (!r2) f_W = -f_W;
+    p.force_W = f_W;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace jump::sim
