@@ -34,7 +34,9 @@ class MujocoBridge final : public RobotBridge {
     const double h = plant_->timestep();
     // Steps are counted from the accumulated target time so that periods that are not a multiple of the
     // physics step do not drift.
-    target_time_ = std::max(target_time_, plant_->time()) + dt;
+    // Resynchronise when someone else stepped or reset the plant.
+    if (std::abs(plant_->time() - target_time_) > h) target_time_ = plant_->time();
+    target_time_ += dt;
     while (plant_->time() + 0.5 * h < target_time_) {
       if (!plant_->stepPd(commands_)) return;
     }

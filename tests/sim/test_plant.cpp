@@ -1,0 +1,106 @@
+// The plant's physics: it stands under joint PD, falls with g, the bridge applies the motor-driver law.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "jump_sim/mujoco_bridge.h"
+#include "jump_sim/mujoco_plant.h"
+
+namespace {
+
+using jump::Vec3;
+
+struct Fixture : ::testing::Test {
+  jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
+  jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
+
+  jump::JointCommands standCommands(double kp, double kd) const {
+    jump::JointCommands c;
+    c.q_des = robot.standJointVector();
+    c.kp.fill(kp);
+    c.kd.fill(kd);
+    return c;
+  }
+};
+
+TEST_F(Fixture, StandsStablyUnderJointPd) {
+  jump::sim::MujocoPlant plant(robot, config);
+  const jump::JointCommands cmd = standCommands(100, 2);
+  for (int i = 0; i < 4000; ++i) ASSERT_TRUE(plant.stepPd(cmd)) << plant.error();  // 2 s
+  const jump::sim::PlantState s = plant.state();
+  EXPECT_NEAR(s.base_pos_W.z(), robot.standHeight(), 0.02);
+  EXPECT_LT(std::abs(s.base_pos_W.x()) + std::abs(s.base_pos_W.y()), 0.01);
+  const Vec3 up = s.base_quat * Vec3::UnitZ();
+  EXPECT_GT(up.z(), std::cos(0.02));
+  EXPECT_LT(s.base_vel_W.norm(), 0.01);
+  Vec3 total = Vec3::Zero();
+  for (int leg = 0; leg < jump::kNumLegs; ++leg) {
+    EXPECT_TRUE(s.foot_contact[leg]) << jump::legName(leg);
+    total += s.foot_force_W[leg];
+  }
+  EXPECT_NEAR(total.z(), robot.mass * robot.gravity, 2.0);  // feet carry the weight, pushing up
+  EXPECT_EQ(s.non_foot_contact_count, 0);
+}
+
+TEST_F(Fixture, WithoutTorqueTheRobotCollapses) {
+  // The PD is what holds it up: a limp robot ends with its trunk or knees on the ground.
+  jump::sim::MujocoPlant plant(robot, config);
+  for (int i = 0; i < 3000; ++i) ASSERT_TRUE(plant.step(jump::JointVector{}));
+  EXPECT_LT(plant.state().base_pos_W.z(), robot.standHeight() - 0.08);
+}
+
+TEST_F(Fixture, FreeFallingCentreOfMassFollowsGravity) {
+  jump::sim::MujocoPlant plant(robot, config);
+  const Vec3 v0(0.4, -0.2, 1.5);
+  plant.setState(Vec3(0, 0, 3.0), jump::Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY())), robot.standJointVector(), v0,
+                 Vec3(0.5, 2.0, -0.3), jump::JointVector{});
+  const jump::sim::PlantState s0 = plant.state();
+  const double T = 0.4;
+  const int n = static_cast<int>(std::lround(T / plant.timestep()));
+  jump::JointCommands hold = standCommands(40, 1);
+  for (int i = 0; i < n; ++i) ASSERT_TRUE(plant.stepPd(hold));  // legs may move: the CoM must not care
+  const jump::sim::PlantState s = plant.state();
+  const Vec3 expected = s0.com_W + s0.com_vel_W * T + 0.5 * T * T * Vec3(0, 0, -robot.gravity);
+  EXPECT_LT((s.com_W - expected).norm(), 2e-3) << s.com_W.transpose() << " vs " << expected.transpose();
+  EXPECT_LT((s.angular_momentum_W - s0.angular_momentum_W).norm(), 1e-3);  // no external torque
+  EXPECT_NEAR(s.com_vel_W.z(), s0.com_vel_W.z() - robot.gravity * T, 2e-2);
+  for (int leg = 0; leg < jump::kNumLegs; ++leg) EXPECT_FALSE(s.foot_contact[leg]);
+  // The IMU of a falling body reads (almost) no specific force.
+  EXPECT_LT(s.accel_B.norm(), 0.5);
+}
+
+TEST_F(Fixture, BridgeAppliesClampedPdAtThePhysicsRate) {
+  auto plant = std::make_shared<jump::sim::MujocoPlant>(robot, config);
+  auto bridge = jump::sim::makeMujocoBridge(plant);
+  jump::RobotSensors s;
+  ASSERT_TRUE(bridge->read(&s));
+  EXPECT_TRUE(s.has_body_position);
+  EXPECT_NEAR(s.pos_W.z(), robot.standHeight() + config.ground_clearance, 1e-9);
+  // A large kp on one joint saturates at the motor limit.
+  jump::JointCommands cmd = standCommands(100, 2);
+  cmd.q_des[1] += 2.0;
+  cmd.kp[1] = 400;
+  bridge->write(cmd);
+  bridge->advance(0.001);
+  EXPECT_NEAR(plant->time(), 0.001, 1e-12);  // two physics steps
+  ASSERT_TRUE(bridge->read(&s));
+  EXPECT_DOUBLE_EQ(std::abs(s.tau_est[1]), robot.tau_max[1]);
+  EXPECT_GT(s.tau_est[1], 0);  // toward q_des
+  // Periods that are not a multiple of the step do not drift.
+  for (int i = 0; i < 10; ++i) bridge->advance(0.0007);
+  EXPECT_NEAR(plant->time(), 0.008, 0.5 * plant->timestep() + 1e-12);
+}
+
+TEST_F(Fixture, BridgeReportsNonFiniteCommandsAsZeroTorqueAndStaysAlive) {
+  auto plant = std::make_shared<jump::sim::MujocoPlant>(robot, config);
+  auto bridge = jump::sim::makeMujocoBridge(plant);
+  jump::JointCommands cmd = standCommands(100, 2);
+  cmd.tau_ff[0] = std::nan("");
+  bridge->write(cmd);
+  bridge->advance(0.01);
+  jump::RobotSensors s;
+  EXPECT_TRUE(bridge->read(&s));
+  EXPECT_EQ(s.tau_est[0], 0.0);
+}
+
+}  // namespace
