@@ -29,6 +29,8 @@
 namespace jump::planner {
 namespace {
 
+constexpr unsigned kAgsMaxDimension = 10;  // NLopt docs; checked on 2.7.1: n = 10 runs, n = 11 is refused
+
 enum class Formulation { kFitness, kConstrained };
 
 struct NloptSolverSpec {
@@ -66,7 +68,13 @@ class RunRecorder {
       stop_reason_ = "budget";
       throw nlopt::forced_stop();
     }
-    last_ = problem_.evaluate(x);
+    try {
+      last_ = problem_.evaluate(x);
+    } catch (const std::exception& e) {
+      // NLopt's C++ wrapper would turn this into a bare "nlopt failure": keep the message.
+      stop_reason_ = std::string("error: ") + e.what();
+      throw nlopt::forced_stop();
+    }
     std::copy(x, x + last_x_.size(), last_x_.begin());
     have_last_ = true;
     ++result_.evaluations;
@@ -183,6 +191,9 @@ class NloptOptimizer final : public Optimizer {
       return recorder.finish("roundoff limited");
     } catch (const std::invalid_argument& e) {
       // NLopt refuses the problem (GN_AGS with n > 10): a row in the study, not a crash.
+      if (spec_.algorithm == nlopt::GN_AGS && n > kAgsMaxDimension)
+        return recorder.finish("not applicable: NLopt's GN_AGS handles at most " + std::to_string(kAgsMaxDimension) +
+                               " dimensions, this problem has " + std::to_string(n) + " (NLopt: " + e.what() + ")");
       return recorder.finish(std::string("not applicable: ") + e.what());
     } catch (const std::runtime_error& e) {
       return recorder.finish(std::string("failure: ") + e.what());

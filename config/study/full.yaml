@@ -1,0 +1,44 @@
+# The solver study of docs/solver-comparison.md: every motion family plus the showcase obstacle tasks,
+# every solver at one budget over 25 seeds, and the fitness ablation (priority hierarchy vs flat penalty
+# vs Deb's feasibility rules) on the same DE. Regenerate with scripts/solver_study.sh.
+# Positions in m along the family's axis (x sagittal, y frontal), rotations in rad (signs: common/jump_task.h).
+name: full
+description: every motion family and the showcase obstacle tasks
+defaults:
+  solvers: [all]
+  modes: [priority]
+  arms: ["de:flat", "de:deb", "lshade:flat", "lshade:deb"]
+  seeds: 25
+  first_seed: 1
+  budget: 60000
+tasks:
+  # One task per motion family.
+  - {name: front_jump_0.4, family: front_jump, distance: 0.4}
+  - {name: rear_jump_0.3, family: rear_jump, distance: -0.3}
+  - {name: left_jump_0.3, family: left_jump, distance: 0.3}
+  - {name: right_jump_0.3, family: right_jump, distance: -0.3}
+  - {name: yaw_spin_180, family: yaw_spin, rotation: 3.141592653589793}
+  - {name: front_flip, family: front_flip}
+  - {name: back_flip, family: back_flip}
+  - {name: left_flip_0.3, family: left_flip, distance: 0.3}
+  - {name: right_flip_0.3, family: right_flip, distance: -0.3}
+  # Showcase obstacle tasks (paper Fig. 1 / Sec. V): a box, a desk, a window, a side jump over a box.
+  - name: front_jump_over_box_15cm
+    family: front_jump
+    distance: 0.6
+    obstacles: [{kind: ground, start: 0.25, end: 0.35, height: 0.15}]
+  - name: jump_onto_desk_20cm
+    family: front_jump
+    distance: 0.55
+    landing_height: 0.20
+    landing_surface_start: 0.30
+  - name: front_jump_through_window
+    family: front_jump
+    distance: 0.6
+    obstacles:
+      - {kind: ground, start: 0.25, end: 0.35, height: 0.10}
+      - {kind: aerial, start: 0.25, end: 0.35, height: 0.65}
+  - name: left_jump_over_box_10cm
+    family: left_jump
+    distance: 0.4
+    obstacles: [{kind: ground, start: 0.15, end: 0.25, height: 0.10}]

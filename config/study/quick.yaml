@@ -1,0 +1,15 @@
+# Quick preset of the solver study (CI): two tasks, one seed, a small budget, every solver, and the
+# fitness ablation on L-SHADE. `jump_planner compare --quick` runs it; tests/study checks that every
+# solver produced a row. Numbers from it mean nothing; docs/solver-comparison.md has the real study.
+name: quick
+description: CI smoke preset of the solver study
+defaults:
+  solvers: [all]          # every optimizer jump_planner knows (DE variants and NLopt adapters)
+  modes: [priority]
+  arms: ["lshade:flat", "lshade:deb"]
+  seeds: 1
+  first_seed: 1
+  budget: 1500
+tasks:
+  - {name: front_jump_0.4, family: front_jump, distance: 0.4}
+  - {name: back_flip, family: back_flip}

@@ -1,0 +1,234 @@
+// Solver-study statistics and their CSV / markdown renderings.
+#include "jump_planner/study_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace jump::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double median(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  if (n % 2) return v[n / 2];
+  if (std::isinf(v[n / 2])) return kInf;
+  return 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+std::string num(double v, const char* fmt = "%.6g") {
+  if (std::isnan(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// Markdown cell of a figure: "-" for none, "never" for +inf.
+std::string cell(double v, const char* fmt) {
+  if (std::isnan(v)) return "-";
+  if (std::isinf(v)) return "never";
+  return num(v, fmt);
+}
+
+std::string mdEscape(std::string s) {
+  std::replace(s.begin(), s.end(), '|', '/');
+  return s;
+}
+
+}  // namespace
+
+std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
+  // Arms in order of first appearance (the runner's task, mode, solver order).
+  std::vector<ArmSummary> arms;
+  std::map<std::tuple<std::string, std::string, std::string>, size_t> index;
+  std::vector<std::vector<const StudyRun*>> members;
+  for (const auto& r : runs) {
+    const auto key = std::make_tuple(r.task, r.solver, r.mode);
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, arms.size()).first;
+      ArmSummary a;
+      a.task = r.task, a.family = r.family, a.solver = r.solver, a.mode = r.mode;
+      arms.push_back(a);
+      members.emplace_back();
+    }
+    members[it->second].push_back(&r);
+  }
+  for (size_t i = 0; i < arms.size(); ++i) {
+    ArmSummary& a = arms[i];
+    std::vector<double> energies, evals_ff, secs_ff, fitness, seconds, evaluations;
+    int refused = 0;
+    std::set<std::string> notes;
+    for (const StudyRun* r : members[i]) {
+      ++a.runs;
+      const OptimizerResult& res = r->result;
+      if (r->notApplicable()) {
+        ++refused;
+        notes.insert(res.stop_reason);
+        continue;
+      }
+      if (res.stop_reason.rfind("error", 0) == 0) notes.insert(res.stop_reason);
+      const bool feasible = !res.best_x.empty() && res.best.feasible;
+      if (feasible) {
+        ++a.feasible_runs;
+        energies.push_back(res.best.energy);
+      }
+      evals_ff.push_back(res.evaluations_to_first_feasible >= 0 ? static_cast<double>(res.evaluations_to_first_feasible) : kInf);
+      secs_ff.push_back(res.seconds_to_first_feasible >= 0 ? res.seconds_to_first_feasible : kInf);
+      fitness.push_back(res.best_x.empty() ? kInf : res.best.fitness);
+      seconds.push_back(res.seconds);
+      evaluations.push_back(static_cast<double>(res.evaluations));
+    }
+    a.not_applicable = refused == a.runs;
+    for (const auto& n : notes) a.note += (a.note.empty() ? "" : "; ") + n;
+    a.best_energy = energies.empty() ? kNaN : *std::min_element(energies.begin(), energies.end());
+    a.median_energy = median(energies);
+    a.median_evals_to_first_feasible = median(evals_ff);
+    a.median_seconds_to_first_feasible = median(secs_ff);
+    a.median_best_fitness = median(fitness);
+    a.median_seconds = median(seconds);
+    a.median_evaluations = median(evaluations);
+  }
+  return arms;
+}
+
+std::string runsCsvHeader() {
+  return "task,family,solver,mode,seed,feasible,best_fitness,best_energy_j,best_tier,evaluations,seconds,"
+         "evals_to_first_feasible,seconds_to_first_feasible,stop_reason\n";
+}
+
+std::string runCsvLine(const StudyRun& r) {
+  const OptimizerResult& res = r.result;
+  const bool evaluated = !res.best_x.empty();
+  const bool feasible = evaluated && res.best.feasible;
+  std::ostringstream os;
+  os << csvField(r.task) << ',' << r.family << ',' << r.solver << ',' << r.mode << ',' << r.seed << ','
+     << (feasible ? 1 : 0) << ',' << (evaluated ? num(res.best.fitness, "%.10g") : "") << ','
+     << (feasible ? num(res.best.energy, "%.6f") : "") << ',' << (evaluated ? std::to_string(res.best.worst_tier) : "")
+     << ',' << res.evaluations << ',' << num(res.seconds, "%.4f") << ',' << res.evaluations_to_first_feasible << ','
+     << (res.seconds_to_first_feasible >= 0 ? num(res.seconds_to_first_feasible, "%.4f") : "-1") << ','
+     << csvField(res.stop_reason) << '\n';
+  return os.str();
+}
+
+std::string runsCsv(const std::vector<StudyRun>& runs) {
+  std::string out = runsCsvHeader();
+  for (const auto& r : runs) out += runCsvLine(r);
+  return out;
+}
+
+std::string convergenceCsv(const std::vector<StudyRun>& runs) {
+  std::ostringstream os;
+  os << "task,solver,mode,seed,evaluations,best_fitness,best_tier,seconds\n";
+  for (const auto& r : runs)
+    for (const auto& p : r.result.history)
+      os << csvField(r.task) << ',' << r.solver << ',' << r.mode << ',' << r.seed << ',' << p.evaluations << ','
+         << num(p.best_fitness, "%.10g") << ',' << p.best_tier << ',' << num(p.seconds, "%.4f") << '\n';
+  return os.str();
+}
+
+std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReportHeader& h) {
+  std::ostringstream os;
+  os << "# " << h.title << "\n\n";
+  os << "- command: `" << h.command << "`\n";
+  os << "- machine: " << h.machine << "\n";
+  os << "- budget: " << h.budget << " evaluations per run, seeds per arm: " << h.seeds << ", parallel runs: " << h.workers
+     << ", wall time: " << num(h.wall_seconds, "%.0f") << " s\n";
+  os << "- energies over the feasible runs; medians of evaluations / seconds to the first feasible design over all "
+        "runs, a never-feasible run counting as never (so \"never\" when fewer than half the runs got feasible)\n\n";
+
+  // Overall: per solver and mode across tasks.
+  struct Total {
+    int tasks = 0, tasks_solved = 0, runs = 0, feasible = 0;
+    bool na = true;
+    std::string note;
+  };
+  std::vector<std::pair<std::string, std::string>> order;
+  std::map<std::pair<std::string, std::string>, Total> totals;
+  for (const auto& a : arms) {
+    const auto key = std::make_pair(a.solver, a.mode);
+    if (!totals.count(key)) order.push_back(key);
+    Total& t = totals[key];
+    ++t.tasks;
+    t.tasks_solved += a.feasible_runs > 0;
+    t.runs += a.runs;
+    t.feasible += a.feasible_runs;
+    t.na = t.na && a.not_applicable;
+    if (a.not_applicable) t.note = a.note;
+  }
+  os << "## All tasks\n\n| solver | mode | tasks with a feasible run | feasible runs | note |\n|---|---|---|---|---|\n";
+  for (const auto& key : order) {
+    const Total& t = totals[key];
+    if (t.na) {
+      os << "| " << key.first << " | " << key.second << " | n/a | n/a | " << mdEscape(t.note) << " |\n";
+      continue;
+    }
+    os << "| " << key.first << " | " << key.second << " | " << t.tasks_solved << "/" << t.tasks << " | " << t.feasible << "/"
+       << t.runs << " (" << num(100.0 * t.feasible / std::max(1, t.runs), "%.0f") << "%) | |\n";
+  }
+  os << "\n";
+
+  std::string task;
+  for (const auto& a : arms) {
+    if (a.task != task) {
+      task = a.task;
+      os << "## " << a.task << " (" << a.family << ")\n\n"
+         << "| solver | mode | feasible | best E [J] | median E [J] | median evals to 1st feasible | median s to 1st "
+            "feasible | median evals used | median s per run | note |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|\n";
+    }
+    if (a.not_applicable) {
+      os << "| " << a.solver << " | " << a.mode << " | n/a | n/a | n/a | n/a | n/a | 0 | - | " << mdEscape(a.note) << " |\n";
+      continue;
+    }
+    os << "| " << a.solver << " | " << a.mode << " | " << a.feasible_runs << "/" << a.runs << " | "
+       << cell(a.best_energy, "%.2f") << " | " << cell(a.median_energy, "%.2f") << " | "
+       << cell(a.median_evals_to_first_feasible, "%.0f") << " | " << cell(a.median_seconds_to_first_feasible, "%.3f")
+       << " | " << cell(a.median_evaluations, "%.0f") << " | " << cell(a.median_seconds, "%.2f") << " | "
+       << mdEscape(a.note) << " |\n";
+    // Blank line after the last arm of a task is added by the next header or the end.
+  }
+  os << "\n";
+  std::string s = os.str();
+  // Separate task tables with a blank line.
+  std::string out;
+  out.reserve(s.size() + 64);
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s.compare(i, 4, "\n## ") == 0 && i > 0 && s[i - 1] != '\n') out += '\n';
+    out += s[i];
+  }
+  return out;
+}
+
+std::string describeMachine() {
+  std::string model = "unknown CPU";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(line.find_first_not_of(" \t", colon + 1));
+      break;
+    }
+  }
+  return "nproc " + std::to_string(std::thread::hardware_concurrency()) + ", " + model;
+}
+
+}  // namespace jump::planner

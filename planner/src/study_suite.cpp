@@ -1,0 +1,142 @@
+// Loading a solver-study suite from YAML; every problem is collected and reported at once.
+#include "jump_planner/study_suite.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <sstream>
+
+#include "jump/types.h"
+
+namespace jump::planner {
+namespace {
+
+// Collects problems while reading; throws once at the end.
+class Problems {
+ public:
+  void add(const std::string& what) { list_.push_back(what); }
+  void throwIfAny(const std::string& path) const {
+    if (list_.empty()) return;
+    std::ostringstream os;
+    os << "study suite " << path << ": " << list_.size() << " problem(s):";
+    for (const auto& p : list_) os << "\n  - " << p;
+    throw ConfigError(os.str());
+  }
+
+ private:
+  std::vector<std::string> list_;
+};
+
+template <typename T>
+bool readOptional(const YAML::Node& node, const char* key, T& out, const std::string& where, Problems& problems) {
+  if (!node[key]) return false;
+  try {
+    out = node[key].as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    problems.add(where + "." + key + ": wrong type");
+    return false;
+  }
+}
+
+Obstacle readObstacle(const YAML::Node& node, const std::string& where, Problems& problems) {
+  Obstacle o;
+  std::string kind = "ground";
+  readOptional(node, "kind", kind, where, problems);
+  if (kind == "ground")
+    o.kind = Obstacle::Kind::kGround;
+  else if (kind == "aerial")
+    o.kind = Obstacle::Kind::kAerial;
+  else
+    problems.add(where + ".kind: '" + kind + "' is neither ground nor aerial");
+  for (const char* key : {"start", "end", "height"})
+    if (!node[key]) problems.add(where + "." + key + ": missing");
+  readOptional(node, "start", o.start, where, problems);
+  readOptional(node, "end", o.end, where, problems);
+  readOptional(node, "height", o.height, where, problems);
+  return o;
+}
+
+StudyTask readTask(const YAML::Node& node, const std::string& where, Problems& problems) {
+  StudyTask t;
+  if (!readOptional(node, "name", t.name, where, problems) || t.name.empty()) problems.add(where + ".name: missing");
+  std::string family;
+  if (!readOptional(node, "family", family, where, problems)) {
+    problems.add(where + ".family: missing");
+    return t;
+  }
+  const auto f = familyFromName(family);
+  if (!f) {
+    problems.add(where + ".family: unknown family '" + family + "'");
+    return t;
+  }
+  t.task = defaultTask(*f);
+  readOptional(node, "distance", t.task.distance, where, problems);
+  readOptional(node, "rotation", t.task.rotation, where, problems);
+  readOptional(node, "landing_height", t.task.landing_height, where, problems);
+  readOptional(node, "landing_surface_start", t.task.landing_surface_start, where, problems);
+  if (const auto obstacles = node["obstacles"]) {
+    if (!obstacles.IsSequence()) {
+      problems.add(where + ".obstacles: must be a list");
+    } else {
+      for (size_t i = 0; i < obstacles.size(); ++i) {
+        const std::string w = where + ".obstacles[" + std::to_string(i) + "]";
+        if (!t.task.addObstacle(readObstacle(obstacles[i], w, problems)))
+          problems.add(w + ": more than " + std::to_string(kMaxObstacles) + " obstacles");
+      }
+    }
+  }
+  const std::string invalid = validateTask(t.task);
+  if (!invalid.empty()) problems.add(where + " (" + t.name + "): " + invalid);
+  return t;
+}
+
+StudyDefaults readDefaults(const YAML::Node& node, Problems& problems) {
+  StudyDefaults d;
+  if (!node) return d;
+  const std::string where = "defaults";
+  readOptional(node, "solvers", d.solvers, where, problems);
+  readOptional(node, "modes", d.modes, where, problems);
+  readOptional(node, "arms", d.arms, where, problems);
+  readOptional(node, "seeds", d.seeds, where, problems);
+  readOptional(node, "first_seed", d.first_seed, where, problems);
+  readOptional(node, "budget", d.budget, where, problems);
+  if (d.seeds < 1) problems.add("defaults.seeds: must be >= 1");
+  if (d.budget < 1) problems.add("defaults.budget: must be >= 1");
+  if (d.modes.empty()) problems.add("defaults.modes: must not be empty");
+  return d;
+}
+
+}  // namespace
+
+StudySuite loadStudySuite(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("study suite " + path + ": " + e.what());
+  }
+  Problems problems;
+  StudySuite suite;
+  readOptional(root, "name", suite.name, "suite", problems);
+  readOptional(root, "description", suite.description, "suite", problems);
+  suite.defaults = readDefaults(root["defaults"], problems);
+  const auto tasks = root["tasks"];
+  if (!tasks || !tasks.IsSequence() || tasks.size() == 0) {
+    problems.add("tasks: missing or empty list");
+  } else {
+    std::set<std::string> names;
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      StudyTask t = readTask(tasks[i], "tasks[" + std::to_string(i) + "]", problems);
+      if (!t.name.empty() && !names.insert(t.name).second) problems.add("tasks[" + std::to_string(i) + "]: duplicate name '" + t.name + "'");
+      suite.tasks.push_back(std::move(t));
+    }
+  }
+  problems.throwIfAny(path);
+  if (suite.name.empty()) suite.name = path;
+  return suite;
+}
+
+std::string studySuitePath(const std::string& name) { return std::string(JUMP_CONFIG_DIR) + "/study/" + name + ".yaml"; }
+
+}  // namespace jump::planner

@@ -1,0 +1,240 @@
+// The study runner and its tables, on analytic problems: reproducible whatever the worker count, every
+// solver gets a row (AGS as not applicable), statistics as documented, suites validated as a whole.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "analytic_problems.h"
+#include "jump/types.h"
+#include "jump_planner/nlopt_optimizer.h"
+#include "jump_planner/study_report.h"
+#include "jump_planner/study_runner.h"
+#include "jump_planner/study_suite.h"
+
+namespace jump::planner {
+namespace {
+
+StudyPlan smallPlan(int workers) {
+  StudyPlan plan;
+  StudyTask a{"sphere12", defaultTask(JumpFamily::kFrontJump)};
+  StudyTask b{"sphere4", defaultTask(JumpFamily::kBackFlip)};
+  plan.tasks = {a, b};
+  plan.arms = crossArms({"nlopt_crs2_lm", "nlopt_isres", "nlopt_ags"}, {"priority"});
+  plan.seeds = 3;
+  plan.first_seed = 5;
+  plan.budget = 600;
+  plan.workers = workers;
+  return plan;
+}
+
+std::unique_ptr<Problem> sphereFor(const StudyTask& task, const std::string&) {
+  return std::make_unique<testing::ConstrainedSphere>(task.name == "sphere12" ? 12 : 4);
+}
+
+TEST(StudyRunner, SameResultsWhateverTheWorkerCount) {
+  const auto serial = runStudy(smallPlan(1), sphereFor, makeNloptOptimizer);
+  const auto parallel = runStudy(smallPlan(2), sphereFor, makeNloptOptimizer);
+  ASSERT_EQ(serial.size(), 2u * 3u * 3u);
+  ASSERT_EQ(serial.size(), parallel.size());
+  for (size_t i = 0; i < serial.size(); ++i) {
+    EXPECT_EQ(serial[i].task, parallel[i].task);
+    EXPECT_EQ(serial[i].solver, parallel[i].solver);
+    EXPECT_EQ(serial[i].seed, parallel[i].seed);
+    EXPECT_EQ(serial[i].result.best_x, parallel[i].result.best_x) << serial[i].solver << " " << serial[i].seed;
+    EXPECT_EQ(serial[i].result.evaluations, parallel[i].result.evaluations);
+  }
+  // Order: task, mode, solver, seed; seeds first_seed.. for every arm.
+  EXPECT_EQ(serial[0].task, "sphere12");
+  EXPECT_EQ(serial[0].solver, "nlopt_crs2_lm");
+  EXPECT_EQ(serial[0].seed, 5u);
+  EXPECT_EQ(serial[2].seed, 7u);
+  EXPECT_EQ(serial[3].solver, "nlopt_isres");
+}
+
+TEST(StudyRunner, AgsIsARowNotApplicableOnTwelveDimensionsOnly) {
+  const auto runs = runStudy(smallPlan(2), sphereFor, makeNloptOptimizer);
+  const auto arms = summarizeStudy(runs);
+  ASSERT_EQ(arms.size(), 6u);
+  int ags_rows = 0;
+  for (const auto& a : arms) {
+    EXPECT_EQ(a.runs, 3);
+    if (a.solver != "nlopt_ags") {
+      EXPECT_FALSE(a.not_applicable);
+      EXPECT_EQ(a.feasible_runs, 3) << a.solver << " on " << a.task;
+      continue;
+    }
+    ++ags_rows;
+    EXPECT_EQ(a.not_applicable, a.task == "sphere12");
+    if (a.not_applicable) {
+      EXPECT_NE(a.note.find("at most 10"), std::string::npos) << a.note;
+    }
+  }
+  EXPECT_EQ(ags_rows, 2);
+  const std::string md = studyMarkdown(arms, StudyReportHeader{"t", "cmd", describeMachine(), 600, 3, 2, 1.0});
+  EXPECT_NE(md.find("| nlopt_ags | priority | n/a"), std::string::npos) << md;
+  EXPECT_NE(md.find("## sphere4"), std::string::npos);
+  EXPECT_NE(md.find("## sphere12"), std::string::npos);
+}
+
+TEST(StudyRunner, ArmsParseAndCross) {
+  const auto a = parseArm("lshade:flat", "priority");
+  EXPECT_EQ(a.solver, "lshade");
+  EXPECT_EQ(a.mode, "flat");
+  EXPECT_EQ(parseArm("nlopt_isres", "deb").mode, "deb");
+  const auto arms = crossArms({"x", "y"}, {"priority", "deb"});
+  ASSERT_EQ(arms.size(), 4u);
+  EXPECT_EQ(arms[1].solver, "x");
+  EXPECT_EQ(arms[1].mode, "deb");
+  EXPECT_EQ(arms[2].solver, "y");
+}
+
+TEST(StudyRunner, RejectsUnknownSolverBeforeRunning) {
+  auto plan = smallPlan(1);
+  plan.arms.push_back({"no_such_solver", "priority"});
+  int problems_built = 0;
+  auto counting = [&](const StudyTask& t, const std::string& m) {
+    ++problems_built;
+    return sphereFor(t, m);
+  };
+  EXPECT_THROW(runStudy(plan, counting, makeNloptOptimizer), std::invalid_argument);
+  EXPECT_EQ(problems_built, 0);
+}
+
+TEST(StudyRunner, ARunThatThrowsIsRecordedAndTheStudyGoesOn) {
+  class Throwing final : public Problem {
+   public:
+    int dimension() const override { return 2; }
+    const std::vector<double>& lowerBounds() const override { return lo_; }
+    const std::vector<double>& upperBounds() const override { return hi_; }
+    Evaluation evaluate(const double*) const override { throw std::runtime_error("rollout exploded"); }
+    std::string name() const override { return "throwing"; }
+
+   private:
+    std::vector<double> lo_{0, 0}, hi_{1, 1};
+  };
+  auto plan = smallPlan(1);
+  plan.arms = {{"nlopt_crs2_lm", "priority"}};
+  plan.seeds = 1;
+  const auto runs = runStudy(
+      plan,
+      [](const StudyTask& t, const std::string& m) -> std::unique_ptr<Problem> {
+        if (t.name == "sphere12") return std::make_unique<Throwing>();
+        return sphereFor(t, m);
+      },
+      makeNloptOptimizer);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_NE(runs[0].result.stop_reason.find("rollout exploded"), std::string::npos) << runs[0].result.stop_reason;
+  EXPECT_TRUE(runs[1].result.best.feasible);
+}
+
+StudyRun fakeRun(uint64_t seed, bool feasible, double energy, long first_feasible) {
+  StudyRun r;
+  r.task = "t";
+  r.family = "front_jump";
+  r.solver = "s";
+  r.mode = "priority";
+  r.seed = seed;
+  r.result.best_x = {0.0};
+  r.result.best.feasible = feasible;
+  r.result.best.energy = energy;
+  r.result.best.fitness = feasible ? energy : 1e6;
+  r.result.evaluations = 1000;
+  r.result.evaluations_to_first_feasible = first_feasible;
+  r.result.seconds_to_first_feasible = first_feasible < 0 ? -1 : first_feasible * 1e-3;
+  r.result.stop_reason = "budget, with a comma";
+  return r;
+}
+
+TEST(StudyReport, StatisticsFollowTheDocumentedDefinitions) {
+  // 3 of 4 feasible: energies 30, 10, 20; first feasible 100, 300, 200, never.
+  std::vector<StudyRun> runs = {fakeRun(1, true, 30, 100), fakeRun(2, true, 10, 300), fakeRun(3, false, 0, -1),
+                                fakeRun(4, true, 20, 200)};
+  auto arms = summarizeStudy(runs);
+  ASSERT_EQ(arms.size(), 1u);
+  EXPECT_EQ(arms[0].feasible_runs, 3);
+  EXPECT_DOUBLE_EQ(arms[0].feasibilityRate(), 0.75);
+  EXPECT_DOUBLE_EQ(arms[0].best_energy, 10);
+  EXPECT_DOUBLE_EQ(arms[0].median_energy, 20);
+  EXPECT_DOUBLE_EQ(arms[0].median_evals_to_first_feasible, 250);  // of 100, 200, 300, inf
+  EXPECT_NEAR(arms[0].median_seconds_to_first_feasible, 0.25, 1e-12);
+
+  // 1 of 4 feasible: the median time to first feasible is "never".
+  runs = {fakeRun(1, true, 30, 100), fakeRun(2, false, 0, -1), fakeRun(3, false, 0, -1), fakeRun(4, false, 0, -1)};
+  arms = summarizeStudy(runs);
+  EXPECT_TRUE(std::isinf(arms[0].median_evals_to_first_feasible));
+  EXPECT_DOUBLE_EQ(arms[0].median_energy, 30);
+  const std::string md = studyMarkdown(arms, StudyReportHeader{"t", "cmd", "m", 1000, 4, 1, 1});
+  EXPECT_NE(md.find("| s | priority | 1/4 | 30.00 | 30.00 | never |"), std::string::npos) << md;
+}
+
+TEST(StudyReport, CsvHasOneQuotedLinePerRun) {
+  const std::vector<StudyRun> runs = {fakeRun(1, true, 12.5, 40), fakeRun(2, false, 0, -1)};
+  const std::string csv = runsCsv(runs);
+  EXPECT_EQ(csv.rfind(runsCsvHeader(), 0), 0u);
+  EXPECT_NE(csv.find("t,front_jump,s,priority,1,1,12.5,12.500000,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",\"budget, with a comma\"\n"), std::string::npos) << csv;
+  size_t lines = 0;
+  for (char c : csv) lines += c == '\n';
+  EXPECT_EQ(lines, 3u);
+}
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(StudySuite, LoadsTasksWithFamilyDefaultsAndObstacles) {
+  const auto path = writeTemp("suite_ok.yaml", R"(
+name: demo
+defaults: {solvers: [lshade, nlopt_isres], modes: [priority, deb], seeds: 3, budget: 5000}
+tasks:
+  - {name: back_flip, family: back_flip}
+  - name: over_box
+    family: front_jump
+    distance: 0.6
+    obstacles: [{kind: ground, start: 0.2, end: 0.3, height: 0.1}]
+)");
+  const auto suite = loadStudySuite(path);
+  EXPECT_EQ(suite.name, "demo");
+  ASSERT_EQ(suite.tasks.size(), 2u);
+  EXPECT_EQ(suite.tasks[0].task.family, JumpFamily::kBackFlip);
+  EXPECT_DOUBLE_EQ(suite.tasks[0].task.rotation, -2 * M_PI);  // the family's default sign
+  EXPECT_DOUBLE_EQ(suite.tasks[1].task.distance, 0.6);
+  ASSERT_EQ(suite.tasks[1].task.num_obstacles, 1);
+  EXPECT_DOUBLE_EQ(suite.tasks[1].task.obstacles[0].height, 0.1);
+  EXPECT_EQ(suite.defaults.seeds, 3);
+  EXPECT_EQ(suite.defaults.budget, 5000);
+  EXPECT_EQ(suite.defaults.modes.size(), 2u);
+}
+
+TEST(StudySuite, ReportsEveryProblemAtOnce) {
+  const auto path = writeTemp("suite_bad.yaml", R"(
+defaults: {seeds: 0}
+tasks:
+  - {name: a, family: moon_jump}
+  - {family: front_jump}
+  - {name: a, family: back_flip, obstacles: [{kind: floating, start: 0.1}]}
+)");
+  try {
+    loadStudySuite(path);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    for (const char* expected : {"seeds", "moon_jump", "tasks[1].name: missing", "duplicate name 'a'", "floating",
+                                 "obstacles[0].end: missing"})
+      EXPECT_NE(msg.find(expected), std::string::npos) << expected << " not in: " << msg;
+  }
+}
+
+TEST(StudySuite, ShippedSuitesLoad) {
+  for (const char* name : {"quick", "full"}) {
+    const auto suite = loadStudySuite(studySuitePath(name));
+    EXPECT_FALSE(suite.tasks.empty()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace jump::planner
