@@ -1,0 +1,176 @@
+// jump_motor_emulator: the 12 motor controllers of a Mini Cheetah on CAN, with a plant behind them
+// (docs/can-wiring.md "Emulator"). It speaks the firmware's side of the MIT protocol on the 4 motor buses of
+// --config and publishes the body state on the IMU side channel. Plants: "mujoco" (the MuJoCo Mini Cheetah of
+// sim/, standing at the origin) or "rigid" (12 independent joints, for driver tests).
+//   jump_motor_emulator --config config/robot_interface/can_vcan.yaml --plant mujoco --exit-when-disabled
+//     --report /tmp/emulator.yaml
+// Faults: --drop-probability, --late-motor/--late-ms, --wrong-id-motor, --silent-motor/--silent-after-ticks,
+// --garbage-every-ticks, --bus-off-at-tick (motor index = leg * 3 + joint, legs FR FL RR RL).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "jump/robot_model.h"
+#include "jump_can/can_bridge.h"
+#include "jump_can/can_config.h"
+#include "jump_can/motor_emulator.h"
+
+#ifdef JUMP_HAVE_SIM
+#include "jump_sim/mujoco_plant.h"
+#include "jump_sim/sim_config.h"
+#endif
+
+using namespace jump;
+using namespace jump::can;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+#ifdef JUMP_HAVE_SIM
+// The MuJoCo Mini Cheetah as the emulator's plant: joint torques in, joint state and body state out.
+class MujocoJointPlant : public JointPlant {
+ public:
+  MujocoJointPlant(const RobotModel& robot, const sim::SimConfig& config) : plant_(robot, config) {
+    plant_.resetToStand();
+    plant_.state(&state_);
+  }
+  void step(const JointVector& tau, double dt) override {
+    const int n = std::max(1, static_cast<int>(std::lround(dt / plant_.timestep())));
+    for (int i = 0; i < n; ++i) {
+      if (!plant_.step(tau)) break;
+    }
+    plant_.state(&state_);
+    max_height_ = std::max(max_height_, state_.base_pos_W.z());
+  }
+  JointVector q() const override { return state_.q; }
+  JointVector qd() const override { return state_.qd; }
+  ImuSample imu() const override {
+    ImuSample s;
+    s.orientation = state_.base_quat;
+    s.gyro_B = state_.omega_B;
+    s.accel_B = state_.accel_B;
+    s.has_body_position = true;
+    s.pos_W = state_.base_pos_W;
+    s.vel_W = state_.base_vel_W;
+    return s;
+  }
+  double time() const override { return state_.time; }
+  double timestep() const { return plant_.timestep(); }
+  double maxHeight() const { return max_height_; }
+  const sim::PlantState& state() const { return state_; }
+  bool failed() const { return plant_.failed(); }
+  std::string error() const { return plant_.error(); }
+
+ private:
+  sim::MujocoPlant plant_;
+  sim::PlantState state_;
+  double max_height_ = 0;
+};
+#endif
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Emulated Mini Cheetah motor controllers on CAN"};
+  std::string config_path = defaultCanConfigPath(), robot_path = defaultRobotConfigPath(), plant_name = "mujoco";
+  std::string report_path, clock = "lockstep";
+  double duration_s = 60, late_ms = 0;
+  bool exit_when_disabled = false;
+  double voltage = 0;
+  EmulatorOptions options;
+  FaultPlan& f = options.faults;
+  app.add_option("--config", config_path, "robot-interface YAML (buses, ids, ranges, mapping)");
+  app.add_option("--robot", robot_path, "robot YAML");
+  app.add_option("--plant", plant_name)->check(CLI::IsMember({"mujoco", "rigid"}));
+  app.add_option("--clock", clock, "lockstep: one control period per complete command set; realtime: wall clock")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--duration-s", duration_s, "serve at most this long (wall clock)");
+  app.add_flag("--exit-when-disabled", exit_when_disabled, "exit once every motor left motor mode again");
+  app.add_option("--report", report_path, "write statistics and the plant's final state (YAML) here");
+  app.add_option("--bus-voltage", voltage, "V; > 0 adds the 7th reply byte");
+  app.add_option("--drop-probability", f.drop_probability);
+  app.add_option("--seed", f.seed);
+  app.add_option("--late-motor", f.late_motor);
+  app.add_option("--late-ms", late_ms);
+  app.add_option("--wrong-id-motor", f.wrong_id_motor);
+  app.add_option("--silent-motor", f.silent_motor);
+  app.add_option("--silent-after-ticks", f.silent_after_ticks);
+  app.add_option("--garbage-every-ticks", f.garbage_every_ticks);
+  app.add_option("--bus-off-at-tick", f.bus_off_at_tick);
+  CLI11_PARSE(app, argc, argv);
+  f.late_delay_s = late_ms * 1e-3;
+  options.lockstep = clock == "lockstep";
+  if (voltage > 0) options.bus_voltage = voltage;
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    const RobotModel robot = loadRobotModel(robot_path);
+    const CanConfig config = loadCanConfig(config_path);
+    std::unique_ptr<JointPlant> plant;
+#ifdef JUMP_HAVE_SIM
+    MujocoJointPlant* mujoco = nullptr;
+#endif
+    if (plant_name == "mujoco") {
+#ifdef JUMP_HAVE_SIM
+      auto p = std::make_unique<MujocoJointPlant>(robot, sim::loadSimConfig(sim::defaultSimConfigPath()));
+      options.physics_dt = p->timestep();
+      mujoco = p.get();
+      plant = std::move(p);
+#else
+      throw std::runtime_error("built without the MuJoCo plant (target jump::sim missing); use --plant rigid");
+#endif
+    } else {
+      plant = std::make_unique<RigidJointPlant>(robot.standJointVector());
+    }
+    MotorEmulator emulator(config, plant.get(), options);
+    std::fprintf(stderr, "jump_motor_emulator: serving %s %s %s %s (IMU %s), plant %s, clock %s\n",
+                 config.bus_interfaces[0].c_str(), config.bus_interfaces[1].c_str(), config.bus_interfaces[2].c_str(),
+                 config.bus_interfaces[3].c_str(), config.imu.enabled ? config.imu.interface.c_str() : "off",
+                 plant_name.c_str(), clock.c_str());
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                            std::chrono::duration<double>(duration_s));
+    while (!g_stop && std::chrono::steady_clock::now() < end) {
+      emulator.spinOnce(std::chrono::milliseconds(5));
+      if (exit_when_disabled && emulator.allExited()) break;
+    }
+    const EmulatorStats& s = emulator.stats();
+    std::fprintf(stderr, "jump_motor_emulator: %llu ticks, %llu frames in, %llu replies out, all exited: %s\n",
+                 static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.frames_received),
+                 static_cast<unsigned long long>(s.replies_sent), emulator.allExited() ? "yes" : "no");
+    if (!report_path.empty()) {
+      std::ofstream out(report_path);
+      out << "ticks: " << s.ticks << "\nframes_received: " << s.frames_received << "\nreplies_sent: "
+          << s.replies_sent << "\nreplies_dropped: " << s.replies_dropped << "\nspecial_frames: " << s.special_frames
+          << "\ntimeouts: " << s.timeouts << "\nall_exited: " << (emulator.allExited() ? "true" : "false")
+          << "\nany_motor_mode: " << (emulator.anyMotorMode() ? "true" : "false") << "\nplant_time_s: "
+          << plant->time() << "\n";
+      const JointVector q = plant->q();
+      out << "final_q: [";
+      for (int i = 0; i < kNumJoints; ++i) out << (i ? ", " : "") << q[i];
+      out << "]\n";
+#ifdef JUMP_HAVE_SIM
+      if (mujoco) {
+        const sim::PlantState& st = mujoco->state();
+        const Vec3 up_W = st.base_quat * Vec3::UnitZ();
+        out << "plant_failed: " << (mujoco->failed() ? "true" : "false") << "\nmax_base_height_m: "
+            << mujoco->maxHeight() << "\nfinal_base_pos_W: [" << st.base_pos_W.x() << ", " << st.base_pos_W.y()
+            << ", " << st.base_pos_W.z() << "]\nfinal_body_up_z: " << up_W.z()
+            << "\nnon_foot_contacts: " << st.non_foot_contact_count << "\n";
+      }
+#endif
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jump_motor_emulator: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
