@@ -156,7 +156,7 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
 
   // Overall: per solver and mode across tasks.
   struct Total {
-    int tasks = 0, tasks_solved = 0, runs = 0, feasible = 0;
+    int tasks = 0, tasks_solved = 0, runs = 0, feasible = 0, tasks_na = 0;
     bool na = true;
     std::string note;
   };
@@ -171,6 +171,7 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
     t.runs += a.runs;
     t.feasible += a.feasible_runs;
     t.na = t.na && a.not_applicable;
+    t.tasks_na += a.not_applicable;
     if (a.not_applicable) t.note = a.note;
   }
   os << "## All tasks\n\n| solver | mode | tasks with a feasible run | feasible runs | note |\n|---|---|---|---|---|\n";
@@ -181,7 +182,8 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
       continue;
     }
     os << "| " << key.first << " | " << key.second << " | " << t.tasks_solved << "/" << t.tasks << " | " << t.feasible << "/"
-       << t.runs << " (" << num(100.0 * t.feasible / std::max(1, t.runs), "%.0f") << "%) | |\n";
+       << t.runs << " (" << num(100.0 * t.feasible / std::max(1, t.runs), "%.0f") << "%) | "
+       << (t.tasks_na ? "n/a on " + std::to_string(t.tasks_na) + " task(s): " + mdEscape(t.note) : "") << " |\n";
   }
   os << "\n";
 
