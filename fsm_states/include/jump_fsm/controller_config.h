@@ -39,7 +39,9 @@ struct ControllerConfig {
   PdGains jump_stance_gains;               // during the planned push (Eq. 15)
   PdGains flight_gains;                    // tuck and untuck
   PdGains landing_gains;                   // after touchdown (paper IV-C: kp diag(25,45,45), kd diag(1.5,2.5,2.5))
-  bool use_plan_flight = false;            // true: follow the plan's flight joint references
+  double landing_gains_scale = 1.0;        // multiplies landing_gains (DESIGN.md section 12 needed 3)
+  bool use_plan_flight_for_jumps = true;   // true: follow the plan's flight joint references
+  bool use_plan_flight_for_flips = false;  // flips: the configured tuck (DESIGN.md section 12)
   double tuck_ramp_duration = 0.08;        // s, take-off posture -> tuck
   // Tuck per joint type, front and rear legs (ab/ad as for a left leg), used when !use_plan_flight.
   Vec3 tuck_front_q = Vec3(0.0, -1.2, 2.6);
@@ -52,8 +54,9 @@ struct ControllerConfig {
   double landing_knee = 1.2;               // rad (straighter than the stand's 1.6)
   double landing_velocity_gain = 0.05;     // m of foot shift per m/s of body velocity (direction of travel)
   double landing_max_foot_shift = 0.10;    // m, bound on that shift
+  double landing_max_attitude_compensation = 0.7;  // rad, largest tilt the posture is rotated for
   // Touchdown detection from the measured leg state.
-  double touchdown_force_threshold = 30.0;   // N, estimated vertical foot force (from tau_est, J^-T)
+  double touchdown_force_threshold = 20.0;   // N, estimated vertical foot force (from tau_est, J^-T)
   double touchdown_knee_deflection = 0.15;   // rad, knee pushed past its command (second cue)
   double touchdown_min_flight_time = 0.05;   // s after take-off before contact counts
   double touchdown_confirm_time = 0.002;     // s a cue must persist
@@ -76,8 +79,11 @@ struct ControllerConfig {
   // Safety.
   double max_tilt_outside_rotation = 0.8;  // rad, roll/pitch limit when no rotation is planned
   double max_rotation_error_landing = 1.2; // rad, |measured - planned| attitude limit at landing/settle
+  double max_attitude_error_stance = 0.5;  // rad, attitude error vs the plan during blend and push
   double joint_limit_margin = 0.0;         // rad, q_des clamped to [q_min + m, q_max - m]
   double max_joint_speed_factor = 1.5;     // measured |qd| > factor * qd_max -> Damping
+  double max_kp = 500.0;                   // Nm/rad, command clamp
+  double max_kd = 10.0;                    // Nm s/rad
 };
 
 // Reads and validates; throws jump::ConfigError listing every problem.

@@ -18,42 +18,9 @@
 #include "jump/trajectory_library.h"
 #include "jump_fsm/controller_config.h"
 #include "jump_fsm/controller_data.h"
+#include "jump_fsm/jump_controller_enums.h"
 
 namespace jump::fsm {
-
-// Control modes a user asks for. Numbers are Cheetah-Software's control_mode values where it has the
-// state (K_PASSIVE 0, K_STAND_UP 1, K_BALANCE_STAND 3, K_BACKFLIP 9 = the offline-trajectory jump slot);
-// kDamping (e-stop) has no Cheetah-Software control mode (there it is the ESTOP operating mode).
-enum class ControlMode : int {
-  kPassive = 0,
-  kStandUp = 1,
-  kBalanceStand = 3,
-  kJump = 9,
-  kDamping = 99,
-};
-const char* controlModeName(ControlMode m);
-// Accepts the numeric values above; false for anything else.
-bool controlModeFromInt(int value, ControlMode* mode);
-
-// The FSM's states (Cheetah-Software FSM_StateName, the subset we implement).
-enum class FsmStateName : int { kPassive = 0, kStandUp = 1, kBalanceStand = 3, kJump = 9, kDamping = 99 };
-const char* fsmStateName(FsmStateName s);
-
-// Cheetah-Software FSM_OperatingMode.
-enum class OperatingMode : int { kNormal = 0, kTransitioning = 1, kEStop = 2 };
-const char* operatingModeName(OperatingMode m);
-
-// Sub-phase of the jump state (kIdle outside it).
-enum class JumpStage : int {
-  kIdle = 0,
-  kBlend = 1,      // from the stand to the trajectory's first frame
-  kStance = 2,     // playing the planned push (phases 1, 2)
-  kFlight = 3,     // after planned take-off: tuck (plan's or configuration's)
-  kUntuck = 4,     // ~0.15 s before planned touchdown: into the landing posture
-  kLanding = 5,    // touchdown detected: landing gains + Eq. 16 low-pass into the stand
-  kSettle = 6,     // landed, holding the stand until it is quiet, then hand over to BalanceStand
-};
-const char* jumpStageName(JumpStage s);
 
 // Everything a status message reports. Strings are copies made by status() (outside the loop).
 struct JumpStatus {

@@ -1,0 +1,78 @@
+# Jump controller parameters (fsm_states/, docs/controller.md). Units SI, angles rad, durations s.
+# Gains are per joint type [ab/ad, hip, knee] and apply to every leg.
+
+control_rate_hz: 1000            # 1 kHz (paper IV-C); 500 works the same: nothing here counts ticks
+
+# Passive / Damping (e-stop): kp = 0, tau_ff = 0, this joint damping.
+damping_kd: 1.0                  # Nm s/rad
+
+# StandUp: smooth ramp from the current joints to the stand.
+stand_up_duration: 1.0           # s
+stand_up_gains: {kp: [80, 80, 80], kd: [1.5, 1.5, 1.5]}
+# BalanceStand: joint PD to the stand (feet placed by IK) with a small attitude / height correction.
+stand_gains: {kp: [100, 100, 100], kd: [2.0, 2.0, 2.0]}
+stand_height_gain: 0.5           # m foot shift per m CoM height error (used when the back end knows the height)
+stand_attitude_gain: 0.5         # fraction of the roll/pitch error the feet correct
+
+# Standing check: gate for accepting a jump and for handing a landed jump back to BalanceStand.
+standing_max_joint_error: 0.15   # rad, |q - q_stand|
+standing_max_joint_speed: 1.0    # rad/s
+standing_max_tilt: 0.15          # rad, roll and pitch
+standing_min_time: 0.2           # s in BalanceStand before a jump is accepted
+
+# Jump state (FSM_State_Jump).
+blend_duration: 0.3              # s, stand -> first trajectory frame
+# DESIGN.md section 12: the planned push tracked in MuJoCo only with stiff stance gains (kp 100, kd 2-3).
+jump_stance_gains: {kp: [100, 100, 100], kd: [2.5, 2.5, 2.5]}
+flight_gains: {kp: [60, 60, 60], kd: [1.5, 1.5, 1.5]}
+# Paper IV-C landing gains kp diag(25,45,45), kd diag(1.5,2.5,2.5). DESIGN.md section 12 needed three times
+# these for the back flip in MuJoCo; landing_gains_scale multiplies both.
+landing_gains: {kp: [25, 45, 45], kd: [1.5, 2.5, 2.5]}
+landing_gains_scale: 3.0
+# Flight reference: the plan's own swing, or the configured tuck (DESIGN.md section 12: flips need the tuck).
+use_plan_flight_for_jumps: true
+use_plan_flight_for_flips: false
+tuck_ramp_duration: 0.08         # s, take-off posture -> tuck
+tuck_front_q: [0.0, -1.2, 2.6]   # rad, front legs (ab/ad as for a left leg)
+tuck_rear_q: [0.0, 0.4, 2.6]     # rad, rear legs
+untuck_lead_time: 0.15           # s before the planned touchdown
+untuck_duration: 0.08            # s, tuck -> landing posture
+# Landing posture: feet ahead of the hips in the direction of travel, knees straighter than the stand, the
+# whole posture re-expressed through the measured attitude so the legs reach along gravity.
+landing_front_hip_offset: 0.3    # rad added to the stand hip angle of the front legs (+: foot forward)
+landing_rear_hip_offset: -0.2    # rad, rear legs
+landing_knee: 1.2                # rad (stand 1.6)
+landing_velocity_gain: 0.05      # m foot shift per m/s of horizontal body velocity (measured, else planned)
+landing_max_foot_shift: 0.10     # m
+landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotated for
+# Touchdown detection from the measured leg state: vertical ground force estimated from the joint torques
+# (f = -J^-T tau_est, world z), armed when the untuck has finished (after it at 3x the threshold), or the
+# knee pushed past its command.
+touchdown_force_threshold: 20.0  # N per leg
+touchdown_knee_deflection: 0.25  # rad
+touchdown_min_flight_time: 0.05  # s after take-off
+touchdown_confirm_time: 0.002    # s a cue must persist
+touchdown_late_timeout: 0.25     # s after the planned touchdown without contact: land anyway
+# Landing: Eq. 16 low-pass of the joint command, alpha = exp(-Ts / t) with Ts the control period.
+landing_filter_time_constant: 0.03   # s
+landing_stand_blend_duration: 0.4    # s, landing posture -> stand (the filter's input)
+settle_duration: 0.5                 # s after touchdown before the standing check may hand over
+settle_timeout: 3.0                  # s after touchdown: still not standing -> Damping
+
+# Library selection (jump::TrajectoryLibrary::select).
+selector_tolerance: 1.0
+allow_uncertified: true          # false: refuse entries the simulator has not certified
+
+# Jump command validation (in addition to jump::validateTask).
+max_command_distance: 1.5        # m
+max_command_rotation: 7.0        # rad
+max_landing_height: 0.5          # m
+
+# Safety.
+max_tilt_outside_rotation: 0.8   # rad, roll/pitch limit when no rotation is planned
+max_rotation_error_landing: 1.2  # rad, attitude error vs the plan's final attitude after touchdown
+max_attitude_error_stance: 0.5   # rad, attitude error vs the plan during blend and push
+joint_limit_margin: 0.0          # rad, q_des clamped to [q_min + m, q_max - m]
+max_joint_speed_factor: 1.5      # |qd| above factor * joint_speed_max -> Damping
+max_kp: 500.0                    # Nm/rad, command clamp (motor protocol range)
+max_kd: 10.0                     # Nm s/rad

@@ -1,0 +1,75 @@
+#pragma once
+// FSM_State_Jump: plays the selected library trajectory and lands (paper IV-C, DESIGN.md sections 8, 12).
+//
+// Stages (durations in seconds, clock = time since the state was entered):
+//   Blend   stand -> first frame (quintic, blend_duration), stance gains
+//   Stance  planned push: frames (200 Hz) linearly interpolated at the control rate; Eq. 15
+//           tau = tau_ff + Kp (q_ref - q) + Kd (qd_ref - qd) (the back end applies the PD part)
+//   Flight  after the planned take-off: the plan's swing, or a ramp into the configured tuck (flips)
+//   Untuck  untuck_lead_time before the planned touchdown: into the landing posture, placed every tick from
+//           the measured attitude and velocity (feet ahead of the hips along the travel, knees straighter)
+//   Landing first detected foot contact (measured leg state; the planned time only as a late fallback):
+//           landing gains, Eq. 16 low-pass from the measured joints toward the landing posture decaying to
+//           the stand
+//   Settle  hold the stand until the standing check passes, then hand over to BalanceStand.
+// Refuses to start (status + back to BalanceStand) when no trajectory was selected or the robot is not
+// standing. run() allocates nothing and does no I/O.
+#include "jump/trajectory.h"
+#include "jump_fsm/fsm_state.h"
+#include "jump_fsm/landing_filter.h"
+
+namespace jump::fsm {
+
+class FSM_State_Jump : public FSM_State {
+ public:
+  explicit FSM_State_Jump(ControlFSMData* data);
+  void onEnter() override;
+  void run() override;
+  FsmStateName checkTransition() override;
+  void onExit() override;
+  bool checkSafeOrientation(const char** why) const override;
+
+  JumpStage stage() const { return stage_; }
+
+ private:
+  double trajectoryTime() const;  // s since the first frame (negative during the blend)
+  void runBlend(double tj);
+  void runStance(double tau);
+  void runFlight(double tau);
+  void runUntuck(double tau);
+  void runLanding(double tj);
+  void detectTouchdown(double tau, double tj);
+  void startLanding(double tj, bool detected);
+  void writeJointTargets(const JointVector& q, const JointVector& qd, const JointVector& tau_ff, const PdGains& gains);
+  void refuse(const char* why);
+
+  const Trajectory* traj_ = nullptr;
+  JumpStage stage_ = JumpStage::kIdle;
+  bool refused_ = false;
+  bool done_ = false;
+  bool planned_rotation_ = false;  // the plan turns more than ~30 deg: no attitude check in flight
+  bool use_plan_flight_ = true;
+  double t_first_ = 0;             // s, time of the first frame
+  double takeoff_ = 0;             // s, planned take-off, trajectory clock
+  double touchdown_ = 0;           // s, planned touchdown, trajectory clock
+  double untuck_start_ = 0;        // s, trajectory clock
+  double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown
+  double cue_since_ = -1;          // s, jump clock since a touchdown cue holds
+  Mat3 R_final_ = Mat3::Identity();  // planned final attitude (body -> world)
+  Vec3 planned_touchdown_vel_W_ = Vec3::Zero();
+  TrajectoryFrame ref_;            // sampled reference (member: no allocation in run)
+  JointVector q_entry_{}, tau_entry_{};
+  JointVector q_phase_start_{};    // command at the start of the flight / untuck ramp
+  JointVector q_landing_{};        // landing posture (latched at touchdown)
+  JointVector q_cmd_{};            // last joint command
+  JointVector zeros_{};
+  JointVector tuck_{};
+  LandingFilter filter_;
+};
+
+// The landing posture: configured hips/knees, feet shifted along the horizontal velocity (W) and rotated
+// through the measured tilt (bounded) so the legs reach along gravity; IK per leg (fallback: the joint
+// posture). Exposed for tests.
+void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out);
+
+}  // namespace jump::fsm

@@ -1,0 +1,330 @@
+#include "jump_fsm/fsm_state_jump.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "jump/interpolation.h"
+#include "jump_fsm/fsm_state_balance_stand.h"
+
+namespace jump::fsm {
+namespace {
+constexpr double kPlannedRotationThreshold = 0.5;  // rad: above this the plan "rotates" (flip, spin)
+
+void setLeg(JointVector* v, int leg, const Vec3& q) {
+  for (int j = 0; j < kJointsPerLeg; ++j) (*v)[leg * 3 + j] = q[j];
+}
+}  // namespace
+
+void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out) {
+  const ControllerConfig& c = *data.config;
+  const LegController& L = *data.legController;
+  const LegKinematics& kin = L.kinematics();
+  const StateEstimate& e = data.stateEstimator->estimate();
+  const Mat3 R = e.orientation.toRotationMatrix();  // body -> world
+  // Tilt: the rotation Q (in B) taking the body's z axis to the world vertical seen from B. Feet placed at
+  // Q p reach along gravity as they would from a level trunk. Bounded to the configured angle.
+  const Vec3 up_B = R.row(2).transpose();
+  Quat Q = Quat::FromTwoVectors(Vec3::UnitZ(), up_B);
+  const double angle = std::acos(std::max(-1.0, std::min(1.0, up_B.z())));
+  if (angle > c.landing_max_attitude_compensation && angle > 1e-9)
+    Q = Quat::Identity().slerp(c.landing_max_attitude_compensation / angle, Q);
+  // Horizontal velocity in the heading frame H (level, yaw of the body): v_H = (R Q)^T v_W.
+  const Mat3 RQ = R * Q.toRotationMatrix();
+  Vec3 v_H = RQ.transpose() * velocity_W;
+  Vec3 shift(c.landing_velocity_gain * v_H.x(), c.landing_velocity_gain * v_H.y(), 0.0);
+  const double n = shift.norm();
+  if (n > c.landing_max_foot_shift) shift *= c.landing_max_foot_shift / n;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 stand = L.standQ(leg);
+    const double hip_offset = frontSign(leg) > 0 ? c.landing_front_hip_offset : c.landing_rear_hip_offset;
+    const Vec3 q_posture(stand.x(), stand.y() + hip_offset, c.landing_knee);
+    const Vec3 p_level = kin.footInBody(leg, q_posture) + shift;
+    Vec3 q = q_posture;
+    if (!kin.inverse(leg, Q * p_level, &q) || !q.allFinite()) q = q_posture;
+    setLeg(q_out, leg, q);
+  }
+}
+
+FSM_State_Jump::FSM_State_Jump(ControlFSMData* data) : FSM_State(data, FsmStateName::kJump, "JUMP") {}
+
+void FSM_State_Jump::refuse(const char* why) {
+  refused_ = true;
+  data_->report.refusal.assign(why);
+  data_->report.refusal_new = true;
+  data_->jump.pending = false;
+  data_->jump.active = false;
+  data_->desiredMode = ControlMode::kBalanceStand;
+}
+
+void FSM_State_Jump::onEnter() {
+  markEntered();
+  refused_ = false;
+  done_ = false;
+  stage_ = JumpStage::kIdle;
+  cue_since_ = -1;
+  FsmReport& r = data_->report;
+  r.touchdown_detected = false;
+  r.touchdown_time = 0;
+  r.stage_time = 0;
+  traj_ = data_->jump.selection.trajectory;
+  if (!data_->jump.pending || !data_->jump.selection.ok || traj_ == nullptr) return refuse("no trajectory selected");
+  if (traj_->frames.size() < 2) return refuse("selected trajectory has fewer than 2 frames");
+  if (!isStanding(*data_)) return refuse("robot not standing");
+  data_->jump.pending = false;
+  data_->jump.active = true;
+
+  const ControllerConfig& c = config();
+  t_first_ = traj_->frames.front().t;
+  takeoff_ = traj_->info.takeoff_time - t_first_;
+  touchdown_ = traj_->info.touchdown_time - t_first_;
+  if (!(touchdown_ > takeoff_) || !(takeoff_ > 0)) return refuse("trajectory has no take-off before touchdown");
+  untuck_start_ = std::max(takeoff_, touchdown_ - c.untuck_lead_time);
+  r.planned_touchdown_time = c.blend_duration + touchdown_;
+
+  const TrajectoryFrame& last = traj_->frames.back();
+  const TrajectoryFrame& first = traj_->frames.front();
+  planned_rotation_ = (last.body_rpy - first.body_rpy).cwiseAbs().maxCoeff() > kPlannedRotationThreshold ||
+                      isFlip(data_->jump.task.family) || data_->jump.task.family == JumpFamily::kYawSpin;
+  const bool flip = isFlip(data_->jump.task.family);
+  use_plan_flight_ = flip ? c.use_plan_flight_for_flips : c.use_plan_flight_for_jumps;
+  // Planned final attitude (continuous rpy, e.g. pitch -2 pi, is the same rotation as 0).
+  R_final_ = rotationFromRpy(last.body_rpy);
+  traj_->sample(traj_->info.touchdown_time, &ref_);
+  planned_touchdown_vel_W_ = ref_.body_vel_W;
+  ref_ = traj_->frames.front();
+
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    setLeg(&q_entry_, leg, legs().datas[leg].q);
+    setLeg(&tuck_, leg, Vec3(sideSign(leg) * (frontSign(leg) > 0 ? c.tuck_front_q.x() : c.tuck_rear_q.x()),
+                             frontSign(leg) > 0 ? c.tuck_front_q.y() : c.tuck_rear_q.y(),
+                             frontSign(leg) > 0 ? c.tuck_front_q.z() : c.tuck_rear_q.z()));
+  }
+  gravityFeedForward(*data_, &tau_entry_);
+  q_cmd_ = q_entry_;
+  filter_.configure(c.landing_filter_time_constant, data_->dt);
+  stage_ = JumpStage::kBlend;
+  r.stage = stage_;
+}
+
+double FSM_State_Jump::trajectoryTime() const { return timeInState() - config().blend_duration; }
+
+void FSM_State_Jump::writeJointTargets(const JointVector& q, const JointVector& qd, const JointVector& tau_ff,
+                                       const PdGains& gains) {
+  LegController& L = legs();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegControllerCommand& cmd = L.commands[leg];
+    cmd.zero();
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      cmd.qDes[j] = q[leg * 3 + j];
+      cmd.qdDes[j] = qd[leg * 3 + j];
+      cmd.tauFeedForward[j] = tau_ff[leg * 3 + j];
+    }
+    cmd.kpJoint = gains.kp.asDiagonal();
+    cmd.kdJoint = gains.kd.asDiagonal();
+  }
+  q_cmd_ = q;
+}
+
+void FSM_State_Jump::runBlend(double tj) {
+  const double T = config().blend_duration;
+  const double s = smootherstep(tj / T);
+  const double ds = smootherstepDerivative(tj / T) / T;
+  const TrajectoryFrame& f0 = traj_->frames.front();
+  JointVector q{}, qd{}, tau{};
+  for (int i = 0; i < kNumJoints; ++i) {
+    q[i] = lerp(q_entry_[i], f0.q[i], s);
+    qd[i] = (f0.q[i] - q_entry_[i]) * ds;
+    tau[i] = lerp(tau_entry_[i], f0.tau_ff[i], s);
+  }
+  writeJointTargets(q, qd, tau, config().jump_stance_gains);
+}
+
+void FSM_State_Jump::runStance(double tau) {
+  // Frames interpolated linearly at the control rate (ref_ sampled in run()); Eq. 15 feed-forward + PD.
+  (void)tau;
+  writeJointTargets(ref_.q, ref_.qd, ref_.tau_ff, config().jump_stance_gains);
+}
+
+void FSM_State_Jump::runFlight(double tau) {
+  const ControllerConfig& c = config();
+  if (use_plan_flight_) {
+    writeJointTargets(ref_.q, ref_.qd, ref_.tau_ff, c.flight_gains);
+    return;
+  }
+  // Ramp from the take-off command into the tuck (quintic, tuck_ramp_duration).
+  const double x = (tau - takeoff_) / c.tuck_ramp_duration;
+  const double s = smootherstep(x), ds = smootherstepDerivative(x) / c.tuck_ramp_duration;
+  JointVector q{}, qd{};
+  for (int i = 0; i < kNumJoints; ++i) {
+    q[i] = lerp(q_phase_start_[i], tuck_[i], s);
+    qd[i] = (tuck_[i] - q_phase_start_[i]) * ds;
+  }
+  writeJointTargets(q, qd, zeros_, c.flight_gains);
+}
+
+void FSM_State_Jump::runUntuck(double tau) {
+  const ControllerConfig& c = config();
+  // Landing posture from the measured attitude and the velocity (measured, else the plan's).
+  const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
+  landingPosture(*data_, v_W, &q_landing_);
+  const double s = smootherstep((tau - untuck_start_) / c.untuck_duration);
+  JointVector q{};
+  for (int i = 0; i < kNumJoints; ++i) q[i] = lerp(q_phase_start_[i], q_landing_[i], s);
+  writeJointTargets(q, zeros_, zeros_, c.flight_gains);
+}
+
+void FSM_State_Jump::startLanding(double tj, bool detected) {
+  stage_ = JumpStage::kLanding;
+  touchdown_at_ = tj;
+  FsmReport& r = data_->report;
+  r.touchdown_detected = detected;
+  r.touchdown_time = tj;
+  // Eq. 16 starts from the measured joints: the command begins where the legs are.
+  JointVector q_meas{};
+  for (int leg = 0; leg < kNumLegs; ++leg) setLeg(&q_meas, leg, legs().datas[leg].q);
+  filter_.reset(q_meas);
+  // The landing target starts at the current landing posture (or, if the untuck never ran, the command).
+  if (r.stage != JumpStage::kUntuck) {
+    const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
+    landingPosture(*data_, v_W, &q_landing_);
+  }
+}
+
+void FSM_State_Jump::detectTouchdown(double tau, double tj) {
+  const ControllerConfig& c = config();
+  if (tau < takeoff_ + c.touchdown_min_flight_time) return;
+  // Armed once the legs hold the landing posture (in free fall they then need almost no torque); while
+  // they still swing, only a force three times the threshold counts.
+  const bool armed = tau >= untuck_start_ + c.untuck_duration;
+  const double threshold = armed ? c.touchdown_force_threshold : 3.0 * c.touchdown_force_threshold;
+  const auto& f = data_->stateEstimator->footForceW();
+  bool cue = false;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (f[leg].z() > threshold) cue = true;
+    if (armed && legs().datas[leg].q[kKnee] - q_cmd_[leg * 3 + kKnee] > c.touchdown_knee_deflection) cue = true;
+  }
+  if (!cue) {
+    cue_since_ = -1;
+    return;
+  }
+  if (cue_since_ < 0) cue_since_ = tj;
+  if (tj - cue_since_ + 0.5 * data_->dt >= c.touchdown_confirm_time) startLanding(tj, true);
+}
+
+void FSM_State_Jump::runLanding(double tj) {
+  const ControllerConfig& c = config();
+  const double since = tj - touchdown_at_;
+  // Filter input: the landing posture decaying into the stand.
+  const double s = smoothstep(since / c.landing_stand_blend_duration);
+  JointVector target{};
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 qs = legs().standQ(leg);
+    for (int j = 0; j < kJointsPerLeg; ++j) target[leg * 3 + j] = lerp(q_landing_[leg * 3 + j], qs[j], s);
+  }
+  const JointVector& q = filter_.step(target);
+  PdGains g = c.landing_gains;
+  g.kp *= c.landing_gains_scale;
+  g.kd *= c.landing_gains_scale;
+  JointVector tau{};
+  gravityFeedForward(*data_, &tau);
+  for (auto& t : tau) t *= s;
+  writeJointTargets(q, zeros_, tau, g);
+  if (since >= c.landing_stand_blend_duration) stage_ = JumpStage::kSettle;
+  if (since >= c.settle_duration && isStanding(*data_)) {
+    done_ = true;
+  } else if (since >= c.settle_timeout) {
+    data_->report.fault.assign("did not settle into a stand after landing");
+    data_->desiredMode = ControlMode::kDamping;
+  }
+}
+
+void FSM_State_Jump::run() {
+  if (refused_ || traj_ == nullptr) {
+    // Refused at entry: hold the stand until the FSM hands back to BalanceStand.
+    commandStandPosture(data_, data_->model->standJointVector(), config().stand_gains, 1.0);
+    return;
+  }
+  const ControllerConfig& c = config();
+  const double tj = timeInState();
+  const double tau = tj - c.blend_duration;
+  if (stage_ == JumpStage::kBlend && tau >= 0) stage_ = JumpStage::kStance;
+  if (stage_ == JumpStage::kStance && tau >= takeoff_) {
+    stage_ = JumpStage::kFlight;
+    q_phase_start_ = q_cmd_;
+  }
+  if (stage_ == JumpStage::kFlight && tau >= untuck_start_) {
+    stage_ = JumpStage::kUntuck;
+    q_phase_start_ = q_cmd_;
+  }
+  // Reference at the control rate: frames linearly interpolated (held at the planned touchdown).
+  if (tau >= 0) traj_->sample(t_first_ + std::min(tau, touchdown_), &ref_);
+  if (stage_ == JumpStage::kFlight || stage_ == JumpStage::kUntuck) {
+    data_->report.stage = stage_;
+    detectTouchdown(tau, tj);
+    if (stage_ != JumpStage::kLanding && tau >= touchdown_ + c.touchdown_late_timeout) startLanding(tj, false);
+  }
+  switch (stage_) {
+    case JumpStage::kBlend: runBlend(tj); break;
+    case JumpStage::kStance: runStance(tau); break;
+    case JumpStage::kFlight: runFlight(tau); break;
+    case JumpStage::kUntuck: runUntuck(tau); break;
+    case JumpStage::kLanding:
+    case JumpStage::kSettle: runLanding(tj); break;
+    case JumpStage::kIdle: break;
+  }
+  data_->report.stage = stage_;
+  data_->report.stage_time = tj;
+}
+
+FsmStateName FSM_State_Jump::checkTransition() {
+  if (data_->desiredMode == ControlMode::kPassive || data_->desiredMode == ControlMode::kDamping)
+    return stateOfMode(data_->desiredMode);
+  if (refused_) return FsmStateName::kBalanceStand;
+  if (done_) {
+    data_->desiredMode = ControlMode::kBalanceStand;
+    return FsmStateName::kBalanceStand;
+  }
+  return stateName;
+}
+
+void FSM_State_Jump::onExit() {
+  if (done_) ++data_->report.jumps_completed;
+  data_->jump.active = false;
+  data_->jump.pending = false;
+  stage_ = JumpStage::kIdle;
+  data_->report.stage = JumpStage::kIdle;
+}
+
+bool FSM_State_Jump::checkSafeOrientation(const char** why) const {
+  if (refused_ || traj_ == nullptr) return FSM_State::checkSafeOrientation(why);
+  const ControllerConfig& c = config();
+  const Mat3 R = estimate().orientation.toRotationMatrix();
+  switch (stage_) {
+    case JumpStage::kBlend:
+    case JumpStage::kStance:
+      if (tiltBetween(R, rotationFromRpy(ref_.body_rpy)) > c.max_attitude_error_stance) {
+        *why = "attitude left the plan during the push";
+        return false;
+      }
+      return true;
+    case JumpStage::kFlight:
+    case JumpStage::kUntuck:
+      if (planned_rotation_) return true;  // planned rotation: the flight attitude is the plan's business
+      if (tiltBetween(R, rotationFromRpy(ref_.body_rpy)) > c.max_tilt_outside_rotation) {
+        *why = "attitude outside the safe range in flight (no rotation planned)";
+        return false;
+      }
+      return true;
+    case JumpStage::kLanding:
+    case JumpStage::kSettle:
+      if (tiltBetween(R, R_final_) > c.max_rotation_error_landing) {
+        *why = "landed too far from the planned attitude";
+        return false;
+      }
+      return true;
+    case JumpStage::kIdle: break;
+  }
+  return FSM_State::checkSafeOrientation(why);
+}
+
+}  // namespace jump::fsm

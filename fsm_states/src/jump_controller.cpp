@@ -1,0 +1,206 @@
+#include "jump_fsm/jump_controller.h"
+
+#include <cmath>
+
+#include "jump_fsm/control_fsm.h"
+
+namespace jump::fsm {
+
+struct JumpController::Impl {
+  Impl(const RobotModel& m, const ControllerConfig& c, const TrajectoryLibrary* lib)
+      : model(m), config(c), library(lib), legs(model, config), estimator(model, config), fsm(&data) {
+    data.model = &model;
+    data.config = &config;
+    data.library = library;
+    data.legController = &legs;
+    data.stateEstimator = &estimator;
+    data.dt = 1.0 / config.control_rate_hz;
+    fsm.initialize();
+  }
+
+  void refuse(uint32_t sequence, const std::string& reason, std::string* why) {
+    last_refusal.assign(reason);
+    refused_sequence = sequence;
+    ++requests_refused;
+    if (why) *why = reason;
+  }
+
+  const RobotModel model;
+  const ControllerConfig config;
+  const TrajectoryLibrary* library;
+  LegController legs;
+  StateEstimator estimator;
+  ControlFSMData data;
+  ControlFSM fsm;
+  ControllerData out;
+  double time = 0;
+  uint64_t ticks = 0;
+  uint32_t last_sequence_seen = 0;
+  uint32_t accepted_sequence = 0;
+  uint32_t refused_sequence = 0;
+  uint32_t requests_accepted = 0;
+  uint32_t requests_refused = 0;
+  FixedString<160> last_refusal;
+  const LibraryEntry* selected_entry = nullptr;
+  double selection_distance = 0;
+};
+
+JumpController::JumpController(const RobotModel& model, const ControllerConfig& config, const TrajectoryLibrary* library) {
+  const std::string problems = validateControllerConfig(config);
+  if (!problems.empty()) throw ConfigError("invalid controller config: " + problems);
+  impl_ = std::make_unique<Impl>(model, config, library);
+}
+
+JumpController::~JumpController() = default;
+
+const ControllerConfig& JumpController::config() const { return impl_->config; }
+const RobotModel& JumpController::model() const { return impl_->model; }
+double JumpController::dt() const { return impl_->data.dt; }
+const ControllerData& JumpController::data() const { return impl_->out; }
+
+void JumpController::runOnce(const RobotSensors& sensors, JointCommands* commands, bool sensors_ok) {
+  Impl& m = *impl_;
+  m.time = sensors.time;
+  m.data.time = sensors.time;
+  ++m.ticks;
+  m.legs.updateData(sensors);
+  m.estimator.update(sensors, m.legs);
+  m.fsm.runFSM(sensors, sensors_ok, commands);
+  if (m.data.report.refusal_new) {
+    m.last_refusal.assign(m.data.report.refusal.c_str());
+    m.refused_sequence = m.data.jump.sequence;
+    m.data.report.refusal_new = false;
+  }
+  if (m.fsm.currentStateName() != FsmStateName::kBalanceStand) m.data.report.standing = false;
+  // Views for publishers.
+  ControllerData& o = m.out;
+  o.legData = m.legs.datas;
+  o.legCommand = m.legs.commands;
+  o.jointCommands = *commands;
+  o.stateEstimate = m.estimator.estimate();
+  for (int i = 0; i < kNumJoints; ++i) {
+    const double t = jointPdTorque(commands->tau_ff[i], commands->kp[i], commands->kd[i], commands->q_des[i], sensors.q[i],
+                                   commands->qd_des[i], sensors.qd[i]);
+    const double lim = m.model.tau_max[i % kJointsPerLeg];
+    o.tauCommandEstimate[i] = std::isfinite(t) ? std::max(-lim, std::min(lim, t)) : 0.0;
+  }
+}
+
+bool JumpController::requestControlMode(ControlMode mode, std::string* why) {
+  Impl& m = *impl_;
+  if (mode == ControlMode::kJump) {
+    if (why) *why = "jump mode is entered through a jump command (requestJump)";
+    return false;
+  }
+  const char* reason = "";
+  if (!transitionAllowed(m.fsm.currentStateName(), mode, &reason)) {
+    if (why) *why = reason;
+    return false;
+  }
+  if (mode != ControlMode::kBalanceStand) m.data.jump.pending = false;
+  m.data.desiredMode = mode;
+  return true;
+}
+
+bool JumpController::requestJump(const JumpTask& task, uint32_t sequence, std::string* why) {
+  Impl& m = *impl_;
+  const ControllerConfig& c = m.config;
+  // Sequence numbers only grow: a stale or repeated one is dropped before anything else is looked at.
+  if (sequence <= m.last_sequence_seen) {
+    m.refuse(sequence, "stale or repeated sequence number " + std::to_string(sequence) + " (last " +
+                           std::to_string(m.last_sequence_seen) + ")", why);
+    return false;
+  }
+  m.last_sequence_seen = sequence;
+  const int family = static_cast<int>(task.family);
+  if (family < 0 || family >= kNumFamilies) return m.refuse(sequence, "unknown family " + std::to_string(family), why), false;
+  bool finite = std::isfinite(task.distance) && std::isfinite(task.rotation) && std::isfinite(task.landing_height) &&
+                std::isfinite(task.landing_surface_start);
+  for (int i = 0; i < std::min(std::max(task.num_obstacles, 0), kMaxObstacles); ++i) {
+    const Obstacle& o = task.obstacles[i];
+    finite = finite && std::isfinite(o.start) && std::isfinite(o.end) && std::isfinite(o.height);
+  }
+  if (!finite) return m.refuse(sequence, "task values must be finite (NaN or infinity received)", why), false;
+  if (std::abs(task.distance) > c.max_command_distance)
+    return m.refuse(sequence, "distance " + std::to_string(task.distance) + " m outside +-" +
+                                  std::to_string(c.max_command_distance) + " m", why), false;
+  if (std::abs(task.rotation) > c.max_command_rotation)
+    return m.refuse(sequence, "rotation " + std::to_string(task.rotation) + " rad outside +-" +
+                                  std::to_string(c.max_command_rotation) + " rad", why), false;
+  if (task.landing_height < 0 || task.landing_height > c.max_landing_height)
+    return m.refuse(sequence, "landing height outside [0, " + std::to_string(c.max_landing_height) + "] m", why), false;
+  const std::string invalid = validateTask(task);
+  if (!invalid.empty()) return m.refuse(sequence, "invalid task: " + invalid, why), false;
+  if (m.data.jump.pending || m.data.jump.active || m.fsm.currentStateName() == FsmStateName::kJump)
+    return m.refuse(sequence, "jump already pending or in progress", why), false;
+  if (m.fsm.currentStateName() != FsmStateName::kBalanceStand || m.fsm.operatingMode() != OperatingMode::kNormal)
+    return m.refuse(sequence, std::string("not standing: state ") + fsmStateName(m.fsm.currentStateName()), why), false;
+  const double since = m.data.report.standing_since;
+  if (!m.data.report.standing || since < 0 || m.time - since < c.standing_min_time)
+    return m.refuse(sequence, "not standing still yet (balance_stand check)", why), false;
+  if (m.library == nullptr || m.library->size() == 0) return m.refuse(sequence, "no trajectory library loaded", why), false;
+  SelectorOptions opt;
+  opt.tolerance = c.selector_tolerance;
+  opt.require_certified = !c.allow_uncertified;
+  const Selection sel = m.library->select(task, opt);
+  if (!sel.ok || sel.trajectory == nullptr || sel.entry == nullptr)
+    return m.refuse(sequence, std::string("no library entry fits: ") + (sel.reason ? sel.reason : "") +
+                                  " (nearest distance " + std::to_string(sel.distance) + ")", why), false;
+  if (!c.allow_uncertified && !(sel.entry->has_certification && sel.entry->certification.certified))
+    return m.refuse(sequence, "entry " + sel.entry->id + " is not certified and allow_uncertified is false", why), false;
+  m.data.jump.pending = true;
+  m.data.jump.active = false;
+  m.data.jump.task = task;
+  m.data.jump.sequence = sequence;
+  m.data.jump.selection = sel;
+  m.data.desiredMode = ControlMode::kJump;
+  m.accepted_sequence = sequence;
+  m.selected_entry = sel.entry;
+  m.selection_distance = sel.distance;
+  ++m.requests_accepted;
+  if (why) why->clear();
+  return true;
+}
+
+JumpStatus JumpController::status() const {
+  const Impl& m = *impl_;
+  JumpStatus s;
+  s.time = m.time;
+  s.ticks = m.ticks;
+  s.control_mode = m.data.desiredMode;
+  s.state = m.fsm.currentStateName();
+  s.operating_mode = m.fsm.operatingMode();
+  s.stage = m.data.report.stage;
+  s.stage_time = s.state == FsmStateName::kJump ? m.data.report.stage_time : 0.0;
+  s.accepted_sequence = m.accepted_sequence;
+  s.last_sequence_seen = m.last_sequence_seen;
+  s.refused_sequence = m.refused_sequence;
+  s.last_refusal = m.last_refusal.c_str();
+  s.fault = m.data.report.fault.c_str();
+  s.selected_entry = m.selected_entry ? m.selected_entry->id : std::string();
+  s.selection_distance = m.selection_distance;
+  s.touchdown_detected = m.data.report.touchdown_detected;
+  s.touchdown_time = m.data.report.touchdown_time;
+  s.planned_touchdown_time = m.data.report.planned_touchdown_time;
+  s.jumps_completed = m.data.report.jumps_completed;
+  s.requests_accepted = m.requests_accepted;
+  s.requests_refused = m.requests_refused;
+  s.standing = m.data.report.standing;
+  return s;
+}
+
+long runControlLoop(RobotBridge& bridge, JumpController& controller, double dt, long ticks, const std::atomic<bool>* stop) {
+  RobotSensors sensors;
+  JointCommands commands;
+  long n = 0;
+  while ((ticks < 0 || n < ticks) && !(stop && stop->load())) {
+    const bool ok = bridge.read(&sensors);
+    controller.runOnce(sensors, &commands, ok);
+    bridge.write(commands);
+    bridge.advance(dt);
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace jump::fsm

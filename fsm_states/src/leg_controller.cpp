@@ -1,0 +1,77 @@
+#include "jump_fsm/leg_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jump::fsm {
+namespace {
+bool finite3(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+double clampTo(double v, double lo, double hi) { return std::min(hi, std::max(lo, v)); }
+}  // namespace
+
+LegController::LegController(const RobotModel& model, const ControllerConfig& config)
+    : model_(model), config_(config), kin_(model) {
+  zeroCommand();
+}
+
+void LegController::updateData(const RobotSensors& s) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegControllerData& d = datas[leg];
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      d.q[j] = s.q[leg * 3 + j];
+      d.qd[j] = s.qd[leg * 3 + j];
+      d.tauEstimate[j] = s.tau_est[leg * 3 + j];
+    }
+    d.J = kin_.jacobian(leg, d.q);
+    d.p = kin_.footInHipFrame(leg, d.q);
+    d.v = d.J * d.qd;
+  }
+}
+
+void LegController::zeroCommand() {
+  for (auto& c : commands) c.zero();
+}
+
+Vec3 LegController::torqueForFootForce(int leg, const Vec3& force_on_ground_B) const {
+  return datas[leg].J.transpose() * force_on_ground_B;
+}
+
+bool LegController::updateCommand(JointCommands* out) const {
+  const double m = config_.joint_limit_margin;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const LegControllerCommand& c = commands[leg];
+    const LegControllerData& d = datas[leg];
+    // Cartesian terms become joint torque: J^T (f_ff + Kp_c (p_des - p) + Kd_c (v_des - v)).
+    const Vec3 f = c.forceFeedForward + c.kpCartesian * (c.pDes - d.p) + c.kdCartesian * (c.vDes - d.v);
+    const Vec3 tau = c.tauFeedForward + d.J.transpose() * f;
+    if (!finite3(tau) || !finite3(c.qDes) || !finite3(c.qdDes) || !c.kpJoint.allFinite() || !c.kdJoint.allFinite()) {
+      writeDamping(out);
+      return false;
+    }
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const int i = leg * 3 + j;
+      out->q_des[i] = clampTo(c.qDes[j], model_.q_min[j] + m, model_.q_max[j] - m);
+      out->qd_des[i] = clampTo(c.qdDes[j], -model_.qd_max[j], model_.qd_max[j]);
+      out->kp[i] = clampTo(c.kpJoint(j, j), 0.0, config_.max_kp);
+      out->kd[i] = clampTo(c.kdJoint(j, j), 0.0, config_.max_kd);
+      out->tau_ff[i] = clampTo(tau[j], -model_.tau_max[j], model_.tau_max[j]);
+    }
+  }
+  return true;
+}
+
+void LegController::writeDamping(JointCommands* out) const {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const int i = leg * 3 + j;
+      const double q = datas[leg].q[j];
+      out->q_des[i] = std::isfinite(q) ? clampTo(q, model_.q_min[j], model_.q_max[j]) : 0.0;
+      out->qd_des[i] = 0.0;
+      out->kp[i] = 0.0;
+      out->kd[i] = config_.damping_kd;
+      out->tau_ff[i] = 0.0;
+    }
+  }
+}
+
+}  // namespace jump::fsm
