@@ -8,7 +8,8 @@ namespace can {
 
 uint32_t floatToUint(double x, const Range& range, int bits) {
   const double max_code = static_cast<double>((1u << bits) - 1u);
-  const double clamped = std::clamp(x, range.min, range.max);
+  // NaN maps to the bottom of the range (zero gain for kp/kd: the safe end) instead of an undefined code.
+  const double clamped = std::isnan(x) ? range.min : std::clamp(x, range.min, range.max);
   const double code = std::round((clamped - range.min) * max_code / range.span());
   return static_cast<uint32_t>(std::clamp(code, 0.0, max_code));
 }

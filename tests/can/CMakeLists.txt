@@ -1,0 +1,22 @@
+# Robot-interface tests. Host tests need no CAN. The in-guest tests (test_can_guest, the can-utils peer
+# scripts, the jump over CAN) run through scripts/can/run_hil.sh, which boots a stock Debian kernel under qemu
+# with vcan (or runs natively when this kernel has CAN) and fails loudly when it cannot.
+add_executable(test_can_host test_can_host.cpp)
+target_link_libraries(test_can_host PRIVATE jump::robot_interface GTest::gtest_main)
+gtest_discover_tests(test_can_host DISCOVERY_TIMEOUT 60)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_guest.cpp)
+  # Needs vcan0..vcan4: only run inside the guest (not discovered on the host).
+  add_executable(test_can_guest test_can_guest.cpp)
+  target_link_libraries(test_can_guest PRIVATE jump::robot_interface GTest::gtest_main Threads::Threads)
+  if(TARGET jump::fsm)
+    target_link_libraries(test_can_guest PRIVATE jump::fsm)
+    target_compile_definitions(test_can_guest PRIVATE JUMP_HAVE_FSM=1)
+  endif()
+endif()
+
+if(EXISTS ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh)
+  add_test(NAME can_hil_drivers
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${CMAKE_BINARY_DIR} --suite drivers)
+  set_tests_properties(can_hil_drivers PROPERTIES TIMEOUT 600 LABELS "can;hil")
+endif()
