@@ -1,0 +1,17 @@
+# Controller tests (fsm_states/): no MuJoCo, no network; the test back end is jump::fsm::TestRobotBridge.
+if(NOT TARGET jump::fsm)
+  return()
+endif()
+add_library(jump_fsm_test_support STATIC fsm_test_support.cpp)
+target_link_libraries(jump_fsm_test_support PUBLIC jump::fsm GTest::gtest)
+
+foreach(name test_fsm_transitions test_jump_math test_jump_commands test_jump_e2e test_controller_config)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE jump_fsm_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# The allocation counter replaces global operator new: its own binary.
+add_executable(test_run_allocations test_run_allocations.cpp)
+target_link_libraries(test_run_allocations PRIVATE jump_fsm_test_support GTest::gtest_main)
+gtest_discover_tests(test_run_allocations DISCOVERY_TIMEOUT 60)
