@@ -21,8 +21,9 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
   const LegKinematics& kin = L.kinematics();
   const StateEstimate& e = data.stateEstimator->estimate();
   const Mat3 R = e.orientation.toRotationMatrix();  // body -> world
-  // Tilt: the rotation Q (in B) taking the body's z axis to the world vertical seen from B. Feet placed at
-  // Q p reach along gravity as they would from a level trunk. Bounded to the configured angle.
+  // Tilt: the rotation Q (in B) taking the body's z axis to the world vertical seen from B. Each leg's foot,
+  // rotated by Q about its hip, reaches along gravity as it would from a level trunk. Bounded to the
+  // configured angle.
   const Vec3 up_B = R.row(2).transpose();
   Quat Q = Quat::FromTwoVectors(Vec3::UnitZ(), up_B);
   const double angle = std::acos(std::max(-1.0, std::min(1.0, up_B.z())));
@@ -39,8 +40,10 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
     const double hip_offset = frontSign(leg) > 0 ? c.landing_front_hip_offset : c.landing_rear_hip_offset;
     const Vec3 q_posture(stand.x(), stand.y() + hip_offset, c.landing_knee);
     const Vec3 p_level = kin.footInBody(leg, q_posture) + shift;
+    // Rotate about the leg's own ab/ad joint: each leg keeps its length and points along gravity.
+    const Vec3 hip = data.model->hipOffset(leg);
     Vec3 q = q_posture;
-    if (!kin.inverse(leg, Q * p_level, &q) || !q.allFinite()) q = q_posture;
+    if (!kin.inverse(leg, hip + Q * (p_level - hip), &q) || !q.allFinite()) q = q_posture;
     setLeg(q_out, leg, q);
   }
 }

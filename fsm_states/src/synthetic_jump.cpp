@@ -38,6 +38,7 @@ Trajectory makeSyntheticHop(const RobotModel& model, const SyntheticHopOptions& 
   for (int k = 0; k < n; ++k) {
     const double t = k * dt;
     TrajectoryFrame f;
+    for (auto& v : f.foot_force_W) v.setZero();
     f.t = t;
     if (t < Tp) {
       f.phase = JumpPhase::kFourFeet;

@@ -1,1 +1,201 @@
+// Hand-computed checks of the control law: frame interpolation at the control rate, Eq. 15, Eq. 16, and the
+// signs of the landing posture.
 #include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fsm_test_support.h"
+#include "jump_fsm/fsm_state_jump.h"
+#include "jump_fsm/landing_filter.h"
+
+namespace jump::fsm {
+namespace {
+using namespace jump::fsm::testing;
+
+// --- Eq. 15 -------------------------------------------------------------------------------------------
+TEST(Eq15, MotorLawHandComputed) {
+  JointCommands c;
+  c.tau_ff[4] = 2.0;
+  c.kp[4] = 50.0;
+  c.kd[4] = 2.0;
+  c.q_des[4] = 1.0;
+  c.qd_des[4] = 0.5;
+  // 2 + 50 (1.0 - 0.9) + 2 (0.5 - 1.5) = 2 + 5 - 2 = 5 Nm.
+  EXPECT_NEAR(motorTorque(c, 4, 0.9, 1.5, 24.0), 5.0, 1e-12);
+  EXPECT_NEAR(jointPdTorque(2.0, 50.0, 2.0, 1.0, 0.9, 0.5, 1.5), 5.0, 1e-12);
+  // Clamped at the motor limit, both signs: 2 + 50 * 1 = 52 -> 24; 2 - 50 * 1 = -48 -> -24.
+  EXPECT_NEAR(motorTorque(c, 4, 0.0, 0.5, 24.0), 24.0, 1e-12);
+  EXPECT_NEAR(motorTorque(c, 4, 2.0, 0.5, 24.0), -24.0, 1e-12);
+}
+
+// --- Eq. 16 -------------------------------------------------------------------------------------------
+TEST(Eq16, AlphaAndStepsHandComputed) {
+  LandingFilter f(0.01, 0.001);            // t = 10 ms, Ts = 1 ms
+  EXPECT_NEAR(f.alpha(), std::exp(-0.1), 1e-15);
+  EXPECT_NEAR(f.alpha(), 0.904837418035960, 1e-12);
+  JointVector zero{}, one{};
+  one.fill(1.0);
+  f.reset(zero);
+  EXPECT_NEAR(f.step(one)[0], 0.095162581964040, 1e-12);  // 1 - alpha
+  EXPECT_NEAR(f.step(one)[5], 0.181269246922018, 1e-12);  // 1 - alpha^2
+  EXPECT_NEAR(f.step(one)[11], 0.259181779318282, 1e-12); // 1 - alpha^3
+}
+
+TEST(Eq16, SameResponseInSecondsAt1kHzAnd500Hz) {
+  LandingFilter fast(0.03, 0.001), slow(0.03, 0.002);
+  JointVector start{}, target{};
+  start.fill(1.6);
+  target.fill(1.2);
+  fast.reset(start);
+  slow.reset(start);
+  for (int i = 0; i < 30; ++i) fast.step(target);  // 30 ms
+  for (int i = 0; i < 15; ++i) slow.step(target);  // 30 ms
+  const double expected = 1.2 + 0.4 * std::exp(-1.0);  // one time constant
+  EXPECT_NEAR(fast.value()[2], expected, 1e-12);
+  EXPECT_NEAR(slow.value()[2], expected, 1e-12);
+}
+
+// --- Interpolation of 200 Hz frames at 1 kHz, through the jump state --------------------------------------
+// A 3-frame-per-quantity ramp: frame k (t = 5k ms) has FR hip q = -0.8 + 0.1 k, tau_ff = 2 k, qd = 0.3 k.
+TrajectoryLibrary rampLibrary() {
+  const RobotModel& m = robot();
+  Trajectory t;
+  t.info.frame_rate_hz = 200.0;
+  t.info.takeoff_time = 0.05;
+  t.info.touchdown_time = 0.30;
+  for (int k = 0; k <= 80; ++k) {
+    TrajectoryFrame f;
+    for (auto& v : f.foot_force_W) v.setZero();
+    f.t = 0.005 * k;
+    f.phase = f.t < 0.05 ? JumpPhase::kFourFeet : JumpPhase::kFlight;
+    f.q = m.standJointVector();
+    f.q[kFR * 3 + kHip] = -0.8 + 0.1 * std::min(k, 10);
+    f.tau_ff[kFR * 3 + kHip] = 2.0 * k;
+    f.qd[kFR * 3 + kHip] = 0.3 * k;
+    t.frames.push_back(f);
+  }
+  LibraryEntry e;
+  e.id = "ramp";
+  e.task = frontJump(0.2);
+  e.feasible = true;
+  return TrajectoryLibrary::fromEntries({e}, {t});
+}
+
+// Sensors of a robot standing still at the stand at time `t`.
+RobotSensors standingSensors(double t) {
+  RobotSensors s;
+  s.time = t;
+  s.q = robot().standJointVector();
+  return s;
+}
+
+TEST(Interpolation, FramesLinearlyInterpolatedAtTheControlRateAndEq15) {
+  const TrajectoryLibrary lib = rampLibrary();
+  ControllerConfig cfg = defaultConfig();
+  JumpController ctrl(robot(), cfg, &lib);
+  std::string why;
+  JointCommands cmd;
+  long tick = 0;
+  auto tickAt = [&](const RobotSensors& s) { ctrl.runOnce(s, &cmd); ++tick; };
+  ASSERT_TRUE(ctrl.requestControlMode(ControlMode::kStandUp, &why));
+  while (tick * 0.001 < cfg.stand_up_duration + 0.5) tickAt(standingSensors(tick * 0.001));
+  ASSERT_EQ(ctrl.status().state, FsmStateName::kBalanceStand);
+  ASSERT_TRUE(ctrl.requestJump(frontJump(0.2), 1, &why)) << why;
+  // The jump state is entered at the next tick (time t_e); the trajectory clock is t - t_e - blend.
+  const double t_e = tick * 0.001;
+  tickAt(standingSensors(t_e));
+  ASSERT_EQ(ctrl.status().state, FsmStateName::kJump);
+  const long first_stance_tick = tick + std::lround(cfg.blend_duration / 0.001) - 1;
+  while (tick < first_stance_tick + 7) tickAt(standingSensors(tick * 0.001));
+  // Now at trajectory time 7 ms, between frame 1 (5 ms) and frame 2 (10 ms), s = 0.4. The measured hip
+  // lags by 0.01 rad and moves at 0.5 rad/s.
+  RobotSensors s = standingSensors(tick * 0.001);
+  const int i = kFR * 3 + kHip;
+  s.q[i] = -0.66 - 0.01;
+  s.qd[i] = 0.5;
+  tickAt(s);
+  ASSERT_EQ(ctrl.status().stage, JumpStage::kStance);
+  EXPECT_NEAR(cmd.q_des[i], -0.7 + 0.4 * 0.1, 1e-9);   // -0.66
+  EXPECT_NEAR(cmd.tau_ff[i], 2.0 + 0.4 * 2.0, 1e-9);   // 2.8 Nm
+  EXPECT_NEAR(cmd.qd_des[i], 0.3 + 0.4 * 0.3, 1e-9);   // 0.42 rad/s
+  EXPECT_NEAR(cmd.kp[i], cfg.jump_stance_gains.kp[kHip], 1e-12);
+  EXPECT_NEAR(cmd.kd[i], cfg.jump_stance_gains.kd[kHip], 1e-12);
+  // Eq. 15 at the measured state: 2.8 + kp * 0.01 + kd * (0.42 - 0.5).
+  const double expected = 2.8 + cfg.jump_stance_gains.kp[kHip] * 0.01 + cfg.jump_stance_gains.kd[kHip] * (0.42 - 0.5);
+  EXPECT_NEAR(ctrl.data().tauCommandEstimate[i], expected, 1e-9);
+  // Other joints hold the plan's stand.
+  EXPECT_NEAR(cmd.q_des[kRL * 3 + kKnee], robot().stand_q.z(), 1e-9);
+}
+
+// --- Landing posture signs --------------------------------------------------------------------------------
+struct PostureFixture {
+  PostureFixture() : cfg(defaultConfig()), legs(robot(), cfg), est(robot(), cfg) {
+    data.model = &robot();
+    data.config = &cfg;
+    data.legController = &legs;
+    data.stateEstimator = &est;
+  }
+  JointVector posture(const Quat& orientation, const Vec3& v_W) {
+    RobotSensors s;
+    s.q = robot().standJointVector();
+    s.orientation = orientation;
+    legs.updateData(s);
+    est.update(s, legs);
+    JointVector q{};
+    landingPosture(data, v_W, &q);
+    return q;
+  }
+  ControllerConfig cfg;
+  LegController legs;
+  StateEstimator est;
+  ControlFSMData data;
+};
+
+TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
+  PostureFixture f;
+  const LegKinematics kin(robot());
+  const JointVector still = f.posture(Quat::Identity(), Vec3::Zero());
+  const JointVector forward = f.posture(Quat::Identity(), Vec3(1.5, 0, -1.0));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 qs(still[leg * 3], still[leg * 3 + 1], still[leg * 3 + 2]);
+    const Vec3 qf(forward[leg * 3], forward[leg * 3 + 1], forward[leg * 3 + 2]);
+    const double stand_hip = robot().stand_q.y();
+    EXPECT_NEAR(qs.z(), f.cfg.landing_knee, 1e-6) << legName(leg);
+    EXPECT_LT(qs.z(), robot().stand_q.z()) << "landing knees straighter than the stand, " << legName(leg);
+    if (frontSign(leg) > 0) {
+      EXPECT_GT(qs.y(), stand_hip) << "front feet forward, " << legName(leg);
+    }
+    // Moving forward: feet further forward (+x in B) than when falling straight down.
+    EXPECT_GT(kin.footInBody(leg, qf).x(), kin.footInBody(leg, qs).x() + 0.05) << legName(leg);
+    EXPECT_NEAR(qf.x(), qs.x(), 1e-6) << "no sideways travel, no ab/ad change, " << legName(leg);
+  }
+  // Moving left (+y): feet shift to +y.
+  const JointVector left = f.posture(Quat::Identity(), Vec3(0, 1.0, 0));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 ql(left[leg * 3], left[leg * 3 + 1], left[leg * 3 + 2]);
+    const Vec3 qs(still[leg * 3], still[leg * 3 + 1], still[leg * 3 + 2]);
+    EXPECT_GT(kin.footInBody(leg, ql).y(), kin.footInBody(leg, qs).y() + 0.03) << legName(leg);
+  }
+}
+
+TEST(LandingPosture, LegsReachAlongGravityWhenTheTrunkIsPitched) {
+  PostureFixture f;
+  const LegKinematics kin(robot());
+  // Nose up by 0.3 rad (negative pitch about +y, as a back flip still short of its last 0.3 rad).
+  const Quat nose_up(Eigen::AngleAxisd(-0.3, Vec3::UnitY()));
+  const JointVector level = f.posture(Quat::Identity(), Vec3::Zero());
+  const JointVector pitched = f.posture(nose_up, Vec3::Zero());
+  const Mat3 R = nose_up.toRotationMatrix();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 pl = kin.footInBody(leg, Vec3(level[leg * 3], level[leg * 3 + 1], level[leg * 3 + 2]));
+    const Vec3 pp = kin.footInBody(leg, Vec3(pitched[leg * 3], pitched[leg * 3 + 1], pitched[leg * 3 + 2]));
+    // Seen in the world, each pitched leg equals the level one: the foot below its hip along gravity.
+    const Vec3 hip = robot().hipOffset(leg);
+    EXPECT_NEAR((R * (pp - hip) - (pl - hip)).norm(), 0.0, 1e-6) << legName(leg);
+    // Nose up, the world vertical points to -x in B: the hips swing the feet back (smaller hip angle).
+    EXPECT_LT(pitched[leg * 3 + 1], level[leg * 3 + 1]) << legName(leg);
+  }
+}
+
+}  // namespace
+}  // namespace jump::fsm
