@@ -1,0 +1,84 @@
+# Small pre-motion library: every family once or more, plus the paper's showcase tasks (back flip, left flip
+# over a 27 cm obstacle, 30 cm window, 27 cm desk). Built by the MuJoCo demo when missing, and by tests with a
+# tiny --budget-scale. Format: docs/library.md. Units SI, angles rad; distances along the family's axis
+# (x forward for sagittal families, y left for frontal ones); obstacle extents in the same axis.
+format: jump_library_spec
+version: 1
+name: small
+robot: robot/mini_cheetah.yaml      # relative to config/
+planner_config: planner/default.yaml
+solver: lshade
+budget: 30000                       # evaluations per task, times the group's budget_factor and --budget-scale
+seed: 20220725                      # a task's seed = splitmix64(seed ^ FNV-1a(id)): ids decide seeds
+
+groups:
+  # Plain jumps: one sampled parameter -> an even grid including both ends.
+  - {name: front_jump, family: front_jump, count: 3, distance: [0.3, 0.7]}
+  - {name: rear_jump, family: rear_jump, count: 2, distance: [-0.4, -0.2]}
+  - {name: left_jump, family: left_jump, count: 2, distance: [0.2, 0.4]}
+  - {name: right_jump, family: right_jump, count: 2, distance: [-0.4, -0.2]}
+  # Yaw spin: the yaw angle only (paper IV-B: no obstacles); both directions.
+  - {name: yaw_spin_ccw, family: yaw_spin, count: 2, rotation: [1.571, 3.142], budget_factor: 1.5}
+  - {name: yaw_spin_cw, family: yaw_spin, count: 1, rotation: -3.142, budget_factor: 1.5}
+  # Flips: full turn, sampled landing distance.
+  - {name: back_flip, family: back_flip, count: 2, distance: [-0.2, 0.1], budget_factor: 2}
+  - {name: front_flip, family: front_flip, count: 2, distance: [0.1, 0.4], budget_factor: 2}
+  - {name: left_flip, family: left_flip, count: 2, distance: [0.2, 0.5], budget_factor: 2}
+  - {name: right_flip, family: right_flip, count: 2, distance: [-0.5, -0.2], budget_factor: 2}
+  # Ground obstacles 5-35 cm (paper IV-B), placed between the front toes at take-off and the rear knees at
+  # landing (center_fraction of the distance); Halton points over the sampled parameters.
+  - name: front_jump_ground
+    family: front_jump
+    count: 4
+    distance: [0.7, 1.0]
+    ground_obstacle: {height: [0.05, 0.35], center_fraction: 0.42, width: [0.04, 0.10]}
+    budget_factor: 2
+  - name: left_jump_ground
+    family: left_jump
+    count: 2
+    distance: [0.4, 0.6]
+    ground_obstacle: {height: [0.05, 0.25], center_fraction: 0.5, width: 0.05}
+    budget_factor: 2
+  - name: left_flip_ground
+    family: left_flip
+    count: 2
+    distance: [0.4, 0.6]
+    ground_obstacle: {height: [0.05, 0.30], center_fraction: 0.5, width: 0.05}
+    budget_factor: 3
+  # Aerial obstacle (a bar to pass under: occupies z >= height over its extent).
+  - name: front_jump_aerial
+    family: front_jump
+    count: 2
+    distance: [0.4, 0.7]
+    aerial_obstacle: {height: [0.50, 0.70], center_fraction: 0.5, width: 0.20}
+    budget_factor: 2
+  # Window: a ground part `height` tall and an aerial part `opening` above it, same extent.
+  - name: front_jump_window
+    family: front_jump
+    count: 2
+    distance: [0.7, 0.9]
+    window: {height: [0.10, 0.30], opening: 0.45, center_fraction: 0.42, width: 0.06}
+    budget_factor: 3
+  # Desk: landing on a raised surface whose edge is edge_before_landing short of the landing point.
+  - name: front_jump_desk
+    family: front_jump
+    count: 2
+    distance: [0.5, 0.6]
+    desk: {height: [0.10, 0.20], edge_before_landing: 0.25}
+    budget_factor: 2
+
+# The paper's showcase tasks (section V, Fig. 1, 7-9), geometry as in the planner's presets.
+tasks:
+  - {id: showcase_back_flip, family: back_flip, distance: 0.0, rotation: -6.283185307179586, budget_factor: 2}
+  - id: showcase_left_flip_obstacle_27cm
+    family: left_flip
+    distance: 0.5
+    rotation: -6.283185307179586
+    obstacles: [{kind: ground, start: 0.22, end: 0.28, height: 0.27}]
+    budget_factor: 3
+  - id: showcase_window_30cm
+    family: front_jump
+    distance: 0.8
+    obstacles: [{kind: ground, start: 0.30, end: 0.36, height: 0.30}, {kind: aerial, start: 0.30, end: 0.36, height: 0.75}]
+    budget_factor: 3
+  - {id: showcase_desk_27cm, family: front_jump, distance: 0.55, landing_height: 0.27, landing_surface_start: 0.30, budget_factor: 3}

@@ -1,0 +1,28 @@
+// The library builder's production planner: planJump with the spec's robot model and planner config.
+#include <memory>
+
+#include "jump/robot_model.h"
+#include "jump_planner/library_builder.h"
+#include "jump_planner/plan.h"
+
+namespace jump::planner {
+
+TaskPlanner makeJumpTaskPlanner(const LibrarySpec& spec) {
+  // Loaded once, shared read-only by every worker thread.
+  auto robot = std::make_shared<const RobotModel>(loadRobotModel(spec.robot_path));
+  std::shared_ptr<const PlannerConfig> config = loadPlannerConfig(spec.planner_config_path);
+  return [robot, config](const LibraryTaskSpec& t, long budget, int threads) {
+    PlanOptions o;
+    o.solver = t.solver;
+    o.budget = budget;
+    o.seed = t.seed;
+    o.threads = threads;
+    PlanResult r = planJump(*robot, config, t.task, o);
+    TaskPlanOutcome out;
+    out.entry = r.toLibraryEntry(t.task, t.id, "");
+    out.trajectory = std::move(r.trajectory);
+    return out;
+  };
+}
+
+}  // namespace jump::planner

@@ -1,0 +1,247 @@
+// Library build with a deterministic fake planner: resume after a stop or a real SIGKILL gives the same index
+// as an uninterrupted build; shards merged equal a single run; thread count does not matter; stale and
+// corrupt records are replanned; infeasible tasks are recorded.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "jump/trajectory_library.h"
+#include "library_fixtures.h"
+
+namespace jump::planner {
+namespace {
+namespace fs = std::filesystem;
+using testing_lib::canonicalIndex;
+using testing_lib::fakePlanner;
+using testing_lib::freshDir;
+
+LibrarySpec tinySpec(long count = 12) {
+  return parseLibrarySpec(R"(
+format: jump_library_spec
+version: 1
+name: tiny
+budget: 50
+seed: 7
+groups:
+  - {name: fj, family: front_jump, count: )" + std::to_string(count) + R"(, distance: [0.2, 0.8]}
+  - {name: bf, family: back_flip, count: 4, distance: [-0.2, 0.1], budget_factor: 2}
+  - name: over
+    family: front_jump
+    count: 4
+    distance: [0.7, 1.0]
+    ground_obstacle: {height: [0.05, 0.35], center_fraction: 0.42, width: 0.06}
+tasks:
+  - {id: showcase_back_flip, family: back_flip, rotation: -6.283185307179586}
+)");
+}
+
+BuildOptions quiet(const std::string& dir, int threads = 1) {
+  BuildOptions o;
+  o.out_dir = dir;
+  o.threads = threads;
+  o.progress = nullptr;
+  return o;
+}
+
+long countRecords(const std::string& dir) {
+  long n = 0;
+  if (!fs::is_directory(dir + "/tasks")) return 0;
+  for (const auto& f : fs::directory_iterator(dir + "/tasks"))
+    if (f.path().extension() == ".yaml") ++n;
+  return n;
+}
+
+TEST(LibraryBuild, BuildsEveryTaskSortedByEnergyWithInfeasibleRecorded) {
+  const LibrarySpec spec = tinySpec();
+  const std::string dir = freshDir("build_all");
+  const BuildReport r = buildLibrary(spec, quiet(dir, 2), fakePlanner());
+  EXPECT_EQ(r.shard_tasks, static_cast<long>(spec.tasks.size()));
+  EXPECT_EQ(r.planned, r.shard_tasks);
+  EXPECT_TRUE(r.errors.empty());
+  EXPECT_GT(r.infeasible, 0);  // the fake planner fails every 5th seed
+  IndexLoadReport report;
+  const LibraryIndex idx = readLibraryIndex(dir + "/index.yaml", &report, dir);
+  EXPECT_TRUE(report.errors.empty()) << ::testing::PrintToString(report.errors);
+  ASSERT_EQ(idx.entries.size(), spec.tasks.size());
+  EXPECT_EQ(idx.robot, "mini_cheetah");
+  bool seen_infeasible = false;
+  for (size_t i = 0; i < idx.entries.size(); ++i) {
+    const LibraryEntry& e = idx.entries[i];
+    if (!e.feasible) {
+      seen_infeasible = true;
+      EXPECT_FALSE(e.violated.empty());
+      EXPECT_EQ(e.file, "tasks/" + e.id + ".yaml");
+      continue;
+    }
+    EXPECT_FALSE(seen_infeasible) << "feasible entry after an infeasible one";
+    if (i > 0 && idx.entries[i - 1].feasible) {
+      EXPECT_LE(idx.entries[i - 1].optimal_energy_cost, e.optimal_energy_cost);
+    }
+    EXPECT_NO_THROW(readTrajectory(dir + "/" + e.file));
+  }
+  // The library loads and selects.
+  IndexLoadReport lr;
+  const TrajectoryLibrary lib = TrajectoryLibrary::load(dir, &lr);
+  EXPECT_TRUE(lr.errors.empty());
+  EXPECT_EQ(static_cast<long>(lib.size()), r.feasible);
+}
+
+TEST(LibraryBuild, ResultsDoNotDependOnThreads) {
+  const LibrarySpec spec = tinySpec();
+  const std::string a = freshDir("threads1"), b = freshDir("threads3");
+  buildLibrary(spec, quiet(a, 1), fakePlanner(1));
+  buildLibrary(spec, quiet(b, 3), fakePlanner(1));
+  EXPECT_EQ(canonicalIndex(a), canonicalIndex(b));
+}
+
+TEST(LibraryBuild, RerunSkipsFinishedTasks) {
+  const LibrarySpec spec = tinySpec();
+  const std::string dir = freshDir("rerun");
+  buildLibrary(spec, quiet(dir), fakePlanner());
+  const std::string before = canonicalIndex(dir);
+  long calls = 0;
+  const BuildReport r = buildLibrary(spec, quiet(dir), [&calls](const LibraryTaskSpec& t, long b, int th) {
+    ++calls;
+    return fakePlanner()(t, b, th);
+  });
+  EXPECT_EQ(calls, 0);
+  EXPECT_EQ(r.resumed, static_cast<long>(spec.tasks.size()));
+  EXPECT_EQ(canonicalIndex(dir), before);
+}
+
+TEST(LibraryBuild, ResumeAfterStopEqualsUninterrupted) {
+  const LibrarySpec spec = tinySpec();
+  const std::string ref = freshDir("stop_ref"), dir = freshDir("stop");
+  buildLibrary(spec, quiet(ref), fakePlanner());
+  const BuildReport first = buildLibrary(spec, [&] { auto o = quiet(dir); o.stop_after = 5; return o; }(), fakePlanner());
+  EXPECT_TRUE(first.stopped_early);
+  EXPECT_EQ(first.planned, 5);
+  // The partial index names only the finished tasks.
+  IndexLoadReport partial_report;
+  EXPECT_EQ(readLibraryIndex(dir + "/index.yaml", &partial_report, dir).entries.size(), 5u);
+  const BuildReport second = buildLibrary(spec, quiet(dir, 2), fakePlanner());
+  EXPECT_EQ(second.resumed, 5);
+  EXPECT_EQ(second.planned, static_cast<long>(spec.tasks.size()) - 5);
+  EXPECT_EQ(canonicalIndex(dir), canonicalIndex(ref));
+}
+
+TEST(LibraryBuild, ResumeAfterSigkillEqualsUninterrupted) {
+  const LibrarySpec spec = tinySpec(40);
+  const std::string ref = freshDir("kill_ref"), dir = freshDir("kill");
+  buildLibrary(spec, quiet(ref, 2), fakePlanner());
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    // 20 ms per task on two threads: about 0.5 s for the whole spec, long enough to be killed midway.
+    buildLibrary(spec, quiet(dir, 2), fakePlanner(20));
+    ::_exit(0);
+  }
+  // Kill it once a few tasks are on disk (bounded wait).
+  for (int i = 0; i < 2000 && countRecords(dir) < 6; ++i) ::usleep(1000);
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the build finished before it could be killed";
+  const long on_disk = countRecords(dir);
+  EXPECT_GE(on_disk, 6);
+  EXPECT_LT(on_disk, static_cast<long>(spec.tasks.size()));
+  // The index left behind only names complete entries.
+  {
+    IndexLoadReport rep;
+    const LibraryIndex partial = readLibraryIndex(dir + "/index.yaml", &rep, dir);
+    EXPECT_TRUE(rep.errors.empty()) << ::testing::PrintToString(rep.errors);
+    for (const auto& e : partial.entries) {
+      if (e.feasible) {
+        EXPECT_NO_THROW(readTrajectory(dir + "/" + e.file));
+      }
+    }
+  }
+  const BuildReport resumed = buildLibrary(spec, quiet(dir, 1), fakePlanner());
+  EXPECT_GE(resumed.resumed, on_disk - 1);  // a record may be mid-write at the kill: never half-indexed
+  EXPECT_EQ(resumed.resumed + resumed.planned, static_cast<long>(spec.tasks.size()));
+  EXPECT_EQ(canonicalIndex(dir), canonicalIndex(ref));
+}
+
+TEST(LibraryBuild, ThreeShardsMergedEqualASingleRun) {
+  const LibrarySpec spec = tinySpec();
+  const std::string single = freshDir("single"), merged = freshDir("merged");
+  buildLibrary(spec, quiet(single), fakePlanner());
+  std::vector<std::string> shards;
+  long total = 0;
+  for (int k = 0; k < 3; ++k) {
+    shards.push_back(freshDir("shard" + std::to_string(k)));
+    BuildOptions o = quiet(shards.back());
+    o.shard_index = k;
+    o.shard_count = 3;
+    total += buildLibrary(spec, o, fakePlanner()).shard_tasks;
+  }
+  EXPECT_EQ(total, static_cast<long>(spec.tasks.size()));
+  std::vector<std::string> errors;
+  const LibraryIndex idx = mergeLibraries(shards, merged, &errors);
+  EXPECT_TRUE(errors.empty()) << ::testing::PrintToString(errors);
+  EXPECT_EQ(idx.entries.size(), spec.tasks.size());
+  EXPECT_EQ(canonicalIndex(merged), canonicalIndex(single));
+  // Merging a shard twice is harmless; a conflicting duplicate is reported.
+  errors.clear();
+  mergeLibraries({shards[0], shards[0], shards[1], shards[2]}, merged, &errors);
+  EXPECT_TRUE(errors.empty());
+  const std::string rogue = freshDir("rogue");
+  LibrarySpec other = spec;
+  for (auto& t : other.tasks) t.seed += 1;  // same ids, different runs
+  BuildOptions o = quiet(rogue);
+  o.shard_index = 0;
+  o.shard_count = 3;
+  buildLibrary(other, o, fakePlanner());
+  errors.clear();
+  mergeLibraries({shards[0], shards[1], shards[2], rogue}, freshDir("merged2"), &errors);
+  EXPECT_FALSE(errors.empty());
+  for (const auto& e : errors) EXPECT_NE(e.find("conflicts"), std::string::npos) << e;
+}
+
+TEST(LibraryBuild, CorruptOrStaleRecordsAreReplanned) {
+  const LibrarySpec spec = tinySpec();
+  const std::string dir = freshDir("corrupt");
+  buildLibrary(spec, quiet(dir), fakePlanner());
+  const std::string ref = canonicalIndex(dir);
+  // Corrupt one feasible trajectory, truncate one record, delete one trajectory.
+  IndexLoadReport rep;
+  const LibraryIndex idx = readLibraryIndex(dir + "/index.yaml", &rep, dir);
+  ASSERT_GE(idx.entries.size(), 3u);
+  fs::resize_file(dir + "/" + idx.entries[0].file, fs::file_size(dir + "/" + idx.entries[0].file) - 8);
+  fs::resize_file(taskRecordPath(dir, idx.entries[1].id), 20);
+  fs::remove(dir + "/" + idx.entries[2].file);
+  const BuildReport r = buildLibrary(spec, quiet(dir), fakePlanner());
+  EXPECT_EQ(r.planned, 3);
+  EXPECT_EQ(canonicalIndex(dir), ref);
+  // A budget change (--budget-scale) makes every record stale.
+  BuildOptions o = quiet(dir);
+  o.budget_scale = 2;
+  EXPECT_EQ(buildLibrary(spec, o, fakePlanner()).planned, static_cast<long>(spec.tasks.size()));
+}
+
+TEST(LibraryBuild, PlannerExceptionsAreReportedAndRetriedNextRun) {
+  const LibrarySpec spec = tinySpec();
+  const std::string dir = freshDir("throws");
+  const BuildReport r = buildLibrary(spec, quiet(dir), [](const LibraryTaskSpec& t, long b, int th) {
+    if (t.id == "fj_003") throw std::runtime_error("solver exploded");
+    return fakePlanner()(t, b, th);
+  });
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("fj_003"), std::string::npos);
+  EXPECT_FALSE(fs::exists(taskRecordPath(dir, "fj_003")));
+  EXPECT_EQ(buildLibrary(spec, quiet(dir), fakePlanner()).planned, 1);
+}
+
+TEST(LibraryBuild, ShardFlagParsing) {
+  int k = 0, n = 0;
+  parseShard("2/8", &k, &n);
+  EXPECT_EQ(k, 1);
+  EXPECT_EQ(n, 8);
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "1/3x"}) EXPECT_THROW(parseShard(bad, &k, &n), std::invalid_argument) << bad;
+}
+
+}  // namespace
+}  // namespace jump::planner

@@ -1,0 +1,224 @@
+// Selector (paper III-E): nearest within the family and obstacle layout, least energy within tolerance,
+// certified first, refusals with distance and reason, conservative obstacle heights.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "jump/trajectory_library.h"
+#include "library_fixtures.h"
+
+namespace jump {
+namespace {
+using testing_lib::syntheticEntry;
+using testing_lib::syntheticTrajectory;
+
+JumpTask frontJump(double d) {
+  JumpTask t = defaultTask(JumpFamily::kFrontJump);
+  t.distance = d;
+  return t;
+}
+
+JumpTask frontJumpOver(double d, double h, double start = 0.3, double end = 0.36) {
+  JumpTask t = frontJump(d);
+  Obstacle o;
+  o.kind = Obstacle::Kind::kGround;
+  o.start = start;
+  o.end = end;
+  o.height = h;
+  t.addObstacle(o);
+  return t;
+}
+
+struct Builder {
+  std::vector<LibraryEntry> entries;
+  std::vector<Trajectory> trajectories;
+  LibraryEntry& add(const std::string& id, const JumpTask& task, double energy) {
+    entries.push_back(syntheticEntry(id, task, energy));
+    trajectories.push_back(syntheticTrajectory(static_cast<double>(entries.size())));
+    return entries.back();
+  }
+  TrajectoryLibrary build() { return TrajectoryLibrary::fromEntries(entries, trajectories); }
+};
+
+TEST(Selector, PicksTheNearestWhenOnlyOneIsWithinTolerance) {
+  Builder b;
+  b.add("d30", frontJump(0.30), 20);
+  b.add("d50", frontJump(0.50), 30);
+  b.add("d70", frontJump(0.70), 40);
+  const TrajectoryLibrary lib = b.build();
+  SelectorOptions opt;
+  opt.tolerance = 0.5;  // 5 cm at the default 0.1 m distance scale
+  const Selection s = lib.select(frontJump(0.52), opt);
+  ASSERT_TRUE(s.ok) << s.reason;
+  EXPECT_EQ(s.entry->id, "d50");
+  EXPECT_NEAR(s.distance, 0.2, 1e-9);  // 2 cm / 0.1 m
+  // The trajectory returned is the chosen entry's (the second added: salt 2).
+  ASSERT_NE(s.trajectory, nullptr);
+  ASSERT_EQ(s.trajectory->frames.size(), 20u);
+  EXPECT_EQ(s.trajectory->frames[0].q[0], syntheticTrajectory(2).frames[0].q[0]);
+}
+
+TEST(Selector, AmongEntriesWithinToleranceTheLeastEnergyWins) {
+  Builder b;
+  b.add("near_costly", frontJump(0.50), 35);
+  b.add("further_cheap", frontJump(0.56), 25);
+  b.add("far_cheapest", frontJump(0.90), 5);
+  const TrajectoryLibrary lib = b.build();
+  SelectorOptions opt;
+  opt.tolerance = 1.0;  // 10 cm
+  const Selection s = lib.select(frontJump(0.51), opt);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.entry->id, "further_cheap");
+  EXPECT_NEAR(s.distance, 0.5, 1e-9);
+  // With a tight tolerance only the nearest remains.
+  opt.tolerance = 0.2;
+  EXPECT_EQ(lib.select(frontJump(0.51), opt).entry->id, "near_costly");
+}
+
+TEST(Selector, RefusesAFarTaskWithTheNearestDistance) {
+  Builder b;
+  b.add("d30", frontJump(0.30), 20);
+  const TrajectoryLibrary lib = b.build();
+  SelectorOptions opt;
+  opt.tolerance = 1.0;
+  const Selection s = lib.select(frontJump(0.80), opt);
+  EXPECT_FALSE(s.ok);
+  EXPECT_EQ(s.entry, nullptr);
+  EXPECT_EQ(s.trajectory, nullptr);
+  EXPECT_NEAR(s.distance, 5.0, 1e-9);
+  EXPECT_NE(std::strstr(s.reason, "too far"), nullptr) << s.reason;
+}
+
+TEST(Selector, NeverCrossesFamilies) {
+  Builder b;
+  b.add("front", frontJump(0.3), 20);
+  const TrajectoryLibrary lib = b.build();
+  JumpTask rear = defaultTask(JumpFamily::kRearJump);
+  const Selection s = lib.select(rear, SelectorOptions{});
+  EXPECT_FALSE(s.ok);
+  EXPECT_STREQ(s.reason, "no entry for family");
+  // Left flip vs right flip: same |rotation|, opposite signs, different families.
+  Builder c;
+  c.add("left", defaultTask(JumpFamily::kLeftFlip), 30);
+  EXPECT_FALSE(c.build().select(defaultTask(JumpFamily::kRightFlip), SelectorOptions{}).ok);
+}
+
+TEST(Selector, RotationSignMattersWithinYawSpin) {
+  Builder b;
+  JumpTask ccw = defaultTask(JumpFamily::kYawSpin);
+  ccw.rotation = M_PI;
+  JumpTask cw = ccw;
+  cw.rotation = -M_PI;
+  b.add("ccw", ccw, 20);
+  b.add("cw", cw, 25);
+  const TrajectoryLibrary lib = b.build();
+  const Selection s = lib.select(cw, SelectorOptions{});
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.entry->id, "cw");
+  EXPECT_EQ(s.distance, 0.0);
+}
+
+TEST(Selector, PrefersCertifiedAndCanRequireIt) {
+  Builder b;
+  b.add("uncertified_cheap", frontJump(0.50), 20);
+  LibraryEntry& c = b.add("certified", frontJump(0.52), 30);
+  c.has_certification = true;
+  c.certification.certified = true;
+  LibraryEntry& f = b.add("failed_cheapest", frontJump(0.50), 10);
+  f.has_certification = true;
+  f.certification.certified = false;
+  const TrajectoryLibrary lib = b.build();
+  SelectorOptions opt;
+  Selection s = lib.select(frontJump(0.50), opt);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.entry->id, "certified");  // certified beats cheaper uncertified; failed never chosen
+  // Without a certified one in reach: the uncertified one, unless certification is required.
+  s = lib.select(frontJump(0.41), opt);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.entry->id, "uncertified_cheap");
+  opt.require_certified = true;
+  s = lib.select(frontJump(0.41), opt);
+  EXPECT_FALSE(s.ok);
+  EXPECT_STREQ(s.reason, "no certified entry within tolerance");
+  EXPECT_NEAR(s.distance, 0.9, 1e-9);
+}
+
+TEST(Selector, FailedCertificationIsNeverChosen) {
+  Builder b;
+  LibraryEntry& f = b.add("failed", frontJump(0.50), 10);
+  f.has_certification = true;
+  f.certification.certified = false;
+  const Selection s = b.build().select(frontJump(0.50), SelectorOptions{});
+  EXPECT_FALSE(s.ok);
+  EXPECT_STREQ(s.reason, "every entry within tolerance failed certification");
+}
+
+TEST(Selector, ObstacleLayoutMustMatch) {
+  Builder b;
+  b.add("plain", frontJump(0.8), 20);
+  const TrajectoryLibrary lib = b.build();
+  const Selection s = lib.select(frontJumpOver(0.8, 0.1), SelectorOptions{});
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(std::strstr(s.reason, "obstacle layout"), nullptr) << s.reason;
+}
+
+TEST(Selector, ConservativeObstaclesRefuseALowerPlannedObstacle) {
+  Builder b;
+  b.add("over20_cheap", frontJumpOver(0.8, 0.20), 30);
+  b.add("over25", frontJumpOver(0.8, 0.25), 40);
+  b.add("over30", frontJumpOver(0.8, 0.30), 50);
+  const TrajectoryLibrary lib = b.build();
+  SelectorOptions opt;
+  opt.tolerance = 1.5;  // 7.5 cm of height at the 5 cm scale: all three in reach of a 24 cm task
+  Selection s = lib.select(frontJumpOver(0.8, 0.24), opt);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.entry->id, "over25");  // cheapest that is at least as tall
+  // A 32 cm task: nothing within tolerance is tall enough.
+  s = lib.select(frontJumpOver(0.8, 0.32), opt);
+  EXPECT_FALSE(s.ok);
+  EXPECT_STREQ(s.reason, "no entry within tolerance clears the task's obstacles");
+  // Switched off, plain nearest/least energy returns the cheap one.
+  opt.conservative_obstacles = false;
+  s = lib.select(frontJumpOver(0.8, 0.24), opt);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.entry->id, "over20_cheap");
+}
+
+TEST(Selector, ObstaclePositionCountsInTheDistance) {
+  Builder b;
+  b.add("at30", frontJumpOver(0.8, 0.2, 0.30, 0.36), 30);
+  const TrajectoryLibrary lib = b.build();
+  const Selection s = lib.select(frontJumpOver(0.8, 0.2, 0.33, 0.39), SelectorOptions{});
+  ASSERT_TRUE(s.ok);
+  EXPECT_NEAR(s.distance, std::sqrt(2 * 0.3 * 0.3), 1e-9);  // start and end 3 cm off at 0.1 m scale
+}
+
+TEST(Selector, InfeasibleEntriesAreKeptButNeverChosen) {
+  Builder b;
+  LibraryEntry& e = b.add("infeasible", frontJump(0.5), 1);
+  e.feasible = false;
+  const TrajectoryLibrary lib = b.build();
+  EXPECT_EQ(lib.size(), 1u);
+  EXPECT_FALSE(lib.select(frontJump(0.5), SelectorOptions{}).ok);
+}
+
+TEST(Selector, FromEntriesRefusesMismatchedSizes) {
+  std::vector<LibraryEntry> entries = {syntheticEntry("a", frontJump(0.5), 1)};
+  EXPECT_THROW(TrajectoryLibrary::fromEntries(entries, {}), std::invalid_argument);
+}
+
+TEST(Selector, EmptyLibraryRefuses) {
+  const TrajectoryLibrary lib;
+  EXPECT_FALSE(lib.select(frontJump(0.5), SelectorOptions{}).ok);
+}
+
+TEST(Selector, BadOptionsAreRefusedNotCrashed) {
+  Builder b;
+  b.add("a", frontJump(0.5), 1);
+  SelectorOptions opt;
+  opt.height_scale_m = 0;
+  EXPECT_FALSE(b.build().select(frontJump(0.5), opt).ok);
+}
+
+}  // namespace
+}  // namespace jump

@@ -1,0 +1,80 @@
+// select() must not allocate: this executable replaces the global operator new with a counting one and
+// checks that selecting (hits and refusals) performs zero heap allocations.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "jump/trajectory_library.h"
+#include "library_fixtures.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace jump {
+namespace {
+
+TEST(SelectorNoAllocation, CountingWorks) {
+  // The counter must see an allocation, or the zero below proves nothing.
+  g_allocations = 0;
+  g_counting = true;
+  auto* v = new std::vector<int>(100);
+  g_counting = false;
+  delete v;
+  EXPECT_GE(g_allocations.load(), 1);
+}
+
+TEST(SelectorNoAllocation, SelectAllocatesNothing) {
+  std::vector<LibraryEntry> entries;
+  std::vector<Trajectory> trajectories;
+  for (int i = 0; i < 200; ++i) {
+    JumpTask t = defaultTask(static_cast<JumpFamily>(i % kNumFamilies));
+    if (t.family == JumpFamily::kFrontJump) t.distance = 0.2 + 0.01 * i;
+    entries.push_back(testing_lib::syntheticEntry("e" + std::to_string(i), t, 10.0 + i));
+    if (i % 7 == 0) {
+      entries.back().has_certification = true;
+      entries.back().certification.certified = i % 2 == 0;
+    }
+    trajectories.push_back(testing_lib::syntheticTrajectory(i, 4));
+  }
+  const TrajectoryLibrary lib = TrajectoryLibrary::fromEntries(std::move(entries), std::move(trajectories));
+  JumpTask hit = defaultTask(JumpFamily::kFrontJump);
+  hit.distance = 0.5;
+  JumpTask far = hit;
+  far.distance = 2.5;
+  JumpTask obstacle = hit;
+  obstacle.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.2, 0.3, 0.2});
+  SelectorOptions opt;
+  SelectorOptions certified_only;
+  certified_only.require_certified = true;
+  int ok = 0;
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < 100; ++k) {
+    ok += lib.select(hit, opt).ok;
+    ok += lib.select(far, opt).ok;
+    ok += lib.select(obstacle, opt).ok;
+    ok += lib.select(hit, certified_only).ok;
+    ok += lib.select(defaultTask(JumpFamily::kBackFlip), opt).ok;
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(ok, 200);  // hit and back flip found; far, obstacle and certified-only refused
+}
+
+}  // namespace
+}  // namespace jump
