@@ -1,4 +1,6 @@
 # sim tests: model vs common, standing, free fall, bridge, closed-loop jumps (kept to a few seconds each).
+# Tests with the real controller live in tests/sim/fsm/ and are defined by sim/CMakeLists.txt once the
+# controller exists.
 if(NOT TARGET jump_sim)
   return()
 endif()
@@ -7,8 +9,5 @@ foreach(test_source ${JUMP_SIM_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(sim_${test_name} ${test_source})
   target_link_libraries(sim_${test_name} PRIVATE jump::sim GTest::gtest_main)
-  if(TARGET jump_sim_runner)
-    target_link_libraries(sim_${test_name} PRIVATE jump_sim_runner)
-  endif()
   gtest_discover_tests(sim_${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()

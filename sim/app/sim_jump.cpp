@@ -1,0 +1,240 @@
+// sim_jump: runs stand, jump, land, stand in MuJoCo with the controller in the loop and judges the jump;
+// --certify runs every entry of a library and writes the certification into its index.
+// docs/simulation.md lists the flags and the metrics.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "jump/library_index.h"
+#include "jump/trajectory_library.h"
+#include "jump_sim/certification.h"
+#include "jump_sim/hop_trajectory.h"
+#include "jump_sim/jump_run.h"
+#include "jump_sim/playback_controller.h"
+#include "jump_sim/renderer.h"
+#include "jump_sim/run_log_io.h"
+#include "jump_sim/task_flags.h"
+#ifdef JUMP_SIM_HAVE_FSM
+#include "jump_sim/fsm_loop_controller.h"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace jump;
+using namespace jump::sim;
+
+struct Args {
+  std::string trajectory, library, preset, family, distance, rotation, landing_height, landing_start;
+  std::vector<std::string> obstacles;
+  bool hop = false, json = false, certify = false, no_write = false;
+  std::string render_dir, log_csv, name;
+  std::string controller =
+#ifdef JUMP_SIM_HAVE_FSM
+      "fsm";
+#else
+      "playback";
+#endif
+  std::string robot_config, sim_config, controller_config, cone, only;
+  double impratio = 0;
+  int jobs = 1;
+};
+
+bool taskGiven(const Args& a) { return !a.preset.empty() || !a.family.empty(); }
+
+// The task of a trajectory file in a library directory, from the index next to it.
+bool taskFromIndex(const std::string& traj_path, JumpTask* task, std::string* id) {
+  const fs::path p(traj_path);
+  const fs::path index = p.parent_path() / "index.yaml";
+  if (!fs::exists(index)) return false;
+  IndexLoadReport report;
+  const LibraryIndex lib = readLibraryIndex(index.string(), &report);
+  for (const auto& e : lib.entries)
+    if (fs::path(e.file).filename() == p.filename()) {
+      *task = e.task;
+      *id = e.id;
+      return true;
+    }
+  return false;
+}
+
+ControllerFactory makeFactory(const Args& a, const RobotModel& robot) {
+  if (a.controller == "playback")
+    return [robot](const JumpTask&, const Trajectory& traj) {
+      return makePlaybackController(robot, PlaybackConfig{}, &traj);
+    };
+#ifdef JUMP_SIM_HAVE_FSM
+  const std::string path = a.controller_config;
+  return [robot, path](const JumpTask& task, const Trajectory& traj) {
+    return makeFsmControllerForTrajectory(robot, path, task, traj);
+  };
+#else
+  (void)robot;
+  throw ConfigError("this build has no fsm controller (fsm_states); use --controller playback");
+#endif
+}
+
+void printHuman(const std::string& name, const JumpMetrics& m) {
+  std::printf("%s: %s\n", name.c_str(), m.success ? "SUCCESS" : "FAILED");
+  if (!m.success) std::printf("  why: %s\n", m.failure.c_str());
+  std::printf("  landing_position_error_m      %.3f\n", m.landing_position_error_m);
+  std::printf("  landing_orientation_error_rad %.3f (rotation %.3f rad)\n", m.landing_orientation_error_rad, m.rotation);
+  std::printf("  non_foot_contacts             %d\n", m.non_foot_contacts);
+  std::printf("  stood_after                   %s\n", m.stood_after ? "true" : "false");
+  std::printf("  peak_torque_nm                %.2f\n", m.peak_torque_nm);
+  std::printf("  realtime_factor               %.1f (controller %s)\n", m.realtime_factor, m.controller.c_str());
+  std::printf("  take-off %.3f s (plan %.3f), touchdown %.3f s (plan %.3f)\n", m.takeoff_time, m.planned_takeoff_time,
+              m.touchdown_time, m.planned_touchdown_time);
+}
+
+int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
+  CertifyOptions opt;
+  opt.jobs = a.jobs;
+  opt.only = a.only;
+  opt.write_index = !a.no_write;
+  const CertifySummary s = certifyLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
+  for (const auto& p : s.problems) std::fprintf(stderr, "certify: %s\n", p.c_str());
+  if (a.json) {
+    std::printf("{\"entries\": %d, \"ran\": %d, \"passed\": %d, \"index_written\": %s, \"results\": [", s.entries, s.ran,
+                s.passed, s.index_written ? "true" : "false");
+    bool first = true;
+    for (const auto& r : s.results) {
+      if (!r.ran) continue;
+      std::printf("%s{\"id\": \"%s\", \"family\": \"%s\", \"metrics\": %s}", first ? "" : ", ", r.id.c_str(),
+                  r.family.c_str(), metricsJson(r.metrics).c_str());
+      first = false;
+    }
+    std::printf("]}\n");
+  } else {
+    for (const auto& r : s.results) {
+      if (!r.ran) {
+        if (r.skipped_reason != "not selected")
+          std::printf("%-40s %-11s skipped: %s\n", r.id.c_str(), r.family.c_str(), r.skipped_reason.c_str());
+        continue;
+      }
+      std::printf("%-40s %-11s %s pos %.3f m ori %.3f rad contacts %d stood %d peak %.1f Nm%s%s\n", r.id.c_str(),
+                  r.family.c_str(), r.metrics.success ? "PASS" : "FAIL", r.metrics.landing_position_error_m,
+                  r.metrics.landing_orientation_error_rad, r.metrics.non_foot_contacts, r.metrics.stood_after ? 1 : 0,
+                  r.metrics.peak_torque_nm, r.metrics.success ? "" : "  -- ", r.metrics.failure.c_str());
+    }
+    std::printf("certified %d of %d run (%d entries)%s\n", s.passed, s.ran, s.entries,
+                s.index_written ? "; index updated" : "");
+  }
+  return s.ran > 0 ? 0 : 1;
+}
+
+int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
+  JumpTask task;
+  Trajectory traj;
+  std::string name = a.name;
+  std::unique_ptr<TrajectoryLibrary> library;
+  if (taskGiven(a)) {
+    const std::string why = taskFromFlags(a.preset, a.family, a.distance, a.rotation, a.landing_height,
+                                          a.landing_start, a.obstacles, &task);
+    if (!why.empty()) throw ConfigError(why);
+  }
+  if (a.hop) {
+    HopSpec spec;
+    if (taskGiven(a)) spec.distance = task.distance;
+    traj = makeHopTrajectory(robot, spec);
+    task = hopTask(spec);
+    if (name.empty()) name = "hop";
+  } else if (!a.trajectory.empty()) {
+    traj = readTrajectory(a.trajectory);
+    std::string id;
+    if (!taskGiven(a) && !taskFromIndex(a.trajectory, &task, &id))
+      throw ConfigError("--trajectory needs task flags (--preset or --family ...) or an index.yaml next to it");
+    if (name.empty()) name = id.empty() ? fs::path(a.trajectory).stem().string() : id;
+  } else if (!a.library.empty()) {
+    if (!taskGiven(a)) throw ConfigError("--library needs task flags (--preset or --family ...)");
+    IndexLoadReport report;
+    library = std::make_unique<TrajectoryLibrary>(TrajectoryLibrary::load(a.library, &report));
+    for (const auto& e : report.errors) std::fprintf(stderr, "library: %s\n", e.c_str());
+    SelectorOptions sel;
+    const Selection s = library->select(task, sel);
+    if (!s.ok) throw ConfigError(std::string("no library entry for the task: ") + s.reason);
+    traj = *s.trajectory;
+    if (name.empty()) name = s.entry->id;
+    std::fprintf(stderr, "library: selected %s (distance %.3f)\n", s.entry->id.c_str(), s.distance);
+  } else {
+    throw ConfigError("give --trajectory FILE, --library DIR or --hop");
+  }
+  std::unique_ptr<LoopController> controller;
+#ifdef JUMP_SIM_HAVE_FSM
+  if (a.controller == "fsm" && library) controller = makeFsmController(robot, a.controller_config, library.get());
+#endif
+  if (!controller) controller = makeFactory(a, robot)(task, traj);
+
+  MujocoPlant plant(robot, cfg, &task);
+  RunOptions opt;
+  opt.plan = &traj;
+  const bool pictures = !a.render_dir.empty() || !a.log_csv.empty();
+  if (pictures) opt.record_rate_hz = 200;
+  RunLog log;
+  const JumpMetrics m = runClosedLoop(plant, *controller, task, opt, pictures ? &log : nullptr);
+  if (!a.log_csv.empty()) writeRunCsv(a.log_csv, log, &traj);
+  if (!a.render_dir.empty()) {
+    fs::create_directories(a.render_dir);
+    writeRunCsv(a.render_dir + "/" + name + "_run.csv", log, &traj);
+    try {
+      renderSnapshotStrip(robot, cfg, task, log, traj.info.touchdown_time, StripOptions{},
+                          a.render_dir + "/" + name + "_strip.png");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "render: %s\n", e.what());
+    }
+  }
+  if (a.json)
+    std::printf("%s\n", metricsJson(m).c_str());
+  else
+    printHuman(name + " (" + describeTask(task) + ")", m);
+  return m.success ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  CLI::App app{"sim_jump: closed-loop MuJoCo jump of the Mini Cheetah (stand, jump, land, stand)"};
+  app.add_option("--trajectory", a.trajectory, "trajectory file (.traj) to play");
+  app.add_option("--library", a.library, "library directory (index.yaml + trajectories)");
+  app.add_flag("--hop", a.hop, "play the planner-independent analytic hop (smoke test)");
+  app.add_flag("--certify", a.certify, "run every feasible entry of --library and write its certification");
+  app.add_option("--only", a.only, "with --certify: only entries whose id contains this text");
+  app.add_flag("--no-write", a.no_write, "with --certify: report only, leave the index untouched");
+  app.add_option("--jobs", a.jobs, "with --certify: entries in parallel")->check(CLI::Range(1, 16));
+  app.add_option("--preset", a.preset, "showcase task: back_flip, left_flip_27cm, window_30cm, desk_27cm");
+  app.add_option("--family", a.family, "task family (front_jump ... right_flip)");
+  app.add_option("--distance", a.distance, "m along the family's axis");
+  app.add_option("--rotation", a.rotation, "rad about the family's axis");
+  app.add_option("--landing-height", a.landing_height, "m, desk height");
+  app.add_option("--landing-start", a.landing_start, "m along the axis where the desk begins");
+  app.add_option("--obstacle", a.obstacles, "ground|aerial:START:END:HEIGHT (repeatable)");
+  app.add_option("--controller", a.controller, "fsm (the project's controller) or playback (the sim's tracker)")
+      ->check(CLI::IsMember({"fsm", "playback"}));
+  app.add_option("--controller-config", a.controller_config, "controller YAML (default config/controller/)");
+  app.add_option("--robot-config", a.robot_config, "robot YAML (default config/robot/mini_cheetah.yaml)");
+  app.add_option("--sim-config", a.sim_config, "sim YAML (default config/sim/mujoco.yaml)");
+  app.add_option("--cone", a.cone, "override the friction cone")->check(CLI::IsMember({"elliptic", "pyramidal"}));
+  app.add_option("--impratio", a.impratio, "override impratio")->check(CLI::Range(1.0, 1000.0));
+  app.add_flag("--json", a.json, "print the metrics as one JSON object");
+  app.add_option("--render", a.render_dir, "write <name>_strip.png and <name>_run.csv into this directory");
+  app.add_option("--log", a.log_csv, "write the run as CSV (simulated vs planned joints)");
+  app.add_option("--name", a.name, "name of the run in outputs");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const RobotModel robot = loadRobotModel(a.robot_config.empty() ? defaultRobotConfigPath() : a.robot_config);
+    SimConfig cfg = loadSimConfig(a.sim_config.empty() ? defaultSimConfigPath() : a.sim_config);
+    if (!a.cone.empty()) cfg.cone = a.cone;
+    if (a.impratio > 0) cfg.impratio = a.impratio;
+    if (a.certify) {
+      if (a.library.empty()) throw ConfigError("--certify needs --library DIR");
+      return runCertify(a, robot, cfg);
+    }
+    return runOne(a, robot, cfg);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_jump: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,88 @@
+#include "jump_sim/certification.h"
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "jump_sim/mujoco_plant.h"
+
+namespace jump::sim {
+
+CertifySummary certifyLibrary(const std::string& dir, const RobotModel& robot, const SimConfig& config,
+                              const ControllerFactory& factory, const CertifyOptions& options) {
+  CertifySummary summary;
+  const std::string index_path = dir + "/index.yaml";
+  IndexLoadReport report;
+  LibraryIndex index = readLibraryIndex(index_path, &report, dir);  // throws ConfigError if unreadable
+  summary.problems = report.errors;
+  summary.entries = static_cast<int>(index.entries.size());
+  summary.results.resize(index.entries.size());
+
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  auto worker = [&] {
+    for (;;) {
+      const size_t i = next++;
+      if (i >= index.entries.size()) return;
+      const LibraryEntry& e = index.entries[i];
+      CertifyResult& r = summary.results[i];
+      r.id = e.id;
+      r.family = familyName(e.task.family);
+      if (!options.only.empty() && e.id.find(options.only) == std::string::npos) {
+        r.skipped_reason = "not selected";
+        continue;
+      }
+      if (!e.feasible) {
+        r.skipped_reason = "infeasible plan";
+        continue;
+      }
+      Trajectory traj;
+      try {
+        traj = readTrajectory(dir + "/" + e.file);
+      } catch (const std::exception& ex) {
+        r.skipped_reason = ex.what();
+        std::lock_guard<std::mutex> lock(mutex);
+        summary.problems.push_back(e.id + ": " + ex.what());
+        continue;
+      }
+      try {
+        MujocoPlant plant(robot, config, &e.task);
+        auto controller = factory(e.task, traj);
+        RunOptions run = options.run;
+        run.plan = &traj;
+        r.metrics = runClosedLoop(plant, *controller, e.task, run);
+        r.ran = true;
+      } catch (const std::exception& ex) {
+        r.skipped_reason = std::string("run failed: ") + ex.what();
+      }
+    }
+  };
+  const int jobs = std::max(1, options.jobs);
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+
+  for (size_t i = 0; i < index.entries.size(); ++i) {
+    const CertifyResult& r = summary.results[i];
+    if (!r.ran) continue;
+    ++summary.ran;
+    if (r.metrics.success) ++summary.passed;
+    LibraryEntry& e = index.entries[i];
+    e.has_certification = true;
+    e.certification.certified = r.metrics.success;
+    e.certification.landing_position_error_m = r.metrics.landing_position_error_m;
+    e.certification.landing_orientation_error_rad = r.metrics.landing_orientation_error_rad;
+    e.certification.non_foot_contacts = r.metrics.non_foot_contacts;
+    e.certification.stood_after = r.metrics.stood_after;
+    e.certification.peak_torque_nm = r.metrics.peak_torque_nm;
+  }
+  if (options.write_index && report.errors.empty() && summary.ran > 0) {
+    writeLibraryIndex(index_path, index);
+    summary.index_written = true;
+  } else if (options.write_index && !report.errors.empty()) {
+    summary.problems.push_back("index not rewritten: it has refused entries that rewriting would drop");
+  }
+  return summary;
+}
+
+}  // namespace jump::sim
