@@ -160,15 +160,12 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
     }
     if (!requested && t >= opt.stand_time) {
       if (ready_wait_start < 0) ready_wait_start = t;
-      if (controller.readyToJump()) {
-        if (!controller.requestJump(task, &why)) {
-          stop_reason = "jump refused: " + why;
-          break;
-        }
+      // A refusal while the controller is still settling is retried until max_ready_wait.
+      if (controller.readyToJump() && controller.requestJump(task, &why)) {
         requested = true;
         request_time = t;
       } else if (t - ready_wait_start > opt.max_ready_wait) {
-        stop_reason = "controller never ready to jump";
+        stop_reason = why.empty() ? "controller never ready to jump" : "jump refused: " + why;
         break;
       }
     }
