@@ -66,9 +66,23 @@ bool MotorEmulator::allExited() const {
   return std::all_of(exited_.begin(), exited_.end(), [](bool e) { return e; });
 }
 
+bool MotorEmulator::send(int bus, const struct can_frame& frame) {
+  const bool ok = buses_[bus].send(frame);
+  stats_.send_failures += !ok;
+  return ok;
+}
+
+bool MotorEmulator::send(int bus, uint32_t id, const uint8_t* data, int length) {
+  struct can_frame f {};
+  f.can_id = id;
+  f.can_dlc = static_cast<uint8_t>(length);
+  std::memcpy(f.data, data, static_cast<size_t>(length));
+  return send(bus, f);
+}
+
 void MotorEmulator::queueOrSend(int bus, const struct can_frame& frame, double delay_s) {
   if (delay_s <= 0) {
-    buses_[bus].send(frame);
+    send(bus, frame);
     return;
   }
   const auto due = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay_s));
@@ -130,6 +144,27 @@ void MotorEmulator::handle(int bus, const struct can_frame& frame) {
     publishImu();
     publish_imu_now_ = false;
   }
+  // Lock-step: the tick is complete the moment its last command is handled (before any of the next tick's).
+  if (options_.lockstep && std::all_of(commanded_.begin(), commanded_.end(), [](bool c) { return c; })) {
+    completeTick();
+  }
+}
+
+void MotorEmulator::completeTick() {
+  publishImu();  // the instant of this tick's replies
+  stepPlant(config_.timing.control_period_s);
+  ++stats_.ticks;
+  std::fill(commanded_.begin(), commanded_.end(), false);
+  const FaultPlan& f = options_.faults;
+  if (f.garbage_every_ticks > 0 && stats_.ticks % static_cast<uint64_t>(f.garbage_every_ticks) == 0) {
+    injectGarbage();
+  }
+  if (f.bus_off_at_tick > 0 && stats_.ticks == f.bus_off_at_tick) {
+    struct can_frame e {};
+    e.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
+    e.can_dlc = CAN_ERR_DLC;
+    send(0, e);
+  }
 }
 
 void MotorEmulator::stepPlant(double dt) {
@@ -164,19 +199,20 @@ void MotorEmulator::publishImu() {
 void MotorEmulator::injectGarbage() {
   for (int b = 0; b < kNumLegs; ++b) {
     const uint8_t short_frame[3] = {1, 2, 3};
-    buses_[b].send(config_.master_id, short_frame, 3);
+    send(b, config_.master_id, short_frame, 3);
     MotorReply unknown;
     unknown.motor_id = 9;
     int length = 0;
     auto bytes = encodeReply(unknown, config_.motors[b * 3].ranges, &length);
-    buses_[b].send(config_.master_id, bytes.data(), length);
+    send(b, config_.master_id, bytes.data(), length);
     MotorReply far;
     far.motor_id = static_cast<int>(config_.motors[b * 3 + 2].motor_id);
     bytes = encodeReply(far, config_.motors[b * 3 + 2].ranges, &length);
     bytes[1] = 0xFF;  // position code 0xFFFF: the top of the motor's range, far beyond the knee's limits
     bytes[2] = 0xFF;
-    buses_[b].send(config_.master_id, bytes.data(), length);
+    send(b, config_.master_id, bytes.data(), length);
   }
+  ++stats_.garbage_sent;
 }
 
 void MotorEmulator::spinOnce(std::chrono::nanoseconds timeout) {
@@ -194,29 +230,12 @@ void MotorEmulator::spinOnce(std::chrono::nanoseconds timeout) {
     while (buses_[b].receive(&f)) handle(b, f);
   }
   while (!pending_.empty() && pending_.front().due <= Clock::now()) {
-    buses_[pending_.front().bus].send(pending_.front().frame);
+    send(pending_.front().bus, pending_.front().frame);
     pending_.pop_front();
   }
 
   const double period = config_.timing.control_period_s;
-  if (options_.lockstep) {
-    if (std::all_of(commanded_.begin(), commanded_.end(), [](bool c) { return c; })) {
-      publishImu();  // the instant of this tick's replies
-      stepPlant(period);
-      ++stats_.ticks;
-      std::fill(commanded_.begin(), commanded_.end(), false);
-      const FaultPlan& f = options_.faults;
-      if (f.garbage_every_ticks > 0 && stats_.ticks % static_cast<uint64_t>(f.garbage_every_ticks) == 0) {
-        injectGarbage();
-      }
-      if (f.bus_off_at_tick > 0 && stats_.ticks == f.bus_off_at_tick) {
-        struct can_frame e {};
-        e.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
-        e.can_dlc = CAN_ERR_DLC;
-        buses_[0].send(e);
-      }
-    }
-  } else {
+  if (!options_.lockstep) {
     // Real time: the plant follows the wall clock in control periods.
     const double t = now();
     while (realtime_plant_clock_ + period <= t) {

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "jump/robot_model.h"
+#include "jump_can/bus_budget.h"
 #include "jump_can/can_bridge.h"
 #include "jump_can/can_config.h"
 #include "jump_can/can_socket.h"
@@ -319,4 +320,19 @@ TEST(CanSocket, MissingInterfaceOrAddressFamilyFailsWithTheReason) {
   EXPECT_THROW(CanSocket("an_interface_name_too_long"), CanError);
   const RobotModel model = loadRobotModel(defaultRobotConfigPath());
   EXPECT_THROW(makeCanBridge(model, configPath("can.yaml")), CanError);
+}
+
+TEST(BusBudget, ThreeMotorsPerBusAt1kHzAnd1Mbit) {
+  EXPECT_EQ(frameBitsNominal(8), 111);
+  EXPECT_EQ(frameBitsWorstCase(8), 135);  // 111 + floor(97 / 4)
+  EXPECT_EQ(frameBitsNominal(6), 95);
+  EXPECT_EQ(frameBitsWorstCase(6), 115);  // 95 + floor(81 / 4)
+  const BusBudget b = busBudget(1000000, 0.001);
+  EXPECT_EQ(b.bits_per_tick_nominal, 3 * (111 + 95));
+  EXPECT_EQ(b.bits_per_tick_worst, 3 * (135 + 115));
+  EXPECT_NEAR(b.wire_time_worst_s, 750e-6, 1e-12);
+  EXPECT_NEAR(b.load_nominal, 0.618, 1e-12);
+  EXPECT_NEAR(b.load_worst, 0.75, 1e-12);
+  // The 7-byte reply (bus voltage) adds 8 bits (+2 stuff) per reply.
+  EXPECT_EQ(busBudget(1000000, 0.001, 3, 7).bits_per_tick_worst, 3 * (135 + 125));
 }

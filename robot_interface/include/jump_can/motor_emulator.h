@@ -84,6 +84,8 @@ struct EmulatorStats {
   uint64_t special_frames = 0;
   uint64_t timeouts = 0;           // motors found timed out at a step
   uint64_t exits = 0;              // exit-motor-mode frames received
+  uint64_t garbage_sent = 0;       // injected frames of each kind (short, unknown id, out of range), all buses
+  uint64_t send_failures = 0;      // frames the kernel refused (transmit queue full)
 };
 
 class MotorEmulator {
@@ -111,7 +113,10 @@ class MotorEmulator {
   void handle(int bus, const struct can_frame& frame);
   void sendReply(int motor);
   void queueOrSend(int bus, const struct can_frame& frame, double delay_s);
+  bool send(int bus, const struct can_frame& frame);
+  bool send(int bus, uint32_t id, const uint8_t* data, int length);
   void stepPlant(double dt);
+  void completeTick();
   void publishImu();
   void injectGarbage();
   double rawPosition(int motor) const;

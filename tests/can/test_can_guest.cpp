@@ -1,0 +1,407 @@
+// Robot-interface tests that need real SocketCAN (vcan0..vcan4): run by scripts/can/run_hil.sh inside the qemu
+// guest (or natively on a CAN kernel), never on a host without CAN. The motors are MotorEmulator instances in a
+// thread of this process, speaking over the kernel's vcan exactly as a separate process would.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <thread>
+
+#include <linux/can/error.h>
+
+#include "jump/robot_model.h"
+#include "jump_can/bus_manager.h"
+#include "jump_can/can_bridge.h"
+#include "jump_can/can_config.h"
+#include "jump_can/can_socket.h"
+#include "jump_can/joint_mapping.h"
+#include "jump_can/motor_emulator.h"
+
+#ifdef JUMP_HAVE_FSM
+#include "jump_fsm/controller_config.h"
+#include "jump_fsm/jump_controller.h"
+#endif
+
+using namespace jump;
+using namespace jump::can;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const std::string kVcanConfig = std::string(JUMP_CONFIG_DIR) + "/robot_interface/can_vcan.yaml";
+
+// A MotorEmulator with a rigid plant, serving in its own thread until destroyed.
+class EmulatorThread {
+ public:
+  EmulatorThread(const CanConfig& config, const JointVector& q0, const FaultPlan& faults = {})
+      : plant_(q0) {
+    EmulatorOptions options;
+    options.faults = faults;
+    emulator_ = std::make_unique<MotorEmulator>(config, &plant_, options);
+    thread_ = std::thread([this] { emulator_->run(stop_, 120.0); });
+  }
+  ~EmulatorThread() { stop(); }
+  void stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  // Only after stop().
+  const MotorEmulator& emulator() const { return *emulator_; }
+  const RigidJointPlant& plant() const { return plant_; }
+
+ private:
+  RigidJointPlant plant_;
+  std::unique_ptr<MotorEmulator> emulator_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+class CanGuest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = loadRobotModel(defaultRobotConfigPath());
+    config_ = loadCanConfig(kVcanConfig);
+    stand_ = model_.standJointVector();
+  }
+  // Joint-frame PD towards `target` for every motor, in the motor frame.
+  std::array<MotorCommand, kNumJoints> holdCommands(const JointVector& target, double kp = 30, double kd = 1) const {
+    std::array<MotorCommand, kNumJoints> c;
+    for (int m = 0; m < kNumJoints; ++m) c[m] = toMotor(config_.motors[m].map, JointCommand{target[m], 0, kp, kd, 0});
+    return c;
+  }
+  RobotModel model_;
+  CanConfig config_;
+  JointVector stand_{};
+};
+
+can_frame frame(uint32_t id, std::initializer_list<uint8_t> bytes) {
+  can_frame f{};
+  f.can_id = id;
+  f.can_dlc = static_cast<uint8_t>(bytes.size());
+  int i = 0;
+  for (uint8_t b : bytes) f.data[i++] = b;
+  return f;
+}
+
+}  // namespace
+
+TEST(CanSocketOnVcan, SendReceiveFilterNonBlockingAndMove) {
+  CanSocket sender("vcan0");
+  CanSocketOptions only_zero;
+  only_zero.filters = {exactStandardId(0)};
+  CanSocket receiver("vcan0", only_zero);
+  can_frame f{};
+  // Non-blocking: nothing waiting returns at once.
+  const auto t0 = Clock::now();
+  EXPECT_FALSE(receiver.receive(&f));
+  EXPECT_FALSE(receiver.waitReadable(std::chrono::milliseconds(20)));
+  EXPECT_LT(Clock::now() - t0, std::chrono::seconds(1));
+  // The filter passes id 0 only.
+  ASSERT_TRUE(sender.send(frame(0x005, {1, 2, 3})));
+  ASSERT_TRUE(sender.send(frame(0x000, {9, 8, 7, 6, 5, 4})));
+  ASSERT_TRUE(receiver.waitReadable(std::chrono::seconds(2)));
+  ASSERT_TRUE(receiver.receive(&f));
+  EXPECT_EQ(f.can_id, 0u);
+  ASSERT_EQ(f.can_dlc, 6);
+  EXPECT_EQ(f.data[0], 9);
+  EXPECT_EQ(f.data[5], 4);
+  EXPECT_FALSE(receiver.receive(&f));
+  // A sender does not hear itself.
+  EXPECT_FALSE(sender.receive(&f));
+  // Move: the new owner works, the old one is empty (no double close).
+  CanSocket moved(std::move(receiver));
+  EXPECT_EQ(receiver.fd(), -1);  // NOLINT(bugprone-use-after-move): checking the moved-from state is the point
+  ASSERT_TRUE(sender.send(frame(0x000, {1, 1, 1, 1, 1, 1})));
+  ASSERT_TRUE(moved.waitReadable(std::chrono::seconds(2)));
+  EXPECT_TRUE(moved.receive(&f));
+  EXPECT_THROW(sender.send(0x001, f.data, 9), CanError);
+}
+
+TEST(CanSocketOnVcan, ErrorFramesAreReceivedOnlyWhenAskedAndDecoded) {
+  CanSocket injector("vcan1");
+  CanSocketOptions with_errors;
+  with_errors.receive_error_frames = true;
+  CanSocket listener("vcan1", with_errors);
+  CanSocketOptions without_errors;
+  without_errors.receive_error_frames = false;
+  CanSocket deaf("vcan1", without_errors);
+  can_frame e{};
+  e.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF | CAN_ERR_CRTL;
+  e.can_dlc = CAN_ERR_DLC;
+  e.data[1] = CAN_ERR_CRTL_TX_PASSIVE;
+  ASSERT_TRUE(injector.send(e));
+  ASSERT_TRUE(listener.waitReadable(std::chrono::seconds(2)));
+  can_frame got{};
+  ASSERT_TRUE(listener.receive(&got));
+  ASSERT_TRUE(got.can_id & CAN_ERR_FLAG);
+  const BusErrorInfo info = decodeErrorFrame(got);
+  EXPECT_TRUE(info.bus_off);
+  EXPECT_TRUE(info.error_passive);
+  EXPECT_NE(info.description.find("bus-off"), std::string::npos) << info.description;
+  EXPECT_NE(info.description.find("tx-error-passive"), std::string::npos) << info.description;
+  EXPECT_FALSE(deaf.waitReadable(std::chrono::milliseconds(50)));
+}
+
+TEST_F(CanGuest, EnterMotorModeExchangeAndTrackATarget) {
+  EmulatorThread emu(config_, stand_);
+  BusManager bus(config_, model_);
+  EXPECT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  EXPECT_TRUE(bus.motorsOk());
+  JointVector target = stand_;
+  for (int m = 0; m < kNumJoints; ++m) target[m] += (m % 3 == 0 ? 0.1 : -0.2);
+  TickReport last;
+  for (int t = 0; t < 400; ++t) {
+    last = bus.exchange(holdCommands(target));
+    ASSERT_EQ(last.replies, kNumJoints) << "tick " << t;
+  }
+  EXPECT_TRUE(bus.motorsOk());
+  // The replies, mapped back to the joint frame, show every joint at its target.
+  for (int m = 0; m < kNumJoints; ++m) {
+    const JointState s = toJoint(config_.motors[m].map, bus.link(m).last_reply);
+    EXPECT_NEAR(s.q, target[m], 0.02) << "motor " << m;
+  }
+  EXPECT_LT(last.round_trip, std::chrono::duration<double>(config_.timing.reply_deadline_s));
+  EXPECT_TRUE(bus.sendSpecialToAll(SpecialFrame::kExitMotorMode).empty());
+  EXPECT_FALSE(bus.motorsOk());
+  emu.stop();
+  EXPECT_FALSE(emu.emulator().anyMotorMode());
+  EXPECT_TRUE(emu.emulator().allExited());
+  // The plant itself (ground truth) reached the target: the torques went the right way.
+  for (int m = 0; m < kNumJoints; ++m) EXPECT_NEAR(emu.plant().q()[m], target[m], 0.03) << "motor " << m;
+}
+
+TEST_F(CanGuest, SetZeroMakesTheMotorReadZeroHere) {
+  EmulatorThread emu(config_, stand_);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kSetZero).empty());
+  bus.exchange(holdCommands(stand_, 0.0, 0.0));
+  for (int m = 0; m < kNumJoints; ++m) EXPECT_NEAR(bus.link(m).last_reply.position, 0.0, 1e-3) << m;
+}
+
+TEST_F(CanGuest, SilentMotorIsDetectedWithinBoundedTime) {
+  FaultPlan faults;
+  faults.silent_motor = kFL * 3 + kHip;
+  faults.silent_after_ticks = 20;
+  EmulatorThread emu(config_, stand_, faults);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  int detected_at = -1, first_missing = -1;
+  Clock::time_point silent_since{};
+  double detection_s = 0;
+  for (int t = 0; t < 60 && detected_at < 0; ++t) {
+    const TickReport r = bus.exchange(holdCommands(stand_));
+    if (!r.missing.empty() && first_missing < 0) {
+      first_missing = t;
+      silent_since = Clock::now() - r.round_trip;
+      ASSERT_EQ(r.missing.size(), 1u);
+      EXPECT_EQ(r.missing[0], faults.silent_motor);
+    }
+    if (!bus.motorsOk()) {
+      detected_at = t;
+      detection_s = std::chrono::duration<double>(Clock::now() - silent_since).count();
+    }
+  }
+  ASSERT_GE(first_missing, 0) << "the motor never went silent";
+  ASSERT_GE(detected_at, 0) << "a silent motor was never detected";
+  EXPECT_EQ(detected_at - first_missing + 1, config_.timing.missed_ticks_to_fault);
+  // Each silent tick costs at most one reply deadline (plus scheduling slack of the emulated machine).
+  EXPECT_LT(detection_s, config_.timing.missed_ticks_to_fault * config_.timing.reply_deadline_s + 0.25);
+  const auto problems = bus.problems();
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("FL hip"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[0].find("link lost"), std::string::npos) << problems[0];
+  // The other 11 keep answering.
+  for (int m = 0; m < kNumJoints; ++m) {
+    if (m != faults.silent_motor) {
+      EXPECT_TRUE(bus.link(m).link_ok) << m;
+    }
+  }
+}
+
+TEST_F(CanGuest, GarbageWrongLengthUnknownIdsAndOutOfRangeAreDroppedAndCounted) {
+  FaultPlan faults;
+  faults.garbage_every_ticks = 2;
+  EmulatorThread emu(config_, stand_, faults);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  for (int t = 0; t < 40; ++t) {
+    const TickReport r = bus.exchange(holdCommands(stand_));
+    EXPECT_EQ(r.replies, kNumJoints) << "tick " << t;
+  }
+  EXPECT_TRUE(bus.motorsOk());
+  emu.stop();
+  bus.poll();  // the last tick's garbage
+  const EmulatorStats& sent = emu.emulator().stats();
+  ASSERT_EQ(sent.send_failures, 0u);
+  ASSERT_GE(sent.garbage_sent, 19u);  // every second of 40 ticks (the 40th step may follow the last exchange)
+  for (int b = 0; b < kNumLegs; ++b) {
+    // Every injected frame was refused under its own heading, none was taken as a reply.
+    const BusCounters& c = bus.bus(b).counters;
+    EXPECT_EQ(c.wrong_length, sent.garbage_sent) << "bus " << b;
+    EXPECT_EQ(c.unknown_motor, sent.garbage_sent) << "bus " << b;
+    EXPECT_EQ(c.implausible, sent.garbage_sent) << "bus " << b;
+    EXPECT_EQ(c.late_replies, 0u) << "bus " << b;
+  }
+  // The out-of-range knee replies never reached the state: every knee still reads its stand angle.
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const int m = leg * 3 + kKnee;
+    EXPECT_NEAR(toJoint(config_.motors[m].map, bus.link(m).last_reply).q, stand_[m], 0.05) << legName(leg);
+  }
+}
+
+TEST_F(CanGuest, ClampedCommandsAreCounted) {
+  EmulatorThread emu(config_, stand_);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  auto c = holdCommands(stand_);
+  c[0].t_ff = 100.0;  // beyond +-24 Nm
+  c[5].kp = 900.0;    // beyond 500
+  bus.exchange(c);
+  EXPECT_EQ(bus.bus(0).counters.commands_clamped, 1u);
+  EXPECT_EQ(bus.bus(1).counters.commands_clamped, 1u);
+  EXPECT_EQ(bus.bus(2).counters.commands_clamped, 0u);
+}
+
+TEST_F(CanGuest, WrongIdRepliesAreUnknownAndTheMotorIsLost) {
+  FaultPlan faults;
+  faults.wrong_id_motor = kRR * 3 + kHip;
+  EmulatorThread emu(config_, stand_, faults);
+  BusManager bus(config_, model_);
+  const std::vector<int> missing = bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(missing[0], faults.wrong_id_motor);
+  EXPECT_GT(bus.bus(kRR).counters.unknown_motor, 0u);
+  EXPECT_FALSE(bus.motorsOk());
+}
+
+TEST_F(CanGuest, LateRepliesAreCountedAndCostTheLink) {
+  FaultPlan faults;
+  faults.late_motor = 0;
+  faults.late_delay_s = 2.5 * config_.timing.reply_deadline_s;
+  EmulatorThread emu(config_, stand_, faults);
+  CanConfig patient = config_;
+  patient.timing.special_frame_timeout_s = 0.5;  // enable still works; only the per-tick deadline is missed
+  BusManager bus(patient, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  // Ticks spaced like a real loop whose period exceeds the reply deadline: a late reply lands between ticks.
+  // (One landing inside the next tick's window cannot be told from that tick's reply: the protocol has no
+  // sequence number; docs/can-wiring.md.)
+  for (int t = 0; t < 6; ++t) {
+    bus.exchange(holdCommands(stand_));
+    std::this_thread::sleep_for(std::chrono::duration<double>(2 * config_.timing.reply_deadline_s));
+  }
+  EXPECT_GE(bus.bus(0).counters.late_replies, 4u);
+  EXPECT_FALSE(bus.link(0).link_ok);
+  EXPECT_FALSE(bus.motorsOk());
+}
+
+TEST_F(CanGuest, BusOffErrorFrameIsReported) {
+  FaultPlan faults;
+  faults.bus_off_at_tick = 5;
+  EmulatorThread emu(config_, stand_, faults);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  for (int t = 0; t < 10; ++t) bus.exchange(holdCommands(stand_));
+  bus.poll();
+  EXPECT_TRUE(bus.bus(0).bus_off);
+  EXPECT_EQ(bus.bus(0).counters.bus_off_events, 1u);
+  EXPECT_EQ(bus.bus(1).counters.error_frames, 0u);
+  EXPECT_FALSE(bus.motorsOk());
+  const auto problems = bus.problems();
+  ASSERT_FALSE(problems.empty());
+  EXPECT_NE(problems[0].find("vcan0: bus-off"), std::string::npos) << problems[0];
+}
+
+TEST_F(CanGuest, IsolatedDroppedRepliesAreMissedWithoutLosingTheLink) {
+  FaultPlan faults;
+  faults.drop_probability = 0.03;
+  faults.seed = 11;
+  EmulatorThread emu(config_, stand_, faults);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  uint64_t missed = 0;
+  for (int t = 0; t < 100; ++t) missed += bus.exchange(holdCommands(stand_)).missing.size();
+  EXPECT_GT(missed, 0u);
+  EXPECT_TRUE(bus.motorsOk());
+}
+
+TEST_F(CanGuest, BridgeRefusesToStartWithoutMotors) {
+  try {
+    makeCanBridge(model_, kVcanConfig);
+    FAIL() << "a bridge started with no motor answering";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("12 motor(s) did not answer"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(CanGuest, BridgeReadsJointsAndImuAndFailsOnASilentMotor) {
+  FaultPlan faults;
+  faults.silent_motor = kRL * 3 + kKnee;
+  faults.silent_after_ticks = 30;
+  EmulatorThread emu(config_, stand_, faults);
+  {
+    auto bridge = makeCanBridge(model_, kVcanConfig);
+    EXPECT_EQ(bridge->name(), "can");
+    RobotSensors s;
+    ASSERT_TRUE(bridge->read(&s));
+    EXPECT_TRUE(s.motors_ok);
+    for (int m = 0; m < kNumJoints; ++m) EXPECT_NEAR(s.q[m], stand_[m], 1e-3) << m;
+    EXPECT_LT(s.orientation.angularDistance(Quat::Identity()), 1e-3);
+    EXPECT_NEAR(s.accel_B.z(), 9.81, 0.01);
+    JointCommands c;
+    c.q_des = stand_;
+    c.kp.fill(30);
+    c.kd.fill(1);
+    int failed_at = -1;
+    for (int t = 0; t < 60; ++t) {
+      bridge->write(c);
+      bridge->advance(0.001);
+      if (!bridge->read(&s)) {
+        failed_at = t;
+        break;
+      }
+    }
+    ASSERT_GE(failed_at, 0);
+    EXPECT_FALSE(s.motors_ok);
+    EXPECT_LE(failed_at, 30 + config_.timing.missed_ticks_to_fault + 1);
+    EXPECT_NEAR(s.time, 0.001 * (failed_at + 1), 1e-9);
+  }  // the bridge exits motor mode
+  emu.stop();
+  for (int m = 0; m < kNumJoints; ++m) {
+    if (m != faults.silent_motor) {
+      EXPECT_FALSE(emu.emulator().firmware(m).motorMode()) << m;
+    }
+  }
+}
+
+#ifdef JUMP_HAVE_FSM
+TEST_F(CanGuest, ControllerOverCanGoesToDampingWhenAMotorFallsSilent) {
+  FaultPlan faults;
+  faults.silent_motor = kFR * 3 + kAbad;
+  faults.silent_after_ticks = 200;
+  EmulatorThread emu(config_, model_.standJointVector(), faults);
+  const fsm::ControllerConfig cc = fsm::loadControllerConfig(fsm::defaultControllerConfigPath());
+  fsm::JumpController ctrl(model_, cc, nullptr);
+  std::string why;
+  {
+    auto bridge = makeCanBridge(model_, kVcanConfig);
+    ASSERT_TRUE(ctrl.requestControlMode(fsm::ControlMode::kStandUp, &why)) << why;
+    fsm::runControlLoop(*bridge, ctrl, ctrl.dt(), 150);
+    EXPECT_NE(ctrl.status().state, fsm::FsmStateName::kDamping) << ctrl.status().fault;
+    fsm::runControlLoop(*bridge, ctrl, ctrl.dt(), 100);
+    const fsm::JumpStatus st = ctrl.status();
+    EXPECT_EQ(st.state, fsm::FsmStateName::kDamping);
+    EXPECT_FALSE(st.fault.empty());
+    // Damping commands: no stiffness, some damping, no feed-forward, on every joint.
+    const JointCommands& jc = ctrl.data().jointCommands;
+    for (int m = 0; m < kNumJoints; ++m) {
+      EXPECT_DOUBLE_EQ(jc.kp[m], 0.0) << m;
+      EXPECT_GT(jc.kd[m], 0.0) << m;
+    }
+  }
+  emu.stop();
+}
+#endif
