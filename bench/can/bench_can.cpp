@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <memory>
 #include <thread>
 
 #include "jump/robot_model.h"
@@ -46,7 +47,16 @@ void BM_TickRoundTrip(benchmark::State& state) {
   CanConfig config = loadCanConfig(std::string(JUMP_CONFIG_DIR) + "/robot_interface/can_vcan.yaml");
   RigidJointPlant plant(model.standJointVector());
   EmulatorOptions options;
-  MotorEmulator emulator(config, &plant, options);
+  std::unique_ptr<MotorEmulator> emulator_ptr;
+  try {
+    emulator_ptr = std::make_unique<MotorEmulator>(config, &plant, options);
+  } catch (const CanError& e) {
+    state.SkipWithError(e.what());  // no vcan here: run it through scripts/can/run_hil.sh --suite bench
+    for (auto _ : state) {
+    }
+    return;
+  }
+  MotorEmulator& emulator = *emulator_ptr;
   std::atomic<bool> stop{false};
   std::thread serve([&] { emulator.run(stop, 600.0); });
   {

@@ -94,6 +94,8 @@ run_native() {
 # ---------------------------------------------------------------------------------------------------------
 # qemu: fetch (once) and unpack a stock Debian kernel with CAN modules.
 kernel_cache="$build_dir/can-kernel"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
 
 fetch_kernel() {
   mkdir -p "$kernel_cache"
@@ -109,7 +111,7 @@ fetch_kernel() {
   pkg="$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')"
   if [ -z "$pkg" ]; then
     echo "run_hil: apt lists empty: apt-get update"
-    apt-get update -q >"$kernel_cache/apt-update.log" 2>&1 || die "apt-get update failed ($kernel_cache/apt-update.log)"
+    $SUDO apt-get update -q >"$kernel_cache/apt-update.log" 2>&1 || die "apt-get update failed ($kernel_cache/apt-update.log)"
     pkg="$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')"
   fi
   [ -n "$pkg" ] || die "cannot resolve linux-image-amd64 to a kernel package"
@@ -119,7 +121,7 @@ fetch_kernel() {
   mkdir -p "$kernel_dir"
   echo "run_hil: downloading $pkg (once; cached in $kernel_cache)"
   if ! (cd "$kernel_dir" && apt-get download "$pkg" >download.log 2>&1); then
-    apt-get update -q >"$kernel_cache/apt-update.log" 2>&1 || die "apt-get update failed"
+    $SUDO apt-get update -q >"$kernel_cache/apt-update.log" 2>&1 || die "apt-get update failed"
     (cd "$kernel_dir" && apt-get download "$pkg" >download.log 2>&1) || die "apt-get download $pkg failed ($kernel_dir/download.log)"
   fi
   local deb
