@@ -1,11 +1,183 @@
-// Placeholder until its owner lands the real command.
+// jump_planner plan: plan one jump, write <out>/<id>.traj, <out>/<id>.yaml (a one-entry library index)
+// and <out>/<id>_convergence.csv; --json prints one summary object. Exit 0 feasible, 3 infeasible (the
+// violated groups are named), 2 refused arguments.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
 
 #include "commands.h"
+#include "jump/library_index.h"
+#include "jump/robot_model.h"
+#include "jump/trajectory.h"
+#include "jump_planner/plan.h"
+#include "jump_planner/planner_config.h"
+#include "task_flags.h"
 
 namespace jump::planner::app {
-int runPlanCommand(int, char**) {
-  std::fprintf(stderr, "not built yet\n");
-  return 2;
+namespace {
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
 }
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+void makeDirs(const std::string& dir) {
+  std::string cur;
+  std::stringstream ss(dir);
+  std::string part;
+  if (!dir.empty() && dir[0] == '/') cur = "/";
+  while (std::getline(ss, part, '/')) {
+    if (part.empty()) continue;
+    cur += part + "/";
+    ::mkdir(cur.c_str(), 0755);
+  }
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw std::runtime_error("cannot create output directory " + dir);
+}
+
+void writeConvergence(const std::string& path, const PlanResult& r, const PlannerConfig& cfg) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "evaluations,best_fitness,tier,tier_name,seconds\n";
+  for (const auto& p : r.optimizer.history) {
+    const std::string name = p.best_tier >= 0 ? constraintGroupName(cfg.tiers[p.best_tier]) : "feasible";
+    f << p.evaluations << "," << jsonNumber(p.best_fitness) << "," << p.best_tier << "," << name << ","
+      << jsonNumber(p.seconds) << "\n";
+  }
+}
+
+}  // namespace
+
+int runPlanCommand(int argc, char** argv) {
+  CLI::App app{"Plan one energy-optimal jump (paper III) and write its trajectory, index record and convergence."};
+  app.name("jump_planner plan");
+  TaskFlags task_flags;
+  addTaskFlags(app, &task_flags);
+  std::string solver, fitness_mode, out_dir = ".", id, config_path = defaultPlannerConfigPath(),
+                                    robot_path = defaultRobotConfigPath();
+  long budget = 0;
+  uint64_t seed = 1;
+  int threads = 0;
+  bool json = false, quiet = false;
+  app.add_option("--solver", solver, "optimiser: de, sade, lshade, jso, or an NLopt one (default: the config's)");
+  app.add_option("--budget", budget, "fitness evaluations (default: the config's)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed, "random seed; a run is reproducible from it whatever the thread count");
+  app.add_option("--threads", threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--fitness-mode", fitness_mode, "priority | flat_penalty | feasibility_rules (default: the config's)");
+  app.add_option("--out", out_dir, "output directory");
+  app.add_option("--id", id, "file stem of the outputs (default: <family or preset>_s<seed>)");
+  app.add_option("--config", config_path, "planner config YAML");
+  app.add_option("--robot", robot_path, "robot config YAML");
+  app.add_flag("--json", json, "print one JSON summary on stdout");
+  app.add_flag("--quiet", quiet, "no progress on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  JumpTask task;
+  std::shared_ptr<const PlannerConfig> cfg;
+  RobotModel robot;
+  PlanOptions opt;
+  try {
+    task = taskFromFlags(task_flags);
+    cfg = loadPlannerConfig(config_path);
+    robot = loadRobotModel(robot_path);
+    opt.solver = solver.empty() ? cfg->default_solver : solver;
+    (void)makeOptimizer(opt.solver);  // refuses an unknown name with the list
+    opt.fitness_mode = fitness_mode.empty() ? cfg->mode : fitnessModeFromName(fitness_mode);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jump_planner plan: %s\n", e.what());
+    return 2;
+  }
+  opt.budget = budget;
+  opt.seed = seed;
+  opt.threads = threads;
+  const long total = budget > 0 ? budget : cfg->budget;
+  auto last = std::chrono::steady_clock::now();
+  if (!quiet) {
+    opt.progress = [&](const ConvergencePoint& p) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last).count() < 1.0) return;
+      last = now;
+      const std::string tier = p.best_tier >= 0 ? constraintGroupName(cfg->tiers[p.best_tier]) : "feasible";
+      std::fprintf(stderr, "[plan] %ld/%ld evaluations, %.1f s, best %.6g (%s)\n", p.evaluations, total, p.seconds,
+                   p.best_fitness, tier.c_str());
+    };
+  }
+  if (id.empty()) id = (task_flags.preset.empty() ? std::string(familyName(task.family)) : task_flags.preset) +
+                       "_s" + std::to_string(seed);
+
+  PlanResult r;
+  try {
+    r = planJump(robot, cfg, task, opt);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "jump_planner plan: %s\n", e.what());
+    return 2;
+  }
+
+  makeDirs(out_dir);
+  const std::string traj_name = id + ".traj";
+  const std::string traj_path = out_dir + "/" + traj_name;
+  const std::string csv_name = id + "_convergence.csv";
+  if (r.feasible) writeTrajectory(traj_path, r.trajectory);
+  writeConvergence(out_dir + "/" + csv_name, r, *cfg);
+  LibraryIndex index;
+  index.robot = robot.name;
+  index.entries.push_back(r.toLibraryEntry(task, id, r.feasible ? traj_name : csv_name));
+  writeLibraryIndex(out_dir + "/" + id + ".yaml", index);
+
+  std::string violated;
+  for (const auto& v : r.violated) violated += (violated.empty() ? "" : ", ") + v;
+  if (json) {
+    std::string vj;
+    for (const auto& v : r.violated) vj += (vj.empty() ? "" : ",") + jsonString(v);
+    std::string dj;
+    for (double d : r.design) dj += (dj.empty() ? "" : ",") + jsonNumber(d);
+    std::printf(
+        "{\"id\":%s,\"task\":%s,\"feasible\":%s,\"energy_j\":%s,\"evaluations\":%ld,\"seconds\":%s,"
+        "\"evaluations_to_first_feasible\":%ld,\"seconds_to_first_feasible\":%s,\"violated\":[%s],"
+        "\"landing_position_error_m\":%s,\"landing_orientation_error_rad\":%s,\"trajectory\":%s,"
+        "\"solver\":%s,\"seed\":%llu,\"stop_reason\":%s,\"phase_durations\":[%s,%s,%s],\"design\":[%s]}\n",
+        jsonString(id).c_str(), jsonString(describeTask(task)).c_str(), r.feasible ? "true" : "false",
+        jsonNumber(r.energy_j).c_str(), r.evaluations, jsonNumber(r.seconds).c_str(),
+        r.optimizer.evaluations_to_first_feasible,
+        r.optimizer.seconds_to_first_feasible < 0 ? "null" : jsonNumber(r.optimizer.seconds_to_first_feasible).c_str(),
+        vj.c_str(), jsonNumber(r.landing_position_error_m).c_str(), jsonNumber(r.landing_orientation_error_rad).c_str(),
+        r.feasible ? jsonString(traj_path).c_str() : "null", jsonString(r.solver).c_str(),
+        static_cast<unsigned long long>(r.seed), jsonString(r.optimizer.stop_reason).c_str(),
+        jsonNumber(r.phase_durations.x()).c_str(), jsonNumber(r.phase_durations.y()).c_str(),
+        jsonNumber(r.phase_durations.z()).c_str(), dj.c_str());
+  } else if (r.feasible) {
+    std::printf("feasible: %s, energy %.2f J, %ld evaluations in %.2f s; landing error %.2e m, %.2e rad -> %s\n",
+                describeTask(task).c_str(), r.energy_j, r.evaluations, r.seconds, r.landing_position_error_m,
+                r.landing_orientation_error_rad, traj_path.c_str());
+  }
+  if (!r.feasible) {
+    std::fprintf(stderr,
+                 "jump_planner plan: no feasible plan for %s after %ld evaluations; still violated: %s\n",
+                 describeTask(task).c_str(), r.evaluations, violated.c_str());
+    return 3;
+  }
+  return 0;
+}
+
 }  // namespace jump::planner::app

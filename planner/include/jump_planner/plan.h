@@ -41,6 +41,7 @@ struct PlanResult {
   std::vector<std::string> violated;       // constraint groups still violated by the best design
   std::vector<double> design;              // best design vector D
   Vec3 phase_durations = Vec3::Zero();     // s, (d1, d2, d3)
+  Vec3 touchdown_position_W = Vec3::Zero();  // m, planned CoM at touchdown T3 (feet touching), world
   Trajectory trajectory;                   // 200 Hz frames of all 12 joints (empty when infeasible)
   // Validation: the SRB ODE integrated forward (RK4, 1 ms) from the planned GRFs against the plan.
   double landing_position_error_m = 0;

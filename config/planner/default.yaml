@@ -1,0 +1,97 @@
+# Jump planner configuration (docs/formulation.md). Units SI, angles rad, times s. Read once, validated.
+
+fitness:
+  mode: priority            # priority (paper Eq. 13 / Algorithm 2) | flat_penalty | feasibility_rules
+  beta: 1000.0              # paper III-D
+  # Constraint groups, LOWEST priority first (k_ij = i * max_j + j grows along this list). Paper order,
+  # with our validity group (solver residual, leg reach, absurd speeds) on top.
+  tiers: [contact_force, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, validity]
+  # Weights of the groups in flat_penalty mode (same names as tiers).
+  flat_weights: {contact_force: 1, friction_cone: 1, joint_angle: 1, joint_speed: 1, joint_torque: 1,
+                 joint_height: 1, obstacle: 1, validity: 10}
+
+margins:
+  mu_plan: 0.5              # friction planned below the real mu 0.7 (DESIGN.md section 12)
+  f_zmin: 1.0               # N, paper III-C
+  f_zmin_fade: 0.015        # s before a planned lift-off in which the minimum force fades linearly to 0
+  torque_fraction: 0.8      # plan at most this fraction of joint_torque_max (PD headroom)
+  speed_fraction: 0.9       # plan at most this fraction of joint_speed_max
+  z_min: 0.05               # m, non-foot joints and the trunk above the local surface (paper III-C)
+  obstacle_margin: 0.03     # m, every obstacle enlarged by this (paper Fig. 5)
+  max_body_speed: 6.0       # m/s, validity: beyond this a plan is absurd
+  max_body_rate: 25.0       # rad/s, validity
+  absurd_joint_speed_factor: 2.5   # validity: joint speed beyond this times the limit
+  max_force_rate: 25000.0   # N/s per planar leg; a faster force change counts as a contact-force violation
+
+sampling:
+  stance_dt: 0.004          # s, constraint grid during the optimisation (stance)
+  flight_dt: 0.005          # s, constraint grid in flight (obstacles are checked swept between samples)
+  flight_rotation_intervals: 24   # Simpson intervals of the flight rotation integral (even)
+  final_dt: 0.001           # s, the final answer is re-checked and re-simulated on this grid
+  frame_rate_hz: 200.0      # trajectory frames
+
+# Flight posture schedule per planar leg (q = ab/ad, hip, knee of the representative leg; ab/ad of a left leg).
+swing:
+  tuck_ramp: 0.09           # s, from the lift-off posture (and joint speed) into the tuck
+  untuck_lead: 0.15         # s before the planned touchdown the untuck starts
+  untuck_ramp: 0.09         # s, tuck -> landing posture
+  landing_hip_forward: 0.25 # rad added to the stand hip toward the direction of travel (feet ahead of hips)
+  landing_knee: 1.25        # rad, straighter than the stand 1.6
+  landing_abad_outward: 0.15 # rad, frontal families: feet toward the travel direction
+  # Full tuck (tuck depth 1) for flips and jumps: front legs, rear legs (sagittal); frontal uses `side`.
+  tuck_front: [0.0, -1.2, 2.6]
+  tuck_rear: [0.0, 0.4, 2.6]
+  tuck_side: [0.0, -0.6, 2.6]
+
+# Families: which planar leg pushes last (phase 2) and the design bounds set.
+# Planar legs: 0 = front (sagittal) or right (frontal) pair, 3 = rear or left pair.
+families:
+  front_jump: {push_last: rear, bounds: jump}
+  rear_jump: {push_last: front, bounds: jump}
+  left_jump: {push_last: right, bounds: side_jump}
+  right_jump: {push_last: left, bounds: side_jump}
+  back_flip: {push_last: rear, bounds: flip}
+  front_flip: {push_last: front, bounds: flip}
+  left_flip: {push_last: left, bounds: side_flip}
+  right_flip: {push_last: right, bounds: side_flip}
+  yaw_spin: {push_last: all, bounds: yaw}
+
+# Design bounds [lower, upper] in the family's canonical orientation: u and theta (and their rates) are
+# multiplied by the family's mirror sign (+1 front_jump, left_jump, back_flip, left_flip, yaw_spin; -1 the
+# mirrored ones), so "forward" is positive. dz1 is relative to the stand height. Planar design vector:
+# [d1, d2, d3, u1, dz1, th1, du1, dz1dot, dth1, du3, dz3, dth3, tuck].
+# Yaw: [d1, d2, d3, dz1, psi1, dz1dot, dpsi1, dz3, dpsi3, tuck].
+bounds:
+  jump:
+    d: [[0.12, 0.45], [0.06, 0.35], [0.12, 0.6]]
+    s1: [[-0.05, 0.15], [-0.10, 0.06], [-0.5, 0.5], [-0.5, 2.0], [-0.8, 1.5], [-6.0, 6.0]]
+    touchdown: [[0.0, 1.8], [-1.5, -0.1], [-3.0, 3.0]]
+    tuck: [0.0, 1.0]
+  side_jump:
+    d: [[0.12, 0.45], [0.06, 0.35], [0.12, 0.6]]
+    s1: [[-0.05, 0.12], [-0.10, 0.06], [-0.5, 0.5], [-0.5, 1.5], [-0.8, 1.5], [-6.0, 6.0]]
+    touchdown: [[0.0, 1.5], [-1.5, -0.1], [-3.0, 3.0]]
+    tuck: [0.0, 1.0]
+  flip:
+    d: [[0.12, 0.45], [0.08, 0.40], [0.30, 0.75]]
+    s1: [[-0.10, 0.10], [-0.10, 0.08], [-1.2, 0.3], [-1.0, 1.0], [-0.8, 2.0], [-12.0, 3.0]]
+    touchdown: [[-1.5, 1.5], [-1.5, -0.1], [-14.0, -2.0]]
+    tuck: [0.0, 1.0]
+  side_flip:
+    d: [[0.12, 0.45], [0.08, 0.40], [0.30, 0.75]]
+    s1: [[-0.10, 0.15], [-0.10, 0.08], [-1.2, 0.3], [-1.0, 1.5], [-0.8, 2.0], [-14.0, 3.0]]
+    touchdown: [[-1.0, 1.5], [-1.5, -0.1], [-20.0, -2.0]]
+    tuck: [0.0, 1.0]
+  yaw:
+    d: [[0.12, 0.45], [0.06, 0.35], [0.15, 0.6]]
+    # [dz1, psi1, dz1dot, dpsi1]
+    s1: [[-0.10, 0.06], [-0.6, 0.8], [-0.8, 1.5], [-4.0, 12.0]]
+    # [dz3, dpsi3]
+    touchdown: [[-1.5, -0.1], [0.0, 12.0]]
+    tuck: [0.0, 1.0]
+
+solver:
+  default: lshade
+  budget: 60000             # evaluations
+  population: 0             # 0 = the solver's own rule (L-SHADE 18 D, DE/SaDE 10 D)
+  stagnation: 0             # evaluations without improvement before stopping (0 = off)

@@ -1,0 +1,88 @@
+#pragma once
+// The planner's configuration (config/planner/default.yaml), read once and validated by
+// loadPlannerConfig (plan.h). Everything the formulation treats as a margin, a bound or a weight is here.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "jump/jump_task.h"
+#include "jump_planner/plan.h"
+
+namespace jump::planner {
+
+// Constraint groups (paper III-C plus our validity group). The tier table orders them.
+enum class ConstraintGroup : int {
+  kContactForce = 0,
+  kFrictionCone,
+  kJointAngle,
+  kJointSpeed,
+  kJointTorque,
+  kJointHeight,
+  kObstacle,
+  kValidity,
+};
+constexpr int kNumConstraintGroups = 8;
+// Constraints per group (j of k_ij); max(j) of the paper is the largest of these.
+constexpr int kConstraintsPerGroup = 4;
+const char* constraintGroupName(ConstraintGroup g);
+bool constraintGroupFromName(const std::string& name, ConstraintGroup* out);
+
+using Bound = std::array<double, 2>;  // [lower, upper]
+
+// Design bounds of one family class in canonical orientation (see default.yaml).
+struct DesignBounds {
+  std::array<Bound, 3> d{};          // phase durations d1, d2, d3
+  std::vector<Bound> s1;             // state at T1 (6 planar, 4 yaw)
+  std::vector<Bound> touchdown;      // velocities at T3 (3 planar, 2 yaw)
+  Bound tuck{0.0, 1.0};              // tuck depth
+};
+
+// Which planar leg pushes last in phase 2.
+enum class PushPair : int { kLeg0 = 0, kLeg3 = 3, kAll = 4 };
+
+struct FamilyConfig {
+  PushPair push_last = PushPair::kLeg3;
+  std::string bounds_name;
+};
+
+struct PlannerConfig {
+  std::string source;  // path it was read from
+
+  // fitness
+  FitnessMode mode = FitnessMode::kPriority;
+  double beta = 1000.0;
+  std::array<ConstraintGroup, kNumConstraintGroups> tiers{};  // lowest priority first
+  std::array<int, kNumConstraintGroups> tier_of{};           // group -> tier index i
+  std::array<double, kNumConstraintGroups> flat_weights{};   // by group
+
+  // margins
+  double mu_plan = 0.5, f_zmin = 1.0, f_zmin_fade = 0.015;
+  double torque_fraction = 0.8, speed_fraction = 0.9;
+  double z_min = 0.05, obstacle_margin = 0.03;
+  double max_body_speed = 6.0, max_body_rate = 25.0, absurd_joint_speed_factor = 2.5;
+  double max_force_rate = 25000.0;
+
+  // sampling
+  double stance_dt = 0.004, flight_dt = 0.005, final_dt = 0.001, frame_rate_hz = 200.0;
+  int flight_rotation_intervals = 24;
+
+  // swing
+  double tuck_ramp = 0.09, untuck_lead = 0.15, untuck_ramp = 0.09;
+  double landing_hip_forward = 0.25, landing_knee = 1.25, landing_abad_outward = 0.15;
+  Vec3 tuck_front = Vec3(0, -1.2, 2.6), tuck_rear = Vec3(0, 0.4, 2.6), tuck_side = Vec3(0, -0.6, 2.6);
+
+  std::array<FamilyConfig, kNumFamilies> families{};
+  std::map<std::string, DesignBounds> bounds;
+
+  // solver defaults
+  std::string default_solver = "lshade";
+  long budget = 60000;
+  int population = 0;
+  long stagnation = 0;
+
+  const FamilyConfig& family(JumpFamily f) const { return families[static_cast<int>(f)]; }
+  const DesignBounds& boundsFor(JumpFamily f) const { return bounds.at(family(f).bounds_name); }
+};
+
+}  // namespace jump::planner

@@ -1,0 +1,71 @@
+// Group obstacle (paper III-C, Fig. 5): hips, knees, feet and the trunk box stay out of every obstacle
+// rectangle enlarged by the safety margin. Swept: the path of every tracked point between consecutive
+// samples is a segment that must not enter a rectangle (j = 0), the leg links at each sample (j = 1),
+// and the trunk box at each sample plus its corners' paths (j = 2), so nothing tunnels between samples.
+#include <algorithm>
+
+#include "constraints.h"
+
+namespace jump::planner {
+namespace {
+
+struct Tracked {
+  std::array<Vec2, 16> p;  // per leg: ab/ad, hip, knee, foot (x2 legs) + 4 trunk corners
+  int n = 0;
+};
+
+class ObstacleAvoidance : public Constraint {
+ public:
+  ConstraintGroup group() const override { return ConstraintGroup::kObstacle; }
+  void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
+    const TaskSetup& su = c.setup;
+    if (su.obstacles_nonfoot.empty() || !su.planar()) return;
+    const bool frontal = su.kind == ModelKind::kFrontal;
+    const double ha = 0.5 * (frontal ? su.robot.trunk_size.y() : su.robot.trunk_size.x());
+    const double hz = 0.5 * su.robot.trunk_size.z();
+    const Vec3 ea_B = frontal ? Vec3::UnitY() : Vec3::UnitX();
+    Tracked prev;
+    for (size_t k = 0; k < c.samples.size(); ++k) {
+      const Sample& s = c.samples[k];
+      const PlanarState& b = s.body;
+      auto W = [&](const Vec3& p_B) { return su.toPlane(p_B, b.u, b.z, b.theta); };
+      Tracked cur;
+      for (int i = 0; i < 2; ++i) {
+        const LegPoints& p = s.pts[su.checkedLeg(i)];
+        cur.p[cur.n++] = W(p.abad);
+        cur.p[cur.n++] = W(p.hip);
+        cur.p[cur.n++] = W(p.knee);
+        cur.p[cur.n++] = W(p.foot);
+      }
+      for (double sa : {-1.0, 1.0})
+        for (double sz : {-1.0, 1.0}) cur.p[cur.n++] = W(sa * ha * ea_B + Vec3(0, 0, sz * hz));
+      const Vec2 centre = W(Vec3::Zero());
+      const Vec2 ea = W(ea_B) - centre, ez = W(Vec3::UnitZ()) - centre;
+
+      for (size_t o = 0; o < su.obstacles_nonfoot.size(); ++o) {
+        for (int idx = 0; idx < cur.n; ++idx) {
+          const bool foot = idx == 3 || idx == 7;
+          const Rect2& r = foot ? su.obstacles_foot[o] : su.obstacles_nonfoot[o];
+          // Stance feet stand on the take-off ground: only flight paths count for them.
+          if (foot && s.contact[su.checkedLeg(idx / 4)]) continue;
+          if (k > 0) (*v)[0] += segmentDepth(r, prev.p[idx], cur.p[idx]);
+          else (*v)[0] += std::max(0.0, pointDepth(r, cur.p[idx]));
+        }
+        const Rect2& r = su.obstacles_nonfoot[o];
+        for (int i = 0; i < 2; ++i) {
+          const int b0 = 4 * i;
+          (*v)[1] += segmentDepth(r, cur.p[b0], cur.p[b0 + 1]) + segmentDepth(r, cur.p[b0 + 1], cur.p[b0 + 2]);
+          if (!s.contact[su.checkedLeg(i)]) (*v)[1] += segmentDepth(r, cur.p[b0 + 2], cur.p[b0 + 3]);
+        }
+        (*v)[2] += boxDepth(r, centre, ea, ez, ha, hz);
+      }
+      prev = cur;
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Constraint> makeObstacleConstraint() { return std::make_unique<ObstacleAvoidance>(); }
+
+}  // namespace jump::planner

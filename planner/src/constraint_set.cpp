@@ -1,0 +1,43 @@
+#include "constraints.h"
+
+namespace jump::planner {
+
+std::vector<std::unique_ptr<Constraint>> makeAllConstraints() {
+  std::vector<std::unique_ptr<Constraint>> v;
+  v.push_back(makeContactForceConstraint());
+  v.push_back(makeFrictionConeConstraint());
+  v.push_back(makeJointAngleConstraint());
+  v.push_back(makeJointSpeedConstraint());
+  v.push_back(makeJointTorqueConstraint());
+  v.push_back(makeJointHeightConstraint());
+  v.push_back(makeObstacleConstraint());
+  v.push_back(makeValidityConstraint());
+  return v;
+}
+
+AllViolations evaluateConstraints(const std::vector<std::unique_ptr<Constraint>>& set, const ConstraintContext& ctx) {
+  AllViolations all{};
+  for (const auto& c : set) c->evaluate(ctx, &all[static_cast<int>(c->group())]);
+  return all;
+}
+
+double jointEnergy(const TaskSetup& setup, const std::vector<Sample>& samples) {
+  const double weight = setup.planar() ? 2.0 : 1.0;  // representative legs stand for their pairs
+  auto power = [&](const Sample& s) {
+    double p = 0;
+    for (int i = 0; i < setup.numCheckedLegs(); ++i) {
+      const int leg = setup.checkedLeg(i);
+      p += (s.tau[leg].cwiseProduct(s.qd[leg])).cwiseAbs().sum();
+    }
+    return weight * p;
+  };
+  double e = 0, prev = samples.empty() ? 0.0 : power(samples[0]);
+  for (size_t k = 1; k < samples.size(); ++k) {
+    const double p = power(samples[k]);
+    e += 0.5 * (p + prev) * (samples[k].t - samples[k - 1].t);
+    prev = p;
+  }
+  return e;
+}
+
+}  // namespace jump::planner

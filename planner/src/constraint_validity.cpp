@@ -1,0 +1,38 @@
+// Group validity (ours, top tier; DESIGN.md section 11): without it DE games the fitness with impossible
+// states. j = 0: the GRF solve's residual (the plan does not reach its own boundary states); j = 1: leg
+// reach (a stance foot out of the leg's workspace); j = 2: absurd speeds (body, rotation, joints far above
+// their limits).
+#include <algorithm>
+#include <cmath>
+
+#include "constraints.h"
+
+namespace jump::planner {
+namespace {
+
+class Validity : public Constraint {
+ public:
+  ConstraintGroup group() const override { return ConstraintGroup::kValidity; }
+  void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
+    const PlannerConfig& cfg = *c.setup.config;
+    const RobotModel& r = c.setup.robot;
+    if (!c.plan.ok || c.plan.residual > 1e-6) (*v)[0] += std::min(1e3, 1.0 + c.plan.residual);
+    for (const Sample& s : c.samples) {
+      (*v)[1] += s.reach_excess * 10.0;
+      const double speed = std::hypot(s.body.du, s.body.dz);
+      (*v)[2] += std::max(0.0, speed - cfg.max_body_speed) + std::max(0.0, std::abs(s.body.dtheta) - cfg.max_body_rate);
+      for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
+        const int leg = c.setup.checkedLeg(i);
+        for (int j = 0; j < kJointsPerLeg; ++j)
+          (*v)[2] += std::max(0.0, std::abs(s.qd[leg][j]) - cfg.absurd_joint_speed_factor * r.qd_max[j]) / r.qd_max[j];
+      }
+      if (!std::isfinite(s.body.z) || !std::isfinite(s.body.theta)) (*v)[0] += 1e3;
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Constraint> makeValidityConstraint() { return std::make_unique<Validity>(); }
+
+}  // namespace jump::planner

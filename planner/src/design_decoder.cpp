@@ -1,0 +1,283 @@
+// From the design vector (paper Eq. 12, extended by a tuck depth) to phase-wise polynomial GRFs
+// (paper Eq. 11, extended so forces are continuous: docs/formulation.md):
+//  phase 1 [0, T1], four feet: net planar wrench, force quadratic and moment cubic in t, starting from the
+//          standing force (continuity at t = 0), reaching s(T1), and ending with the lifting pair at zero
+//          force (continuity at T1);
+//  phase 2 [T1, T2], the pushing pair: force quartic in t, continuous at T1, zero at take-off T2, reaching
+//          s(T2); the translational conditions leave one shape per axis whose amplitudes the two angular
+//          conditions fix through a 2x2 linear system (the bilinear terms cancel, DESIGN.md section 4);
+//  flight [T2, T3]: ballistic CoM; rotation by the composite-inertia model (flight_model.cpp); s(T2)
+//          follows from s(T3) by a short fixed-point iteration (the lift-off posture depends on s(T2)).
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "jump_model.h"
+
+namespace jump::planner {
+namespace {
+
+// [int_0^1 s^k, int_0^1 (1 - s) s^k, s^k at 1] for k = 1, 2, 3.
+const Eigen::Matrix3d& cubicConditionsInverse() {
+  static const Eigen::Matrix3d inv = [] {
+    Eigen::Matrix3d K;
+    K << 1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 6, 1.0 / 12, 1.0 / 20, 1.0, 1.0, 1.0;
+    return Eigen::Matrix3d(K.inverse());
+  }();
+  return inv;
+}
+
+// Phase 1 axis from rest: acc(s) = a1 s + a2 s^2 (s = t / d), reaching (x1, v1) from (x0, 0).
+AxisMotion phase1Axis(double x0, double x1, double v1, double d) {
+  const double A = v1 / d, B = (x1 - x0) / (d * d);
+  const double cs[3] = {0.0, -6 * A + 24 * B, 12 * A - 36 * B};
+  AxisMotion m;
+  m.x0 = x0;
+  m.v0 = 0;
+  m.acc = fromScaled(cs, 3, d);
+  m.finalize();
+  return m;
+}
+
+// Phase 1 rotation from rest: acc(s) = b1 s + b2 s^2 + b3 s^3 with acc(1) = acc_end.
+AxisMotion phase1Rotation(double th1, double w1, double acc_end, double d) {
+  const Eigen::Vector3d rhs(w1 / d, th1 / (d * d), acc_end);
+  const Eigen::Vector3d b = cubicConditionsInverse() * rhs;
+  const double cs[4] = {0.0, b[0], b[1], b[2]};
+  AxisMotion m;
+  m.acc = fromScaled(cs, 4, d);
+  m.finalize();
+  return m;
+}
+
+// Phase 1 rotation without an end condition (yaw spin): acc(s) = a1 s + a2 s^2.
+AxisMotion phase1Free(double th1, double w1, double d) { return phase1Axis(0.0, th1, w1, d); }
+
+// Phase 2 "force per mass" f(s) = p0 + p1 s + p2 s^2 + p3 s^3 with f(0) = f0, f(1) = 0, and the impulse
+// conditions of (x0, v0) -> (x1, v1) under a constant extra acceleration -g_axis.
+Poly phase2Force(double f0, double x0, double v0, double x1, double v1, double g_axis, double d) {
+  const double A = (v1 - v0 + g_axis * d) / d;
+  const double B = (x1 - x0 - v0 * d + 0.5 * g_axis * d * d) / (d * d);
+  const Eigen::Vector3d rhs(A - f0, B - 0.5 * f0, -f0);
+  const Eigen::Vector3d p = cubicConditionsInverse() * rhs;
+  const double cs[4] = {f0, p[0], p[1], p[2]};
+  return fromScaled(cs, 4, d);
+}
+
+// The phase-2 null shape: phi(s) = s (1 - s)(s^2 - s + 1/5): zero at both ends, zero impulse and zero
+// first moment, so adding it changes no translational boundary condition.
+Poly phase2Shape(double d) {
+  const double cs[5] = {0.0, 0.2, -1.2, 2.0, -1.0};
+  return fromScaled(cs, 5, d);
+}
+
+AxisMotion motion(double x0, double v0, const Poly& acc) {
+  AxisMotion m;
+  m.x0 = x0;
+  m.v0 = v0;
+  m.acc = acc;
+  m.finalize();
+  return m;
+}
+
+bool finite(const PlanarState& s) {
+  return std::isfinite(s.u) && std::isfinite(s.z) && std::isfinite(s.theta) && std::isfinite(s.du) &&
+         std::isfinite(s.dz) && std::isfinite(s.dtheta);
+}
+
+// In-plane (u, z) of a world point.
+Vec2 planeOf(const TaskSetup& setup, const Vec3& p_W) { return Vec2(p_W.dot(setup.axis_u_W), p_W.z()); }
+
+Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& qd0, int leg, double depth,
+                double T3) {
+  const PlannerConfig& c = *setup.config;
+  Swing s;
+  s.t0 = t0;
+  s.q0 = q0;
+  s.qd0 = qd0;
+  s.q_land = setup.q_land[leg];
+  s.q_tuck = s.q_land + depth * (setup.q_tuck[leg] - s.q_land);
+  double ramp = c.tuck_ramp, lead = c.untuck_lead, uramp = c.untuck_ramp;
+  const double avail = T3 - t0;
+  if (ramp + lead > avail) {
+    const double k = avail / (ramp + lead);
+    ramp *= k;
+    lead *= k;
+    uramp *= k;
+  }
+  s.t_tucked = t0 + ramp;
+  s.t_untuck = T3 - lead;
+  s.t_landed = s.t_untuck + uramp;
+  return s;
+}
+
+// Trunk rotation rate (L - h) / I at time t for the given leg swings.
+double flightRate(const TaskSetup& setup, const std::array<Swing, kNumLegs>& sw, double L, double t) {
+  std::array<Vec3, kNumLegs> q{}, qd{};
+  for (int leg = 0; leg < kNumLegs; ++leg) sw[leg].eval(t, &q[leg], &qd[leg]);
+  double I, h;
+  compositeAboutNormal(setup, q, qd, &I, &h);
+  return (L - h) / I;
+}
+
+double simpson(const TaskSetup& setup, const std::array<Swing, kNumLegs>& sw, double L, double a, double b,
+               int n) {
+  if (b <= a) return 0.0;
+  const double h = (b - a) / n;
+  double sum = flightRate(setup, sw, L, a) + flightRate(setup, sw, L, b);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * flightRate(setup, sw, L, a + i * h);
+  return sum * h / 3.0;
+}
+
+}  // namespace
+
+void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan) {
+  DecodedPlan& P = *plan;
+  P = DecodedPlan();
+  const double m = setup.mass, I = setup.inertia, g = setup.gravity, sg = setup.sigma;
+  const bool planar = setup.planar();
+  P.d1 = x[0];
+  P.d2 = x[1];
+  P.d3 = x[2];
+  P.T1 = P.d1;
+  P.T2 = P.d1 + P.d2;
+  P.T3 = P.T2 + P.d3;
+  if (planar) {
+    P.s1 = PlanarState{sg * x[3], setup.stand_z + x[4], sg * x[5], sg * x[6], x[7], sg * x[8]};
+    P.s3 = PlanarState{setup.u3, setup.z3, setup.theta3, sg * x[9], x[10], sg * x[11]};
+    P.tuck_depth = x[12];
+  } else {
+    P.s1 = PlanarState{0.0, setup.stand_z + x[3], sg * x[4], 0.0, x[5], sg * x[6]};
+    P.s3 = PlanarState{0.0, setup.z3, setup.theta3, 0.0, x[7], sg * x[8]};
+    P.tuck_depth = x[9];
+  }
+  const PlanarState& s1 = P.s1;
+
+  // Phase 1: translation from rest at the stand.
+  P.p1u = phase1Axis(0.0, s1.u, s1.du, P.d1);
+  P.p1z = phase1Axis(setup.stand_z, s1.z, s1.dz, P.d1);
+  const double Fu1 = m * P.p1u.accel(P.d1), Fz1 = m * (P.p1z.accel(P.d1) + g);
+  if (planar) {
+    // The lifting pair reaches zero force at T1: the whole wrench passes through the pushing foot.
+    const Vec2 p = planeOf(setup, setup.foot_W[setup.push_leg]);
+    const Vec2 r = p - Vec2(s1.u, s1.z);
+    const double M_end = setup.kappa * (r.y() * Fu1 - r.x() * Fz1);
+    P.p1th = phase1Rotation(s1.theta, s1.dtheta, M_end / I, P.d1);
+  } else {
+    P.p1th = phase1Free(s1.theta, s1.dtheta, P.d1);
+  }
+
+  // Legs that lift at T1 (planar: the other pair) start their swing there.
+  std::array<Swing, kNumLegs>& sw = P.swing;
+  if (planar) {
+    Vec3 q, qd;
+    LegPoints pts;
+    double excess;
+    stanceLeg(setup, s1, setup.lift_leg, &q, &qd, &pts, &excess);
+    sw[setup.lift_leg] = makeSwing(setup, P.T1, q, qd, setup.lift_leg, P.tuck_depth, P.T3);
+    P.swing_valid[setup.lift_leg] = true;
+  }
+
+  // Flight: ballistic translation backwards from the touchdown state.
+  const PlanarState& s3 = P.s3;
+  PlanarState s2;
+  s2.du = s3.du;
+  s2.u = s3.u - s3.du * P.d3;
+  s2.dz = s3.dz + g * P.d3;
+  s2.z = s3.z - s3.dz * P.d3 - 0.5 * g * P.d3 * P.d3;
+  // Angular momentum in flight from the landing posture (legs at rest relative to the trunk at T3).
+  {
+    std::array<Vec3, kNumLegs> q{}, qd{};
+    for (int leg = 0; leg < kNumLegs; ++leg) q[leg] = setup.q_land[leg];
+    double I3, h3;
+    compositeAboutNormal(setup, q, qd, &I3, &h3);
+    P.flight_L = I3 * s3.dtheta;
+  }
+  const double L = P.flight_L;
+  const int n_push = planar ? 1 : 4;
+  const int push_legs[4] = {planar ? setup.push_leg : 0, 1, 2, 3};
+  // Initial guess, then the fixed point (lift-off posture <-> state at T2).
+  s2.theta = s3.theta - s3.dtheta * P.d3;
+  s2.dtheta = s3.dtheta;
+  double tail = 0.0, change = 1.0;
+  bool tail_done = false;
+  for (int it = 0; it < 8 && change > 1e-10; ++it) {
+    for (int i = 0; i < n_push; ++i) {
+      const int leg = push_legs[i];
+      Vec3 q, qd;
+      LegPoints pts;
+      double excess;
+      stanceLeg(setup, s2, leg, &q, &qd, &pts, &excess);
+      sw[leg] = makeSwing(setup, P.T2, q, qd, leg, P.tuck_depth, P.T3);
+      P.swing_valid[leg] = true;
+    }
+    // The part of the flight after the pushing legs' tuck ramp does not depend on the iteration.
+    const double t_a = sw[push_legs[0]].t_tucked;
+    if (!tail_done) {
+      tail = simpson(setup, sw, L, t_a, P.T3, setup.config->flight_rotation_intervals);
+      tail_done = true;
+    }
+    const double head = simpson(setup, sw, L, P.T2, t_a, 8);
+    const double rate2 = flightRate(setup, sw, L, P.T2);
+    const double theta2 = s3.theta - head - tail;
+    change = std::abs(theta2 - s2.theta) + std::abs(rate2 - s2.dtheta) * 0.01;
+    s2.theta = theta2;
+    s2.dtheta = rate2;
+  }
+  P.s2 = s2;
+  P.residual = change > 1e-7 ? change : 0.0;
+  // Planar copies of the representative legs' swings to their partners are made by the rollout.
+
+  // Phase 2.
+  const double f0u = Fu1 / m, f0z = Fz1 / m;
+  const Poly fu = phase2Force(f0u, s1.u, s1.du, s2.u, s2.du, 0.0, P.d2);
+  const Poly fz = phase2Force(f0z, s1.z, s1.dz, s2.z, s2.dz, g, P.d2);
+  const Poly minus_g = Poly::constant(-g);
+  if (planar) {
+    const Poly phi = phase2Shape(P.d2);
+    // CoM for the particular forces and the shape's displacement.
+    Poly cu = integrate(integrate(fu)), cz = integrate(integrate(fz + minus_g));
+    cu.c[0] += s1.u;
+    cu.c[1] += s1.du;
+    cz.c[0] += s1.z;
+    cz.c[1] += s1.dz;
+    const Poly Phi = integrate(integrate(phi));
+    const Vec2 p = planeOf(setup, setup.foot_W[setup.push_leg]);
+    const Poly ru = Poly::constant(p.x()) - cu, rz = Poly::constant(p.y()) - cz;
+    const double k = setup.kappa * m / I;
+    const Poly G0 = k * (rz * fu - ru * fz);
+    const Poly Gu = k * (rz * phi + Phi * fz);
+    const Poly Gz = k * (-1.0 * (Phi * fu) - ru * phi);
+    // int_0^d G and int_0^d (d - tau) G = (double integral)(d).
+    auto I1 = [&](const Poly& G) { return integrate(G)(P.d2); };
+    auto I2 = [&](const Poly& G) { return integrate(integrate(G))(P.d2); };
+    Eigen::Matrix2d A;
+    A << I1(Gu), I1(Gz), I2(Gu), I2(Gz);
+    const Eigen::Vector2d b(s2.dtheta - s1.dtheta - I1(G0), s2.theta - s1.theta - s1.dtheta * P.d2 - I2(G0));
+    const double det = A.determinant();
+    const double scale = A.cwiseAbs().maxCoeff();
+    Eigen::Vector2d alpha(0, 0);
+    if (!(std::abs(det) > 1e-14 * scale * scale) || !std::isfinite(det)) {
+      P.residual += 1.0;
+    } else {
+      alpha = A.inverse() * b;
+    }
+    P.p2u = motion(s1.u, s1.du, fu + alpha[0] * phi);
+    P.p2z = motion(s1.z, s1.dz, fz + alpha[1] * phi + minus_g);
+    P.p2th = motion(s1.theta, s1.dtheta, G0 + alpha[0] * Gu + alpha[1] * Gz);
+  } else {
+    P.p2u = motion(0.0, 0.0, Poly());
+    P.p2z = motion(s1.z, s1.dz, fz + minus_g);
+    const double a0 = P.p1th.accel(P.d1);
+    P.p2th = motion(s1.theta, s1.dtheta, phase2Force(a0, s1.theta, s1.dtheta, s2.theta, s2.dtheta, 0.0, P.d2));
+  }
+  // Boundary check: phase 2 must end in s(T2).
+  const double d2 = P.d2;
+  P.residual += std::abs(P.p2u.pos(d2) - s2.u) + std::abs(P.p2z.pos(d2) - s2.z) +
+                std::abs(P.p2th.pos(d2) - s2.theta) +
+                0.01 * (std::abs(P.p2u.vel(d2) - s2.du) + std::abs(P.p2z.vel(d2) - s2.dz) +
+                        std::abs(P.p2th.vel(d2) - s2.dtheta));
+  P.ok = finite(s2) && std::isfinite(P.residual);
+  if (!P.ok) P.residual = 1e3;
+}
+
+}  // namespace jump::planner

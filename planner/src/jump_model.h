@@ -1,0 +1,116 @@
+#pragma once
+// The planar oblique-symmetric SRB jump model (paper II, III-B; docs/formulation.md): the task's constants
+// (TaskSetup), a design vector decoded into phase-wise polynomial motions and GRFs (DecodedPlan), and the
+// rollout that turns a plan into samples of body motion, foot forces, joint angles, speeds and torques.
+#include <array>
+#include <vector>
+
+#include "jump/jump_task.h"
+#include "jump/srb_dynamics.h"
+#include "jump/trajectory.h"
+#include "jump_planner/planner_config.h"
+#include "leg_geometry.h"
+#include "polynomial.h"
+
+namespace jump::planner {
+
+enum class ModelKind { kSagittal, kFrontal, kYaw };
+
+// An axis-aligned rectangle in the family's plane (u along the axis, z up), world frame.
+struct Rect2 {
+  double u_lo, u_hi, z_lo, z_hi;  // +-infinity allowed
+};
+
+// Everything about the task and the robot that does not depend on the design vector.
+struct TaskSetup {
+  RobotModel robot;
+  const PlannerConfig* config = nullptr;
+  LegGeometry geom;
+  JumpTask task;
+  ModelKind kind = ModelKind::kSagittal;
+  double sigma = 1.0;      // mirror sign of the family (canonical orientation)
+  double kappa = 1.0;      // moment sign: M = kappa (r_z f_u - r_u f_z); +1 sagittal, -1 frontal
+  Vec3 axis_u_W, normal_W; // plane axis (x or y) and rotation axis (y, x, or z for yaw)
+  int push_leg = kRL;      // representative physical leg of the pair that pushes last (FR = 0 or RL = 3)
+  int lift_leg = kFR;      // the other pair (planar only)
+  double mass = 0, inertia = 0, gravity = 9.81;  // inertia: stance SRB inertia about normal_W
+  double stand_z = 0;                            // CoM height standing
+  std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
+  // Target touchdown pose (u along the axis, CoM height, rotation about normal_W).
+  double u3 = 0, z3 = 0, theta3 = 0;
+  std::array<Vec3, kNumLegs> q_land{}, q_tuck{};  // landing and full-tuck postures per physical leg
+  // Obstacles in the plane (enlarged by the margin) and the raised landing surface.
+  std::vector<Rect2> obstacles_nonfoot, obstacles_foot;
+  bool has_desk = false;
+  double desk_height = 0, desk_start = 0, desk_dir = 1;  // surface at z = height for dir*(u - start) >= 0
+  Mat3 trunk_inertia;      // B, trunk alone (composite model)
+  int design_dim = 13;
+  std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
+
+  TaskSetup(const RobotModel& robot, const PlannerConfig& config, const JumpTask& task);
+  bool planar() const { return kind != ModelKind::kYaw; }
+  // Physical legs whose joints are checked (the representative ones for planar families).
+  int numCheckedLegs() const { return planar() ? 2 : 4; }
+  int checkedLeg(int i) const { return planar() ? (i == 0 ? kFR : kRL) : i; }
+  double surfaceHeight(double u) const {
+    return (has_desk && desk_dir * (u - desk_start) >= 0.0) ? desk_height : 0.0;
+  }
+  // World (u, z) of a body-frame point for body pose (u, z, theta).
+  Vec2 toPlane(const Vec3& p_B, double u, double z, double theta) const;
+  Mat3 rotation(double theta) const;
+};
+
+// Joint-space flight swing of one physical leg: Hermite from the lift-off state into the tuck, hold,
+// smooth untuck into the landing posture, hold (docs/formulation.md, "flight").
+struct Swing {
+  double t0 = 0, t_tucked = 0, t_untuck = 0, t_landed = 0;
+  Vec3 q0 = Vec3::Zero(), qd0 = Vec3::Zero(), q_tuck = Vec3::Zero(), q_land = Vec3::Zero();
+  void eval(double t, Vec3* q, Vec3* qd) const;
+};
+
+// A decoded design: phase times, polynomial motions, GRFs, flight swing and rotation.
+struct DecodedPlan {
+  bool ok = false;             // false: the design could not be decoded (see residual)
+  double residual = 0;         // boundary-state mismatch / solver failure measure (validity group)
+  double T1 = 0, T2 = 0, T3 = 0, d1 = 0, d2 = 0, d3 = 0;
+  double tuck_depth = 0;
+  PlanarState s1, s2, s3;      // states at T1, T2, T3 (u along the axis; yaw: u = 0, theta = yaw)
+  AxisMotion p1u, p1z, p1th;   // phase 1, tau = t
+  AxisMotion p2u, p2z, p2th;   // phase 2, tau = t - T1
+  double flight_L = 0;         // angular momentum in flight about the normal axis (composite model)
+  std::array<Swing, kNumLegs> swing{};
+  std::array<bool, kNumLegs> swing_valid{};
+};
+
+// One rollout sample.
+struct Sample {
+  double t = 0;
+  JumpPhase phase = JumpPhase::kFourFeet;
+  PlanarState body;                          // u, z, theta and rates
+  std::array<uint8_t, kNumLegs> contact{};
+  std::array<Vec3, kNumLegs> force_W{};      // GRF on each physical foot, world
+  std::array<Vec3, kNumLegs> q{}, qd{}, tau{};
+  std::array<LegPoints, kNumLegs> pts{};     // body frame
+  double reach_excess = 0;                   // > 0: a stance foot out of reach (m)
+  double force_rate = 0;                     // N/s, largest |dF/dt| of a pushing pair (planar)
+};
+
+// Decode x (design vector, canonical orientation) into a plan. Never throws.
+void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan);
+// Sample times: the phases split into intervals of at most stance_dt / flight_dt, boundaries included.
+std::vector<double> sampleTimes(const DecodedPlan& plan, double stance_dt, double flight_dt);
+// Roll the plan out at the given sorted times (within [0, T3]).
+void rollout(const TaskSetup& setup, const DecodedPlan& plan, const std::vector<double>& times,
+             std::vector<Sample>* out);
+// Joint angles and speeds of a stance leg whose foot stays at setup.foot_W[leg] while the body moves as
+// `body`; false (and *excess > 0) when the foot is out of reach.
+bool stanceLeg(const TaskSetup& setup, const PlanarState& body, int leg, Vec3* q, Vec3* qd, LegPoints* pts,
+               double* excess);
+// Body position and angular velocity in W for a planar state.
+Vec3 bodyPosition(const TaskSetup& setup, const PlanarState& body);
+// Composite (whole-robot) inertia about the normal axis and the legs' internal angular momentum about
+// the composite CoM, for joint angles/speeds of all four legs.
+void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
+                          const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal_momentum);
+
+}  // namespace jump::planner

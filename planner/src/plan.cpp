@@ -1,0 +1,78 @@
+// planJump: the task's problem, its optimisation, the final check on the 1 ms grid, the trajectory and
+// the RK4 re-simulation.
+#include "jump_planner/plan.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "fitness.h"
+#include "jump_planner/planner_config.h"
+#include "jump_problem.h"
+#include "plan_outputs.h"
+
+namespace jump::planner {
+
+PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
+                    const PlanOptions& options) {
+  if (!config) throw std::invalid_argument("planJump: no planner config");
+  if (options.budget < 0) throw std::invalid_argument("budget must be >= 0 evaluations");
+  if (options.threads < 0) throw std::invalid_argument("threads must be >= 0");
+  const std::string why = validateTask(task);
+  if (!why.empty()) throw std::invalid_argument("invalid task: " + why);
+  auto optimizer = makeOptimizer(options.solver.empty() ? config->default_solver : options.solver);
+  JumpProblem problem(robot, config, task, options.fitness_mode);
+
+  OptimizerSettings settings;
+  settings.max_evaluations = options.budget > 0 ? options.budget : config->budget;
+  settings.seed = options.seed;
+  settings.threads = options.threads;
+  settings.stagnation_evaluations = config->stagnation;
+  settings.progress = options.progress;
+
+  PlanResult r;
+  r.solver = optimizer->name();
+  r.seed = options.seed;
+  r.optimizer = optimizer->minimize(problem, settings);
+  r.evaluations = r.optimizer.evaluations;
+  r.seconds = r.optimizer.seconds;
+  r.design = r.optimizer.best_x;
+  if (r.design.size() != static_cast<size_t>(problem.dimension())) {
+    r.violated = {"validity"};
+    return r;
+  }
+
+  // The final answer on the fine grid (the optimisation ran on a coarser one).
+  const double dt = config->final_dt;
+  const DetailedEvaluation fine = problem.evaluateDetailed(r.design.data(), dt, dt);
+  r.feasible = fine.score.feasible;
+  r.energy_j = fine.score.energy;
+  r.violated = violatedGroups(*config, fine.violations);
+  r.phase_durations = Vec3(fine.plan.d1, fine.plan.d2, fine.plan.d3);
+  r.touchdown_position_W = bodyPosition(problem.setup(), fine.plan.s3);
+  const Resimulation sim = resimulate(problem.setup(), fine.plan);
+  r.landing_position_error_m = sim.landing_position_error_m;
+  r.landing_orientation_error_rad = sim.landing_orientation_error_rad;
+  if (r.feasible) r.trajectory = buildTrajectory(problem.setup(), fine.plan);
+  return r;
+}
+
+LibraryEntry PlanResult::toLibraryEntry(const JumpTask& task, const std::string& id, const std::string& file) const {
+  LibraryEntry e;
+  e.id = id;
+  e.task = task;
+  e.file = file;
+  e.feasible = feasible;
+  e.violated = violated;
+  e.rpy_d = task.targetRpy();
+  e.optimal_energy_cost = energy_j;
+  e.optimal_design = design;
+  e.optimal_3phase_time = phase_durations;
+  e.solver = solver;
+  e.seed = seed;
+  e.evaluations = evaluations;
+  e.seconds = seconds;
+  e.pos_d = touchdown_position_W;
+  return e;
+}
+
+}  // namespace jump::planner

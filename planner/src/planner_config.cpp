@@ -1,0 +1,271 @@
+// Reads and validates config/planner/default.yaml: every problem is collected, then one ConfigError lists
+// them all.
+#include "jump_planner/planner_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace jump::planner {
+namespace {
+
+constexpr const char* kGroupNames[kNumConstraintGroups] = {"contact_force", "friction_cone", "joint_angle",
+                                                           "joint_speed",   "joint_torque",  "joint_height",
+                                                           "obstacle",      "validity"};
+
+class Reader {
+ public:
+  Reader(YAML::Node root, std::string path) : root_(std::move(root)), path_(std::move(path)) {}
+
+  YAML::Node node(const std::string& dotted) const {
+    std::vector<std::string> parts;
+    std::stringstream ss(dotted);
+    std::string part;
+    while (std::getline(ss, part, '.')) parts.push_back(part);
+    return descend(root_, parts, 0);
+  }
+  static YAML::Node descend(const YAML::Node& n, const std::vector<std::string>& parts, size_t i) {
+    if (i == parts.size()) return n;
+    if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node child = n[parts[i]];
+    if (!child) return YAML::Node(YAML::NodeType::Undefined);
+    return descend(child, parts, i + 1);
+  }
+  double number(const std::string& key, double lo, double hi) {
+    const YAML::Node n = node(key);
+    if (!n) return fail(key, "missing"), lo;
+    try {
+      const double v = n.as<double>();
+      if (!std::isfinite(v) || v < lo || v > hi) {
+        std::ostringstream os;
+        os << "must be in [" << lo << ", " << hi << "], got " << v;
+        fail(key, os.str());
+      }
+      return v;
+    } catch (const YAML::Exception&) {
+      fail(key, "must be a number");
+      return lo;
+    }
+  }
+  std::string text(const std::string& key) {
+    const YAML::Node n = node(key);
+    if (!n) return fail(key, "missing"), "";
+    try {
+      return n.as<std::string>();
+    } catch (const YAML::Exception&) {
+      fail(key, "must be a string");
+      return "";
+    }
+  }
+  Vec3 vec3(const std::string& key) {
+    const YAML::Node n = node(key);
+    if (!n || !n.IsSequence() || n.size() != 3) return fail(key, "must be a list of 3 numbers"), Vec3::Zero();
+    try {
+      return Vec3(n[0].as<double>(), n[1].as<double>(), n[2].as<double>());
+    } catch (const YAML::Exception&) {
+      fail(key, "must be a list of 3 numbers");
+      return Vec3::Zero();
+    }
+  }
+  std::vector<Bound> bounds(const std::string& key, size_t count) {
+    std::vector<Bound> out(count, Bound{0.0, 0.0});
+    const YAML::Node n = node(key);
+    if (!n || !n.IsSequence() || n.size() != count) {
+      fail(key, "must be a list of " + std::to_string(count) + " [lower, upper] pairs");
+      return out;
+    }
+    for (size_t i = 0; i < count; ++i) {
+      try {
+        if (!n[i].IsSequence() || n[i].size() != 2) throw YAML::Exception(YAML::Mark(), "pair");
+        out[i] = {n[i][0].as<double>(), n[i][1].as<double>()};
+        if (!(out[i][0] < out[i][1]) || !std::isfinite(out[i][0]) || !std::isfinite(out[i][1]))
+          fail(key + "[" + std::to_string(i) + "]", "lower must be below upper");
+      } catch (const YAML::Exception&) {
+        fail(key + "[" + std::to_string(i) + "]", "must be a [lower, upper] pair of numbers");
+      }
+    }
+    return out;
+  }
+  void fail(const std::string& key, const std::string& why) { problems_.push_back(key + ": " + why); }
+  void finish() const {
+    if (problems_.empty()) return;
+    std::string msg = "planner config " + path_ + " is invalid:";
+    for (const auto& p : problems_) msg += "\n  - " + p;
+    throw ConfigError(msg);
+  }
+
+ private:
+  YAML::Node root_;
+  std::string path_;
+  std::vector<std::string> problems_;
+};
+
+}  // namespace
+
+const char* constraintGroupName(ConstraintGroup g) { return kGroupNames[static_cast<int>(g)]; }
+
+bool constraintGroupFromName(const std::string& name, ConstraintGroup* out) {
+  for (int i = 0; i < kNumConstraintGroups; ++i)
+    if (name == kGroupNames[i]) {
+      *out = static_cast<ConstraintGroup>(i);
+      return true;
+    }
+  return false;
+}
+
+const char* fitnessModeName(FitnessMode m) {
+  switch (m) {
+    case FitnessMode::kPriority: return "priority";
+    case FitnessMode::kFlatPenalty: return "flat_penalty";
+    case FitnessMode::kFeasibilityRules: return "feasibility_rules";
+  }
+  return "?";
+}
+
+FitnessMode fitnessModeFromName(const std::string& name) {
+  if (name == "priority") return FitnessMode::kPriority;
+  if (name == "flat_penalty") return FitnessMode::kFlatPenalty;
+  if (name == "feasibility_rules") return FitnessMode::kFeasibilityRules;
+  throw std::invalid_argument("unknown fitness mode '" + name + "' (known: priority, flat_penalty, feasibility_rules)");
+}
+
+std::string defaultPlannerConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/planner/default.yaml"; }
+
+std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("cannot read planner config " + path + ": " + e.what());
+  }
+  auto cfg = std::make_shared<PlannerConfig>();
+  cfg->source = path;
+  Reader r(root, path);
+
+  // Fitness and the tier table.
+  try {
+    cfg->mode = fitnessModeFromName(r.text("fitness.mode"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("fitness.mode", e.what());
+  }
+  cfg->beta = r.number("fitness.beta", 1.0, 1e9);
+  const YAML::Node tiers = r.node("fitness.tiers");
+  if (!tiers || !tiers.IsSequence() || tiers.size() != kNumConstraintGroups) {
+    r.fail("fitness.tiers", "must list all " + std::to_string(kNumConstraintGroups) + " constraint groups once");
+  } else {
+    std::array<bool, kNumConstraintGroups> seen{};
+    for (int i = 0; i < kNumConstraintGroups; ++i) {
+      ConstraintGroup g;
+      const std::string name = tiers[i].as<std::string>("");
+      if (!constraintGroupFromName(name, &g)) {
+        r.fail("fitness.tiers", "unknown group '" + name + "'");
+        continue;
+      }
+      if (seen[static_cast<int>(g)]) r.fail("fitness.tiers", "group '" + name + "' listed twice");
+      seen[static_cast<int>(g)] = true;
+      cfg->tiers[i] = g;
+      cfg->tier_of[static_cast<int>(g)] = i;
+    }
+  }
+  for (int g = 0; g < kNumConstraintGroups; ++g)
+    cfg->flat_weights[g] = r.number(std::string("fitness.flat_weights.") + kGroupNames[g], 0.0, 1e9);
+
+  // Margins.
+  cfg->mu_plan = r.number("margins.mu_plan", 0.05, 2.0);
+  cfg->f_zmin = r.number("margins.f_zmin", 0.0, 200.0);
+  cfg->f_zmin_fade = r.number("margins.f_zmin_fade", 0.0, 0.2);
+  cfg->torque_fraction = r.number("margins.torque_fraction", 0.1, 1.0);
+  cfg->speed_fraction = r.number("margins.speed_fraction", 0.1, 1.0);
+  cfg->z_min = r.number("margins.z_min", 0.0, 0.3);
+  cfg->obstacle_margin = r.number("margins.obstacle_margin", 0.0, 0.3);
+  cfg->max_body_speed = r.number("margins.max_body_speed", 0.5, 50.0);
+  cfg->max_body_rate = r.number("margins.max_body_rate", 1.0, 200.0);
+  cfg->absurd_joint_speed_factor = r.number("margins.absurd_joint_speed_factor", 1.0, 100.0);
+  cfg->max_force_rate = r.number("margins.max_force_rate", 100.0, 1e9);
+
+  // Sampling.
+  cfg->stance_dt = r.number("sampling.stance_dt", 0.0005, 0.02);
+  cfg->flight_dt = r.number("sampling.flight_dt", 0.0005, 0.02);
+  cfg->final_dt = r.number("sampling.final_dt", 0.0002, 0.005);
+  cfg->frame_rate_hz = r.number("sampling.frame_rate_hz", 10.0, 2000.0);
+  const double intervals = r.number("sampling.flight_rotation_intervals", 4, 1000);
+  cfg->flight_rotation_intervals = static_cast<int>(intervals);
+  if (cfg->flight_rotation_intervals % 2) r.fail("sampling.flight_rotation_intervals", "must be even (Simpson)");
+
+  // Swing.
+  cfg->tuck_ramp = r.number("swing.tuck_ramp", 0.01, 0.5);
+  cfg->untuck_lead = r.number("swing.untuck_lead", 0.0, 0.5);
+  cfg->untuck_ramp = r.number("swing.untuck_ramp", 0.01, 0.5);
+  cfg->landing_hip_forward = r.number("swing.landing_hip_forward", -1.0, 1.0);
+  cfg->landing_knee = r.number("swing.landing_knee", 0.3, 2.7);
+  cfg->landing_abad_outward = r.number("swing.landing_abad_outward", -0.8, 0.8);
+  cfg->tuck_front = r.vec3("swing.tuck_front");
+  cfg->tuck_rear = r.vec3("swing.tuck_rear");
+  cfg->tuck_side = r.vec3("swing.tuck_side");
+  if (cfg->untuck_ramp > cfg->untuck_lead + 1e-9) r.fail("swing.untuck_ramp", "must not exceed untuck_lead");
+
+  // Design bounds per class.
+  const YAML::Node bnodes = r.node("bounds");
+  if (!bnodes || !bnodes.IsMap()) {
+    r.fail("bounds", "missing");
+  } else {
+    for (const auto& kv : bnodes) {
+      const std::string name = kv.first.as<std::string>();
+      const bool yaw = name == "yaw";
+      DesignBounds b;
+      const auto d = r.bounds("bounds." + name + ".d", 3);
+      for (int i = 0; i < 3; ++i) b.d[i] = d[i];
+      for (int i = 0; i < 3; ++i)
+        if (b.d[i][0] <= 0.0) r.fail("bounds." + name + ".d", "durations must be positive");
+      b.s1 = r.bounds("bounds." + name + ".s1", yaw ? 4 : 6);
+      b.touchdown = r.bounds("bounds." + name + ".touchdown", yaw ? 2 : 3);
+      const YAML::Node tn = r.node("bounds." + name + ".tuck");
+      if (!tn || !tn.IsSequence() || tn.size() != 2) {
+        r.fail("bounds." + name + ".tuck", "must be a [lower, upper] pair");
+      } else {
+        b.tuck = {tn[0].as<double>(0.0), tn[1].as<double>(1.0)};
+        if (!(b.tuck[0] <= b.tuck[1])) r.fail("bounds." + name + ".tuck", "lower must not exceed upper");
+      }
+      if (b.tuck[0] < 0.0 || b.tuck[1] > 1.0) r.fail("bounds." + name + ".tuck", "must lie in [0, 1]");
+      cfg->bounds[name] = b;
+    }
+  }
+
+  // Families.
+  for (int f = 0; f < kNumFamilies; ++f) {
+    const JumpFamily fam = static_cast<JumpFamily>(f);
+    const std::string key = std::string("families.") + familyName(fam);
+    FamilyConfig fc;
+    const std::string push = r.text(key + ".push_last");
+    const bool frontal = isFrontal(fam);
+    if (fam == JumpFamily::kYawSpin) {
+      if (push != "all") r.fail(key + ".push_last", "yaw_spin pushes with all feet: 'all'");
+      fc.push_last = PushPair::kAll;
+    } else if (push == (frontal ? "right" : "front")) {
+      fc.push_last = PushPair::kLeg0;
+    } else if (push == (frontal ? "left" : "rear")) {
+      fc.push_last = PushPair::kLeg3;
+    } else {
+      r.fail(key + ".push_last", frontal ? "must be 'left' or 'right'" : "must be 'front' or 'rear'");
+    }
+    fc.bounds_name = r.text(key + ".bounds");
+    if (!fc.bounds_name.empty() && !cfg->bounds.count(fc.bounds_name))
+      r.fail(key + ".bounds", "names no entry of 'bounds'");
+    else if (cfg->bounds.count(fc.bounds_name) &&
+             (fam == JumpFamily::kYawSpin) != (cfg->bounds.at(fc.bounds_name).s1.size() == 4))
+      r.fail(key + ".bounds", "yaw_spin needs the yaw bounds layout, the others the planar one");
+    cfg->families[f] = fc;
+  }
+
+  // Solver defaults.
+  cfg->default_solver = r.text("solver.default");
+  cfg->budget = static_cast<long>(r.number("solver.budget", 100, 1e9));
+  cfg->population = static_cast<int>(r.number("solver.population", 0, 100000));
+  cfg->stagnation = static_cast<long>(r.number("solver.stagnation", 0, 1e9));
+
+  r.finish();
+  return cfg;
+}
+
+}  // namespace jump::planner

@@ -1,0 +1,83 @@
+// Validation of a plan (paper III-B invariant, DESIGN.md section 4): integrate the rigid-body equations
+// forward from the stand with the planned GRFs and compare with the planned touchdown pose.
+#include <cmath>
+
+#include "jump/srb_dynamics.h"
+#include "plan_outputs.h"
+
+namespace jump::planner {
+namespace {
+
+double flightRateAt(const TaskSetup& s, const DecodedPlan& p, double L, double t) {
+  std::array<Vec3, kNumLegs> q{}, qd{};
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    if (!s.planar() || leg == kFR || leg == kRL) p.swing[leg].eval(t, &q[leg], &qd[leg]);
+  double I, h;
+  compositeAboutNormal(s, q, qd, &I, &h);
+  return (L - h) / I;
+}
+
+}  // namespace
+
+Resimulation resimulate(const TaskSetup& s, const DecodedPlan& p) {
+  Resimulation out;
+  SrbParams prm;
+  prm.mass = s.mass;
+  prm.inertia_B = s.robot.body_inertia_B.asDiagonal();
+  prm.gravity = s.gravity;
+  RigidBodyState x;
+  x.pos_W = Vec3(0, 0, s.stand_z);
+  const double dt = s.config->final_dt;
+  std::vector<PointForce> forces;
+  std::vector<Sample> mid;
+  // Stance: phase by phase so the steps end exactly on T1 and T2; forces from the plan at mid-step.
+  double t = 0;
+  for (const double d : {p.d1, p.d2}) {
+    const int n = std::max(1, static_cast<int>(std::ceil(d / dt - 1e-9)));
+    const double h = d / n;
+    std::vector<double> times(n);
+    for (int k = 0; k < n; ++k) times[k] = t + (k + 0.5) * h;
+    rollout(s, p, times, &mid);
+    for (int k = 0; k < n; ++k) {
+      forces.clear();
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        if (mid[k].contact[leg]) forces.push_back({s.foot_W[leg], mid[k].force_W[leg]});
+      x = srbStepRk4(prm, x, forces, h);
+    }
+    t += d;
+    const PlanarState& planned = t < p.T2 - 1e-12 ? p.s1 : p.s2;
+    out.max_position_error_m = std::max(out.max_position_error_m, (x.pos_W - bodyPosition(s, planned)).norm());
+  }
+  // Rotation about the family's axis at take-off, unwrapped next to the plan's; tilt off the axis.
+  const Eigen::AngleAxisd tilt_aa(Eigen::AngleAxisd(p.s2.theta, s.normal_W).toRotationMatrix().transpose() * x.R_WB);
+  const Vec3 axis_part = tilt_aa.angle() * tilt_aa.axis();
+  const double about = axis_part.dot(s.normal_W);
+  const double tilt = (axis_part - about * s.normal_W).norm();
+  double theta = p.s2.theta + about;
+  const double rate_sim = x.omega_W.dot(s.normal_W);
+  // Flight: L from the re-simulated take-off rate in the lift-off posture, then (L - h) / I by RK4.
+  double I2, h2;
+  {
+    std::array<Vec3, kNumLegs> q{}, qd{};
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      if (!s.planar() || leg == kFR || leg == kRL) p.swing[leg].eval(p.T2, &q[leg], &qd[leg]);
+    compositeAboutNormal(s, q, qd, &I2, &h2);
+  }
+  const double L = I2 * rate_sim + h2;
+  const int n = std::max(1, static_cast<int>(std::ceil(p.d3 / dt - 1e-9)));
+  const double h = p.d3 / n;
+  forces.clear();
+  for (int k = 0; k < n; ++k) {
+    const double t0 = p.T2 + k * h;
+    const double k1 = flightRateAt(s, p, L, t0), k2 = flightRateAt(s, p, L, t0 + 0.5 * h),
+                 k4 = flightRateAt(s, p, L, t0 + h);
+    theta += h * (k1 + 4 * k2 + k4) / 6.0;  // RK4 of a time-only right-hand side
+    x = srbStepRk4(prm, x, forces, h);     // ballistic translation
+  }
+  const Vec3 target = s.u3 * s.axis_u_W + Vec3(0, 0, s.z3);
+  out.landing_position_error_m = (x.pos_W - (s.planar() ? target : Vec3(0, 0, s.z3))).norm();
+  out.landing_orientation_error_rad = std::abs(theta - s.theta3) + tilt;
+  return out;
+}
+
+}  // namespace jump::planner

@@ -1,0 +1,188 @@
+// Rollout of a decoded plan: body motion, per-foot GRFs, joint angles (IK) and speeds (Jacobian), feed-
+// forward torques tau = J^T (-R^T f) per physical leg (a planar leg stands for a pair: each physical leg
+// carries half the pair's force), and the flight swing.
+#include <cmath>
+
+#include "jump_model.h"
+
+namespace jump::planner {
+namespace {
+
+// Partner of a representative leg: sagittal FR<->FL, RL<->RR (ab/ad mirrored); frontal FR<->RR, RL<->FL.
+int partnerOf(const TaskSetup& s, int leg) {
+  if (s.kind == ModelKind::kSagittal) return leg == kFR ? kFL : kRR;
+  return leg == kFR ? kRR : kFL;
+}
+
+void copyToPartner(const TaskSetup& s, int leg, Sample* o) {
+  const int p = partnerOf(s, leg);
+  const double m = s.kind == ModelKind::kSagittal ? -1.0 : 1.0;  // ab/ad mirror across the body's side
+  o->q[p] = Vec3(m * o->q[leg][0], o->q[leg][1], o->q[leg][2]);
+  o->qd[p] = Vec3(m * o->qd[leg][0], o->qd[leg][1], o->qd[leg][2]);
+  o->tau[p] = Vec3(m * o->tau[leg][0], o->tau[leg][1], o->tau[leg][2]);
+  o->force_W[p] = o->force_W[leg];
+  o->contact[p] = o->contact[leg];
+}
+
+Vec3 omegaOf(const TaskSetup& s, const PlanarState& b) { return b.dtheta * s.normal_W; }
+Vec3 velocityOf(const TaskSetup& s, const PlanarState& b) { return b.du * s.axis_u_W + Vec3(0, 0, b.dz); }
+
+}  // namespace
+
+Vec3 bodyPosition(const TaskSetup& s, const PlanarState& b) { return b.u * s.axis_u_W + Vec3(0, 0, b.z); }
+
+bool stanceLeg(const TaskSetup& s, const PlanarState& body, int leg, Vec3* q, Vec3* qd, LegPoints* pts,
+               double* excess) {
+  const Mat3 R = s.rotation(body.theta);
+  const Vec3 rel_W = s.foot_W[leg] - bodyPosition(s, body);
+  const Vec3 foot_B = R.transpose() * rel_W;
+  if (!s.geom.inverse(leg, foot_B, q, excess)) {
+    *q = s.robot.standJointAngles(leg);
+    *qd = Vec3::Zero();
+    s.geom.compute(leg, *q, pts, qd);
+    return false;
+  }
+  s.geom.compute(leg, *q, pts);
+  // The foot is fixed in W: d/dt foot_B = -R^T (omega x (p - c) + c').
+  const Vec3 vfoot_B = -(R.transpose() * (omegaOf(s, body).cross(rel_W) + velocityOf(s, body)));
+  *qd = pts->J.partialPivLu().solve(vfoot_B);
+  s.geom.compute(leg, *q, pts, qd);
+  return true;
+}
+
+std::vector<double> sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt) {
+  std::vector<double> t;
+  auto phase = [&](double t0, double d, double dt, bool include_start) {
+    const int n = std::max(1, static_cast<int>(std::ceil(d / dt - 1e-9)));
+    for (int k = include_start ? 0 : 1; k <= n; ++k) t.push_back(t0 + d * k / n);
+  };
+  phase(0.0, p.d1, stance_dt, true);
+  phase(p.T1, p.d2, stance_dt, false);
+  phase(p.T2, p.d3, flight_dt, false);
+  return t;
+}
+
+void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>& times, std::vector<Sample>* out) {
+  out->resize(times.size());
+  const double m = s.mass, g = s.gravity, I = s.inertia;
+  const bool planar = s.planar();
+  const int reps[2] = {kFR, kRL};
+  // Flight rotation state (trapezoid from T2).
+  double fl_t = p.T2, fl_theta = p.s2.theta, fl_rate = p.s2.dtheta;
+  size_t first_flight = times.size();
+
+  for (size_t k = 0; k < times.size(); ++k) {
+    Sample& o = (*out)[k];
+    const double t = times[k];
+    o = Sample();
+    o.t = t;
+    const bool ph1 = t <= p.T1, ph2 = !ph1 && t <= p.T2;
+    o.phase = ph1 ? JumpPhase::kFourFeet : ph2 ? JumpPhase::kTwoFeet : JumpPhase::kFlight;
+
+    if (ph1 || ph2) {
+      const double tau = ph1 ? t : t - p.T1;
+      const AxisMotion& mu = ph1 ? p.p1u : p.p2u;
+      const AxisMotion& mz = ph1 ? p.p1z : p.p2z;
+      const AxisMotion& mt = ph1 ? p.p1th : p.p2th;
+      o.body = PlanarState{mu.pos(tau), mz.pos(tau), mt.pos(tau), mu.vel(tau), mz.vel(tau), mt.vel(tau)};
+      const double Fu = m * mu.accel(tau), Fz = m * (mz.accel(tau) + g), M = I * mt.accel(tau);
+      const Vec3 c = bodyPosition(s, o.body);
+      if (planar) {
+        // Net wrench over the stance pairs: equal friction ratio at both feet; the vertical split
+        // balances the moment (both feet at the same height).
+        std::array<double, kNumLegs> fz{}, fu{};
+        if (ph1) {
+          const int a = s.push_leg, b = s.lift_leg;
+          const double ra = (s.foot_W[a] - c).dot(s.axis_u_W), rb = (s.foot_W[b] - c).dot(s.axis_u_W);
+          const double rz = s.foot_W[a].z() - c.z();
+          const double S = rz * Fu - s.kappa * M;
+          fz[a] = (S - rb * Fz) / (ra - rb);
+          fz[b] = Fz - fz[a];
+          const double ratio = std::abs(Fz) > 1e-9 ? Fu / Fz : 0.0;
+          fu[a] = std::abs(Fz) > 1e-9 ? ratio * fz[a] : 0.5 * Fu;
+          fu[b] = Fu - fu[a];
+        } else {
+          fz[s.push_leg] = Fz;
+          fu[s.push_leg] = Fu;
+        }
+        for (int leg : reps) {
+          const bool stance = ph1 || leg == s.push_leg;
+          if (stance) {
+            o.contact[leg] = 1;
+            o.force_W[leg] = 0.5 * (fu[leg] * s.axis_u_W + Vec3(0, 0, fz[leg]));
+            double excess = 0;
+            if (!stanceLeg(s, o.body, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
+              o.reach_excess = std::max(o.reach_excess, excess);
+            const Mat3 R = s.rotation(o.body.theta);
+            o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
+          } else {
+            p.swing[leg].eval(t, &o.q[leg], &o.qd[leg]);
+            s.geom.compute(leg, o.q[leg], &o.pts[leg], &o.qd[leg]);
+          }
+          copyToPartner(s, leg, &o);
+        }
+      } else {
+        // Yaw spin: four feet, vertical split balancing pitch, equal tangential forces for the yaw torque.
+        const double xf = s.foot_W[kFR].x() - c.x(), xr = s.foot_W[kRL].x() - c.x();
+        double rho_sum = 0;
+        for (int leg = 0; leg < kNumLegs; ++leg) rho_sum += (s.foot_W[leg] - c).head<2>().norm();
+        const double ft = M / rho_sum;
+        const Mat3 R = s.rotation(o.body.theta);
+        for (int leg = 0; leg < kNumLegs; ++leg) {
+          const Vec3 r = s.foot_W[leg] - c;
+          const double rho = r.head<2>().norm();
+          const double fzl = frontSign(leg) > 0 ? -xr * Fz / (2 * (xf - xr)) : xf * Fz / (2 * (xf - xr));
+          o.contact[leg] = 1;
+          o.force_W[leg] = Vec3(-r.y() / rho * ft, r.x() / rho * ft, fzl);
+          double excess = 0;
+          if (!stanceLeg(s, o.body, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
+            o.reach_excess = std::max(o.reach_excess, excess);
+          o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
+        }
+      }
+    } else {
+      // Flight: ballistic CoM, composite-model rotation, legs on their swings.
+      if (first_flight == times.size()) first_flight = k;
+      const double tau = t - p.T2;
+      o.body.u = p.s2.u + p.s2.du * tau;
+      o.body.du = p.s2.du;
+      o.body.z = p.s2.z + p.s2.dz * tau - 0.5 * g * tau * tau;
+      o.body.dz = p.s2.dz - g * tau;
+      std::array<Vec3, kNumLegs> q{}, qd{};
+      for (int leg = 0; leg < kNumLegs; ++leg)
+        if (!planar || leg == kFR || leg == kRL) p.swing[leg].eval(t, &q[leg], &qd[leg]);
+      double Ic, h;
+      compositeAboutNormal(s, q, qd, &Ic, &h);
+      const double rate = (p.flight_L - h) / Ic;
+      fl_theta += 0.5 * (rate + fl_rate) * (t - fl_t);
+      fl_t = t;
+      fl_rate = rate;
+      o.body.theta = fl_theta;
+      o.body.dtheta = rate;
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        if (planar && leg != kFR && leg != kRL) continue;
+        o.q[leg] = q[leg];
+        o.qd[leg] = qd[leg];
+        s.geom.compute(leg, q[leg], &o.pts[leg], &qd[leg]);
+        if (planar) copyToPartner(s, leg, &o);
+      }
+    }
+  }
+  // Close the flight rotation exactly on the touchdown orientation: the trapezoid's tiny quadrature
+  // error against the decoder's Simpson integral is spread linearly over the flight.
+  if (first_flight < times.size() && std::abs(times.back() - p.T3) < 1e-12 && p.d3 > 0) {
+    const double err = p.s3.theta - (*out).back().body.theta;
+    for (size_t k = first_flight; k < times.size(); ++k) (*out)[k].body.theta += err * (times[k] - p.T2) / p.d3;
+  }
+  // Force rates of each physical foot between samples.
+  for (size_t k = 1; k < out->size(); ++k) {
+    Sample& o = (*out)[k];
+    const Sample& prev = (*out)[k - 1];
+    const double dt = o.t - prev.t;
+    if (dt <= 0) continue;
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      o.force_rate = std::max(o.force_rate, (o.force_W[leg] - prev.force_W[leg]).norm() / dt);
+  }
+}
+
+}  // namespace jump::planner

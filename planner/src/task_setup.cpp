@@ -1,0 +1,152 @@
+// The task's constants: plane, mirror sign, pushing pair, stance feet, landing and tuck postures, the
+// touchdown pose, obstacles in the plane and the design bounds.
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "jump/composite_inertia.h"
+#include "jump_model.h"
+
+namespace jump::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double mirrorSign(const JumpTask& t) {
+  switch (t.family) {
+    case JumpFamily::kRearJump:
+    case JumpFamily::kRightJump:
+    case JumpFamily::kFrontFlip:
+    case JumpFamily::kRightFlip: return -1.0;
+    case JumpFamily::kYawSpin: return t.rotation < 0 ? -1.0 : 1.0;
+    default: return 1.0;
+  }
+}
+
+// Hip angle that puts the foot straight under the hip for a given knee angle (L1 sin h + L2 sin(h+k) = 0).
+double hipUnderFoot(double l1, double l2, double knee) {
+  return -std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
+}
+
+}  // namespace
+
+TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTask& t)
+    : robot(r), config(&cfg), geom(r), task(t) {
+  const std::string why = validateTask(t);
+  if (!why.empty()) throw std::invalid_argument("invalid task: " + why);
+  kind = t.family == JumpFamily::kYawSpin ? ModelKind::kYaw
+         : isFrontal(t.family)            ? ModelKind::kFrontal
+                                          : ModelKind::kSagittal;
+  sigma = mirrorSign(t);
+  kappa = kind == ModelKind::kFrontal ? -1.0 : 1.0;
+  axis_u_W = kind == ModelKind::kFrontal ? Vec3::UnitY() : Vec3::UnitX();
+  normal_W = kind == ModelKind::kSagittal ? Vec3::UnitY() : kind == ModelKind::kFrontal ? Vec3::UnitX() : Vec3::UnitZ();
+  const FamilyConfig& fc = cfg.family(t.family);
+  push_leg = fc.push_last == PushPair::kLeg0 ? kFR : kRL;
+  lift_leg = push_leg == kFR ? kRL : kFR;
+  mass = r.mass;
+  gravity = r.gravity;
+  inertia = kind == ModelKind::kSagittal ? r.body_inertia_B.y()
+            : kind == ModelKind::kFrontal ? r.body_inertia_B.x()
+                                          : r.body_inertia_B.z();
+  stand_z = r.standHeight();
+  trunk_inertia = trunkInertia(r);
+
+  // Stance feet where the stand puts them.
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegPoints p;
+    geom.compute(leg, r.standJointAngles(leg), &p);
+    foot_W[leg] = Vec3(0, 0, stand_z) + p.foot;
+  }
+
+  // Landing posture: knees straighter than the stand, feet ahead of the hips in the direction of travel
+  // (flips: spread front/rear or right/left), DESIGN.md section 12.
+  const double l1 = r.thigh_link_length, l2 = r.shank_link_length;
+  const double knee = cfg.landing_knee;
+  const double hip0 = hipUnderFoot(l1, l2, knee);
+  const bool flip = isFlip(t.family);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Vec3 q(0.0, hip0, knee);
+    if (kind == ModelKind::kSagittal) {
+      q[1] += flip ? frontSign(leg) * cfg.landing_hip_forward : sigma * cfg.landing_hip_forward;
+    } else if (kind == ModelKind::kFrontal) {
+      q[0] = flip ? sideSign(leg) * cfg.landing_abad_outward : sigma * cfg.landing_abad_outward;
+    }
+    q_land[leg] = q;
+    // Full tuck.
+    Vec3 tq = kind == ModelKind::kFrontal ? cfg.tuck_side : (frontSign(leg) > 0 ? cfg.tuck_front : cfg.tuck_rear);
+    tq[0] *= sideSign(leg);  // ab/ad given as for a left leg
+    q_tuck[leg] = tq;
+  }
+
+  // Touchdown pose: target along the axis and rotation; CoM height so that the lowest landing foot
+  // touches the landing surface.
+  const Vec3 target = t.targetPosition(r);
+  u3 = kind == ModelKind::kFrontal ? target.y() : kind == ModelKind::kSagittal ? target.x() : 0.0;
+  theta3 = t.rotation;
+  const Mat3 R3 = rotation(theta3);
+  double lowest = kInf;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegPoints p;
+    geom.compute(leg, q_land[leg], &p);
+    lowest = std::min(lowest, (R3 * p.foot).z());
+  }
+  z3 = t.landing_height + r.foot_radius - lowest;
+
+  // Obstacles in the plane, enlarged by the safety margin (paper Fig. 5).
+  const double m = cfg.obstacle_margin;
+  for (int i = 0; i < t.num_obstacles; ++i) {
+    const Obstacle& o = t.obstacles[i];
+    Rect2 rect = o.kind == Obstacle::Kind::kGround ? Rect2{o.start - m, o.end + m, -kInf, o.height + m}
+                                                   : Rect2{o.start - m, o.end + m, o.height - m, kInf};
+    obstacles_nonfoot.push_back(rect);
+    obstacles_foot.push_back(rect);
+  }
+  if (t.landing_height > 0) {
+    has_desk = true;
+    desk_height = t.landing_height;
+    desk_start = t.landing_surface_start;
+    desk_dir = u3 >= 0 ? 1.0 : -1.0;
+    const Rect2 body = desk_dir > 0 ? Rect2{desk_start - m, kInf, -kInf, desk_height + m}
+                                    : Rect2{-kInf, desk_start + m, -kInf, desk_height + m};
+    Rect2 feet = body;
+    feet.z_hi = desk_height;  // feet land on the top
+    obstacles_nonfoot.push_back(body);
+    obstacles_foot.push_back(feet);
+    if (desk_dir * (u3 - desk_start) < 0.25)
+      throw std::invalid_argument("the landing point must lie at least 0.25 m onto the raised surface");
+  }
+
+  // Design bounds (canonical orientation).
+  const DesignBounds& b = cfg.boundsFor(t.family);
+  design_dim = planar() ? 13 : 10;
+  lower.clear();
+  upper.clear();
+  auto push = [&](const Bound& bd) {
+    lower.push_back(bd[0]);
+    upper.push_back(bd[1]);
+  };
+  for (const auto& bd : b.d) push(bd);
+  for (const auto& bd : b.s1) push(bd);
+  for (const auto& bd : b.touchdown) push(bd);
+  push(b.tuck);
+  if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
+}
+
+Mat3 TaskSetup::rotation(double theta) const { return Eigen::AngleAxisd(theta, normal_W).toRotationMatrix(); }
+
+Vec2 TaskSetup::toPlane(const Vec3& p_B, double u, double z, double theta) const {
+  const double c = std::cos(theta), s = std::sin(theta);
+  // Components of p_B along the plane axis (a) and z, rotated about the normal.
+  if (kind == ModelKind::kSagittal) {
+    // R_y(theta): x' = c x + s z, z' = -s x + c z
+    return Vec2(u + c * p_B.x() + s * p_B.z(), z - s * p_B.x() + c * p_B.z());
+  }
+  if (kind == ModelKind::kFrontal) {
+    // R_x(theta): y' = c y - s z, z' = s y + c z
+    return Vec2(u + c * p_B.y() - s * p_B.z(), z + s * p_B.y() + c * p_B.z());
+  }
+  return Vec2(0.0, z + p_B.z());  // yaw: heights only
+}
+
+}  // namespace jump::planner
