@@ -9,7 +9,13 @@ const RobotModel& robot() {
   return m;
 }
 
-ControllerConfig defaultConfig() { return loadControllerConfig(defaultControllerConfigPath()); }
+ControllerConfig defaultConfig() {
+  ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
+  // The synthetic library has 0.1 m steps; with the shipped tolerance the selector would (rightly) prefer the
+  // cheapest entry within 0.1 m. Tests want the nearest one.
+  c.selector_tolerance = 0.05;
+  return c;
+}
 
 const TrajectoryLibrary& syntheticLibrary() {
   static const TrajectoryLibrary lib = makeSyntheticLibrary(robot());

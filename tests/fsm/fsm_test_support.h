@@ -10,7 +10,7 @@
 namespace jump::fsm::testing {
 
 const RobotModel& robot();
-ControllerConfig defaultConfig();
+ControllerConfig defaultConfig();  // shipped config, selector tolerance 0.05 (nearest entry)
 const TrajectoryLibrary& syntheticLibrary();  // front jumps 0.1, 0.2, 0.3 m
 
 // Runs `seconds` of control.

@@ -23,7 +23,6 @@ struct JumpRun {
 JumpRun standAndJump(double rate_hz, double distance) {
   ControllerConfig cfg = defaultConfig();
   cfg.control_rate_hz = rate_hz;
-  cfg.selector_tolerance = 0.05;  // nearest entry only (the library has 0.1 m steps)
   TestRobotBridge bridge(robot());
   JumpController ctrl(robot(), cfg, &syntheticLibrary());
   JumpRun r;
