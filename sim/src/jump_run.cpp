@@ -61,9 +61,7 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
   bool airborne = false, touched = false;
   double airborne_since = -1;
   std::set<std::string> touching;  // non-foot contact pairs now
-  std::array<Vec3, kNumLegs> stance_anchor;
-  for (auto& a : stance_anchor) a.setZero();
-  std::array<bool, kNumLegs> anchored{};
+  std::array<double, kNumLegs> stance_slip{};
   std::string stop_reason;
 
   for (long tick = 0;; ++tick) {
@@ -100,15 +98,11 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
     int feet_down = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) feet_down += st.foot_contact[leg] ? 1 : 0;
     if (plan_start >= 0 && !airborne) {
+      // Slip: the foot's material point at the contact sliding over the ground (rolling is not slip).
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        if (st.foot_contact[leg] && !anchored[leg]) {
-          stance_anchor[leg] = st.foot_pos_W[leg];
-          anchored[leg] = true;
-        } else if (st.foot_contact[leg]) {
-          const Vec3 d = st.foot_pos_W[leg] - stance_anchor[leg];
-          m.max_stance_slip_m = std::max(m.max_stance_slip_m, std::hypot(d.x(), d.y()));
-        } else {
-          anchored[leg] = false;
+        if (st.foot_contact[leg]) {
+          stance_slip[leg] += st.foot_slip_speed[leg] * dt;
+          m.max_stance_slip_m = std::max(m.max_stance_slip_m, stance_slip[leg]);
         }
       }
       if (feet_down == 0) {

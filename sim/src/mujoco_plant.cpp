@@ -219,6 +219,11 @@ void MujocoPlant::state(PlantState* s) const {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const int g = foot_geom_[leg];
     s->foot_pos_W[leg] = Vec3(data_->geom_xpos[3 * g], data_->geom_xpos[3 * g + 1], data_->geom_xpos[3 * g + 2]);
+    mjtNum v6[6];
+    mj_objectVelocity(model_, data_, mjOBJ_GEOM, g, v6, 0);  // [angular; linear] at the centre, world
+    const Vec3 w(v6[0], v6[1], v6[2]), v(v6[3], v6[4], v6[5]);
+    const Vec3 v_bottom = v + w.cross(Vec3(0, 0, -model_->geom_size[3 * g]));
+    s->foot_slip_speed[leg] = std::hypot(v_bottom.x(), v_bottom.y());
   }
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& con = data_->contact[i];

@@ -69,7 +69,7 @@ struct JumpMetrics {
   double flight_max_rate = 0;                           // rad/s
   double rotation = 0;            // rad, total continuous rotation about the axis
   Vec3 final_pos_W = Vec3::Zero(), target_pos_W = Vec3::Zero();
-  double max_stance_slip_m = 0;   // horizontal foot travel while in contact during the push
+  double max_stance_slip_m = 0;   // m, largest sliding distance of a foot during the push (rolling excluded)
 };
 
 // Runs the whole sequence on `plant` (reset to the stand first) with `controller` through a MuJoCo

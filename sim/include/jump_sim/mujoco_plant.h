@@ -42,6 +42,9 @@ struct PlantState {
   std::array<bool, kNumLegs> foot_contact{};  // foot touches the world
   std::array<Vec3, kNumLegs> foot_force_W{};  // N, total world force on each foot
   std::array<Vec3, kNumLegs> foot_pos_W{};    // m, foot sphere centres
+  // m/s, horizontal speed of the foot's material point at its lowest point (the contact point when down):
+  // zero while a foot rolls without slipping, the slip speed while it slides.
+  std::array<double, kNumLegs> foot_slip_speed{};
   int non_foot_contact_count = 0;  // robot geoms other than feet touching the world now
 };
 
