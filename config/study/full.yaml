@@ -7,7 +7,7 @@ description: every motion family and the showcase obstacle tasks
 defaults:
   solvers: [all]
   modes: [priority]
-  arms: ["de:flat", "de:deb", "lshade:flat", "lshade:deb"]
+  arms: ["de:flat_penalty", "de:feasibility_rules", "lshade:flat_penalty", "lshade:feasibility_rules"]
   seeds: 25
   first_seed: 1
   budget: 60000

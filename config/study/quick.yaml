@@ -6,7 +6,7 @@ description: CI smoke preset of the solver study
 defaults:
   solvers: [all]          # every optimizer jump_planner knows (DE variants and NLopt adapters)
   modes: [priority]
-  arms: ["lshade:flat", "lshade:deb"]
+  arms: ["lshade:flat_penalty", "lshade:feasibility_rules"]
   seeds: 1
   first_seed: 1
   budget: 1500
