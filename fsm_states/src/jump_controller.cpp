@@ -162,6 +162,18 @@ bool JumpController::requestJump(const JumpTask& task, uint32_t sequence, std::s
   return true;
 }
 
+bool JumpController::rejectJump(uint32_t sequence, const std::string& reason, std::string* why) {
+  Impl& m = *impl_;
+  if (sequence <= m.last_sequence_seen) {
+    m.refuse(sequence, "stale or repeated sequence number " + std::to_string(sequence) + " (last " +
+                           std::to_string(m.last_sequence_seen) + ")", why);
+    return false;
+  }
+  m.last_sequence_seen = sequence;
+  m.refuse(sequence, reason, why);
+  return false;
+}
+
 JumpStatus JumpController::status() const {
   const Impl& m = *impl_;
   JumpStatus s;

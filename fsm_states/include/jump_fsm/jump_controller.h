@@ -72,6 +72,11 @@ class JumpController {
   // Accepted: the FSM enters the jump state at the next tick.
   bool requestJump(const JumpTask& task, uint32_t sequence, std::string* why);
 
+  // Records a jump command the caller found malformed before it could become a JumpTask (e.g. an LCM
+  // message with a target off the family's axis): the same bookkeeping as a refusal in requestJump (a stale
+  // sequence number is reported as such). Always returns false.
+  bool rejectJump(uint32_t sequence, const std::string& reason, std::string* why);
+
   JumpStatus status() const;
   const ControllerConfig& config() const;
   const RobotModel& model() const;

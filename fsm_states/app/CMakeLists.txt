@@ -1,0 +1,20 @@
+# jump_ctrl (the controller process) and jump_cmd (shell commands), over LCM. The process code is a small
+# static library so tests/lcm can drive it in-process over memq://.
+add_library(jump_ctrl_process STATIC process_config.cpp lcm_messages.cpp controller_process.cpp)
+target_include_directories(jump_ctrl_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(jump_ctrl_process PUBLIC jump::fsm jump::lcm_types lcm::lcm yaml-cpp Threads::Threads)
+
+add_executable(jump_ctrl jump_ctrl.cpp)
+target_link_libraries(jump_ctrl PRIVATE jump_ctrl_process)
+# Optional back ends: linked only when their folders provide them.
+if(TARGET jump::sim)
+  target_link_libraries(jump_ctrl PRIVATE jump::sim)
+  target_compile_definitions(jump_ctrl PRIVATE JUMP_CTRL_HAVE_SIM=1)
+endif()
+if(TARGET jump::robot_interface)
+  target_link_libraries(jump_ctrl PRIVATE jump::robot_interface)
+  target_compile_definitions(jump_ctrl PRIVATE JUMP_CTRL_HAVE_CAN=1)
+endif()
+
+add_executable(jump_cmd jump_cmd.cpp)
+target_link_libraries(jump_cmd PRIVATE jump_ctrl_process)

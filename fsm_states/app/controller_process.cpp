@@ -1,0 +1,136 @@
+#include "controller_process.h"
+
+#include <poll.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+namespace jump::fsm {
+
+ControllerProcess::ControllerProcess(lcm::LCM& lcm, RobotBridge& bridge, JumpController& controller,
+                                     const ProcessConfig& config)
+    : lcm_(lcm), bridge_(bridge), ctrl_(controller), config_(config) {
+  fsm_sub_ = lcm_.subscribe(config_.channels.fsm_command, &ControllerProcess::onFsmCommand, this);
+  jump_sub_ = lcm_.subscribe(config_.channels.jump_command, &ControllerProcess::onJumpCommand, this);
+  // LCM keeps at most this many unhandled messages per channel and drops the rest: memory stays bounded
+  // under a flood.
+  fsm_sub_->setQueueCapacity(config_.subscription_queue_capacity);
+  jump_sub_->setQueueCapacity(config_.subscription_queue_capacity);
+}
+
+ControllerProcess::~ControllerProcess() {
+  lcm_.unsubscribe(fsm_sub_);
+  lcm_.unsubscribe(jump_sub_);
+}
+
+void ControllerProcess::onFsmCommand(const lcm::ReceiveBuffer*, const std::string&, const fsm_command_lcmt* msg) {
+  ++process_.commands_received;
+  std::string why;
+  if (msg->sequence <= process_.fsm_command_sequence) {
+    why = "stale or repeated fsm command sequence " + std::to_string(msg->sequence);
+  } else {
+    process_.fsm_command_sequence = msg->sequence;
+    ControlMode mode;
+    if (!controlModeFromInt(msg->control_mode, &mode)) why = "unknown control mode " + std::to_string(msg->control_mode);
+    else if (!ctrl_.requestControlMode(mode, &why) && why.empty()) why = "refused";
+  }
+  process_.fsm_command_response = why;
+  publishStatus();
+}
+
+void ControllerProcess::onJumpCommand(const lcm::ReceiveBuffer*, const std::string&, const jump_command_lcmt* msg) {
+  ++process_.commands_received;
+  const uint32_t seq = msg->sequence > 0 ? static_cast<uint32_t>(msg->sequence) : 0u;
+  JumpTask task;
+  std::string why;
+  if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
+  else ctrl_.requestJump(task, seq, &why);
+  publishStatus();
+}
+
+void ControllerProcess::pollCommands() {
+  // At most max_messages_per_tick messages between two ticks; the rest wait (bounded by the queue capacity).
+  pollfd pfd{lcm_.getFileno(), POLLIN, 0};
+  for (int i = 0; i < config_.max_messages_per_tick; ++i) {
+    if (::poll(&pfd, 1, 0) <= 0 || !(pfd.revents & POLLIN)) break;
+    lcm_.handle();
+  }
+}
+
+void ControllerProcess::publishStatus() {
+  const jump_status_lcmt m = statusMessage(ctrl_.status(), process_, wallMicros());
+  lcm_.publish(config_.channels.jump_status, &m);
+}
+
+void ControllerProcess::publishStreams(double t) {
+  auto due = [t](double rate, double* next) {
+    if (rate <= 0 || t + 1e-9 < *next) return false;
+    *next = std::max(*next + 1.0 / rate, t);
+    return true;
+  };
+  const ControllerData& d = ctrl_.data();
+  if (due(config_.rates.leg_control_data, &next_data_)) {
+    const leg_control_data_lcmt m = legDataMessage(d);
+    lcm_.publish(config_.channels.leg_control_data, &m);
+  }
+  if (due(config_.rates.leg_control_command, &next_command_)) {
+    const leg_control_command_lcmt m = legCommandMessage(d);
+    lcm_.publish(config_.channels.leg_control_command, &m);
+  }
+  if (due(config_.rates.state_estimator, &next_estimate_)) {
+    const state_estimator_lcmt m = stateEstimateMessage(d);
+    lcm_.publish(config_.channels.state_estimator, &m);
+  }
+  if (due(config_.rates.jump_status, &next_status_)) publishStatus();
+}
+
+void ControllerProcess::step() {
+  pollCommands();
+  const bool ok = bridge_.read(&sensors_);
+  ctrl_.runOnce(sensors_, &commands_, ok);
+  bridge_.write(commands_);
+  bridge_.advance(ctrl_.dt());
+  publishStreams(ctrl_.status().time);
+}
+
+long ControllerProcess::run(const RunLimits& limits) {
+  using Clock = std::chrono::steady_clock;
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(ctrl_.dt()));
+  auto deadline = Clock::now() + period;
+  auto last_warning = Clock::now() - std::chrono::hours(1);
+  long overruns_since_warning = 0;
+  long ticks = 0;
+  const double t0 = ctrl_.status().time;
+  while (!(limits.stop && limits.stop->load())) {
+    step();
+    ++ticks;
+    const JumpStatus s = ctrl_.status();
+    if (limits.duration > 0 && s.time - t0 >= limits.duration) break;
+    if (limits.exit_after_jumps > 0 && s.jumps_completed >= limits.exit_after_jumps && s.standing) break;
+    if (!config_.realtime) continue;
+    // Fixed absolute-time rate: sleep until this tick's deadline; a tick that ends past it is an overrun.
+    const auto now = Clock::now();
+    if (now > deadline) {
+      ++overruns_;
+      ++overruns_since_warning;
+      process_.loop_overruns = static_cast<int32_t>(overruns_);
+      const double late_ms = std::chrono::duration<double, std::milli>(now - deadline).count();
+      if (now - last_warning > std::chrono::duration<double>(config_.overrun_warning_interval)) {
+        std::fprintf(stderr, "jump_ctrl: control loop overrun (%ld in the last interval, latest %.3f ms late)\n",
+                     overruns_since_warning, late_ms);
+        last_warning = now;
+        overruns_since_warning = 0;
+      }
+      // More than 10 periods behind: resynchronise instead of bursting to catch up.
+      if (now - deadline > 10 * period) deadline = now;
+    } else {
+      std::this_thread::sleep_until(deadline);
+    }
+    deadline += period;
+  }
+  publishStatus();
+  return ticks;
+}
+
+}  // namespace jump::fsm

@@ -1,0 +1,55 @@
+#pragma once
+// The jump_ctrl process around a JumpController: subscribes to the FSM and jump command channels, handles
+// a bounded number of messages between two ticks, runs read -> runOnce -> write -> advance, publishes jump
+// status, leg control data / command and the state estimate at their rates (robot time), and keeps a
+// fixed absolute-time rate with overrun warnings (or runs as fast as possible for simulation).
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <string>
+
+#include "jump/robot_bridge.h"
+#include "jump_fsm/jump_controller.h"
+#include "lcm_messages.h"
+#include "process_config.h"
+
+namespace jump::fsm {
+
+struct RunLimits {
+  double duration = 0;          // s of robot time; <= 0: until stopped
+  uint32_t exit_after_jumps = 0;  // > 0: stop once this many jumps completed and the robot stands again
+  const std::atomic<bool>* stop = nullptr;
+};
+
+class ControllerProcess {
+ public:
+  ControllerProcess(lcm::LCM& lcm, RobotBridge& bridge, JumpController& controller, const ProcessConfig& config);
+  ~ControllerProcess();
+  // Runs until a limit is reached; returns the number of ticks.
+  long run(const RunLimits& limits);
+  // One iteration without pacing (tests): commands, tick, publishing.
+  void step();
+  void publishStatus();
+  const ProcessStatus& processStatus() const { return process_; }
+  long overruns() const { return overruns_; }
+
+ private:
+  void onFsmCommand(const lcm::ReceiveBuffer*, const std::string&, const fsm_command_lcmt* msg);
+  void onJumpCommand(const lcm::ReceiveBuffer*, const std::string&, const jump_command_lcmt* msg);
+  void pollCommands();
+  void publishStreams(double robot_time);
+
+  lcm::LCM& lcm_;
+  RobotBridge& bridge_;
+  JumpController& ctrl_;
+  ProcessConfig config_;
+  lcm::Subscription* fsm_sub_ = nullptr;
+  lcm::Subscription* jump_sub_ = nullptr;
+  ProcessStatus process_;
+  RobotSensors sensors_;
+  JointCommands commands_;
+  double next_status_ = 0, next_data_ = 0, next_command_ = 0, next_estimate_ = 0;
+  long overruns_ = 0;
+};
+
+}  // namespace jump::fsm

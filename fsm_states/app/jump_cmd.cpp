@@ -1,0 +1,227 @@
+// jump_cmd: talk to jump_ctrl from a shell over LCM (docs/lcm-channels.md).
+//   jump_cmd [--lcm-url URL] [--process-config jump_ctrl.yaml] [--timeout S] COMMAND
+//     mode passive|stand_up|balance_stand|damping [--seq N]
+//     jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--surface-start M]
+//                 [--obstacle ground|aerial:START:END:HEIGHT]... [--seq N]
+//     status
+//     wait [--state NAME] [--standing] [--jumps N]
+// Exit status: 0 accepted / condition met, 2 refused (the reason is printed), 1 no answer or bad usage.
+// Without --seq a command uses the controller's last sequence number + 1 (read from its status).
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "lcm_messages.h"
+#include "process_config.h"
+
+namespace {
+using Clock = std::chrono::steady_clock;
+using namespace jump::fsm;
+
+const char* kUsage =
+    "usage: jump_cmd [--lcm-url URL] [--process-config FILE] [--timeout S] COMMAND\n"
+    "  mode passive|stand_up|balance_stand|damping [--seq N]\n"
+    "  jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--surface-start M]\n"
+    "              [--obstacle ground|aerial:START:END:HEIGHT]... [--seq N]\n"
+    "  status\n"
+    "  wait [--state NAME] [--standing] [--jumps N]\n";
+
+class StatusListener {
+ public:
+  StatusListener(lcm::LCM& lcm, const std::string& channel) : lcm_(lcm) {
+    sub_ = lcm_.subscribe(channel, &StatusListener::on, this);
+  }
+  ~StatusListener() { lcm_.unsubscribe(sub_); }
+  // Handles messages until `pred(latest)` holds or the timeout passes.
+  template <class Pred>
+  bool waitFor(double timeout_s, Pred pred) {
+    const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+    while (true) {
+      if (have_ && pred(latest_)) return true;
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count();
+      if (left <= 0) return false;
+      lcm_.handleTimeout(static_cast<int>(std::min<long long>(left, 50)));
+    }
+  }
+  const jump_status_lcmt& latest() const { return latest_; }
+  bool have() const { return have_; }
+
+ private:
+  void on(const lcm::ReceiveBuffer*, const std::string&, const jump_status_lcmt* m) {
+    latest_ = *m;
+    have_ = true;
+  }
+  lcm::LCM& lcm_;
+  lcm::Subscription* sub_;
+  jump_status_lcmt latest_;
+  bool have_ = false;
+};
+
+void printStatus(const jump_status_lcmt& s) {
+  std::cout << "state: " << s.fsm_state_name << "\n"
+            << "control_mode: " << s.control_mode << "\n"
+            << "operating_mode: " << s.operating_mode << "\n"
+            << "stage: " << s.jump_stage_name << "\n"
+            << "standing: " << (s.standing ? "true" : "false") << "\n"
+            << "jumps_completed: " << s.jumps_completed << "\n"
+            << "accepted_sequence: " << s.accepted_sequence << "\n"
+            << "last_sequence_seen: " << s.last_sequence_seen << "\n"
+            << "refused_sequence: " << s.refused_sequence << "\n"
+            << "last_refusal: " << s.last_refusal << "\n"
+            << "fsm_command_sequence: " << s.fsm_command_sequence << "\n"
+            << "fsm_command_response: " << s.fsm_command_response << "\n"
+            << "fault: " << s.fault << "\n"
+            << "selected_entry: " << s.selected_entry << "\n"
+            << "touchdown_detected: " << (s.touchdown_detected ? "true" : "false") << "\n"
+            << "touchdown_time: " << s.touchdown_time << "\n"
+            << "planned_touchdown_time: " << s.planned_touchdown_time << "\n"
+            << "robot_time: " << s.robot_time << "\n"
+            << "loop_overruns: " << s.loop_overruns << "\n";
+}
+
+bool parseObstacle(const std::string& text, jump::Obstacle* o) {
+  std::stringstream ss(text);
+  std::string kind, a, b, h;
+  if (!std::getline(ss, kind, ':') || !std::getline(ss, a, ':') || !std::getline(ss, b, ':') || !std::getline(ss, h)) return false;
+  if (kind != "ground" && kind != "aerial") return false;
+  o->kind = kind == "ground" ? jump::Obstacle::Kind::kGround : jump::Obstacle::Kind::kAerial;
+  o->start = std::atof(a.c_str());
+  o->end = std::atof(b.c_str());
+  o->height = std::atof(h.c_str());
+  return true;
+}
+
+int usage(const std::string& err) {
+  if (!err.empty()) std::cerr << "jump_cmd: " << err << "\n";
+  std::cerr << kUsage;
+  return 1;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string url, process_config;
+  double timeout = 3.0;
+  size_t i = 0;
+  for (; i < args.size() && args[i].rfind("--", 0) == 0; ++i) {
+    if (args[i] == "--help") return usage(""), 0;
+    if (i + 1 >= args.size()) return usage(args[i] + " needs a value");
+    if (args[i] == "--lcm-url") url = args[++i];
+    else if (args[i] == "--process-config") process_config = args[++i];
+    else if (args[i] == "--timeout") timeout = std::atof(args[++i].c_str());
+    else return usage("unknown option " + args[i]);
+  }
+  if (i >= args.size()) return usage("no command");
+  const std::string cmd = args[i++];
+  try {
+    ProcessConfig pc = loadProcessConfig(process_config.empty() ? defaultProcessConfigPath() : process_config);
+    if (!url.empty()) pc.lcm_url = url;
+    lcm::LCM lcm(pc.lcm_url);
+    if (!lcm.good()) throw std::runtime_error("cannot open LCM");
+    StatusListener status(lcm, pc.channels.jump_status);
+    const auto anyStatus = [](const jump_status_lcmt&) { return true; };
+
+    if (cmd == "status") {
+      if (!status.waitFor(timeout, anyStatus)) return std::cerr << "jump_cmd: no status from jump_ctrl\n", 1;
+      printStatus(status.latest());
+      return 0;
+    }
+    if (cmd == "wait") {
+      std::string state;
+      bool standing = false;
+      int jumps = -1;
+      for (; i < args.size(); ++i) {
+        if (args[i] == "--state" && i + 1 < args.size()) state = args[++i];
+        else if (args[i] == "--standing") standing = true;
+        else if (args[i] == "--jumps" && i + 1 < args.size()) jumps = std::atoi(args[++i].c_str());
+        else return usage("bad wait option " + args[i]);
+      }
+      const bool met = status.waitFor(timeout, [&](const jump_status_lcmt& s) {
+        return (state.empty() || s.fsm_state_name == state) && (!standing || s.standing) &&
+               (jumps < 0 || s.jumps_completed >= jumps);
+      });
+      if (status.have()) printStatus(status.latest());
+      if (!met) std::cerr << "jump_cmd: condition not met within " << timeout << " s\n";
+      return met ? 0 : 1;
+    }
+
+    // Commands: learn the sequence numbers and the message count from the controller's status first.
+    if (!status.waitFor(timeout, anyStatus)) return std::cerr << "jump_cmd: no status from jump_ctrl\n", 1;
+    const int received_before = status.latest().commands_received;
+    const int accepted_before = status.latest().requests_accepted;
+    long seq = -1;
+    if (cmd == "mode") {
+      if (i >= args.size()) return usage("mode needs a name");
+      const std::string name = args[i++];
+      int mode = -1;
+      if (name == "passive") mode = 0;
+      else if (name == "stand_up") mode = 1;
+      else if (name == "balance_stand") mode = 3;
+      else if (name == "damping") mode = 99;
+      else mode = std::atoi(name.c_str());
+      for (; i < args.size(); ++i) {
+        if (args[i] == "--seq" && i + 1 < args.size()) seq = std::atol(args[++i].c_str());
+        else return usage("bad mode option " + args[i]);
+      }
+      if (seq < 0) seq = status.latest().fsm_command_sequence + 1;
+      fsm_command_lcmt m;
+      m.timestamp_us = wallMicros();
+      m.sequence = static_cast<int32_t>(seq);
+      m.control_mode = mode;
+      lcm.publish(pc.channels.fsm_command, &m);
+      if (!status.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
+        return std::cerr << "jump_cmd: no answer from jump_ctrl\n", 1;
+      const jump_status_lcmt& s = status.latest();
+      if (s.fsm_command_sequence == seq && s.fsm_command_response.empty()) {
+        std::cout << "accepted: mode " << name << " (sequence " << seq << ")\n";
+        return 0;
+      }
+      std::cout << "refused: " << s.fsm_command_response << "\n";
+      return 2;
+    }
+    if (cmd == "jump") {
+      if (i >= args.size()) return usage("jump needs a family");
+      const std::string family = args[i++];
+      jump::JumpTask task;
+      const int f = familyNumber(family);
+      task = f >= 0 ? jump::defaultTask(static_cast<jump::JumpFamily>(f)) : jump::JumpTask();
+      int32_t family_number = f >= 0 ? f : std::atoi(family.c_str());
+      for (; i < args.size(); ++i) {
+        const std::string& k = args[i];
+        if (i + 1 >= args.size()) return usage(k + " needs a value");
+        const std::string v = args[++i];
+        if (k == "--distance") task.distance = std::atof(v.c_str());
+        else if (k == "--rotation") task.rotation = std::atof(v.c_str());
+        else if (k == "--landing-height") task.landing_height = std::atof(v.c_str());
+        else if (k == "--surface-start") task.landing_surface_start = std::atof(v.c_str());
+        else if (k == "--seq") seq = std::atol(v.c_str());
+        else if (k == "--obstacle") {
+          jump::Obstacle o;
+          if (!parseObstacle(v, &o) || !task.addObstacle(o)) return usage("bad obstacle " + v);
+        } else return usage("unknown jump option " + k);
+      }
+      if (seq < 0) seq = status.latest().last_sequence_seen + 1;
+      jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(seq), wallMicros());
+      m.family = family_number;
+      lcm.publish(pc.channels.jump_command, &m);
+      if (!status.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
+        return std::cerr << "jump_cmd: no answer from jump_ctrl\n", 1;
+      const jump_status_lcmt& s = status.latest();
+      if (s.requests_accepted > accepted_before && s.accepted_sequence == seq) {
+        std::cout << "accepted: " << family << " (sequence " << seq << ", entry " << s.selected_entry << ")\n";
+        return 0;
+      }
+      std::cout << "refused: " << s.last_refusal << "\n";
+      return 2;
+    }
+    return usage("unknown command " + cmd);
+  } catch (const std::exception& e) {
+    std::cerr << "jump_cmd: " << e.what() << "\n";
+    return 1;
+  }
+}

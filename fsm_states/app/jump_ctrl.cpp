@@ -1,0 +1,140 @@
+// jump_ctrl: the jump controller process (docs/controller.md, docs/lcm-channels.md).
+//   jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library] [--config controller.yaml]
+//             [--process-config jump_ctrl.yaml] [--lcm-url URL] [--realtime | --fast] [--duration S]
+//             [--exit-after-jumps N] [--can-config can.yaml] [--allow-uncertified]
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "controller_process.h"
+#include "jump_fsm/synthetic_jump.h"
+#include "jump_fsm/test_bridge.h"
+#ifdef JUMP_CTRL_HAVE_SIM
+#include "jump_sim/mujoco_bridge.h"
+#endif
+#ifdef JUMP_CTRL_HAVE_CAN
+#include "jump_can/can_bridge.h"
+#endif
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+const char* kUsage =
+    "usage: jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library]\n"
+    "                 [--config controller.yaml] [--process-config jump_ctrl.yaml] [--lcm-url URL]\n"
+    "                 [--realtime | --fast] [--duration S] [--exit-after-jumps N] [--can-config can.yaml]\n"
+    "                 [--allow-uncertified]\n";
+
+struct Args {
+  std::string backend = "test";
+  std::string library, config, process_config, lcm_url, can_config;
+  bool synthetic = false, allow_uncertified = false;
+  int realtime = -1;  // -1: from the process config
+  double duration = 0;
+  unsigned exit_after_jumps = 0;
+};
+
+bool parse(int argc, char** argv, Args* a, std::string* err) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    auto value = [&](std::string* out) {
+      if (i + 1 >= argc) return *err = k + " needs a value", false;
+      *out = argv[++i];
+      return true;
+    };
+    std::string v;
+    if (k == "--backend") { if (!value(&a->backend)) return false; }
+    else if (k == "--library") { if (!value(&a->library)) return false; }
+    else if (k == "--config") { if (!value(&a->config)) return false; }
+    else if (k == "--process-config") { if (!value(&a->process_config)) return false; }
+    else if (k == "--lcm-url") { if (!value(&a->lcm_url)) return false; }
+    else if (k == "--can-config") { if (!value(&a->can_config)) return false; }
+    else if (k == "--synthetic-library") a->synthetic = true;
+    else if (k == "--allow-uncertified") a->allow_uncertified = true;
+    else if (k == "--realtime") a->realtime = 1;
+    else if (k == "--fast") a->realtime = 0;
+    else if (k == "--duration") { if (!value(&v)) return false; a->duration = std::atof(v.c_str()); }
+    else if (k == "--exit-after-jumps") { if (!value(&v)) return false; a->exit_after_jumps = static_cast<unsigned>(std::atoi(v.c_str())); }
+    else if (k == "--help" || k == "-h") return *err = "", false;
+    else return *err = "unknown option " + k, false;
+  }
+  if (a->backend != "test" && a->backend != "sim" && a->backend != "can") return *err = "unknown backend " + a->backend, false;
+  if (!a->library.empty() && a->synthetic) return *err = "--library and --synthetic-library exclude each other", false;
+  return true;
+}
+
+std::unique_ptr<jump::RobotBridge> makeBridge(const Args& a, const jump::RobotModel& model) {
+  if (a.backend == "test") return std::make_unique<jump::fsm::TestRobotBridge>(model);
+  if (a.backend == "sim") {
+#ifdef JUMP_CTRL_HAVE_SIM
+    return jump::sim::makeMujocoBridge();
+#else
+    throw std::runtime_error("this jump_ctrl was built without the MuJoCo back end (sim/)");
+#endif
+  }
+#ifdef JUMP_CTRL_HAVE_CAN
+  return jump::can::makeCanBridge(model, a.can_config.empty() ? jump::can::defaultCanConfigPath() : a.can_config);
+#else
+  throw std::runtime_error("this jump_ctrl was built without the CAN back end (robot_interface/)");
+#endif
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  std::string err;
+  if (!parse(argc, argv, &a, &err)) {
+    if (!err.empty()) std::cerr << "jump_ctrl: " << err << "\n";
+    std::cerr << kUsage;
+    return err.empty() ? 0 : 2;
+  }
+  try {
+    const jump::RobotModel model = jump::loadRobotModel(jump::defaultRobotConfigPath());
+    jump::fsm::ControllerConfig cfg =
+        jump::fsm::loadControllerConfig(a.config.empty() ? jump::fsm::defaultControllerConfigPath() : a.config);
+    if (a.allow_uncertified) cfg.allow_uncertified = true;
+    jump::fsm::ProcessConfig pc =
+        jump::fsm::loadProcessConfig(a.process_config.empty() ? jump::fsm::defaultProcessConfigPath() : a.process_config);
+    if (!a.lcm_url.empty()) pc.lcm_url = a.lcm_url;
+    if (a.realtime >= 0) pc.realtime = a.realtime == 1;
+
+    // The library is loaded (and checksum-verified) once, before the loop.
+    std::unique_ptr<jump::TrajectoryLibrary> library;
+    if (a.synthetic) {
+      library = std::make_unique<jump::TrajectoryLibrary>(jump::fsm::makeSyntheticLibrary(model));
+    } else if (!a.library.empty()) {
+      jump::IndexLoadReport report;
+      library = std::make_unique<jump::TrajectoryLibrary>(jump::TrajectoryLibrary::load(a.library, &report));
+      for (const auto& e : report.errors) std::cerr << "jump_ctrl: library: " << e << "\n";
+    }
+    std::cerr << "jump_ctrl: backend " << a.backend << ", library "
+              << (library ? std::to_string(library->size()) + " entries" : std::string("none")) << ", "
+              << cfg.control_rate_hz << " Hz, " << (pc.realtime ? "real time" : "as fast as possible") << "\n";
+
+    lcm::LCM lcm(pc.lcm_url);
+    if (!lcm.good()) throw std::runtime_error("cannot open LCM (" + (pc.lcm_url.empty() ? std::string("default URL") : pc.lcm_url) + ")");
+    std::unique_ptr<jump::RobotBridge> bridge = makeBridge(a, model);
+    jump::fsm::JumpController controller(model, cfg, library.get());
+    jump::fsm::ControllerProcess process(lcm, *bridge, controller, pc);
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    jump::fsm::RunLimits limits;
+    limits.duration = a.duration;
+    limits.exit_after_jumps = a.exit_after_jumps;
+    limits.stop = &g_stop;
+    const long ticks = process.run(limits);
+    const jump::fsm::JumpStatus s = controller.status();
+    std::cerr << "jump_ctrl: stopped after " << ticks << " ticks (" << s.time << " s), state "
+              << jump::fsm::fsmStateName(s.state) << ", jumps " << s.jumps_completed << ", overruns "
+              << process.overruns() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "jump_ctrl: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,39 @@
+#pragma once
+// Conversions between the controller's types and the LCM messages (lcm-types/, docs/lcm-channels.md).
+#include <string>
+
+#include "fsm_command_lcmt.hpp"
+#include "jump_command_lcmt.hpp"
+#include "jump_status_lcmt.hpp"
+#include "leg_control_command_lcmt.hpp"
+#include "leg_control_data_lcmt.hpp"
+#include "state_estimator_lcmt.hpp"
+
+#include "jump_fsm/jump_controller.h"
+
+namespace jump::fsm {
+
+// Message -> task. The family number passes through unchecked (the controller refuses unknown families);
+// false with *why when the message cannot become a task: a target component off the family's axis, a bad
+// obstacle count or kind.
+bool taskFromCommand(const jump_command_lcmt& msg, JumpTask* task, std::string* why);
+jump_command_lcmt commandFromTask(const JumpTask& task, int32_t sequence, int64_t timestamp_us);
+
+// Status fields the process adds to the controller's.
+struct ProcessStatus {
+  int32_t fsm_command_sequence = 0;
+  std::string fsm_command_response;
+  int32_t commands_received = 0;
+  int32_t loop_overruns = 0;
+};
+jump_status_lcmt statusMessage(const JumpStatus& s, const ProcessStatus& p, int64_t timestamp_us);
+leg_control_data_lcmt legDataMessage(const ControllerData& d);
+leg_control_command_lcmt legCommandMessage(const ControllerData& d);
+state_estimator_lcmt stateEstimateMessage(const ControllerData& d);
+
+// "front_jump" etc. -> family number; -1 when unknown.
+int familyNumber(const std::string& name);
+// Wall clock, microseconds since the epoch.
+int64_t wallMicros();
+
+}  // namespace jump::fsm

@@ -1,0 +1,85 @@
+#include "process_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <vector>
+
+#include "jump/types.h"
+
+namespace jump::fsm {
+
+std::string defaultProcessConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/controller/jump_ctrl.yaml"; }
+
+ProcessConfig loadProcessConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("cannot read process config " + path + ": " + e.what());
+  }
+  std::vector<std::string> errors;
+  ProcessConfig c;
+  auto text = [&](const YAML::Node& n, const std::string& key, std::string* out, bool allow_empty) {
+    if (!n[key]) return errors.push_back("missing " + key);
+    try {
+      *out = n[key].as<std::string>();
+    } catch (const YAML::Exception&) {
+      return errors.push_back(key + " is not a string");
+    }
+    if (!allow_empty && out->empty()) errors.push_back(key + " must not be empty");
+  };
+  auto number = [&](const YAML::Node& n, const std::string& key, double lo, double hi, double* out) {
+    if (!n[key]) return errors.push_back("missing " + key);
+    try {
+      *out = n[key].as<double>();
+    } catch (const YAML::Exception&) {
+      return errors.push_back(key + " is not a number");
+    }
+    if (!std::isfinite(*out) || *out < lo || *out > hi)
+      errors.push_back(key + " = " + std::to_string(*out) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  };
+  text(root, "lcm_url", &c.lcm_url, true);
+  const YAML::Node ch = root["channels"];
+  if (!ch || !ch.IsMap()) {
+    errors.push_back("missing channels");
+  } else {
+    text(ch, "fsm_command", &c.channels.fsm_command, false);
+    text(ch, "jump_command", &c.channels.jump_command, false);
+    text(ch, "jump_status", &c.channels.jump_status, false);
+    text(ch, "leg_control_data", &c.channels.leg_control_data, false);
+    text(ch, "leg_control_command", &c.channels.leg_control_command, false);
+    text(ch, "state_estimator", &c.channels.state_estimator, false);
+  }
+  const YAML::Node r = root["publish_rates_hz"];
+  if (!r || !r.IsMap()) {
+    errors.push_back("missing publish_rates_hz");
+  } else {
+    number(r, "jump_status", 0, 1000, &c.rates.jump_status);
+    number(r, "leg_control_data", 0, 1000, &c.rates.leg_control_data);
+    number(r, "leg_control_command", 0, 1000, &c.rates.leg_control_command);
+    number(r, "state_estimator", 0, 1000, &c.rates.state_estimator);
+  }
+  double v = 0;
+  number(root, "max_messages_per_tick", 1, 1000, &v);
+  c.max_messages_per_tick = static_cast<int>(v);
+  number(root, "subscription_queue_capacity", 1, 10000, &v);
+  c.subscription_queue_capacity = static_cast<int>(v);
+  number(root, "overrun_warning_interval", 0.01, 3600, &c.overrun_warning_interval);
+  if (!root["realtime"]) errors.push_back("missing realtime");
+  else {
+    try {
+      c.realtime = root["realtime"].as<bool>();
+    } catch (const YAML::Exception&) {
+      errors.push_back("realtime must be true or false");
+    }
+  }
+  if (!errors.empty()) {
+    std::string msg = "invalid process config " + path + ":";
+    for (const auto& e : errors) msg += "\n  - " + e;
+    throw ConfigError(msg);
+  }
+  return c;
+}
+
+}  // namespace jump::fsm

@@ -1,0 +1,37 @@
+#pragma once
+// jump_ctrl process settings (config/controller/jump_ctrl.yaml): LCM URL, channel names, publish rates,
+// command bounds, real-time loop. Read once, validated (every problem listed, one ConfigError).
+#include <string>
+
+namespace jump::fsm {
+
+struct ChannelNames {
+  std::string fsm_command = "fsm_command";
+  std::string jump_command = "jump_command";
+  std::string jump_status = "jump_status";
+  std::string leg_control_data = "leg_control_data";
+  std::string leg_control_command = "leg_control_command";
+  std::string state_estimator = "state_estimator";
+};
+
+struct PublishRates {
+  double jump_status = 20;           // Hz of robot time, 0 = off
+  double leg_control_data = 100;
+  double leg_control_command = 100;
+  double state_estimator = 100;
+};
+
+struct ProcessConfig {
+  std::string lcm_url;               // empty = LCM default
+  ChannelNames channels;
+  PublishRates rates;
+  int max_messages_per_tick = 4;
+  int subscription_queue_capacity = 16;
+  double overrun_warning_interval = 1.0;  // s
+  bool realtime = true;
+};
+
+ProcessConfig loadProcessConfig(const std::string& path);
+std::string defaultProcessConfigPath();  // $JUMP_CONFIG_DIR/controller/jump_ctrl.yaml
+
+}  // namespace jump::fsm
