@@ -51,8 +51,8 @@ joint_offset:
 
 timing:
   control_period_s: 0.001        # 1 kHz controller tick
-  reply_deadline_s: 0.02         # TCG guest: generous; a silent motor costs 3 x 20 ms before it is lost
-  special_frame_timeout_s: 0.2
+  reply_deadline_s: 0.25         # emulated guest on a shared host: the vCPU can be starved for tens of ms
+  special_frame_timeout_s: 0.5
   special_frame_attempts: 3
   missed_ticks_to_fault: 3       # a silent motor is declared lost after 3 ticks
   realtime: false                # lock-step with the emulator: no wall-clock sleeping

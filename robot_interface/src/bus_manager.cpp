@@ -231,6 +231,17 @@ std::vector<std::string> BusManager::problems() const {
     if (!l.enabled) p.push_back(name + ": not in motor mode");
     else if (!l.link_ok) p.push_back(name + ": link lost after " + std::to_string(l.consecutive_missed) + " silent ticks");
   }
+  if (!p.empty()) {
+    // What each bus refused so far: the reason a link looks silent is often here.
+    for (const Bus& b : buses_) {
+      const BusCounters& c = b.status.counters;
+      p.push_back(b.status.interface + " refused: wrong_length " + std::to_string(c.wrong_length) + ", unknown_motor " +
+                  std::to_string(c.unknown_motor) + ", implausible " + std::to_string(c.implausible) + ", late " +
+                  std::to_string(c.late_replies) + ", duplicate " + std::to_string(c.duplicate_replies) +
+                  ", error_frames " + std::to_string(c.error_frames) + ", tx_queue_full " +
+                  std::to_string(c.tx_queue_full));
+    }
+  }
   return p;
 }
 

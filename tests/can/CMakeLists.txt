@@ -15,8 +15,24 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_guest.cpp)
   endif()
 endif()
 
+if(TARGET jump::fsm AND TARGET jump::sim AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_jump.cpp)
+  # A whole jump over CAN against the MuJoCo plant behind jump_motor_emulator: guest only.
+  add_executable(test_can_jump test_can_jump.cpp)
+  target_link_libraries(test_can_jump PRIVATE jump::robot_interface jump::fsm yaml-cpp GTest::gtest_main)
+  target_compile_definitions(test_can_jump PRIVATE JUMP_EMULATOR_PATH="$<TARGET_FILE:jump_motor_emulator>")
+  add_dependencies(test_can_jump jump_motor_emulator)
+endif()
+
 if(EXISTS ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh)
   add_test(NAME can_hil_drivers
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${CMAKE_BINARY_DIR} --suite drivers)
   set_tests_properties(can_hil_drivers PROPERTIES TIMEOUT 600 LABELS "can;hil")
+  if(TARGET test_can_jump)
+    add_test(NAME can_hil_jump
+             COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${CMAKE_BINARY_DIR} --suite jump
+                     --timeout-s 900)
+    # Both boot a guest and share the kernel cache: not at the same time.
+    set_tests_properties(can_hil_jump PROPERTIES TIMEOUT 1000 LABELS "can;hil" RESOURCE_LOCK can_hil)
+    set_tests_properties(can_hil_drivers PROPERTIES RESOURCE_LOCK can_hil)
+  endif()
 endif()

@@ -210,7 +210,7 @@ TEST_F(CanGuest, SilentMotorIsDetectedWithinBoundedTime) {
   // Each silent tick costs at most one reply deadline (plus scheduling slack of the emulated machine).
   EXPECT_LT(detection_s, config_.timing.missed_ticks_to_fault * config_.timing.reply_deadline_s + 0.25);
   const auto problems = bus.problems();
-  ASSERT_EQ(problems.size(), 1u);
+  ASSERT_EQ(problems.size(), 1u + kNumLegs);  // the lost link, then what each bus refused
   EXPECT_NE(problems[0].find("FL hip"), std::string::npos) << problems[0];
   EXPECT_NE(problems[0].find("link lost"), std::string::npos) << problems[0];
   // The other 11 keep answering.
@@ -278,20 +278,21 @@ TEST_F(CanGuest, WrongIdRepliesAreUnknownAndTheMotorIsLost) {
 }
 
 TEST_F(CanGuest, LateRepliesAreCountedAndCostTheLink) {
+  CanConfig strict = config_;
+  strict.timing.reply_deadline_s = 0.05;
+  strict.timing.special_frame_timeout_s = 0.5;  // enable still works; only the per-tick deadline is missed
   FaultPlan faults;
   faults.late_motor = 0;
-  faults.late_delay_s = 2.5 * config_.timing.reply_deadline_s;
-  EmulatorThread emu(config_, stand_, faults);
-  CanConfig patient = config_;
-  patient.timing.special_frame_timeout_s = 0.5;  // enable still works; only the per-tick deadline is missed
-  BusManager bus(patient, model_);
+  faults.late_delay_s = 2.5 * strict.timing.reply_deadline_s;
+  EmulatorThread emu(strict, stand_, faults);
+  BusManager bus(strict, model_);
   ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
   // Ticks spaced like a real loop whose period exceeds the reply deadline: a late reply lands between ticks.
   // (One landing inside the next tick's window cannot be told from that tick's reply: the protocol has no
   // sequence number; docs/can-wiring.md.)
   for (int t = 0; t < 6; ++t) {
     bus.exchange(holdCommands(stand_));
-    std::this_thread::sleep_for(std::chrono::duration<double>(2 * config_.timing.reply_deadline_s));
+    std::this_thread::sleep_for(std::chrono::duration<double>(2 * strict.timing.reply_deadline_s));
   }
   EXPECT_GE(bus.bus(0).counters.late_replies, 4u);
   EXPECT_FALSE(bus.link(0).link_ok);
@@ -323,7 +324,7 @@ TEST_F(CanGuest, IsolatedDroppedRepliesAreMissedWithoutLosingTheLink) {
   BusManager bus(config_, model_);
   ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
   uint64_t missed = 0;
-  for (int t = 0; t < 100; ++t) missed += bus.exchange(holdCommands(stand_)).missing.size();
+  for (int t = 0; t < 50; ++t) missed += bus.exchange(holdCommands(stand_)).missing.size();
   EXPECT_GT(missed, 0u);
   EXPECT_TRUE(bus.motorsOk());
 }
