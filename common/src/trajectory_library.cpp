@@ -11,17 +11,6 @@ namespace {
 // Layout key: bit 0 desk present, bits 1-3 number of ground obstacles, bits 4-6 number of aerial ones.
 int layoutKey(bool desk, int ground, int aerial) { return (desk ? 1 : 0) | (ground << 1) | (aerial << 4); }
 
-// Feature distance in normalised units (Euclidean over the scaled differences).
-double normalisedDistance(const std::array<double, kNumTaskFeatures>& a, const std::array<double, kNumTaskFeatures>& b,
-                          const std::array<double, kNumTaskFeatures>& inv_scale) {
-  double s = 0;
-  for (int i = 0; i < kNumTaskFeatures; ++i) {
-    const double d = (a[i] - b[i]) * inv_scale[i];
-    s += d * d;
-  }
-  return std::sqrt(s);
-}
-
 constexpr double kNoObstacle = 0.0;
 
 }  // namespace
@@ -117,16 +106,48 @@ void TrajectoryLibrary::buildFeatures() {
                                                     : Certification::kFailed;
     features_.push_back(row);
   }
-  // Group by family; within a family by energy (then id) so the first hit is the cheapest.
-  std::stable_sort(features_.begin(), features_.end(), [this](const FeatureRow& a, const FeatureRow& b) {
-    const int fa = static_cast<int>(entries_[a.entry].task.family), fb = static_cast<int>(entries_[b.entry].task.family);
-    if (fa != fb) return fa < fb;
-    if (a.energy != b.energy) return a.energy < b.energy;
+  // Group by family, then obstacle layout (id order inside for a deterministic start).
+  auto familyOf = [this](const FeatureRow& r) { return static_cast<int>(entries_[r.entry].task.family); };
+  std::stable_sort(features_.begin(), features_.end(), [&](const FeatureRow& a, const FeatureRow& b) {
+    if (familyOf(a) != familyOf(b)) return familyOf(a) < familyOf(b);
+    if (a.layout != b.layout) return a.layout < b.layout;
     return entries_[a.entry].id < entries_[b.entry].id;
   });
+  buckets_.clear();
   family_begin_.fill(0);
-  for (const FeatureRow& r : features_) ++family_begin_[static_cast<int>(entries_[r.entry].task.family) + 1];
+  for (int r = 0; r < static_cast<int>(features_.size()); ++r) {
+    const int fam = familyOf(features_[r]);
+    if (r == 0 || fam != familyOf(features_[r - 1]) || features_[r].layout != features_[r - 1].layout) {
+      buckets_.push_back(LayoutBucket{features_[r].layout, 0, r, r});
+      ++family_begin_[fam + 1];
+    }
+    buckets_.back().end = r + 1;
+  }
   for (int f = 0; f < kNumFamilies; ++f) family_begin_[f + 1] += family_begin_[f];
+  // Sort each bucket by its most spread feature (in default-scale units; any scale stays correct).
+  const SelectorOptions defaults;
+  const std::array<double, kNumTaskFeatures> scale = {defaults.distance_scale_m, defaults.rotation_scale_rad,
+                                                      defaults.height_scale_m,   defaults.position_scale_m,
+                                                      defaults.height_scale_m,   defaults.position_scale_m,
+                                                      defaults.position_scale_m, defaults.height_scale_m,
+                                                      defaults.position_scale_m, defaults.position_scale_m};
+  for (LayoutBucket& b : buckets_) {
+    double widest = -1;
+    for (int k = 0; k < kNumTaskFeatures; ++k) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int r = b.begin; r < b.end; ++r) {
+        lo = std::min(lo, features_[r].features[k]);
+        hi = std::max(hi, features_[r].features[k]);
+      }
+      if ((hi - lo) / scale[k] > widest) {
+        widest = (hi - lo) / scale[k];
+        b.sort_feature = k;
+      }
+    }
+    const int k = b.sort_feature;
+    std::stable_sort(features_.begin() + b.begin, features_.begin() + b.end,
+                     [k](const FeatureRow& x, const FeatureRow& y) { return x.features[k] < y.features[k]; });
+  }
 }
 
 Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions& options) const {
@@ -152,20 +173,44 @@ Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions&
       1.0 / options.distance_scale_m, 1.0 / options.rotation_scale_rad, ih, ip, ih, ip, ip, ih, ip, ip};
   const double slack = options.obstacle_height_slack_m + 1e-9;
 
-  // One pass: nearest of the same layout (for the refusal), and the least-energy entry within tolerance in
-  // each certification class. Rows are energy-sorted, so the first admissible row of a class is its best;
-  // ties in energy are broken by the smaller distance.
+  const LayoutBucket* bucket = nullptr;
+  for (int b = begin; b < end; ++b)
+    if (buckets_[b].layout == tf.layout) bucket = &buckets_[b];
+  if (!bucket) {
+    out.reason = "no entry with this obstacle layout (desk, ground and aerial obstacle counts)";
+    return out;
+  }
+  // Sweep outwards from the task's value of the bucket's sort feature, always taking the side with the
+  // smaller gap; that gap alone bounds the distance from below, so the sweep stops once it exceeds both the
+  // tolerance and the nearest distance so far. Each row: squared distance (early exit on the same bound),
+  // then the least-energy entry within tolerance per certification class (ties: smaller distance, then
+  // lower entry index), and the nearest (for the refusal).
   const FeatureRow* best[3] = {nullptr, nullptr, nullptr};  // indexed by Certification
-  double best_distance[3] = {0, 0, 0};
-  double nearest = std::numeric_limits<double>::infinity();
-  bool any_layout = false, any_within = false, any_clears = false;
-  for (int r = begin; r < end; ++r) {
-    const FeatureRow& row = features_[r];
-    if (row.layout != tf.layout) continue;
-    any_layout = true;
-    const double d = normalisedDistance(row.features, tf.value, inv_scale);
-    nearest = std::min(nearest, d);
-    if (!(d <= options.tolerance)) continue;
+  double best_d2[3] = {0, 0, 0};
+  const double tol2 = options.tolerance * options.tolerance;
+  double nearest2 = std::numeric_limits<double>::infinity();
+  bool any_within = false, any_clears = false;
+  const int k = bucket->sort_feature;
+  const double qk = tf.value[k], sk = inv_scale[k];
+  const FeatureRow* first = features_.data() + bucket->begin;
+  const FeatureRow* last = features_.data() + bucket->end;
+  const FeatureRow* hi = std::lower_bound(first, last, qk, [k](const FeatureRow& r, double v) { return r.features[k] < v; });
+  const FeatureRow* lo = hi;  // rows [first, lo) and [hi, last) remain
+  for (;;) {
+    const double gap_lo = lo > first ? (qk - (lo - 1)->features[k]) * sk : std::numeric_limits<double>::infinity();
+    const double gap_hi = hi < last ? (hi->features[k] - qk) * sk : std::numeric_limits<double>::infinity();
+    const double bound = std::max(tol2, nearest2);
+    const bool take_lo = gap_lo < gap_hi;
+    const double gap = take_lo ? gap_lo : gap_hi;
+    if (!(gap * gap <= bound)) break;  // also ends when both sides are exhausted (infinite gap)
+    const FeatureRow& row = take_lo ? *--lo : *hi++;
+    double d2 = 0;
+    for (int i = 0; i < kNumTaskFeatures && d2 <= bound; ++i) {
+      const double d = (row.features[i] - tf.value[i]) * inv_scale[i];
+      d2 += d * d;
+    }
+    if (d2 < nearest2) nearest2 = d2;
+    if (!(d2 <= tol2)) continue;
     any_within = true;
     if (options.conservative_obstacles) {
       // Ground obstacle at least as tall as the task's; aerial lower edge at least as low as the task's.
@@ -175,28 +220,29 @@ Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions&
     }
     any_clears = true;
     const int c = static_cast<int>(row.certification);
-    if (!best[c] || (row.energy == best[c]->energy && d < best_distance[c])) {
+    const FeatureRow* b = best[c];
+    if (!b || row.energy < b->energy ||
+        (row.energy == b->energy && (d2 < best_d2[c] || (d2 == best_d2[c] && row.entry < b->entry)))) {
       best[c] = &row;
-      best_distance[c] = d;
+      best_d2[c] = d2;
     }
   }
   const int kC = static_cast<int>(Certification::kCertified), kU = static_cast<int>(Certification::kUnknown);
   const FeatureRow* chosen = best[kC];
-  double chosen_distance = best_distance[kC];
+  double chosen_d2 = best_d2[kC];
   if (!chosen && !options.require_certified) {
     chosen = best[kU];
-    chosen_distance = best_distance[kU];
+    chosen_d2 = best_d2[kU];
   }
   if (chosen) {
     out.ok = true;
     out.entry = &entries_[chosen->entry];
     out.trajectory = &trajectories_[chosen->entry];
-    out.distance = chosen_distance;
+    out.distance = std::sqrt(chosen_d2);
     return out;
   }
-  out.distance = any_layout ? nearest : 0.0;
-  if (!any_layout) out.reason = "no entry with this obstacle layout (desk, ground and aerial obstacle counts)";
-  else if (!any_within) out.reason = "too far: nearest entry beyond tolerance";
+  out.distance = std::sqrt(nearest2);
+  if (!any_within) out.reason = "too far: nearest entry beyond tolerance";
   else if (!any_clears) out.reason = "no entry within tolerance clears the task's obstacles";
   else if (options.require_certified && best[kU]) out.reason = "no certified entry within tolerance";
   else out.reason = "every entry within tolerance failed certification";

@@ -78,8 +78,17 @@ class TrajectoryLibrary {
   };
   std::vector<LibraryEntry> entries_;
   std::vector<Trajectory> trajectories_;
+  // Rows grouped by (family, layout); one bucket per pair present. Within a bucket the rows are sorted by
+  // one feature (the one that spreads most, in default-scale units) so select() sweeps outwards from the
+  // task's value and stops once that feature alone puts every further row out of reach.
+  struct LayoutBucket {
+    int layout = 0;
+    int sort_feature = 0;
+    int begin = 0, end = 0;  // rows [begin, end) of features_
+  };
   std::vector<FeatureRow> features_;
-  std::array<int, kNumFamilies + 1> family_begin_{};  // rows of family f: [family_begin_[f], family_begin_[f+1])
+  std::vector<LayoutBucket> buckets_;
+  std::array<int, kNumFamilies + 1> family_begin_{};  // buckets of family f: [family_begin_[f], family_begin_[f+1])
   void buildFeatures();
 };
 
