@@ -40,6 +40,9 @@ TEST_F(Fixture, StandsStablyUnderJointPd) {
   }
   EXPECT_NEAR(total.z(), robot.mass * robot.gravity, 2.0);  // feet carry the weight, pushing up
   EXPECT_EQ(s.non_foot_contact_count, 0);
+  // A resting IMU reads the specific force +g along body z.
+  EXPECT_NEAR(s.accel_B.z(), robot.gravity, 0.1);
+  EXPECT_LT(s.accel_B.head<2>().norm(), 0.1);
 }
 
 TEST_F(Fixture, WithoutTorqueTheRobotCollapses) {
