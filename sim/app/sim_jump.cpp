@@ -13,6 +13,7 @@
 #include "jump_sim/hop_trajectory.h"
 #include "jump_sim/jump_run.h"
 #include "jump_sim/playback_controller.h"
+#include "jump_sim/refinement.h"
 #include "jump_sim/renderer.h"
 #include "jump_sim/run_log_io.h"
 #include "jump_sim/task_flags.h"
@@ -29,7 +30,8 @@ using namespace jump::sim;
 struct Args {
   std::string trajectory, library, preset, family, distance, rotation, landing_height, landing_start;
   std::vector<std::string> obstacles;
-  bool hop = false, json = false, certify = false, no_write = false;
+  bool hop = false, json = false, certify = false, no_write = false, refine = false;
+  int rollouts = 40;
   std::string render_dir, log_csv, name;
   std::string controller =
 #ifdef JUMP_SIM_HAVE_FSM
@@ -125,6 +127,20 @@ int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   return s.ran > 0 ? 0 : 1;
 }
 
+int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
+  RefineLibraryOptions opt;
+  opt.jobs = a.jobs;
+  opt.only = a.only;
+  opt.max_rollouts = a.rollouts;
+  const RefineLibrarySummary s = refineLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
+  for (const auto& p : s.problems) std::fprintf(stderr, "refine: %s\n", p.c_str());
+  for (const auto& l : s.lines) std::printf("%s\n", l.c_str());
+  std::printf("refined %d of %d uncertified entries into passing ones; certified entries %d before, %d after%s\n",
+              s.refined_passing, s.candidates, s.certified_before, s.certified_after,
+              s.index_written ? "; index updated" : "");
+  return 0;
+}
+
 int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   JumpTask task;
   Trajectory traj;
@@ -201,6 +217,10 @@ int main(int argc, char** argv) {
   app.add_option("--library", a.library, "library directory (index.yaml + trajectories)");
   app.add_flag("--hop", a.hop, "play the planner-independent analytic hop (smoke test)");
   app.add_flag("--certify", a.certify, "run every feasible entry of --library and write its certification");
+  app.add_flag("--refine", a.refine,
+               "tune push, rotation overshoot, take-off timing and landing posture of the uncertified entries of "
+               "--library with MuJoCo rollouts (writes <id>_refined.traj and updates the index)");
+  app.add_option("--rollouts", a.rollouts, "with --refine: rollouts per entry")->check(CLI::Range(1, 1000));
   app.add_option("--only", a.only, "with --certify: only entries whose id contains this text");
   app.add_flag("--no-write", a.no_write, "with --certify: report only, leave the index untouched");
   app.add_option("--jobs", a.jobs, "with --certify: entries in parallel")->check(CLI::Range(1, 16));
@@ -228,6 +248,10 @@ int main(int argc, char** argv) {
     SimConfig cfg = loadSimConfig(a.sim_config.empty() ? defaultSimConfigPath() : a.sim_config);
     if (!a.cone.empty()) cfg.cone = a.cone;
     if (a.impratio > 0) cfg.impratio = a.impratio;
+    if (a.refine) {
+      if (a.library.empty()) throw ConfigError("--refine needs --library DIR");
+      return runRefine(a, robot, cfg);
+    }
     if (a.certify) {
       if (a.library.empty()) throw ConfigError("--certify needs --library DIR");
       return runCertify(a, robot, cfg);

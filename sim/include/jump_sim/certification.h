@@ -43,6 +43,24 @@ struct CertifySummary {
   std::vector<CertifyResult> results;
 };
 
+// Refinement pass (refinement.h) over the entries of `library_dir` that are feasible and not certified:
+// each is tuned with MuJoCo rollouts; a refined plan that succeeds is written as <id>_refined.traj (the
+// planner's file stays), the entry's `file` points to it and its certification is updated. Entries whose
+// refinement still fails keep their file and get the best attempt's certification record.
+struct RefineLibraryOptions {
+  int max_rollouts = 40;
+  int jobs = 1;
+  std::string only;
+};
+struct RefineLibrarySummary {
+  int candidates = 0, refined_passing = 0, certified_before = 0, certified_after = 0;
+  bool index_written = false;
+  std::vector<std::string> problems;
+  std::vector<std::string> lines;  // one human-readable line per candidate
+};
+RefineLibrarySummary refineLibrary(const std::string& library_dir, const RobotModel& robot, const SimConfig& config,
+                                   const ControllerFactory& factory, const RefineLibraryOptions& options);
+
 CertifySummary certifyLibrary(const std::string& library_dir, const RobotModel& robot, const SimConfig& config,
                               const ControllerFactory& factory, const CertifyOptions& options);
 

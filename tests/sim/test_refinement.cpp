@@ -1,0 +1,67 @@
+// Closed-loop refinement: zero parameters reproduce the plan; tuning improves a plan that misses.
+#include <gtest/gtest.h>
+
+#include "jump_sim/hop_trajectory.h"
+#include "jump_sim/playback_controller.h"
+#include "jump_sim/refinement.h"
+
+namespace {
+
+struct Fixture : ::testing::Test {
+  jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
+  jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
+  jump::sim::ControllerFactory playback() const {
+    return [this](const jump::JumpTask&, const jump::Trajectory& traj) {
+      return jump::sim::makePlaybackController(robot, jump::sim::PlaybackConfig{}, &traj);
+    };
+  }
+};
+
+TEST_F(Fixture, ZeroParametersReproduceThePlan) {
+  const jump::Trajectory plan = jump::sim::makeHopTrajectory(robot, jump::sim::HopSpec{});
+  const jump::Trajectory same = jump::sim::applyRefinement(plan, jump::sim::RefineParams{});
+  ASSERT_EQ(same.frames.size(), plan.frames.size());
+  for (size_t k = 0; k < plan.frames.size(); ++k) {
+    EXPECT_NEAR(same.frames[k].t, plan.frames[k].t, 1e-12);
+    for (int i = 0; i < jump::kNumJoints; ++i) {
+      EXPECT_NEAR(same.frames[k].q[i], plan.frames[k].q[i], 1e-9);
+      EXPECT_NEAR(same.frames[k].tau_ff[i], plan.frames[k].tau_ff[i], 1e-9);
+    }
+  }
+}
+
+TEST_F(Fixture, ParametersDoWhatTheySay) {
+  const jump::Trajectory plan = jump::sim::makeHopTrajectory(robot, jump::sim::HopSpec{});
+  jump::sim::RefineParams p;
+  p.push_scale = 0.2;
+  p.takeoff_shift = 0.02;
+  p.landing_hip = 0.3;
+  const jump::Trajectory r = jump::sim::applyRefinement(plan, p);
+  EXPECT_NEAR(r.info.takeoff_time, plan.info.takeoff_time + 0.02, 1e-12);
+  EXPECT_NEAR(r.info.touchdown_time, plan.info.touchdown_time + 0.02, 1e-12);
+  const jump::TrajectoryFrame a = plan.sample(0.05), b = r.sample(0.05 * (plan.info.takeoff_time + 0.02) / plan.info.takeoff_time);
+  // Same point of the push (resampled: linear interpolation error), 20 % more torque.
+  EXPECT_NEAR(b.tau_ff[2], 1.2 * a.tau_ff[2], 0.01);
+  EXPECT_NEAR(b.q[2], a.q[2], 1e-3);
+  const jump::TrajectoryFrame late_plan = plan.sample(plan.info.touchdown_time - 0.01);
+  const jump::TrajectoryFrame late = r.sample(r.info.touchdown_time - 0.01);
+  EXPECT_NEAR(late.q[1] - late_plan.q[1], 0.3, 1e-6);  // hip moved for the landing
+}
+
+TEST_F(Fixture, RefinementImprovesAPlanThatFallsShort) {
+  jump::sim::HopSpec spec;
+  spec.distance = 0.15;
+  const jump::Trajectory plan = jump::sim::makeHopTrajectory(robot, spec);
+  jump::JumpTask task = jump::sim::hopTask(spec);
+  task.distance = 0.30;  // the plan lands ~0.15 m short
+  jump::sim::RefineOptions opt;
+  opt.max_rollouts = 12;
+  const jump::sim::RefineResult r =
+      jump::sim::refineTrajectory(robot, config, task, plan, playback(), opt);
+  EXPECT_FALSE(r.before.success);
+  EXPECT_LT(r.fitness_after, r.fitness_before);
+  EXPECT_LT(r.after.landing_position_error_m, r.before.landing_position_error_m);
+  EXPECT_LE(r.rollouts, 12);
+}
+
+}  // namespace
