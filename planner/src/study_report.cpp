@@ -73,7 +73,7 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
   }
   for (size_t i = 0; i < arms.size(); ++i) {
     ArmSummary& a = arms[i];
-    std::vector<double> energies, evals_ff, secs_ff, fitness, seconds, evaluations;
+    std::vector<double> energies, evals_ff, secs_ff, fitness, seconds, evaluations, cpu_per_eval;
     int refused = 0;
     std::set<std::string> notes;
     for (const StudyRun* r : members[i]) {
@@ -95,6 +95,7 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
       fitness.push_back(res.best_x.empty() ? kInf : res.best.fitness);
       seconds.push_back(res.seconds);
       evaluations.push_back(static_cast<double>(res.evaluations));
+      if (res.evaluations > 0) cpu_per_eval.push_back(r->cpu_seconds / static_cast<double>(res.evaluations));
     }
     a.not_applicable = refused == a.runs;
     for (const auto& n : notes) a.note += (a.note.empty() ? "" : "; ") + n;
@@ -105,12 +106,13 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
     a.median_best_fitness = median(fitness);
     a.median_seconds = median(seconds);
     a.median_evaluations = median(evaluations);
+    a.median_cpu_us_per_evaluation = 1e6 * median(cpu_per_eval);
   }
   return arms;
 }
 
 std::string runsCsvHeader() {
-  return "task,family,solver,mode,seed,feasible,best_fitness,best_energy_j,best_tier,evaluations,seconds,"
+  return "task,family,solver,mode,seed,feasible,best_fitness,best_energy_j,best_tier,evaluations,seconds,cpu_seconds,"
          "evals_to_first_feasible,seconds_to_first_feasible,stop_reason\n";
 }
 
@@ -122,7 +124,8 @@ std::string runCsvLine(const StudyRun& r) {
   os << csvField(r.task) << ',' << r.family << ',' << r.solver << ',' << r.mode << ',' << r.seed << ','
      << (feasible ? 1 : 0) << ',' << (evaluated ? num(res.best.fitness, "%.10g") : "") << ','
      << (feasible ? num(res.best.energy, "%.6f") : "") << ',' << (evaluated ? std::to_string(res.best.worst_tier) : "")
-     << ',' << res.evaluations << ',' << num(res.seconds, "%.4f") << ',' << res.evaluations_to_first_feasible << ','
+     << ',' << res.evaluations << ',' << num(res.seconds, "%.4f") << ',' << num(r.cpu_seconds, "%.4f") << ','
+     << res.evaluations_to_first_feasible << ','
      << (res.seconds_to_first_feasible >= 0 ? num(res.seconds_to_first_feasible, "%.4f") : "-1") << ','
      << csvField(res.stop_reason) << '\n';
   return os.str();
@@ -193,17 +196,18 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
       task = a.task;
       os << "## " << a.task << " (" << a.family << ")\n\n"
          << "| solver | mode | feasible | best E [J] | median E [J] | median evals to 1st feasible | median s to 1st "
-            "feasible | median evals used | median s per run | note |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|\n";
+            "feasible | median evals used | median wall s per run | CPU us per eval | note |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
     if (a.not_applicable) {
-      os << "| " << a.solver << " | " << a.mode << " | n/a | n/a | n/a | n/a | n/a | 0 | - | " << mdEscape(a.note) << " |\n";
+      os << "| " << a.solver << " | " << a.mode << " | n/a | n/a | n/a | n/a | n/a | 0 | - | - | " << mdEscape(a.note) << " |\n";
       continue;
     }
     os << "| " << a.solver << " | " << a.mode << " | " << a.feasible_runs << "/" << a.runs << " | "
        << cell(a.best_energy, "%.2f") << " | " << cell(a.median_energy, "%.2f") << " | "
        << cell(a.median_evals_to_first_feasible, "%.0f") << " | " << cell(a.median_seconds_to_first_feasible, "%.3f")
        << " | " << cell(a.median_evaluations, "%.0f") << " | " << cell(a.median_seconds, "%.2f") << " | "
+       << cell(a.median_cpu_us_per_evaluation, "%.0f") << " | "
        << mdEscape(a.note) << " |\n";
     // Blank line after the last arm of a task is added by the next header or the end.
   }

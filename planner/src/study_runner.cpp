@@ -7,7 +7,17 @@
 #include <stdexcept>
 #include <thread>
 
+#include <time.h>
+
 namespace jump::planner {
+
+namespace {
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
 
 bool StudyRun::notApplicable() const { return result.stop_reason.rfind("not applicable", 0) == 0; }
 
@@ -65,12 +75,14 @@ std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory&
       settings.max_evaluations = plan.budget;
       settings.seed = job.seed;
       settings.threads = 1;  // parallel over runs, not within one
+      const double cpu0 = threadCpuSeconds();
       try {
         run.result = makeOptimizer(run.solver)->minimize(*problems.at({job.task, run.mode}), settings);
       } catch (const std::exception& e) {
         run.result = OptimizerResult{};
         run.result.stop_reason = std::string("error: ") + e.what();
       }
+      run.cpu_seconds = threadCpuSeconds() - cpu0;
       std::lock_guard<std::mutex> lock(done_mutex);
       ++done;
       if (onRunDone) onRunDone(run, done, jobs.size());

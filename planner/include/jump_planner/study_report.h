@@ -23,6 +23,7 @@ struct ArmSummary {
   double median_best_fitness = 0;  // over all runs (mode-dependent scale)
   double median_seconds = 0;       // wall time of a whole run
   double median_evaluations = 0;   // evaluations used (< budget when a solver stopped early)
+  double median_cpu_us_per_evaluation = 0;  // CPU time of a run / its evaluations (rollout + solver)
   double feasibilityRate() const { return runs ? static_cast<double>(feasible_runs) / runs : 0; }
 };
 

@@ -40,6 +40,7 @@ struct StudyRun {
   std::string mode;
   uint64_t seed = 0;
   OptimizerResult result;
+  double cpu_seconds = 0;  // CPU time of the run's thread (the wall seconds in `result` suffer from load)
   bool notApplicable() const;  // the solver refused the problem (GN_AGS with n > 10)
 };
 
