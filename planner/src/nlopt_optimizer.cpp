@@ -210,8 +210,11 @@ class NloptOptimizer final : public Optimizer {
       // Each subproblem gets a fifth of the budget; AUGLAG caps it by what is left.
       sub.set_maxeval(static_cast<int>(std::max<long>(100, settings.max_evaluations / 5)));
     } else {
+      // MLSL's local searches: converge or give up after a twentieth of the budget (at least 20 (n + 1)
+      // evaluations), so that a run makes ~20 or more starts instead of polishing one basin.
       sub.set_ftol_rel(1e-8);
       sub.set_xtol_rel(1e-6);
+      sub.set_maxeval(static_cast<int>(std::max<long>(20L * (problem.dimension() + 1), settings.max_evaluations / 20)));
     }
     return sub;
   }

@@ -127,10 +127,10 @@ TEST(NloptAdapters, SameSeedReproducesDifferentSeedDiffers) {
     ASSERT_EQ(a.history.size(), b.history.size()) << name;
     for (size_t i = 0; i < a.history.size(); ++i)
       EXPECT_EQ(a.history[i].best_fitness, b.history[i].best_fitness) << name;
-    // DIRECT-L and MLSL-LDS (Sobol points, deterministic local searches) do not depend on the seed: the
-    // study reports them as deterministic. The others must.
+    // DIRECT-L ignores x0 and draws no random numbers: the study reports it as deterministic. The others
+    // depend on the seed (MLSL-LDS only through x0, the start of its first local search: Sobol points).
     const auto c = makeNloptOptimizer(name)->minimize(problem, settingsWith(1200, 43));
-    if (name == "nlopt_direct_l" || name == "nlopt_mlsl_lds")
+    if (name == "nlopt_direct_l")
       EXPECT_EQ(a.best_x, c.best_x) << name;
     else
       EXPECT_NE(a.best_x, c.best_x) << name;
