@@ -15,3 +15,10 @@ endforeach()
 add_executable(test_run_allocations test_run_allocations.cpp)
 target_link_libraries(test_run_allocations PRIVATE jump_fsm_test_support GTest::gtest_main)
 gtest_discover_tests(test_run_allocations DISCOVERY_TIMEOUT 60)
+
+# The controller against MuJoCo, when the sim's library exists (sim/ configures before tests/).
+if(TARGET jump::sim)
+  add_executable(test_mujoco_landing test_mujoco_landing.cpp)
+  target_link_libraries(test_mujoco_landing PRIVATE jump::fsm jump::sim GTest::gtest_main)
+  gtest_discover_tests(test_mujoco_landing DISCOVERY_TIMEOUT 60)
+endif()
