@@ -14,7 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Fixture : ::testing::Test {
+struct SimCertification : ::testing::Test {
   jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
   std::string dir;
@@ -43,7 +43,7 @@ struct Fixture : ::testing::Test {
   }
 };
 
-TEST_F(Fixture, PassingAndFailingEntriesAreRecordedInTheIndex) {
+TEST_F(SimCertification, PassingAndFailingEntriesAreRecordedInTheIndex) {
   jump::sim::HopSpec spec;
   spec.distance = 0.12;
   const jump::Trajectory hop = jump::sim::makeHopTrajectory(robot, spec);
@@ -88,7 +88,7 @@ TEST_F(Fixture, PassingAndFailingEntriesAreRecordedInTheIndex) {
   }
 }
 
-TEST_F(Fixture, AnIndexWithRefusedEntriesIsNotRewritten) {
+TEST_F(SimCertification, AnIndexWithRefusedEntriesIsNotRewritten) {
   jump::sim::HopSpec spec;
   const jump::Trajectory hop = jump::sim::makeHopTrajectory(robot, spec);
   jump::LibraryIndex index;
@@ -110,7 +110,7 @@ TEST_F(Fixture, AnIndexWithRefusedEntriesIsNotRewritten) {
   EXPECT_EQ(before, after);
 }
 
-TEST(TaskFlags, PresetsAndFlagsBuildValidTasksAndBadFlagsAreListed) {
+TEST(SimTaskFlags, PresetsAndFlagsBuildValidTasksAndBadFlagsAreListed) {
   jump::JumpTask t;
   EXPECT_EQ(jump::sim::taskFromFlags("window_30cm", "", "", "", "", "", {}, &t), "");
   EXPECT_EQ(t.family, jump::JumpFamily::kFrontJump);

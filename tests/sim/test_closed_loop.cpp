@@ -9,12 +9,12 @@
 
 namespace {
 
-struct Fixture : ::testing::Test {
+struct SimClosedLoop : ::testing::Test {
   jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
 };
 
-TEST_F(Fixture, PlaybackHopLandsOnTargetAndStands) {
+TEST_F(SimClosedLoop, PlaybackHopLandsOnTargetAndStands) {
   jump::sim::HopSpec spec;
   spec.distance = 0.15;
   const jump::Trajectory traj = jump::sim::makeHopTrajectory(robot, spec);
@@ -35,7 +35,7 @@ TEST_F(Fixture, PlaybackHopLandsOnTargetAndStands) {
   EXPECT_GT(m.realtime_factor, 1.0);
 }
 
-TEST_F(Fixture, TargetFarAwayIsReportedAsPositionFailure) {
+TEST_F(SimClosedLoop, TargetFarAwayIsReportedAsPositionFailure) {
   jump::sim::HopSpec spec;
   spec.distance = 0.15;
   const jump::Trajectory traj = jump::sim::makeHopTrajectory(robot, spec);
@@ -49,7 +49,7 @@ TEST_F(Fixture, TargetFarAwayIsReportedAsPositionFailure) {
   EXPECT_NE(m.failure.find("from the target"), std::string::npos) << m.failure;
 }
 
-TEST_F(Fixture, AnObstacleInTheWayIsANonFootContact) {
+TEST_F(SimClosedLoop, AnObstacleInTheWayIsANonFootContact) {
   jump::sim::HopSpec spec;
   spec.distance = 0.15;
   const jump::Trajectory traj = jump::sim::makeHopTrajectory(robot, spec);
@@ -63,7 +63,7 @@ TEST_F(Fixture, AnObstacleInTheWayIsANonFootContact) {
   EXPECT_GT(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
 }
 
-TEST_F(Fixture, AFlipThatDoesNotRotateIsAnOrientationFailure) {
+TEST_F(SimClosedLoop, AFlipThatDoesNotRotateIsAnOrientationFailure) {
   // The hop lands upright, which for a back flip (target -2 pi = upright) must not count.
   jump::sim::HopSpec spec;
   spec.distance = 0.01;

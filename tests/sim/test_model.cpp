@@ -14,7 +14,7 @@ namespace {
 using jump::Mat3;
 using jump::Vec3;
 
-struct Fixture : ::testing::Test {
+struct SimModel : ::testing::Test {
   jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
 };
@@ -41,7 +41,7 @@ Mat3 mujocoWholeInertia(const mjModel* m, const mjData* d, Vec3* com_out) {
   return I;
 }
 
-TEST_F(Fixture, TotalMassIsTheModelsMass) {
+TEST_F(SimModel, TotalMassIsTheModelsMass) {
   jump::sim::MujocoPlant plant(robot, config);
   double mass = 0;
   for (int b = 1; b < plant.mjModel()->nbody; ++b) mass += plant.mjModel()->body_mass[b];
@@ -49,7 +49,7 @@ TEST_F(Fixture, TotalMassIsTheModelsMass) {
   EXPECT_NEAR(mass, 10.4, 1e-9);
 }
 
-TEST_F(Fixture, FeetMatchLegKinematicsForRandomJointAnglesOnAllLegs) {
+TEST_F(SimModel, FeetMatchLegKinematicsForRandomJointAnglesOnAllLegs) {
   jump::sim::MujocoPlant plant(robot, config);
   const jump::LegKinematics kin(robot);
   std::mt19937 rng(7);
@@ -71,7 +71,7 @@ TEST_F(Fixture, FeetMatchLegKinematicsForRandomJointAnglesOnAllLegs) {
   }
 }
 
-TEST_F(Fixture, PositiveHipSwingsFootForwardAndStandPutsKneeBehindHip) {
+TEST_F(SimModel, PositiveHipSwingsFootForwardAndStandPutsKneeBehindHip) {
   jump::sim::MujocoPlant plant(robot, config);
   jump::JointVector q = robot.standJointVector();
   plant.setState(Vec3(0, 0, 1), jump::Quat::Identity(), q, Vec3::Zero(), Vec3::Zero(), {});
@@ -89,7 +89,7 @@ TEST_F(Fixture, PositiveHipSwingsFootForwardAndStandPutsKneeBehindHip) {
   EXPECT_GT(plant.state().foot_pos_W[0].x(), foot_x0 + 0.02);
 }
 
-TEST_F(Fixture, WholeRobotInertiaAtTheStandIsTableOneAndMatchesCompositeInertia) {
+TEST_F(SimModel, WholeRobotInertiaAtTheStandIsTableOneAndMatchesCompositeInertia) {
   jump::sim::MujocoPlant plant(robot, config);
   std::mt19937 rng(3);
   for (int trial = 0; trial < 6; ++trial) {
@@ -115,7 +115,7 @@ TEST_F(Fixture, WholeRobotInertiaAtTheStandIsTableOneAndMatchesCompositeInertia)
   }
 }
 
-TEST_F(Fixture, JointsCarryLimitsArmatureDampingAndTorqueLimits) {
+TEST_F(SimModel, JointsCarryLimitsArmatureDampingAndTorqueLimits) {
   jump::sim::MujocoPlant plant(robot, config);
   const mjModel* m = plant.mjModel();
   for (int leg = 0; leg < jump::kNumLegs; ++leg)
@@ -142,7 +142,7 @@ TEST_F(Fixture, JointsCarryLimitsArmatureDampingAndTorqueLimits) {
   EXPECT_DOUBLE_EQ(m->opt.timestep, 0.0005);
 }
 
-TEST_F(Fixture, TaskSceneHasObstaclesAlongTheFamilysAxisAndTheDesk) {
+TEST_F(SimModel, TaskSceneHasObstaclesAlongTheFamilysAxisAndTheDesk) {
   jump::JumpTask side = jump::defaultTask(jump::JumpFamily::kLeftFlip);
   side.addObstacle({jump::Obstacle::Kind::kGround, 0.1, 0.2, 0.27});
   jump::sim::MujocoPlant plant(robot, config, &side);
@@ -163,7 +163,7 @@ TEST_F(Fixture, TaskSceneHasObstaclesAlongTheFamilysAxisAndTheDesk) {
   EXPECT_NEAR(2 * plant2.mjModel()->geom_size[3 * d + 2], 0.27, 1e-12);
 }
 
-TEST_F(Fixture, BadSimConfigNamesEveryProblem) {
+TEST_F(SimModel, BadSimConfigNamesEveryProblem) {
   const std::string path = ::testing::TempDir() + "/bad_sim.yaml";
   FILE* f = std::fopen(path.c_str(), "w");
   ASSERT_TRUE(f);

@@ -10,7 +10,7 @@ namespace {
 
 using jump::Vec3;
 
-struct Fixture : ::testing::Test {
+struct SimPlant : ::testing::Test {
   jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
 
@@ -23,7 +23,7 @@ struct Fixture : ::testing::Test {
   }
 };
 
-TEST_F(Fixture, StandsStablyUnderJointPd) {
+TEST_F(SimPlant, StandsStablyUnderJointPd) {
   jump::sim::MujocoPlant plant(robot, config);
   const jump::JointCommands cmd = standCommands(100, 2);
   for (int i = 0; i < 4000; ++i) ASSERT_TRUE(plant.stepPd(cmd)) << plant.error();  // 2 s
@@ -45,14 +45,14 @@ TEST_F(Fixture, StandsStablyUnderJointPd) {
   EXPECT_LT(s.accel_B.head<2>().norm(), 0.1);
 }
 
-TEST_F(Fixture, WithoutTorqueTheRobotCollapses) {
+TEST_F(SimPlant, WithoutTorqueTheRobotCollapses) {
   // The PD is what holds it up: a limp robot ends with its trunk or knees on the ground.
   jump::sim::MujocoPlant plant(robot, config);
   for (int i = 0; i < 3000; ++i) ASSERT_TRUE(plant.step(jump::JointVector{}));
   EXPECT_LT(plant.state().base_pos_W.z(), robot.standHeight() - 0.08);
 }
 
-TEST_F(Fixture, FreeFallingCentreOfMassFollowsGravity) {
+TEST_F(SimPlant, FreeFallingCentreOfMassFollowsGravity) {
   jump::sim::MujocoPlant plant(robot, config);
   const Vec3 v0(0.4, -0.2, 1.5);
   plant.setState(Vec3(0, 0, 3.0), jump::Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY())), robot.standJointVector(), v0,
@@ -72,7 +72,7 @@ TEST_F(Fixture, FreeFallingCentreOfMassFollowsGravity) {
   EXPECT_LT(s.accel_B.norm(), 0.5);
 }
 
-TEST_F(Fixture, BridgeAppliesClampedPdAtThePhysicsRate) {
+TEST_F(SimPlant, BridgeAppliesClampedPdAtThePhysicsRate) {
   auto plant = std::make_shared<jump::sim::MujocoPlant>(robot, config);
   auto bridge = jump::sim::makeMujocoBridge(plant);
   jump::RobotSensors s;
@@ -94,7 +94,7 @@ TEST_F(Fixture, BridgeAppliesClampedPdAtThePhysicsRate) {
   EXPECT_NEAR(plant->time(), 0.008, 0.5 * plant->timestep() + 1e-12);
 }
 
-TEST_F(Fixture, BridgeReportsNonFiniteCommandsAsZeroTorqueAndStaysAlive) {
+TEST_F(SimPlant, BridgeReportsNonFiniteCommandsAsZeroTorqueAndStaysAlive) {
   auto plant = std::make_shared<jump::sim::MujocoPlant>(robot, config);
   auto bridge = jump::sim::makeMujocoBridge(plant);
   jump::JointCommands cmd = standCommands(100, 2);

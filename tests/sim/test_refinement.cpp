@@ -7,7 +7,7 @@
 
 namespace {
 
-struct Fixture : ::testing::Test {
+struct SimRefinement : ::testing::Test {
   jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
   jump::sim::ControllerFactory playback() const {
@@ -17,7 +17,7 @@ struct Fixture : ::testing::Test {
   }
 };
 
-TEST_F(Fixture, ZeroParametersReproduceThePlan) {
+TEST_F(SimRefinement, ZeroParametersReproduceThePlan) {
   const jump::Trajectory plan = jump::sim::makeHopTrajectory(robot, jump::sim::HopSpec{});
   const jump::Trajectory same = jump::sim::applyRefinement(plan, jump::sim::RefineParams{});
   ASSERT_EQ(same.frames.size(), plan.frames.size());
@@ -30,7 +30,7 @@ TEST_F(Fixture, ZeroParametersReproduceThePlan) {
   }
 }
 
-TEST_F(Fixture, ParametersDoWhatTheySay) {
+TEST_F(SimRefinement, ParametersDoWhatTheySay) {
   const jump::Trajectory plan = jump::sim::makeHopTrajectory(robot, jump::sim::HopSpec{});
   jump::sim::RefineParams p;
   p.push_scale = 0.2;
@@ -48,7 +48,7 @@ TEST_F(Fixture, ParametersDoWhatTheySay) {
   EXPECT_NEAR(late.q[1] - late_plan.q[1], 0.3, 1e-6);  // hip moved for the landing
 }
 
-TEST_F(Fixture, RefinementImprovesAPlanThatFallsShort) {
+TEST_F(SimRefinement, RefinementImprovesAPlanThatFallsShort) {
   jump::sim::HopSpec spec;
   spec.distance = 0.15;
   const jump::Trajectory plan = jump::sim::makeHopTrajectory(robot, spec);

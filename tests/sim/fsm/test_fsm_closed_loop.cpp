@@ -8,12 +8,12 @@
 
 namespace {
 
-struct Fixture : ::testing::Test {
+struct SimFsmClosedLoop : ::testing::Test {
   jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
 };
 
-TEST_F(Fixture, ControllerStandsTheRobotUpAndHoldsIt) {
+TEST_F(SimFsmClosedLoop, ControllerStandsTheRobotUpAndHoldsIt) {
   jump::sim::HopSpec spec;
   const jump::Trajectory traj = jump::sim::makeHopTrajectory(robot, spec);
   auto ctrl = jump::sim::makeFsmControllerForTrajectory(robot, "", jump::sim::hopTask(spec), traj);
@@ -35,7 +35,7 @@ TEST_F(Fixture, ControllerStandsTheRobotUpAndHoldsIt) {
   EXPECT_EQ(st.non_foot_contact_count, 0);
 }
 
-TEST_F(Fixture, HopWithTheControllerLandsAndStands) {
+TEST_F(SimFsmClosedLoop, HopWithTheControllerLandsAndStands) {
   jump::sim::HopSpec spec;
   spec.distance = 0.15;
   const jump::Trajectory traj = jump::sim::makeHopTrajectory(robot, spec);
@@ -50,7 +50,7 @@ TEST_F(Fixture, HopWithTheControllerLandsAndStands) {
   EXPECT_NEAR(m.takeoff_time, traj.info.takeoff_time, 0.03);
 }
 
-TEST_F(Fixture, ABrokenBackEndSendsTheControllerToDamping) {
+TEST_F(SimFsmClosedLoop, ABrokenBackEndSendsTheControllerToDamping) {
   // A plant that has failed (read() false) must end the run as a controller fault, not a hang.
   jump::sim::HopSpec spec;
   const jump::Trajectory traj = jump::sim::makeHopTrajectory(robot, spec);
