@@ -54,7 +54,12 @@ MotorEmulator::MotorEmulator(const CanConfig& config, JointPlant* plant, const E
   exited_.assign(kNumJoints, false);
 }
 
-double MotorEmulator::now() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+double MotorEmulator::now() const {
+  // Lock-step: the firmware's clock is the plant's, so a slow or starved machine cannot change the physics
+  // (a tick's commands all arrive at the same plant instant). Real time: the wall clock.
+  if (options_.lockstep) return plant_->time();
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
 
 double MotorEmulator::rawPosition(int m) const { return config_.motors[m].map.motorPosition(plant_->q()[m]); }
 double MotorEmulator::rawVelocity(int m) const { return config_.motors[m].map.motorVelocity(plant_->qd()[m]); }
@@ -152,7 +157,7 @@ void MotorEmulator::handle(int bus, const struct can_frame& frame) {
 
 void MotorEmulator::completeTick() {
   publishImu();  // the instant of this tick's replies
-  stepPlant(config_.timing.control_period_s);
+  stepPlant(config_.timing.control_period_s, now());
   ++stats_.ticks;
   std::fill(commanded_.begin(), commanded_.end(), false);
   const FaultPlan& f = options_.faults;
@@ -167,8 +172,7 @@ void MotorEmulator::completeTick() {
   }
 }
 
-void MotorEmulator::stepPlant(double dt) {
-  const double t = now();
+void MotorEmulator::stepPlant(double dt, double t) {
   int steps = std::max(1, static_cast<int>(std::lround(dt / options_.physics_dt)));
   const double h = dt / steps;
   for (int m = 0; m < kNumJoints; ++m) {
@@ -240,7 +244,7 @@ void MotorEmulator::spinOnce(std::chrono::nanoseconds timeout) {
     const double t = now();
     while (realtime_plant_clock_ + period <= t) {
       publishImu();
-      stepPlant(period);
+      stepPlant(period, realtime_plant_clock_);  // the firmware law as of this step's own instant
       realtime_plant_clock_ += period;
       ++stats_.ticks;
     }

@@ -29,7 +29,7 @@ report="$W/jump_ctrl_emulator.yaml"
 ep=$!
 wait_for "$W/jump_ctrl_emulator.log" "serving" || sleep 5
 "$B/jump_ctrl" --backend can --can-config "$VCAN_CONFIG" --synthetic-library --fast --exit-after-jumps 1 \
-  --duration 60 >"$W/jump_ctrl.log" 2>&1 &
+  --duration 15 >"$W/jump_ctrl.log" 2>&1 &
 cp=$!
 step_ok=1
 cmd() {  # name args...
@@ -39,8 +39,18 @@ cmd() {  # name args...
 }
 cmd enable_stand mode stand_up
 [ $step_ok -eq 1 ] && cmd stood wait --state BALANCE_STAND --standing
-[ $step_ok -eq 1 ] && cmd jump jump front_jump --distance 0.2
+# The stand check wants the robot still for a moment after BALANCE_STAND: retry a refused jump (bounded).
+if [ $step_ok -eq 1 ]; then
+  tries=0
+  until timeout 300 "$B/jump_cmd" --timeout 240 jump front_jump --distance 0.2 >>"$W/jump_cmd.log" 2>&1; do
+    tries=$((tries + 1))
+    [ $tries -lt 20 ] || { log "jump_cmd jump refused $tries times"; step_ok=0; break; }
+    sleep 0.5
+  done
+  [ $step_ok -eq 1 ] && log "jump_cmd jump front_jump --distance 0.2: accepted after $tries refusal(s)"
+fi
 [ $step_ok -eq 1 ] && cmd landed wait --jumps 1
+[ $step_ok -eq 1 ] || kill $cp 2>/dev/null
 wait $cp; crc=$?
 wait $ep; erc=$?
 val() { sed -n "s/^$1: //p" "$report" | tr -d '[]'; }
@@ -48,7 +58,8 @@ if [ $step_ok -eq 1 ] && [ $crc -eq 0 ] && [ $erc -eq 0 ] && [ -s "$report" ]; t
   for k in ticks plant_time_s all_exited plant_failed max_base_height_m final_base_pos_W final_body_up_z non_foot_contacts; do
     log "emulator $k: $(val $k)"
   done
-  grep -E 'stopped after|fault' "$W/jump_ctrl.log" | while IFS= read -r line; do log "jump_ctrl: $line"; done
+  grep -E 'stopped after|fault' "$W/jump_ctrl.log" | while IFS= read -r line; do log "$line"; done
+  grep -E 'selected_entry|touchdown' "$W/jump_cmd.log" | tail -3 | while IFS= read -r line; do log "jump_cmd status:$line"; done
   x="$(val final_base_pos_W | cut -d, -f1)"
   if [ "$(val all_exited)" = true ] && [ "$(val plant_failed)" = false ] && [ "$(val non_foot_contacts)" = 0 ] &&
      grep -q "state BALANCE_STAND, jumps 1" "$W/jump_ctrl.log" &&

@@ -35,10 +35,12 @@ const std::string kVcanConfig = std::string(JUMP_CONFIG_DIR) + "/robot_interface
 // A MotorEmulator with a rigid plant, serving in its own thread until destroyed.
 class EmulatorThread {
  public:
-  EmulatorThread(const CanConfig& config, const JointVector& q0, const FaultPlan& faults = {})
+  EmulatorThread(const CanConfig& config, const JointVector& q0, const FaultPlan& faults = {},
+                 bool lockstep = true)
       : plant_(q0) {
     EmulatorOptions options;
     options.faults = faults;
+    options.lockstep = lockstep;
     emulator_ = std::make_unique<MotorEmulator>(config, &plant_, options);
     thread_ = std::thread([this] { emulator_->run(stop_, 120.0); });
   }
@@ -170,6 +172,28 @@ TEST_F(CanGuest, EnterMotorModeExchangeAndTrackATarget) {
   EXPECT_TRUE(emu.emulator().allExited());
   // The plant itself (ground truth) reached the target: the torques went the right way.
   for (int m = 0; m < kNumJoints; ++m) EXPECT_NEAR(emu.plant().q()[m], target[m], 0.03) << "motor " << m;
+}
+
+TEST_F(CanGuest, RealTimeFirmwareGoesLimpAfter25msWithoutFrames) {
+  // Real-time clock: the rigid plant follows the wall clock. One command with 2 Nm feed-forward on FR ab/ad,
+  // then 300 ms of CAN silence. The firmware drives for 25 ms only: the joint reaches about 2.5 rad/s and
+  // coasts (damping 0.05, inertia 0.02: time constant 0.4 s) about 0.53 rad; driven for all 300 ms it would
+  // turn about 4 rad.
+  EmulatorThread emu(config_, stand_, {}, /*lockstep=*/false);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  std::array<MotorCommand, kNumJoints> limp{};
+  auto push = limp;
+  push[0].t_ff = 2.0;
+  ASSERT_EQ(bus.exchange(push).replies, kNumJoints);
+  const double p0 = bus.link(0).last_reply.position;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(bus.exchange(limp).replies, kNumJoints);
+  const double moved = std::abs(bus.link(0).last_reply.position - p0);
+  EXPECT_GT(moved, 0.05) << "the command never drove the motor";
+  EXPECT_LT(moved, 1.2) << "the firmware kept driving after its 25 ms timeout";
+  emu.stop();
+  EXPECT_GT(emu.emulator().stats().timeouts, 0u);
 }
 
 TEST_F(CanGuest, SetZeroMakesTheMotorReadZeroHere) {

@@ -6,7 +6,8 @@
 // each time every motor has received a command since the last step: first the tick's replies go out (state at
 // the tick's instant), then the IMU frames of that same instant, then the plant steps with the new commands.
 // The controller therefore sees state one tick old, like on the robot, where data come back at the end of the
-// tick's exchange. In real-time mode the plant advances with the wall clock instead.
+// tick's exchange. The firmware's clock (its 25 ms command timeout) is then the plant's clock. In real-time
+// mode the plant and the firmware clock follow the wall clock instead.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -109,13 +110,13 @@ class MotorEmulator {
     int bus;
     struct can_frame frame;
   };
-  double now() const;  // s since construction (wall), the firmware clock
+  double now() const;  // s, the firmware clock: plant time in lock-step, wall time since construction in real time
   void handle(int bus, const struct can_frame& frame);
   void sendReply(int motor);
   void queueOrSend(int bus, const struct can_frame& frame, double delay_s);
   bool send(int bus, const struct can_frame& frame);
   bool send(int bus, uint32_t id, const uint8_t* data, int length);
-  void stepPlant(double dt);
+  void stepPlant(double dt, double firmware_time);
   void completeTick();
   void publishImu();
   void injectGarbage();
