@@ -24,9 +24,10 @@ margins:
   max_force_rate: 25000.0   # N/s per planar leg; a faster force change counts as a contact-force violation
 
 sampling:
-  stance_dt: 0.004          # s, constraint grid during the optimisation (stance)
-  flight_dt: 0.005          # s, constraint grid in flight (obstacles are checked swept between samples)
-  flight_rotation_intervals: 24   # Simpson intervals of the flight rotation integral (even)
+  stance_dt: 0.010          # s, constraint grid during the optimisation (stance)
+  flight_dt: 0.012          # s, constraint grid in flight (obstacles are checked swept between samples)
+  flight_rotation_intervals: 12   # Simpson intervals of the flight rotation integral (even; x4 on the final grid)
+  coarse_tightening: 0.03   # limits tightened by this fraction on the coarse grid (peaks between samples)
   final_dt: 0.001           # s, the final answer is re-checked and re-simulated on this grid
   frame_rate_hz: 200.0      # trajectory frames
 
@@ -75,12 +76,12 @@ bounds:
   flip:
     d: [[0.12, 0.45], [0.08, 0.40], [0.30, 0.75]]
     s1: [[-0.10, 0.10], [-0.10, 0.08], [-1.2, 0.3], [-1.0, 1.0], [-0.8, 2.0], [-12.0, 3.0]]
-    touchdown: [[-1.5, 1.5], [-1.5, -0.1], [-14.0, -2.0]]
+    touchdown: [[-1.5, 1.5], [-2.8, -0.1], [-14.0, -2.0]]
     tuck: [0.0, 1.0]
   side_flip:
     d: [[0.12, 0.45], [0.08, 0.40], [0.30, 0.75]]
     s1: [[-0.10, 0.15], [-0.10, 0.08], [-1.2, 0.3], [-1.0, 1.5], [-0.8, 2.0], [-14.0, 3.0]]
-    touchdown: [[-1.0, 1.5], [-1.5, -0.1], [-20.0, -2.0]]
+    touchdown: [[-1.0, 1.5], [-2.8, -0.1], [-20.0, -2.0]]
     tuck: [0.0, 1.0]
   yaw:
     d: [[0.12, 0.45], [0.06, 0.35], [0.15, 0.6]]

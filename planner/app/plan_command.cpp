@@ -150,18 +150,20 @@ int runPlanCommand(int argc, char** argv) {
   if (json) {
     std::string vj;
     for (const auto& v : r.violated) vj += (vj.empty() ? "" : ",") + jsonString(v);
+    std::string gv;
+    for (const auto& [name, v] : r.group_violation) gv += (gv.empty() ? "" : ",") + jsonString(name) + ":" + jsonNumber(v);
     std::string dj;
     for (double d : r.design) dj += (dj.empty() ? "" : ",") + jsonNumber(d);
     std::printf(
         "{\"id\":%s,\"task\":%s,\"feasible\":%s,\"energy_j\":%s,\"evaluations\":%ld,\"seconds\":%s,"
         "\"evaluations_to_first_feasible\":%ld,\"seconds_to_first_feasible\":%s,\"violated\":[%s],"
-        "\"landing_position_error_m\":%s,\"landing_orientation_error_rad\":%s,\"trajectory\":%s,"
+        "\"violation\":{%s},\"landing_position_error_m\":%s,\"landing_orientation_error_rad\":%s,\"trajectory\":%s,"
         "\"solver\":%s,\"seed\":%llu,\"stop_reason\":%s,\"phase_durations\":[%s,%s,%s],\"design\":[%s]}\n",
         jsonString(id).c_str(), jsonString(describeTask(task)).c_str(), r.feasible ? "true" : "false",
         jsonNumber(r.energy_j).c_str(), r.evaluations, jsonNumber(r.seconds).c_str(),
         r.optimizer.evaluations_to_first_feasible,
         r.optimizer.seconds_to_first_feasible < 0 ? "null" : jsonNumber(r.optimizer.seconds_to_first_feasible).c_str(),
-        vj.c_str(), jsonNumber(r.landing_position_error_m).c_str(), jsonNumber(r.landing_orientation_error_rad).c_str(),
+        vj.c_str(), gv.c_str(), jsonNumber(r.landing_position_error_m).c_str(), jsonNumber(r.landing_orientation_error_rad).c_str(),
         r.feasible ? jsonString(traj_path).c_str() : "null", jsonString(r.solver).c_str(),
         static_cast<unsigned long long>(r.seed), jsonString(r.optimizer.stop_reason).c_str(),
         jsonNumber(r.phase_durations.x()).c_str(), jsonNumber(r.phase_durations.y()).c_str(),

@@ -11,7 +11,7 @@ class FrictionCone : public Constraint {
  public:
   ConstraintGroup group() const override { return ConstraintGroup::kFrictionCone; }
   void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
-    const double mu = c.setup.config->mu_plan, weight = c.setup.mass * c.setup.gravity;
+    const double mu = c.setup.config->mu_plan * (1.0 - c.tighten), weight = c.setup.mass * c.setup.gravity;
     for (const Sample& s : c.samples)
       for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
         const int leg = c.setup.checkedLeg(i);

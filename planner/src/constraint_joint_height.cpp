@@ -12,18 +12,24 @@ class JointHeight : public Constraint {
   ConstraintGroup group() const override { return ConstraintGroup::kJointHeight; }
   void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
     const TaskSetup& su = c.setup;
-    const double zmin = su.config->z_min, ha = trunkHalf(su), hz = 0.5 * su.robot.trunk_size.z();
+    const double zmin = su.config->z_min + 0.1 * c.tighten, ha = trunkHalf(su), hz = 0.5 * su.robot.trunk_size.z();
     for (const Sample& s : c.samples) {
       const PlanarState& b = s.body;
       auto deficit = [&](const Vec3& p_B, double clearance) {
-        const Vec2 w = su.toPlane(p_B, b.u, b.z, b.theta);
+        const Vec2 w = su.toPlane(p_B, b.u, b.z, s.cth, s.sth);
         return std::max(0.0, su.surfaceHeight(w.x()) + clearance - w.y());
       };
       for (int i = 0; i < su.numCheckedLegs(); ++i) {
         const int leg = su.checkedLeg(i);
         const LegPoints& p = s.pts[leg];
         (*v)[0] += deficit(p.hip, zmin) + deficit(p.knee, zmin) + deficit(p.abad, zmin);
-        if (!s.contact[leg]) (*v)[1] += deficit(p.foot, su.robot.foot_radius);
+        if (!s.contact[leg]) {
+          // A swinging foot stays above the surface; 1 mm of the 2 cm foot sphere is tolerated, and on the
+          // coarse grid a clearance of 0.1 * tighten m is asked for from 30 ms after its lift-off.
+          const double lift = su.planar() && leg == su.lift_leg ? c.plan.T1 : c.plan.T2;
+          const double ramp = std::min(1.0, std::max(0.0, (s.t - lift) / 0.03));
+          (*v)[1] += deficit(p.foot, su.robot.foot_radius - 0.001 + 0.1 * c.tighten * ramp);
+        }
       }
       for (double sa : {-1.0, 1.0})
         for (double sz : {-1.0, 1.0}) (*v)[2] += deficit(corner(su, sa * ha, sz * hz), zmin);

@@ -30,14 +30,15 @@ class JointLimit : public Constraint {
             case Limit::kAngle: {
               // ab/ad limits are given for a left leg; a right leg mirrors them.
               const double q = j == kAbad ? sideSign(leg) * s.q[leg][j] : s.q[leg][j];
-              viol = std::max({0.0, q - r.q_max[j], r.q_min[j] - q});
+              const double shrink = c.tighten;  // rad: 0.03 on the coarse grid
+              viol = std::max({0.0, q - (r.q_max[j] - shrink), (r.q_min[j] + shrink) - q});
               break;
             }
             case Limit::kSpeed:
-              viol = std::max(0.0, std::abs(s.qd[leg][j]) - cfg.speed_fraction * r.qd_max[j]) / r.qd_max[j];
+              viol = std::max(0.0, std::abs(s.qd[leg][j]) - (1.0 - c.tighten) * cfg.speed_fraction * r.qd_max[j]) / r.qd_max[j];
               break;
             case Limit::kTorque:
-              viol = std::max(0.0, std::abs(s.tau[leg][j]) - cfg.torque_fraction * r.tau_max[j]) / r.tau_max[j];
+              viol = std::max(0.0, std::abs(s.tau[leg][j]) - (1.0 - c.tighten) * cfg.torque_fraction * r.tau_max[j]) / r.tau_max[j];
               break;
           }
           (*v)[j] += viol;

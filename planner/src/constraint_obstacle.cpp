@@ -28,7 +28,7 @@ class ObstacleAvoidance : public Constraint {
     for (size_t k = 0; k < c.samples.size(); ++k) {
       const Sample& s = c.samples[k];
       const PlanarState& b = s.body;
-      auto W = [&](const Vec3& p_B) { return su.toPlane(p_B, b.u, b.z, b.theta); };
+      auto W = [&](const Vec3& p_B) { return su.toPlane(p_B, b.u, b.z, s.cth, s.sth); };
       Tracked cur;
       for (int i = 0; i < 2; ++i) {
         const LegPoints& p = s.pts[su.checkedLeg(i)];

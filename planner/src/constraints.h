@@ -16,6 +16,9 @@ struct ConstraintContext {
   const TaskSetup& setup;
   const DecodedPlan& plan;
   const std::vector<Sample>& samples;
+  // Fraction by which limits are tightened on the optimiser's coarse grid (0 on the final 1 ms grid), so
+  // that peaks between coarse samples stay inside the real limits.
+  double tighten = 0.0;
 };
 
 class Constraint {

@@ -130,7 +130,7 @@ double simpson(const TaskSetup& setup, const std::array<Swing, kNumLegs>& sw, do
 
 }  // namespace
 
-void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan) {
+void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, int flight_intervals) {
   DecodedPlan& P = *plan;
   P = DecodedPlan();
   const double m = setup.mass, I = setup.inertia, g = setup.gravity, sg = setup.sigma;
@@ -200,7 +200,8 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan) {
   s2.dtheta = s3.dtheta;
   double tail = 0.0, change = 1.0;
   bool tail_done = false;
-  for (int it = 0; it < 8 && change > 1e-10; ++it) {
+  const double tol = flight_intervals > 0 ? 1e-11 : 1e-7;
+  for (int it = 0; it < 12 && change > tol; ++it) {
     for (int i = 0; i < n_push; ++i) {
       const int leg = push_legs[i];
       Vec3 q, qd;
@@ -213,10 +214,10 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan) {
     // The part of the flight after the pushing legs' tuck ramp does not depend on the iteration.
     const double t_a = sw[push_legs[0]].t_tucked;
     if (!tail_done) {
-      tail = simpson(setup, sw, L, t_a, P.T3, setup.config->flight_rotation_intervals);
+      tail = simpson(setup, sw, L, t_a, P.T3, flight_intervals > 0 ? flight_intervals : setup.config->flight_rotation_intervals);
       tail_done = true;
     }
-    const double head = simpson(setup, sw, L, P.T2, t_a, 8);
+    const double head = simpson(setup, sw, L, P.T2, t_a, flight_intervals > 0 ? 16 : 4);
     const double rate2 = flightRate(setup, sw, L, P.T2);
     const double theta2 = s3.theta - head - tail;
     change = std::abs(theta2 - s2.theta) + std::abs(rate2 - s2.dtheta) * 0.01;
@@ -224,7 +225,7 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan) {
     s2.dtheta = rate2;
   }
   P.s2 = s2;
-  P.residual = change > 1e-7 ? change : 0.0;
+  P.residual = change > 10 * tol ? change : 0.0;
   // Planar copies of the representative legs' swings to their partners are made by the rollout.
 
   // Phase 2.

@@ -34,7 +34,8 @@ void Swing::eval(double t, Vec3* q, Vec3* qd) const {
 }
 
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
-                          const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal) {
+                          const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal,
+                          std::array<LegPoints, kNumLegs>* points) {
   const RobotModel& r = setup.robot;
   const Vec3& n = setup.normal_W;  // in B the normal axis has the same coordinates
   const bool planar = setup.planar();
@@ -47,7 +48,8 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
   const double weight = planar ? 2.0 : 1.0;  // a planar leg stands for its pair
   for (int i = 0; i < count; ++i) {
     const int leg = legs[i];
-    LegPoints p;
+    LegPoints local;
+    LegPoints& p = points ? (*points)[leg] : local;
     setup.geom.compute(leg, q[leg], &p, &qd[leg]);
     const Vec3 hip = proj(p.hip), knee = proj(p.knee), foot = proj(p.foot);
     const Vec3 vh = proj(p.hip_vel), vk = proj(p.knee_vel), vf = proj(p.foot_vel);

@@ -57,7 +57,10 @@ struct TaskSetup {
   }
   // World (u, z) of a body-frame point for body pose (u, z, theta).
   Vec2 toPlane(const Vec3& p_B, double u, double z, double theta) const;
+  // Same with cos/sin of theta precomputed.
+  Vec2 toPlane(const Vec3& p_B, double u, double z, double c, double s) const;
   Mat3 rotation(double theta) const;
+  Mat3 rotation(double c, double s) const;
 };
 
 // Joint-space flight swing of one physical leg: Hermite from the lift-off state into the tuck, hold,
@@ -87,6 +90,7 @@ struct Sample {
   double t = 0;
   JumpPhase phase = JumpPhase::kFourFeet;
   PlanarState body;                          // u, z, theta and rates
+  double cth = 1, sth = 0;                   // cos, sin of body.theta
   std::array<uint8_t, kNumLegs> contact{};
   std::array<Vec3, kNumLegs> force_W{};      // GRF on each physical foot, world
   std::array<Vec3, kNumLegs> q{}, qd{}, tau{};
@@ -95,8 +99,9 @@ struct Sample {
   double force_rate = 0;                     // N/s, largest |dF/dt| of a pushing pair (planar)
 };
 
-// Decode x (design vector, canonical orientation) into a plan. Never throws.
-void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan);
+// Decode x (design vector, canonical orientation) into a plan. Never throws. `flight_intervals`: Simpson
+// intervals of the flight rotation integral (0 = the config's).
+void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, int flight_intervals = 0);
 // Sample times: the phases split into intervals of at most stance_dt / flight_dt, boundaries included.
 std::vector<double> sampleTimes(const DecodedPlan& plan, double stance_dt, double flight_dt);
 // Roll the plan out at the given sorted times (within [0, T3]).
@@ -111,6 +116,7 @@ Vec3 bodyPosition(const TaskSetup& setup, const PlanarState& body);
 // Composite (whole-robot) inertia about the normal axis and the legs' internal angular momentum about
 // the composite CoM, for joint angles/speeds of all four legs.
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
-                          const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal_momentum);
+                          const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal_momentum,
+                          std::array<LegPoints, kNumLegs>* points = nullptr);
 
 }  // namespace jump::planner

@@ -25,14 +25,14 @@ Evaluation JumpProblem::evaluate(const double* x) const {
   decodeDesign(setup_, xc.data(), &plan);
   times = sampleTimes(plan, config_->stance_dt, config_->flight_dt);
   rollout(setup_, plan, times, &samples);
-  const ConstraintContext ctx{setup_, plan, samples};
+  const ConstraintContext ctx{setup_, plan, samples, config_->coarse_tightening};
   const AllViolations v = evaluateConstraints(constraints_, ctx);
   return scoreViolations(*config_, mode_, v, jointEnergy(setup_, samples));
 }
 
 DetailedEvaluation JumpProblem::evaluateDetailed(const double* x, double stance_dt, double flight_dt) const {
   DetailedEvaluation d;
-  decodeDesign(setup_, x, &d.plan);
+  decodeDesign(setup_, x, &d.plan, 4 * config_->flight_rotation_intervals);
   rollout(setup_, d.plan, sampleTimes(d.plan, stance_dt, flight_dt), &d.samples);
   const ConstraintContext ctx{setup_, d.plan, d.samples};
   d.violations = evaluateConstraints(constraints_, ctx);

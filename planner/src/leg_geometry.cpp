@@ -63,7 +63,8 @@ bool LegGeometry::inverse(int leg, const Vec3& foot_B, Vec3* q, double* excess) 
   const double q0 = std::atan2(p.z(), p.y()) - std::atan2(-A, s * l0_);
   const double q2 = std::acos(c2);
   const double q1 = std::atan2(p.x(), A) - std::atan2(l2_ * std::sin(q2), l1_ + l2_ * c2);
-  *q = Vec3(std::atan2(std::sin(q0), std::cos(q0)), std::atan2(std::sin(q1), std::cos(q1)), q2);
+  auto wrap = [](double a) { return a > M_PI ? a - 2 * M_PI : a < -M_PI ? a + 2 * M_PI : a; };
+  *q = Vec3(wrap(q0), wrap(q1), q2);
   return true;
 }
 

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "jump/types.h"
+#include "jump_planner/presets.h"
 
 namespace jump::planner {
 namespace {
@@ -231,34 +232,43 @@ GroupSpec readGroup(const YAML::Node& n, const std::string& where, Problems* p) 
 LibraryTaskSpec readListedTask(const YAML::Node& n, const LibrarySpec& spec, const std::string& where, Problems* p) {
   LibraryTaskSpec ts;
   checkKeys(n,
-            {"id", "family", "distance", "rotation", "landing_height", "landing_surface_start", "obstacles",
+            {"id", "preset", "family", "distance", "rotation", "landing_height", "landing_surface_start", "obstacles",
              "budget_factor", "solver"},
             where, p);
   try {
     ts.id = n["id"] ? n["id"].as<std::string>() : "";
     if (!validId(ts.id)) p->add(where, "needs an 'id' of letters, digits, '_', '-', '.'");
     ts.group = "tasks";
-    const std::string fam = n["family"] ? n["family"].as<std::string>() : "";
-    if (const auto f = familyFromName(fam)) ts.task = defaultTask(*f);
-    else p->add(where, "unknown or missing family '" + fam + "'");
-    if (n["distance"]) ts.task.distance = n["distance"].as<double>();
-    if (n["rotation"]) ts.task.rotation = n["rotation"].as<double>();
-    if (n["landing_height"]) ts.task.landing_height = n["landing_height"].as<double>();
-    if (n["landing_surface_start"]) ts.task.landing_surface_start = n["landing_surface_start"].as<double>();
-    if (const YAML::Node obs = n["obstacles"]) {
-      for (size_t i = 0; i < obs.size(); ++i) {
-        const std::string at = where + ".obstacles[" + std::to_string(i) + "]";
-        checkKeys(obs[i], {"kind", "start", "end", "height"}, at, p);
-        Obstacle o;
-        const std::string kind = obs[i]["kind"] ? obs[i]["kind"].as<std::string>() : "";
-        if (kind == "ground") o.kind = Obstacle::Kind::kGround;
-        else if (kind == "aerial") o.kind = Obstacle::Kind::kAerial;
-        else p->add(at, "kind must be 'ground' or 'aerial'");
-        if (!obs[i]["start"] || !obs[i]["end"] || !obs[i]["height"]) p->add(at, "needs start, end and height");
-        o.start = obs[i]["start"] ? obs[i]["start"].as<double>() : 0;
-        o.end = obs[i]["end"] ? obs[i]["end"].as<double>() : 0;
-        o.height = obs[i]["height"] ? obs[i]["height"].as<double>() : 0;
-        if (!ts.task.addObstacle(o)) p->add(at, "more than " + std::to_string(kMaxObstacles) + " obstacles");
+    if (n["preset"]) {
+      // The planner's showcase geometry (jump_planner/presets.h) fixes the whole task.
+      const std::string name = n["preset"].as<std::string>();
+      for (const char* k : {"family", "distance", "rotation", "landing_height", "landing_surface_start", "obstacles"})
+        if (n[k]) p->add(where, std::string("'preset' fixes the task: '") + k + "' not allowed with it");
+      if (const auto t = presetTask(name)) ts.task = *t;
+      else p->add(where, "unknown preset '" + name + "'");
+    } else {
+      const std::string fam = n["family"] ? n["family"].as<std::string>() : "";
+      if (const auto f = familyFromName(fam)) ts.task = defaultTask(*f);
+      else p->add(where, "unknown or missing family '" + fam + "'");
+      if (n["distance"]) ts.task.distance = n["distance"].as<double>();
+      if (n["rotation"]) ts.task.rotation = n["rotation"].as<double>();
+      if (n["landing_height"]) ts.task.landing_height = n["landing_height"].as<double>();
+      if (n["landing_surface_start"]) ts.task.landing_surface_start = n["landing_surface_start"].as<double>();
+      if (const YAML::Node obs = n["obstacles"]) {
+        for (size_t i = 0; i < obs.size(); ++i) {
+          const std::string at = where + ".obstacles[" + std::to_string(i) + "]";
+          checkKeys(obs[i], {"kind", "start", "end", "height"}, at, p);
+          Obstacle o;
+          const std::string kind = obs[i]["kind"] ? obs[i]["kind"].as<std::string>() : "";
+          if (kind == "ground") o.kind = Obstacle::Kind::kGround;
+          else if (kind == "aerial") o.kind = Obstacle::Kind::kAerial;
+          else p->add(at, "kind must be 'ground' or 'aerial'");
+          if (!obs[i]["start"] || !obs[i]["end"] || !obs[i]["height"]) p->add(at, "needs start, end and height");
+          o.start = obs[i]["start"] ? obs[i]["start"].as<double>() : 0;
+          o.end = obs[i]["end"] ? obs[i]["end"].as<double>() : 0;
+          o.height = obs[i]["height"] ? obs[i]["height"].as<double>() : 0;
+          if (!ts.task.addObstacle(o)) p->add(at, "more than " + std::to_string(kMaxObstacles) + " obstacles");
+        }
       }
     }
     double factor = n["budget_factor"] ? n["budget_factor"].as<double>() : 1.0;

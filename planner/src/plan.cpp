@@ -47,6 +47,12 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   r.feasible = fine.score.feasible;
   r.energy_j = fine.score.energy;
   r.violated = violatedGroups(*config, fine.violations);
+  for (int i = kNumConstraintGroups - 1; i >= 0; --i) {
+    const ConstraintGroup g = config->tiers[i];
+    double sum = 0;
+    for (double f : fine.violations[static_cast<int>(g)]) sum += f;
+    r.group_violation.emplace_back(constraintGroupName(g), sum);
+  }
   r.phase_durations = Vec3(fine.plan.d1, fine.plan.d2, fine.plan.d3);
   r.touchdown_position_W = bodyPosition(problem.setup(), fine.plan.s3);
   const Resimulation sim = resimulate(problem.setup(), fine.plan);

@@ -188,6 +188,7 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
   cfg->stance_dt = r.number("sampling.stance_dt", 0.0005, 0.02);
   cfg->flight_dt = r.number("sampling.flight_dt", 0.0005, 0.02);
   cfg->final_dt = r.number("sampling.final_dt", 0.0002, 0.005);
+  cfg->coarse_tightening = r.number("sampling.coarse_tightening", 0.0, 0.2);
   cfg->frame_rate_hz = r.number("sampling.frame_rate_hz", 10.0, 2000.0);
   const double intervals = r.number("sampling.flight_rotation_intervals", 4, 1000);
   cfg->flight_rotation_intervals = static_cast<int>(intervals);

@@ -31,9 +31,9 @@ Vec3 velocityOf(const TaskSetup& s, const PlanarState& b) { return b.du * s.axis
 
 Vec3 bodyPosition(const TaskSetup& s, const PlanarState& b) { return b.u * s.axis_u_W + Vec3(0, 0, b.z); }
 
-bool stanceLeg(const TaskSetup& s, const PlanarState& body, int leg, Vec3* q, Vec3* qd, LegPoints* pts,
-               double* excess) {
-  const Mat3 R = s.rotation(body.theta);
+namespace {
+bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int leg, Vec3* q, Vec3* qd,
+                LegPoints* pts, double* excess) {
   const Vec3 rel_W = s.foot_W[leg] - bodyPosition(s, body);
   const Vec3 foot_B = R.transpose() * rel_W;
   if (!s.geom.inverse(leg, foot_B, q, excess)) {
@@ -45,9 +45,15 @@ bool stanceLeg(const TaskSetup& s, const PlanarState& body, int leg, Vec3* q, Ve
   s.geom.compute(leg, *q, pts);
   // The foot is fixed in W: d/dt foot_B = -R^T (omega x (p - c) + c').
   const Vec3 vfoot_B = -(R.transpose() * (omegaOf(s, body).cross(rel_W) + velocityOf(s, body)));
-  *qd = pts->J.partialPivLu().solve(vfoot_B);
-  s.geom.compute(leg, *q, pts, qd);
+  *qd = pts->J.inverse() * vfoot_B;
+  pts->foot_vel = vfoot_B;
   return true;
+}
+}  // namespace
+
+bool stanceLeg(const TaskSetup& s, const PlanarState& body, int leg, Vec3* q, Vec3* qd, LegPoints* pts,
+               double* excess) {
+  return stanceLegR(s, body, s.rotation(body.theta), leg, q, qd, pts, excess);
 }
 
 std::vector<double> sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt) {
@@ -74,8 +80,15 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
   for (size_t k = 0; k < times.size(); ++k) {
     Sample& o = (*out)[k];
     const double t = times[k];
-    o = Sample();
+    // Reset what every branch does not overwrite (a full Sample() costs more than the physics).
     o.t = t;
+    o.contact.fill(0);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      o.force_W[leg].setZero();
+      o.tau[leg].setZero();
+    }
+    o.reach_excess = 0;
+    o.force_rate = 0;
     const bool ph1 = t <= p.T1, ph2 = !ph1 && t <= p.T2;
     o.phase = ph1 ? JumpPhase::kFourFeet : ph2 ? JumpPhase::kTwoFeet : JumpPhase::kFlight;
 
@@ -85,6 +98,9 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
       const AxisMotion& mz = ph1 ? p.p1z : p.p2z;
       const AxisMotion& mt = ph1 ? p.p1th : p.p2th;
       o.body = PlanarState{mu.pos(tau), mz.pos(tau), mt.pos(tau), mu.vel(tau), mz.vel(tau), mt.vel(tau)};
+      o.cth = std::cos(o.body.theta);
+      o.sth = std::sin(o.body.theta);
+      const Mat3 R = s.rotation(o.cth, o.sth);
       const double Fu = m * mu.accel(tau), Fz = m * (mz.accel(tau) + g), M = I * mt.accel(tau);
       const Vec3 c = bodyPosition(s, o.body);
       if (planar) {
@@ -111,9 +127,8 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
             o.contact[leg] = 1;
             o.force_W[leg] = 0.5 * (fu[leg] * s.axis_u_W + Vec3(0, 0, fz[leg]));
             double excess = 0;
-            if (!stanceLeg(s, o.body, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
+            if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
               o.reach_excess = std::max(o.reach_excess, excess);
-            const Mat3 R = s.rotation(o.body.theta);
             o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
           } else {
             p.swing[leg].eval(t, &o.q[leg], &o.qd[leg]);
@@ -127,7 +142,6 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
         double rho_sum = 0;
         for (int leg = 0; leg < kNumLegs; ++leg) rho_sum += (s.foot_W[leg] - c).head<2>().norm();
         const double ft = M / rho_sum;
-        const Mat3 R = s.rotation(o.body.theta);
         for (int leg = 0; leg < kNumLegs; ++leg) {
           const Vec3 r = s.foot_W[leg] - c;
           const double rho = r.head<2>().norm();
@@ -135,7 +149,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
           o.contact[leg] = 1;
           o.force_W[leg] = Vec3(-r.y() / rho * ft, r.x() / rho * ft, fzl);
           double excess = 0;
-          if (!stanceLeg(s, o.body, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
+          if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
             o.reach_excess = std::max(o.reach_excess, excess);
           o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
         }
@@ -152,7 +166,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
       for (int leg = 0; leg < kNumLegs; ++leg)
         if (!planar || leg == kFR || leg == kRL) p.swing[leg].eval(t, &q[leg], &qd[leg]);
       double Ic, h;
-      compositeAboutNormal(s, q, qd, &Ic, &h);
+      compositeAboutNormal(s, q, qd, &Ic, &h, &o.pts);
       const double rate = (p.flight_L - h) / Ic;
       fl_theta += 0.5 * (rate + fl_rate) * (t - fl_t);
       fl_t = t;
@@ -163,7 +177,6 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
         if (planar && leg != kFR && leg != kRL) continue;
         o.q[leg] = q[leg];
         o.qd[leg] = qd[leg];
-        s.geom.compute(leg, q[leg], &o.pts[leg], &qd[leg]);
         if (planar) copyToPartner(s, leg, &o);
       }
     }
@@ -173,6 +186,10 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
   if (first_flight < times.size() && std::abs(times.back() - p.T3) < 1e-12 && p.d3 > 0) {
     const double err = p.s3.theta - (*out).back().body.theta;
     for (size_t k = first_flight; k < times.size(); ++k) (*out)[k].body.theta += err * (times[k] - p.T2) / p.d3;
+  }
+  for (size_t k = first_flight; k < times.size(); ++k) {
+    (*out)[k].cth = std::cos((*out)[k].body.theta);
+    (*out)[k].sth = std::sin((*out)[k].body.theta);
   }
   // Force rates of each physical foot between samples.
   for (size_t k = 1; k < out->size(); ++k) {

@@ -39,6 +39,7 @@ struct PlanResult {
   long evaluations = 0;
   double seconds = 0;
   std::vector<std::string> violated;       // constraint groups still violated by the best design
+  std::vector<std::pair<std::string, double>> group_violation;  // every group's raw violation sum, tier order
   std::vector<double> design;              // best design vector D
   Vec3 phase_durations = Vec3::Zero();     // s, (d1, d2, d3)
   Vec3 touchdown_position_W = Vec3::Zero();  // m, planned CoM at touchdown T3 (feet touching), world

@@ -66,6 +66,7 @@ struct PlannerConfig {
   // sampling
   double stance_dt = 0.004, flight_dt = 0.005, final_dt = 0.001, frame_rate_hz = 200.0;
   int flight_rotation_intervals = 24;
+  double coarse_tightening = 0.03;
 
   // swing
   double tuck_ramp = 0.09, untuck_lead = 0.15, untuck_ramp = 0.09;

@@ -1,0 +1,19 @@
+if(TARGET jump::planner)
+  add_executable(test_planner
+    test_planner_support.cpp
+    test_config.cpp
+    test_kinematics_model.cpp
+    test_grf_mapping.cpp
+    test_constraints.cpp
+    test_fitness.cpp
+    test_optimizers.cpp
+    test_plan.cpp
+  )
+  target_include_directories(test_planner PRIVATE ${CMAKE_SOURCE_DIR}/planner/src)
+  target_link_libraries(test_planner PRIVATE jump::planner GTest::gtest_main)
+  if(TARGET jump_planner)
+    add_dependencies(test_planner jump_planner)
+    target_compile_definitions(test_planner PRIVATE JUMP_PLANNER_BIN="$<TARGET_FILE:jump_planner>")
+  endif()
+  gtest_discover_tests(test_planner DISCOVERY_TIMEOUT 60)
+endif()
