@@ -1,11 +1,262 @@
-// Placeholder until its owner lands the real command.
+// jump_planner compare: the solver study (docs/solver-comparison.md). Runs every arm (solver x fitness
+// mode) on every task of a suite over a range of seeds at one evaluation budget, and writes
+//   OUT/runs.csv         one line per run
+//   OUT/convergence.csv  every improvement of every run (for scripts/plot_convergence.py)
+//   OUT/summary.md       the tables per task and solver
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "commands.h"
+#include "jump/atomic_file.h"
+#include "jump/robot_model.h"
+#include "jump_planner/optimizer.h"
+#include "jump_planner/plan.h"
+#include "jump_planner/study_report.h"
+#include "jump_planner/study_runner.h"
+#include "jump_planner/study_suite.h"
 
 namespace jump::planner::app {
-int runCompareCommand(int, char**) {
-  std::fprintf(stderr, "not built yet\n");
-  return 2;
+namespace {
+
+void printUsage() {
+  std::fprintf(stderr,
+               "usage: jump_planner compare --suite FILE|NAME [options]\n"
+               "       jump_planner compare --quick [options]\n"
+               "  --suite FILE|NAME   task suite (config/study/NAME.yaml for a bare name)\n"
+               "  --quick             the CI preset: config/study/quick.yaml and its small defaults\n"
+               "  --solvers LIST      comma-separated optimizer names, 'all' = every one (default: the suite's)\n"
+               "  --modes LIST        fitness modes crossed with the solvers: priority, flat_penalty,\n"
+               "                      feasibility_rules (default: the suite's)\n"
+               "  --arms LIST         extra solver:mode arms, e.g. lshade:flat_penalty (default: the suite's, unless\n"
+               "                      --solvers or --modes is given)\n"
+               "  --tasks LIST        only these tasks of the suite\n"
+               "  --seeds N           seeds per arm (default: suite's)\n"
+               "  --first-seed S      first seed (default: suite's); seeds S .. S+N-1 for every arm\n"
+               "  --budget EVALS      evaluations per run (default: suite's)\n"
+               "  --threads T         runs in parallel, each single-threaded (default: all hardware threads)\n"
+               "  --out DIR           output directory (default: study-out)\n"
+               "  --robot FILE        robot YAML (default: config/robot/mini_cheetah.yaml)\n"
+               "  --planner-config F  planner YAML (default: config/planner/default.yaml)\n"
+               "  --list-solvers      print every optimizer name and exit\n"
+               "Results do not depend on --threads.\n");
 }
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+long parseLong(const std::string& option, const std::string& value, long min) {
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(value.c_str(), &end, 10);
+  if (errno || end == value.c_str() || *end || v < min)
+    throw std::invalid_argument(option + ": expected an integer >= " + std::to_string(min) + ", got '" + value + "'");
+  return v;
+}
+
+struct CompareOptions {
+  std::string suite;
+  bool quick = false;
+  std::optional<std::vector<std::string>> solvers, modes, arms, tasks;
+  std::optional<long> seeds, first_seed, budget;
+  int threads = 0;
+  std::string out = "study-out";
+  std::string robot, planner_config;
+};
+
+CompareOptions parseOptions(int argc, char** argv) {
+  CompareOptions o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + ": missing value");
+      return argv[++i];
+    };
+    if (arg == "--suite") o.suite = value();
+    else if (arg == "--quick") o.quick = true;
+    else if (arg == "--solvers") o.solvers = splitList(value());
+    else if (arg == "--modes") o.modes = splitList(value());
+    else if (arg == "--arms") o.arms = splitList(value());
+    else if (arg == "--tasks") o.tasks = splitList(value());
+    else if (arg == "--seeds") o.seeds = parseLong(arg, value(), 1);
+    else if (arg == "--first-seed") o.first_seed = parseLong(arg, value(), 0);
+    else if (arg == "--budget") o.budget = parseLong(arg, value(), 1);
+    else if (arg == "--threads") o.threads = static_cast<int>(parseLong(arg, value(), 0));
+    else if (arg == "--out") o.out = value();
+    else if (arg == "--robot") o.robot = value();
+    else if (arg == "--planner-config") o.planner_config = value();
+    else throw std::invalid_argument("unknown option '" + arg + "' (see jump_planner compare --help)");
+  }
+  if (o.quick && o.suite.empty()) o.suite = studySuitePath("quick");
+  if (o.suite.empty()) throw std::invalid_argument("--suite FILE (or --quick) is required");
+  if (!std::filesystem::exists(o.suite) && o.suite.find('/') == std::string::npos) o.suite = studySuitePath(o.suite);
+  return o;
+}
+
+// "all" -> every optimizer name; duplicates dropped, order kept.
+std::vector<std::string> expandSolvers(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const auto& n : names) {
+    if (n == "all") {
+      for (const auto& k : optimizerNames()) out.push_back(k);
+    } else {
+      out.push_back(n);
+    }
+  }
+  std::vector<std::string> unique;
+  for (const auto& n : out)
+    if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(n);
+  return unique;
+}
+
+StudyPlan buildPlan(const StudySuite& suite, const CompareOptions& o) {
+  StudyPlan plan;
+  if (o.tasks) {
+    for (const auto& name : *o.tasks) {
+      const auto it = std::find_if(suite.tasks.begin(), suite.tasks.end(), [&](const StudyTask& t) { return t.name == name; });
+      if (it == suite.tasks.end()) throw std::invalid_argument("--tasks: no task '" + name + "' in " + o.suite);
+      plan.tasks.push_back(*it);
+    }
+  } else {
+    plan.tasks = suite.tasks;
+  }
+  const auto solvers = expandSolvers(o.solvers ? *o.solvers : suite.defaults.solvers);
+  const auto modes = o.modes ? *o.modes : suite.defaults.modes;
+  for (const auto& m : modes) fitnessModeFromName(m);  // throws with the known names
+  plan.arms = crossArms(solvers, modes);
+  std::vector<std::string> extra;
+  if (o.arms)
+    extra = *o.arms;
+  else if (!o.solvers && !o.modes)
+    extra = suite.defaults.arms;
+  for (const auto& text : extra) {
+    const StudyArm a = parseArm(text, modes.empty() ? "priority" : modes.front());
+    fitnessModeFromName(a.mode);
+    const bool dup = std::any_of(plan.arms.begin(), plan.arms.end(),
+                                 [&](const StudyArm& b) { return b.solver == a.solver && b.mode == a.mode; });
+    if (!dup) plan.arms.push_back(a);
+  }
+  if (plan.arms.empty()) throw std::invalid_argument("no solver to run (--solvers)");
+  plan.seeds = static_cast<int>(o.seeds.value_or(suite.defaults.seeds));
+  plan.first_seed = static_cast<uint64_t>(o.first_seed.value_or(static_cast<long>(suite.defaults.first_seed)));
+  plan.budget = o.budget.value_or(suite.defaults.budget);
+  plan.workers = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  return plan;
+}
+
+std::string commandLine(int argc, char** argv) {
+  std::string s = "jump_planner";
+  for (int i = 0; i < argc; ++i) s += std::string(" ") + argv[i];
+  return s;
+}
+
+void writeText(const std::string& path, const std::string& text) { writeFileAtomically(path, text.data(), text.size()); }
+
+}  // namespace
+
+int runCompareCommand(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      printUsage();
+      return 0;
+    } else if (!std::strcmp(argv[i], "--list-solvers")) {
+      for (const auto& n : optimizerNames()) std::printf("%s\n", n.c_str());
+      return 0;
+    }
+  CompareOptions options;
+  StudySuite suite;
+  StudyPlan plan;
+  try {
+    options = parseOptions(argc, argv);
+    suite = loadStudySuite(options.suite);
+    plan = buildPlan(suite, options);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "jump_planner compare: %s\n", e.what());
+    printUsage();
+    return 2;
+  }
+  const RobotModel robot = loadRobotModel(options.robot.empty() ? defaultRobotConfigPath() : options.robot);
+  const auto config = loadPlannerConfig(options.planner_config.empty() ? defaultPlannerConfigPath() : options.planner_config);
+  std::filesystem::create_directories(options.out);
+
+  const size_t total = plan.tasks.size() * plan.arms.size() * static_cast<size_t>(plan.seeds);
+  std::fprintf(stderr, "compare: %zu tasks x %zu arms x %d seeds = %zu runs of %ld evaluations, %d in parallel -> %s\n",
+               plan.tasks.size(), plan.arms.size(), plan.seeds, total, plan.budget, plan.workers, options.out.c_str());
+
+  // Finished runs are appended as they come (in completion order) so an interrupted study loses nothing.
+  const std::string partial_path = options.out + "/runs.partial.csv";
+  std::ofstream partial(partial_path, std::ios::trunc);
+  partial << runsCsvHeader() << std::flush;
+  const auto start = std::chrono::steady_clock::now();
+  auto onRunDone = [&](const StudyRun& r, size_t done, size_t all) {
+    partial << runCsvLine(r) << std::flush;
+    const auto& res = r.result;
+    const bool feasible = res.best.feasible && !res.best_x.empty();
+    char best[64];
+    if (feasible)
+      std::snprintf(best, sizeof best, "feasible E=%.2f J", res.best.energy);
+    else
+      std::snprintf(best, sizeof best, "infeasible (worst tier %d)", res.best.worst_tier);
+    std::fprintf(stderr, "[%zu/%zu] %s %s:%s seed %llu: %s, %ld evals, first feasible %ld, %.2f s wall %.2f s CPU (%s)\n",
+                 done, all, r.task.c_str(), r.solver.c_str(), r.mode.c_str(), static_cast<unsigned long long>(r.seed), best,
+                 res.evaluations, res.evaluations_to_first_feasible, res.seconds, r.cpu_seconds, res.stop_reason.c_str());
+  };
+  auto makeProblem = [&](const StudyTask& t, const std::string& mode) {
+    return makeJumpProblem(robot, config, t.task, fitnessModeFromName(mode));
+  };
+  auto makeSolver = [](const std::string& name) -> std::unique_ptr<Optimizer> {
+    try {
+      return makeOptimizer(name);
+    } catch (const std::invalid_argument&) {
+      return nullptr;
+    }
+  };
+  std::vector<StudyRun> runs;
+  try {
+    runs = runStudy(plan, makeProblem, makeSolver, onRunDone);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "jump_planner compare: %s (known: ", e.what());
+    for (const auto& n : optimizerNames()) std::fprintf(stderr, "%s ", n.c_str());
+    std::fprintf(stderr, ")\n");
+    return 2;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  writeText(options.out + "/runs.csv", runsCsv(runs));
+  writeText(options.out + "/convergence.csv", convergenceCsv(runs));
+  StudyReportHeader header;
+  header.title = "Solver study: " + suite.name;
+  header.command = commandLine(argc, argv);
+  header.machine = describeMachine();
+  header.budget = plan.budget;
+  header.seeds = plan.seeds;
+  header.workers = plan.workers;
+  header.wall_seconds = wall;
+  writeText(options.out + "/summary.md", studyMarkdown(summarizeStudy(runs), header));
+  partial.close();
+  std::filesystem::remove(partial_path);
+  std::fprintf(stderr, "compare: %zu runs in %.1f s; wrote %s/{runs.csv,convergence.csv,summary.md}\n", runs.size(), wall,
+               options.out.c_str());
+  return 0;
+}
+
 }  // namespace jump::planner::app
