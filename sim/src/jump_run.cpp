@@ -109,6 +109,8 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
         if (airborne_since < 0) {
           airborne_since = t;
           m.takeoff_com_vel_W = st.com_vel_W;
+          m.takeoff_body_vel_W = st.base_vel_W;
+          m.takeoff_pos_W = st.base_pos_W;
           m.takeoff_rate = omega_W[axis];
           m.takeoff_angular_momentum = st.angular_momentum_W[axis];
         }
@@ -128,6 +130,7 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
         m.touchdown_time = t - plan_start;
         m.touchdown_rotation = rotation;
         m.touchdown_com_vel_W = st.com_vel_W;
+        m.touchdown_pos_W = st.base_pos_W;
       }
     }
     if (log && opt.record_rate_hz > 0 && t + 1e-9 >= next_record) {
@@ -186,6 +189,8 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
     m.planned_touchdown_time = opt.plan->info.touchdown_time;
     const TrajectoryFrame a = opt.plan->sample(opt.plan->info.takeoff_time);
     m.planned_takeoff_vel_W = a.body_vel_W;
+    m.planned_takeoff_pos_W = a.body_pos_W;
+    m.planned_touchdown_pos_W = opt.plan->sample(opt.plan->info.touchdown_time).body_pos_W;
     m.planned_takeoff_rate = a.body_omega_W[axis];
     m.planned_touchdown_rotation = opt.plan->sample(opt.plan->info.touchdown_time).body_rpy[axis == 2 ? 2 : axis];
   }
@@ -256,7 +261,11 @@ std::string metricsJson(const JumpMetrics& m) {
      << ", \"takeoff_angular_momentum\": " << m.takeoff_angular_momentum
      << ", \"flight_max_rate\": " << m.flight_max_rate << ", \"touchdown_rotation\": " << m.touchdown_rotation
      << ", \"planned_touchdown_rotation\": " << m.planned_touchdown_rotation
-     << ", \"touchdown_com_vel_W\": " << vec(m.touchdown_com_vel_W) << ", \"rotation\": " << m.rotation
+     << ", \"touchdown_com_vel_W\": " << vec(m.touchdown_com_vel_W)
+     << ", \"takeoff_body_vel_W\": " << vec(m.takeoff_body_vel_W) << ", \"takeoff_pos_W\": " << vec(m.takeoff_pos_W)
+     << ", \"planned_takeoff_pos_W\": " << vec(m.planned_takeoff_pos_W)
+     << ", \"touchdown_pos_W\": " << vec(m.touchdown_pos_W)
+     << ", \"planned_touchdown_pos_W\": " << vec(m.planned_touchdown_pos_W) << ", \"rotation\": " << m.rotation
      << ", \"final_pos_W\": " << vec(m.final_pos_W) << ", \"target_pos_W\": " << vec(m.target_pos_W)
      << ", \"max_stance_slip_m\": " << m.max_stance_slip_m << "}";
   return os.str();

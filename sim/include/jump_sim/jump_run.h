@@ -66,6 +66,9 @@ struct JumpMetrics {
   double takeoff_angular_momentum = 0;                 // kg m^2/s about the family's axis (whole robot)
   double touchdown_rotation = 0, planned_touchdown_rotation = 0;  // rad about the axis
   Vec3 touchdown_com_vel_W = Vec3::Zero();
+  Vec3 takeoff_body_vel_W = Vec3::Zero();               // B's velocity at take-off (the plan's body_vel_W)
+  Vec3 takeoff_pos_W = Vec3::Zero(), planned_takeoff_pos_W = Vec3::Zero();      // B
+  Vec3 touchdown_pos_W = Vec3::Zero(), planned_touchdown_pos_W = Vec3::Zero();  // B; final - touchdown = drift
   double flight_max_rate = 0;                           // rad/s
   double rotation = 0;            // rad, total continuous rotation about the axis
   Vec3 final_pos_W = Vec3::Zero(), target_pos_W = Vec3::Zero();
