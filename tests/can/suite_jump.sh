@@ -28,7 +28,7 @@ report="$W/jump_ctrl_emulator.yaml"
   --report "$report" >"$W/jump_ctrl_emulator.log" 2>&1 &
 ep=$!
 wait_for "$W/jump_ctrl_emulator.log" "serving" || sleep 5
-"$B/jump_ctrl" --backend can --can-config "$VCAN_CONFIG" --synthetic-library --fast --exit-after-jumps 1 \
+"$B/jump_ctrl" --backend can --can-config "$VCAN_CONFIG" --synthetic-library --allow-uncertified --fast --exit-after-jumps 1 \
   --duration 15 >"$W/jump_ctrl.log" 2>&1 &
 cp=$!
 step_ok=1

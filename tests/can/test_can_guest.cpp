@@ -362,6 +362,21 @@ TEST_F(CanGuest, BridgeRefusesToStartWithoutMotors) {
   }
 }
 
+TEST_F(CanGuest, BridgeRefusesToStartWithoutImuAndLeavesTheMotorsDisabled) {
+  CanConfig no_imu = config_;
+  no_imu.imu.enabled = false;  // the emulator publishes no body state
+  EmulatorThread emu(no_imu, stand_);
+  try {
+    makeCanBridge(model_, kVcanConfig);
+    FAIL() << "a bridge started without an IMU";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no IMU sample on vcan4"), std::string::npos) << e.what();
+  }
+  emu.stop();
+  EXPECT_FALSE(emu.emulator().anyMotorMode()) << "motors must be disabled again when the start fails";
+  EXPECT_TRUE(emu.emulator().allExited());
+}
+
 TEST_F(CanGuest, BridgeReadsJointsAndImuAndFailsOnASilentMotor) {
   FaultPlan faults;
   faults.silent_motor = kRL * 3 + kKnee;

@@ -66,6 +66,7 @@ TEST(CanJump, EnableStandJumpLandDisableAgainstTheMuJoCoPlant) {
   const RobotModel model = loadRobotModel(defaultRobotConfigPath());
   fsm::ControllerConfig cfg = fsm::loadControllerConfig(fsm::defaultControllerConfigPath());
   cfg.selector_tolerance = 0.05;  // the synthetic library has 0.1 m steps: take the nearest entry
+  cfg.allow_uncertified = true;   // its entries are a kinematic fixture, never certified in simulation
   const TrajectoryLibrary library = fsm::makeSyntheticLibrary(model, {0.1, 0.2, 0.3});
   const std::string dir = ::testing::TempDir();
   const std::string report = dir + "/can_jump_emulator.yaml", log = dir + "/can_jump_emulator.log";
