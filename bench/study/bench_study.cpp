@@ -44,8 +44,7 @@ void BM_NloptAdapterOverhead(benchmark::State& state) {
     evaluations += r.evaluations;
     benchmark::DoNotOptimize(r.best.fitness);
   }
-  state.counters["us_per_eval"] = benchmark::Counter(static_cast<double>(evaluations) * 1e-6,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(evaluations);  // evaluations per second of the adapter + NLopt alone
 }
 BENCHMARK(BM_NloptAdapterOverhead)->Unit(benchmark::kMillisecond);
 
