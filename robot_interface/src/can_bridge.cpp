@@ -51,6 +51,7 @@ class CanBridge : public RobotBridge {
   }
 
   ~CanBridge() override {
+    if (overruns_ > 0) std::cerr << "CAN bridge: " << overruns_ << " tick(s) overran the control period\n";
     try {
       bus_.sendSpecialToAll(SpecialFrame::kExitMotorMode);  // disable: motors limp, not driven
     } catch (const std::exception& e) {

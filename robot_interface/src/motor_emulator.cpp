@@ -195,8 +195,9 @@ void MotorEmulator::publishImu() {
   ImuSample s = plant_->imu();
   s.sequence = imu_sequence_++;
   for (const ImuFrame& f : encodeImu(s, config_.imu.base_id)) {
-    const int n = s.has_body_position || f.can_id < config_.imu.base_id + 3 ? 1 : 0;
-    if (n) imu_->send(f.can_id, f.data.data(), 8);
+    const bool body_frame = f.can_id >= config_.imu.base_id + 3;  // position / velocity: only when known
+    if (body_frame && !s.has_body_position) continue;
+    stats_.send_failures += !imu_->send(f.can_id, f.data.data(), 8);
   }
 }
 

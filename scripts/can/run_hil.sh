@@ -107,23 +107,23 @@ fetch_kernel() {
     return
   fi
   command -v apt-get >/dev/null || die "apt-get not found: cannot fetch a CAN-capable kernel"
-  local pkg
-  pkg="$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')"
-  if [ -z "$pkg" ]; then
-    echo "run_hil: apt lists empty: apt-get update"
+  local pkg attempt
+  # Stale or empty package lists: resolve again after apt-get update (old kernel versions leave the mirror).
+  for attempt in 1 2; do
+    pkg="$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}' || true)"
+    if [ -n "$pkg" ]; then
+      case "$pkg" in *cloud*) die "linux-image-amd64 resolved to $pkg, a cloud kernel without CAN" ;; esac
+      kernel_dir="$kernel_cache/$pkg"
+      rm -rf "$kernel_dir"
+      mkdir -p "$kernel_dir"
+      echo "run_hil: downloading $pkg (once; cached in $kernel_cache)"
+      if (cd "$kernel_dir" && apt-get download "$pkg" >download.log 2>&1); then break; fi
+      echo "run_hil: apt-get download $pkg failed ($kernel_dir/download.log)"
+    fi
+    [ "$attempt" -eq 1 ] || die "cannot download a CAN-capable kernel package (linux-image-amd64 -> '${pkg:-nothing}')"
+    echo "run_hil: apt-get update"
     $SUDO apt-get update -q >"$kernel_cache/apt-update.log" 2>&1 || die "apt-get update failed ($kernel_cache/apt-update.log)"
-    pkg="$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')"
-  fi
-  [ -n "$pkg" ] || die "cannot resolve linux-image-amd64 to a kernel package"
-  case "$pkg" in *cloud*) die "resolved to $pkg, a cloud kernel without CAN" ;; esac
-  kernel_dir="$kernel_cache/$pkg"
-  rm -rf "$kernel_dir"
-  mkdir -p "$kernel_dir"
-  echo "run_hil: downloading $pkg (once; cached in $kernel_cache)"
-  if ! (cd "$kernel_dir" && apt-get download "$pkg" >download.log 2>&1); then
-    $SUDO apt-get update -q >"$kernel_cache/apt-update.log" 2>&1 || die "apt-get update failed"
-    (cd "$kernel_dir" && apt-get download "$pkg" >download.log 2>&1) || die "apt-get download $pkg failed ($kernel_dir/download.log)"
-  fi
+  done
   local deb
   deb="$(ls "$kernel_dir"/*.deb | head -1)"
   dpkg -x "$deb" "$kernel_dir/root" || die "dpkg -x $deb failed"
@@ -190,7 +190,7 @@ add_module() {
     *.ko.gz) gzip -dc "$file" >"$tmp" ;;
     *) cp "$file" "$tmp" ;;
   esac
-  deps="$(LC_ALL=C grep -a -o 'depends=[A-Za-z0-9_,-]*' "$tmp" | head -1 | cut -d= -f2 | tr ',' ' ')"
+  deps="$(LC_ALL=C grep -a -o 'depends=[A-Za-z0-9_,-]*' "$tmp" | head -1 | cut -d= -f2 | tr ',' ' ' || true)"
   module_added[$name]=1
   for dep in $deps; do add_module "$dep"; done
   module_order+=("$name")
