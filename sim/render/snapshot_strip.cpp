@@ -91,15 +91,28 @@ void renderSnapshotStrip(const RobotModel& robot, const SimConfig& config, const
 
   const double t0 = log.plan_start_time >= 0 ? log.plan_start_time : log.samples.front().t;
   const double t_end = o.end >= 0 ? o.end : planned_touchdown + 0.35;
+  // Frame what the robot actually did: the span of B over the strip's time window (and the target).
   const Vec3 target = task.targetPosition(robot);
   const bool frontal = isFrontal(task.family);
+  Vec3 lo = target, hi = target;
+  for (const auto& s : log.samples) {
+    if (s.t < t0 + o.start || s.t > t0 + t_end) continue;
+    lo = lo.cwiseMin(s.pos_W);
+    hi = hi.cwiseMax(s.pos_W);
+  }
+  lo = lo.cwiseMin(Vec3::Zero());
+  const double along = frontal ? hi.y() - lo.y() : hi.x() - lo.x();
+  const double aspect = static_cast<double>(o.width) / o.height;
+  // MuJoCo's default vertical field of view is 45 deg: visible width ~ 2 D tan(22.5 deg) * aspect.
+  const double fit_width = (along + 1.3) / (2 * std::tan(22.5 * M_PI / 180) * aspect);
+  const double fit_height = (hi.z() + 0.35) / (2 * std::tan(22.5 * M_PI / 180));
   cam.type = mjCAMERA_FREE;
-  cam.lookat[0] = 0.5 * target.x();
-  cam.lookat[1] = 0.5 * target.y();
-  cam.lookat[2] = 0.3;
-  cam.distance = 1.35 + 0.8 * std::hypot(target.x(), target.y());
+  cam.lookat[0] = 0.5 * (lo.x() + hi.x());
+  cam.lookat[1] = 0.5 * (lo.y() + hi.y());
+  cam.lookat[2] = 0.5 * (hi.z() + 0.1);
+  cam.distance = std::max(fit_width, fit_height);
   cam.azimuth = frontal ? 180.0 : 90.0;  // side view of sagittal jumps (x to the right), front view of frontal
-  cam.elevation = task.family == JumpFamily::kYawSpin ? -35.0 : -8.0;
+  cam.elevation = task.family == JumpFamily::kYawSpin ? -35.0 : -5.0;
 
   const int W = o.width * o.frames, H = o.height;
   std::vector<unsigned char> strip(static_cast<size_t>(W) * H * 3), frame(static_cast<size_t>(o.width) * H * 3);

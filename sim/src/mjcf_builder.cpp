@@ -102,7 +102,7 @@ std::string buildMjcf(const RobotModel& r, const SimConfig& c, const JumpTask* t
   os << "  <asset>\n"
         "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.85 0.85 0.85\" rgb2=\"0.7 0.7 0.72\""
         " width=\"512\" height=\"512\"/>\n"
-        "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0.05\"/>\n"
+        "    <material name=\"grid\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n"
         "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"1 1 1\" rgb2=\"0.8 0.85 0.9\""
         " width=\"64\" height=\"64\"/>\n"
         "  </asset>\n";
@@ -125,6 +125,11 @@ std::string buildMjcf(const RobotModel& r, const SimConfig& c, const JumpTask* t
       else
         addSpan(os, name, frontal, o.start, o.end, o.height, o.height + c.aerial_thickness, "0.3 0.5 0.8 1", c);
     }
+    // Target marker (visual only: collides with nothing, no mass): a flat disk under the landing target.
+    const Vec3 target = task->targetPosition(r);
+    os << "    <geom name=\"target\" type=\"cylinder\" size=\"0.05 0.001\" pos=\"" << num(target.x()) << " "
+       << num(target.y()) << " " << num(task->landing_height + 0.001)
+       << "\" rgba=\"0.1 0.7 0.2 0.6\" contype=\"0\" conaffinity=\"0\" mass=\"0\"/>\n";
     if (task->landing_height > 0) {
       const double dir = task->distance < 0 ? -1.0 : 1.0;
       const double a = task->landing_surface_start, b = a + dir * c.desk_length;

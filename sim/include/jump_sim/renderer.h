@@ -12,8 +12,8 @@ namespace jump::sim {
 
 struct StripOptions {
   int frames = 8;          // snapshots in the strip
-  int width = 360;         // px per snapshot
-  int height = 400;        // px
+  int width = 320;         // px per snapshot
+  int height = 320;        // px
   double start = -0.15;    // s relative to the first planned frame
   double end = -1;         // s relative to the first planned frame; < 0: planned touchdown + 0.35 s
 };
