@@ -1,6 +1,7 @@
 #include "jump_can/can_bridge.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <thread>
@@ -51,6 +52,9 @@ class CanBridge : public RobotBridge {
   }
 
   ~CanBridge() override {
+    if (nonfinite_commands_ > 0) {
+      std::cerr << "CAN bridge: " << nonfinite_commands_ << " non-finite joint command(s) replaced by damping\n";
+    }
     if (overruns_ > 0) std::cerr << "CAN bridge: " << overruns_ << " tick(s) overran the control period\n";
     try {
       bus_.sendSpecialToAll(SpecialFrame::kExitMotorMode);  // disable: motors limp, not driven
@@ -82,7 +86,13 @@ class CanBridge : public RobotBridge {
   void write(const JointCommands& c) override {
     std::array<MotorCommand, kNumJoints> motor;
     for (int m = 0; m < kNumJoints; ++m) {
-      const JointCommand j{c.q_des[m], c.qd_des[m], c.kp[m], c.kd[m], c.tau_ff[m]};
+      JointCommand j{c.q_des[m], c.qd_des[m], c.kp[m], c.kd[m], c.tau_ff[m]};
+      if (!(std::isfinite(j.q_des) && std::isfinite(j.qd_des) && std::isfinite(j.kp) && std::isfinite(j.kd) &&
+            std::isfinite(j.tau_ff))) {
+        // Never let a NaN become a position target: this joint gets damping only (or nothing) this tick.
+        j = JointCommand{0, 0, 0, std::isfinite(c.kd[m]) && c.kd[m] > 0 ? c.kd[m] : 0, 0};
+        ++nonfinite_commands_;
+      }
       motor[m] = toMotor(config_.motors[m].map, j);
     }
     last_report_ = bus_.exchange(motor);
@@ -166,6 +176,7 @@ class CanBridge : public RobotBridge {
   TickReport last_report_;
   Clock::time_point next_tick_;
   uint64_t overruns_ = 0;
+  uint64_t nonfinite_commands_ = 0;
   bool reported_ = false;
 };
 

@@ -377,6 +377,29 @@ TEST_F(CanGuest, BridgeRefusesToStartWithoutImuAndLeavesTheMotorsDisabled) {
   EXPECT_TRUE(emu.emulator().allExited());
 }
 
+TEST_F(CanGuest, BridgeTurnsANonFiniteJointCommandIntoDamping) {
+  // A NaN position target passed through would encode as the bottom of the range (-12.5 rad) and, with
+  // kp = 30, drive the knee into its torque limit. The bridge sends damping only for that joint instead: the
+  // firmware's reply (its torque at the instant of the command) reads about zero.
+  EmulatorThread emu(config_, stand_);
+  auto bridge = makeCanBridge(model_, kVcanConfig);
+  JointCommands c;
+  c.q_des = stand_;
+  c.kp.fill(30);
+  c.kd.fill(1);
+  c.q_des[kFL * 3 + kKnee] = std::nan("");
+  bridge->write(c);
+  bridge->advance(0.001);
+  RobotSensors s;
+  ASSERT_TRUE(bridge->read(&s));
+  EXPECT_LT(std::abs(s.tau_est[kFL * 3 + kKnee]), 0.5);
+  // The same command with a finite far target does reach the limit: the check above can fail.
+  c.q_des[kFL * 3 + kKnee] = stand_[kFL * 3 + kKnee] + 2.0;
+  bridge->write(c);
+  ASSERT_TRUE(bridge->read(&s));
+  EXPECT_GT(std::abs(s.tau_est[kFL * 3 + kKnee]), 20.0);
+}
+
 TEST_F(CanGuest, BridgeReadsJointsAndImuAndFailsOnASilentMotor) {
   FaultPlan faults;
   faults.silent_motor = kRL * 3 + kKnee;
