@@ -1,0 +1,57 @@
+// Representative planned jumps (planner output stored in tests/sim/data/) in closed loop with the
+// project's controller. Each run is a few seconds of simulation.
+#include <gtest/gtest.h>
+
+#include "jump_sim/fsm_loop_controller.h"
+#include "jump_sim/jump_run.h"
+#include "jump_sim/refinement.h"
+
+#ifndef JUMP_SIM_TEST_DATA
+#define JUMP_SIM_TEST_DATA "tests/sim/data"
+#endif
+
+namespace {
+
+struct SimPlannedJumps : ::testing::Test {
+  jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
+  jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
+
+  jump::sim::JumpMetrics run(const jump::JumpTask& task, const jump::Trajectory& traj) {
+    auto ctrl = jump::sim::makeFsmControllerForTrajectory(robot, "", task, traj);
+    jump::sim::MujocoPlant plant(robot, config, &task);
+    jump::sim::RunOptions opt;
+    opt.plan = &traj;
+    return jump::sim::runClosedLoop(plant, *ctrl, task, opt);
+  }
+};
+
+TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndLandsUprightButDriftsPastTheTarget) {
+  // Planner output of 12:08 UTC (front jump 0.4 m, 52 J). The plan as it is: take-off on time, upright, no
+  // non-foot contact, standing; it ends ~0.11 m past the target (drift after a 1.5 m/s touchdown).
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_0p4.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
+  task.distance = 0.4;
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.jumped);
+  EXPECT_NEAR(m.takeoff_time, traj.info.takeoff_time, 0.01);
+  EXPECT_LT(m.landing_orientation_error_rad, 0.1);
+  EXPECT_EQ(m.non_foot_contacts, 0);
+  EXPECT_TRUE(m.stood_after);
+  EXPECT_GT(m.final_pos_W.x(), 0.3);
+  EXPECT_LT(m.landing_position_error_m, 0.2) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, RefinedFrontJumpLandsOnTarget) {
+  // The refinement stage's result for this plan (sim_jump --refine, 21 rollouts): push +12.5 %, last pair +30 %.
+  const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_0p4.traj");
+  jump::sim::RefineParams p;
+  p.push_scale = 0.125;
+  p.last_pair_scale = 0.3;
+  const jump::Trajectory traj = jump::sim::applyRefinement(plan, p);
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
+  task.distance = 0.4;
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+}  // namespace
