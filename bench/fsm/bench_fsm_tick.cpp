@@ -24,7 +24,9 @@ const TrajectoryLibrary& library() {
 // clock does not advance, so every iteration does the same stage's work).
 void tickIn(benchmark::State& state, JumpStage stage) {
   TestRobotBridge bridge(robot());
-  JumpController ctrl(robot(), loadControllerConfig(defaultControllerConfigPath()), &library());
+  ControllerConfig cfg = loadControllerConfig(defaultControllerConfigPath());
+  cfg.allow_uncertified = true;  // the synthetic hops are never certified
+  JumpController ctrl(robot(), cfg, &library());
   std::string why;
   ctrl.requestControlMode(ControlMode::kStandUp, &why);
   runControlLoop(bridge, ctrl, ctrl.dt(), 1700);

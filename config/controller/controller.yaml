@@ -61,7 +61,8 @@ settle_timeout: 3.0                  # s after touchdown: still not standing -> 
 
 # Library selection (jump::TrajectoryLibrary::select).
 selector_tolerance: 1.0
-allow_uncertified: true          # false: refuse entries the simulator has not certified
+allow_uncertified: false         # refuse library entries the simulator has not certified (safe default for a robot);
+                                 # jump_ctrl --allow-uncertified or --synthetic-library lift it
 
 # Jump command validation (in addition to jump::validateTask).
 max_command_distance: 1.5        # m

@@ -96,7 +96,8 @@ int main(int argc, char** argv) {
     const jump::RobotModel model = jump::loadRobotModel(jump::defaultRobotConfigPath());
     jump::fsm::ControllerConfig cfg =
         jump::fsm::loadControllerConfig(a.config.empty() ? jump::fsm::defaultControllerConfigPath() : a.config);
-    if (a.allow_uncertified) cfg.allow_uncertified = true;
+    // The synthetic hops are fixtures the simulator never certified: playing them needs the override.
+    if (a.allow_uncertified || a.synthetic) cfg.allow_uncertified = true;
     jump::fsm::ProcessConfig pc =
         jump::fsm::loadProcessConfig(a.process_config.empty() ? jump::fsm::defaultProcessConfigPath() : a.process_config);
     if (!a.lcm_url.empty()) pc.lcm_url = a.lcm_url;

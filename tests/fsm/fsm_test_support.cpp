@@ -14,6 +14,9 @@ ControllerConfig defaultConfig() {
   // The synthetic library has 0.1 m steps; with the shipped tolerance the selector would (rightly) prefer the
   // cheapest entry within 0.1 m. Tests want the nearest one.
   c.selector_tolerance = 0.05;
+  // The synthetic entries are fixtures, never certified by the simulator; the shipped config refuses such
+  // entries (tested in test_jump_commands), the other tests play them.
+  c.allow_uncertified = true;
   return c;
 }
 

@@ -10,7 +10,7 @@
 namespace jump::fsm::testing {
 
 const RobotModel& robot();
-ControllerConfig defaultConfig();  // shipped config, selector tolerance 0.05 (nearest entry)
+ControllerConfig defaultConfig();  // shipped config, selector tolerance 0.05 (nearest entry), uncertified allowed
 const TrajectoryLibrary& syntheticLibrary();  // front jumps 0.1, 0.2, 0.3 m
 
 // Runs `seconds` of control.

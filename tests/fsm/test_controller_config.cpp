@@ -18,6 +18,7 @@ TEST(ControllerConfig, ShippedFileLoadsWithPaperLandingGains) {
   EXPECT_GT(c.landing_gains_scale, 1.0) << "DESIGN.md section 12: stronger landing gains in MuJoCo";
   EXPECT_NEAR(c.untuck_lead_time, 0.15, 1e-12);
   EXPECT_LT(c.landing_knee, 1.6) << "knees straighter than the stand";
+  EXPECT_FALSE(c.allow_uncertified) << "a robot plays only simulator-certified entries unless told otherwise";
   EXPECT_TRUE(validateControllerConfig(c).empty());
 }
 

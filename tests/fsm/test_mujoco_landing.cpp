@@ -36,6 +36,7 @@ Landing hop(double rate_hz, double distance, double lift) {
   const TrajectoryLibrary lib = TrajectoryLibrary::fromEntries({e}, {sim::makeHopTrajectory(robot, spec)});
   ControllerConfig cfg = loadControllerConfig(defaultControllerConfigPath());
   cfg.control_rate_hz = rate_hz;
+  cfg.allow_uncertified = true;  // the sim's analytic hop is not a certified library entry
   auto plant = std::make_shared<sim::MujocoPlant>(robot, sc, &task);
   auto bridge = sim::makeMujocoBridge(plant);
   JumpController ctrl(robot, cfg, &lib);

@@ -34,10 +34,15 @@ class LcmProcess : public ::testing::Test {
       : lcm("memq://"),
         library(makeSyntheticLibrary(robot())),
         bridge(robot()),
-        ctrl(robot(), loadControllerConfig(defaultControllerConfigPath()), &library),
+        ctrl(robot(), controllerConfig(), &library),
         config(testConfig()),
         process(lcm, bridge, ctrl, config) {
     lcm.subscribe(config.channels.jump_status, &StatusSink::on, &sink);
+  }
+  static ControllerConfig controllerConfig() {
+    ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
+    c.allow_uncertified = true;  // the synthetic hops are never certified
+    return c;
   }
   static ProcessConfig testConfig() {
     ProcessConfig c = loadProcessConfig(defaultProcessConfigPath());
