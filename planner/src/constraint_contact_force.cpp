@@ -14,10 +14,9 @@ class ContactForce : public Constraint {
     const PlannerConfig& cfg = *c.setup.config;
     const double weight = c.setup.mass * c.setup.gravity;
     for (const Sample& s : c.samples) {
-      for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
-        const int leg = c.setup.checkedLeg(i);
+      for (int leg = 0; leg < kNumLegs; ++leg) {
         if (!s.contact[leg]) continue;
-        const bool lifts_at_T1 = c.setup.planar() && leg == c.setup.lift_leg;
+        const bool lifts_at_T1 = c.setup.lifts_at_T1[leg];
         const double to_liftoff = (lifts_at_T1 ? c.plan.T1 : c.plan.T2) - s.t;
         const double fmin = cfg.f_zmin * (cfg.f_zmin_fade > 0 ? std::min(1.0, to_liftoff / cfg.f_zmin_fade) : 1.0);
         (*v)[0] += std::max(0.0, fmin - s.force_W[leg].z()) / weight;

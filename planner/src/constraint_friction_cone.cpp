@@ -13,8 +13,7 @@ class FrictionCone : public Constraint {
   void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
     const double mu = c.setup.config->mu_plan * (1.0 - c.tighten), weight = c.setup.mass * c.setup.gravity;
     for (const Sample& s : c.samples)
-      for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
-        const int leg = c.setup.checkedLeg(i);
+      for (int leg = 0; leg < kNumLegs; ++leg) {
         if (!s.contact[leg]) continue;
         const Vec3& f = s.force_W[leg];
         (*v)[0] += std::max(0.0, f.head<2>().norm() - mu * f.z()) / weight;

@@ -22,8 +22,7 @@ class JointLimit : public Constraint {
     const RobotModel& r = c.setup.robot;
     const PlannerConfig& cfg = *c.setup.config;
     for (const Sample& s : c.samples)
-      for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
-        const int leg = c.setup.checkedLeg(i);
+      for (int leg = 0; leg < kNumLegs; ++leg) {
         for (int j = 0; j < kJointsPerLeg; ++j) {
           double viol = 0;
           switch (limit_) {

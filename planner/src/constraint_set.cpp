@@ -22,14 +22,11 @@ AllViolations evaluateConstraints(const std::vector<std::unique_ptr<Constraint>>
 }
 
 double jointEnergy(const TaskSetup& setup, const std::vector<Sample>& samples) {
-  const double weight = setup.planar() ? 2.0 : 1.0;  // representative legs stand for their pairs
+  (void)setup;
   auto power = [&](const Sample& s) {
     double p = 0;
-    for (int i = 0; i < setup.numCheckedLegs(); ++i) {
-      const int leg = setup.checkedLeg(i);
-      p += (s.tau[leg].cwiseProduct(s.qd[leg])).cwiseAbs().sum();
-    }
-    return weight * p;
+    for (int leg = 0; leg < kNumLegs; ++leg) p += (s.tau[leg].cwiseProduct(s.qd[leg])).cwiseAbs().sum();
+    return p;
   };
   double e = 0, prev = samples.empty() ? 0.0 : power(samples[0]);
   for (size_t k = 1; k < samples.size(); ++k) {

@@ -36,6 +36,10 @@ struct TaskSetup {
   double mass = 0, inertia = 0, gravity = 9.81;  // inertia: stance SRB inertia about normal_W
   double stand_z = 0;                            // CoM height standing
   std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
+  // Share of its pair's force each physical leg carries: 1/2 in the sagittal plane (pairs symmetric about
+  // the CoM); frontal pairs (front + rear leg of a side) split so that they exert no pitch moment.
+  std::array<double, kNumLegs> pair_share{};
+  std::array<bool, kNumLegs> lifts_at_T1{};      // legs of the pair that lifts first (planar)
   // Target touchdown pose (u along the axis, CoM height, rotation about normal_W).
   double u3 = 0, z3 = 0, theta3 = 0;
   std::array<Vec3, kNumLegs> q_land{}, q_tuck{};  // landing and full-tuck postures per physical leg

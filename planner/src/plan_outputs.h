@@ -13,7 +13,7 @@ struct Resimulation {
   double landing_orientation_error_rad = 0;  // rotation about the family's axis + any tilt off it
   double max_position_error_m = 0;         // at T1 and T2 against the plan's boundary states
 };
-// The SRB equations (common's srbStepRk4, dt = final_dt) driven by the planned per-foot GRFs through the
+// The SRB equations (RK4 on common's srbAccelerations, dt = final_dt) driven by the planned per-foot GRFs through the
 // stance phases, then flight: ballistic translation and the composite-model rotation integrated by RK4.
 Resimulation resimulate(const TaskSetup& setup, const DecodedPlan& plan);
 

@@ -19,8 +19,9 @@ void copyToPartner(const TaskSetup& s, int leg, Sample* o) {
   const double m = s.kind == ModelKind::kSagittal ? -1.0 : 1.0;  // ab/ad mirror across the body's side
   o->q[p] = Vec3(m * o->q[leg][0], o->q[leg][1], o->q[leg][2]);
   o->qd[p] = Vec3(m * o->qd[leg][0], o->qd[leg][1], o->qd[leg][2]);
-  o->tau[p] = Vec3(m * o->tau[leg][0], o->tau[leg][1], o->tau[leg][2]);
-  o->force_W[p] = o->force_W[leg];
+  const double k = s.pair_share[p] / s.pair_share[leg];  // forces and torques scale with the share
+  o->tau[p] = k * Vec3(m * o->tau[leg][0], o->tau[leg][1], o->tau[leg][2]);
+  o->force_W[p] = k * o->force_W[leg];
   o->contact[p] = o->contact[leg];
 }
 
@@ -125,7 +126,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
           const bool stance = ph1 || leg == s.push_leg;
           if (stance) {
             o.contact[leg] = 1;
-            o.force_W[leg] = 0.5 * (fu[leg] * s.axis_u_W + Vec3(0, 0, fz[leg]));
+            o.force_W[leg] = s.pair_share[leg] * (fu[leg] * s.axis_u_W + Vec3(0, 0, fz[leg]));
             double excess = 0;
             if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
               o.reach_excess = std::max(o.reach_excess, excess);
@@ -139,14 +140,17 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
       } else {
         // Yaw spin: four feet, vertical split balancing pitch, equal tangential forces for the yaw torque.
         const double xf = s.foot_W[kFR].x() - c.x(), xr = s.foot_W[kRL].x() - c.x();
-        double rho_sum = 0;
-        for (int leg = 0; leg < kNumLegs; ++leg) rho_sum += (s.foot_W[leg] - c).head<2>().norm();
-        const double ft = M / rho_sum;
+        // Tangential magnitudes: front a, rear b with zero net horizontal force (a xf / rho_f = b |xr| /
+        // rho_r) and yaw moment 2 a rho_f + 2 b rho_r = M; within 3 % of equal ("all four GRFs equal").
+        const double rf = (s.foot_W[kFR] - c).head<2>().norm(), rr = (s.foot_W[kRL] - c).head<2>().norm();
+        const double b_over_a = (xf / rf) / (-xr / rr);
+        const double fa = M / (2 * rf + 2 * rr * b_over_a), fb = b_over_a * fa;
         for (int leg = 0; leg < kNumLegs; ++leg) {
           const Vec3 r = s.foot_W[leg] - c;
           const double rho = r.head<2>().norm();
           const double fzl = frontSign(leg) > 0 ? -xr * Fz / (2 * (xf - xr)) : xf * Fz / (2 * (xf - xr));
           o.contact[leg] = 1;
+          const double ft = frontSign(leg) > 0 ? fa : fb;
           o.force_W[leg] = Vec3(-r.y() / rho * ft, r.x() / rho * ft, fzl);
           double excess = 0;
           if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))

@@ -59,6 +59,17 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
     foot_W[leg] = Vec3(0, 0, stand_z) + p.foot;
   }
 
+  lifts_at_T1.fill(false);
+  if (kind != ModelKind::kYaw) {
+    lifts_at_T1[lift_leg] = true;
+    lifts_at_T1[kind == ModelKind::kSagittal ? (lift_leg == kFR ? kFL : kRR) : (lift_leg == kFR ? kRR : kFL)] = true;
+  }
+  pair_share.fill(0.5);
+  if (kind == ModelKind::kFrontal) {
+    const double xf = foot_W[kFR].x(), xr = foot_W[kRR].x();
+    for (int leg = 0; leg < kNumLegs; ++leg) pair_share[leg] = frontSign(leg) > 0 ? -xr / (xf - xr) : xf / (xf - xr);
+  }
+
   // Landing posture: knees straighter than the stand, feet ahead of the hips in the direction of travel
   // (flips: spread front/rear or right/left), DESIGN.md section 12.
   const double l1 = r.thigh_link_length, l2 = r.shank_link_length;

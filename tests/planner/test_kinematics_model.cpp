@@ -53,7 +53,7 @@ TEST(CompositeModel, InertiaMatchesCommonsCompositeInertia) {
     double I, h;
     compositeAboutNormal(s, q, qd, &I, &h);
     EXPECT_NEAR(I, compositeInertia(test::robot(), qv)(1, 1), 1e-9);
-    EXPECT_DOUBLE_EQ(h, 0.0);
+    EXPECT_NEAR(h, 0.0, 1e-12);
   }
   // The stand reproduces paper Table I; a tuck spins faster.
   q.fill(test::robot().stand_q);
