@@ -23,7 +23,8 @@ if [ ! -f "$library/index.yaml" ]; then
       --budget-scale "${JUMP_BUDGET_SCALE:-1}"; then
     echo "demo: library build failed; planning the two showcase tasks directly" >&2
     for preset in back_flip window_30cm; do
-      nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$results/plan-$preset"
+      nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$results/plan-$preset" --id "$preset" ||
+        echo "demo: no feasible plan for $preset" >&2
     done
   fi
 fi
@@ -41,7 +42,7 @@ for preset in back_flip window_30cm; do
       status=1
       continue
     fi
-    args=(--trajectory "$traj" --preset "$preset")
+    args=(--trajectory "$traj")  # the task comes from the plan's record next to it
   fi
   if ! "$bin/sim_jump" "${args[@]}" --name "$preset" --render "$results" --json > "$results/${preset}_metrics.json"; then
     status=1

@@ -46,19 +46,21 @@ struct Args {
 
 bool taskGiven(const Args& a) { return !a.preset.empty() || !a.family.empty(); }
 
-// The task of a trajectory file in a library directory, from the index next to it.
+// The task of a trajectory file from the index next to it: <stem>.yaml (the one-entry record `jump_planner
+// plan` writes) or the library's index.yaml.
 bool taskFromIndex(const std::string& traj_path, JumpTask* task, std::string* id) {
   const fs::path p(traj_path);
-  const fs::path index = p.parent_path() / "index.yaml";
-  if (!fs::exists(index)) return false;
-  IndexLoadReport report;
-  const LibraryIndex lib = readLibraryIndex(index.string(), &report);
-  for (const auto& e : lib.entries)
-    if (fs::path(e.file).filename() == p.filename()) {
-      *task = e.task;
-      *id = e.id;
-      return true;
-    }
+  for (const fs::path& index : {fs::path(p).replace_extension(".yaml"), p.parent_path() / "index.yaml"}) {
+    if (!fs::exists(index)) continue;
+    IndexLoadReport report;
+    const LibraryIndex lib = readLibraryIndex(index.string(), &report);
+    for (const auto& e : lib.entries)
+      if (fs::path(e.file).filename() == p.filename() || lib.entries.size() == 1) {
+        *task = e.task;
+        *id = e.id;
+        return true;
+      }
+  }
   return false;
 }
 

@@ -30,7 +30,7 @@ bool presetTask(const std::string& name, JumpTask* t) {
     t->distance = 0.0;
     return true;
   }
-  if (name == "left_flip_27cm") {
+  if (name == "left_flip_27cm" || name == "left_flip_over_27cm") {
     *t = defaultTask(JumpFamily::kLeftFlip);
     t->distance = 0.5;
     t->addObstacle({Obstacle::Kind::kGround, 0.22, 0.28, 0.27});
