@@ -29,7 +29,7 @@ groups:
   - name: front_jump_ground
     family: front_jump
     count: 150
-    distance: [0.7, 1.0]
+    distance: [0.75, 1.0]
     ground_obstacle: {height: [0.05, 0.35], center_fraction: 0.42, width: [0.04, 0.12]}
     budget_factor: 2
   - name: rear_jump_ground
@@ -41,25 +41,25 @@ groups:
   - name: left_jump_ground
     family: left_jump
     count: 60
-    distance: [0.4, 0.7]
+    distance: [0.45, 0.7]
     ground_obstacle: {height: [0.05, 0.30], center_fraction: 0.5, width: [0.04, 0.08]}
     budget_factor: 2
   - name: right_jump_ground
     family: right_jump
     count: 60
-    distance: [-0.7, -0.4]
+    distance: [-0.7, -0.45]
     ground_obstacle: {height: [0.05, 0.30], center_fraction: 0.5, width: [0.04, 0.08]}
     budget_factor: 2
   - name: left_flip_ground
     family: left_flip
     count: 50
-    distance: [0.4, 0.7]
+    distance: [0.45, 0.7]
     ground_obstacle: {height: [0.05, 0.35], center_fraction: 0.5, width: [0.04, 0.08]}
     budget_factor: 3
   - name: right_flip_ground
     family: right_flip
     count: 50
-    distance: [-0.7, -0.4]
+    distance: [-0.7, -0.45]
     ground_obstacle: {height: [0.05, 0.35], center_fraction: 0.5, width: [0.04, 0.08]}
     budget_factor: 3
   # Aerial obstacles (bars to pass under).
@@ -73,7 +73,7 @@ groups:
   - name: front_jump_window
     family: front_jump
     count: 80
-    distance: [0.7, 1.0]
+    distance: [0.75, 1.0]
     window: {height: [0.05, 0.35], opening: [0.40, 0.55], center_fraction: 0.42, width: [0.04, 0.10]}
     budget_factor: 3
   # Desks 10-30 cm.
@@ -85,16 +85,7 @@ groups:
     budget_factor: 2
 
 tasks:
-  - {id: showcase_back_flip, family: back_flip, distance: 0.0, rotation: -6.283185307179586, budget_factor: 2}
-  - id: showcase_left_flip_obstacle_27cm
-    family: left_flip
-    distance: 0.5
-    rotation: -6.283185307179586
-    obstacles: [{kind: ground, start: 0.22, end: 0.28, height: 0.27}]
-    budget_factor: 3
-  - id: showcase_window_30cm
-    family: front_jump
-    distance: 0.8
-    obstacles: [{kind: ground, start: 0.30, end: 0.36, height: 0.30}, {kind: aerial, start: 0.30, end: 0.36, height: 0.75}]
-    budget_factor: 3
-  - {id: showcase_desk_27cm, family: front_jump, distance: 0.55, landing_height: 0.27, landing_surface_start: 0.30, budget_factor: 3}
+  - {id: showcase_back_flip, preset: back_flip, budget_factor: 2}
+  - {id: showcase_left_flip_over_27cm, preset: left_flip_over_27cm, budget_factor: 3}
+  - {id: showcase_window_30cm, preset: window_30cm, budget_factor: 3}
+  - {id: showcase_desk_27cm, preset: desk_27cm, budget_factor: 3}

@@ -30,19 +30,19 @@ groups:
   - name: front_jump_ground
     family: front_jump
     count: 4
-    distance: [0.7, 1.0]
+    distance: [0.75, 1.0]
     ground_obstacle: {height: [0.05, 0.35], center_fraction: 0.42, width: [0.04, 0.10]}
     budget_factor: 2
   - name: left_jump_ground
     family: left_jump
     count: 2
-    distance: [0.4, 0.6]
+    distance: [0.45, 0.65]
     ground_obstacle: {height: [0.05, 0.25], center_fraction: 0.5, width: 0.05}
     budget_factor: 2
   - name: left_flip_ground
     family: left_flip
     count: 2
-    distance: [0.4, 0.6]
+    distance: [0.45, 0.65]
     ground_obstacle: {height: [0.05, 0.30], center_fraction: 0.5, width: 0.05}
     budget_factor: 3
   # Aerial obstacle (a bar to pass under: occupies z >= height over its extent).
@@ -56,7 +56,7 @@ groups:
   - name: front_jump_window
     family: front_jump
     count: 2
-    distance: [0.7, 0.9]
+    distance: [0.75, 0.9]
     window: {height: [0.10, 0.30], opening: 0.45, center_fraction: 0.42, width: 0.06}
     budget_factor: 3
   # Desk: landing on a raised surface whose edge is edge_before_landing short of the landing point.
@@ -67,18 +67,10 @@ groups:
     desk: {height: [0.10, 0.20], edge_before_landing: 0.25}
     budget_factor: 2
 
-# The paper's showcase tasks (section V, Fig. 1, 7-9), geometry as in the planner's presets.
+# The paper's showcase tasks (section V, Fig. 1, 7-9) with the planner's preset geometry
+# (planner/include/jump_planner/presets.h).
 tasks:
-  - {id: showcase_back_flip, family: back_flip, distance: 0.0, rotation: -6.283185307179586, budget_factor: 2}
-  - id: showcase_left_flip_obstacle_27cm
-    family: left_flip
-    distance: 0.5
-    rotation: -6.283185307179586
-    obstacles: [{kind: ground, start: 0.22, end: 0.28, height: 0.27}]
-    budget_factor: 3
-  - id: showcase_window_30cm
-    family: front_jump
-    distance: 0.8
-    obstacles: [{kind: ground, start: 0.30, end: 0.36, height: 0.30}, {kind: aerial, start: 0.30, end: 0.36, height: 0.75}]
-    budget_factor: 3
-  - {id: showcase_desk_27cm, family: front_jump, distance: 0.55, landing_height: 0.27, landing_surface_start: 0.30, budget_factor: 3}
+  - {id: showcase_back_flip, preset: back_flip, budget_factor: 2}
+  - {id: showcase_left_flip_over_27cm, preset: left_flip_over_27cm, budget_factor: 3}
+  - {id: showcase_window_30cm, preset: window_30cm, budget_factor: 3}
+  - {id: showcase_desk_27cm, preset: desk_27cm, budget_factor: 3}

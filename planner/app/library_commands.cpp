@@ -1,10 +1,175 @@
-// Placeholder until its owner lands the real commands.
+// jump_planner library | select | merge: build a pre-motion library from a spec (resumable, shardable),
+// choose a library trajectory for a task, merge shard directories (docs/library.md).
+#include <CLI/CLI.hpp>
+
+#include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "commands.h"
+#include "jump/trajectory_library.h"
+#include "jump_planner/library_builder.h"
+#include "jump_planner/library_progress.h"
+#include "task_flags.h"
 
 namespace jump::planner::app {
-int runLibraryCommand(int, char**) { return std::fprintf(stderr, "not built yet\n"), 2; }
-int runSelectCommand(int, char**) { return std::fprintf(stderr, "not built yet\n"), 2; }
-int runMergeCommand(int, char**) { return std::fprintf(stderr, "not built yet\n"), 2; }
+namespace {
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') {
+      o += "\\n";
+      continue;
+    }
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+int parseOrExit(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return -1;
+}
+
+}  // namespace
+
+// Exit codes: 0 every task of the shard finished (feasible or recorded infeasible); 1 some task failed with an
+// error (rerun retries it); 2 refused arguments or spec; 5 stopped by --stop-after.
+int runLibraryCommand(int argc, char** argv) {
+  CLI::App app{"Build a pre-motion library from a spec (paper III-E). Resumable: a rerun skips finished tasks.",
+               "jump_planner library"};
+  std::string spec_path, shard = "1/1";
+  BuildOptions opt;
+  opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool quiet = false;
+  app.add_option("--spec", spec_path, "library spec YAML (config/library/small.yaml, full.yaml)")->required();
+  app.add_option("--out", opt.out_dir, "library directory (created; reused to resume)")->required();
+  app.add_option("--threads", opt.threads, "threads (default: all cores); results do not depend on it")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--shard", shard, "plan only shard K of N (1-based, task i belongs to shard i % N + 1)");
+  app.add_option("--budget-scale", opt.budget_scale, "multiply every task's evaluation budget")->check(CLI::PositiveNumber);
+  app.add_option("--stop-after", opt.stop_after, "testing: stop after planning this many tasks, as if killed");
+  app.add_flag("--quiet", quiet, "no progress bar");
+  if (const int rc = parseOrExit(app, argc, argv); rc >= 0) return rc;
+  LibrarySpec spec;
+  try {
+    parseShard(shard, &opt.shard_index, &opt.shard_count);
+    spec = loadLibrarySpec(spec_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jump_planner library: %s\n", e.what());
+    return 2;
+  }
+  opt.progress = quiet ? nullptr : stderr;
+  const TaskPlanner planner = makeJumpTaskPlanner(spec);
+  const BuildReport r = buildLibrary(spec, opt, planner);
+  std::fprintf(stderr,
+               "library %s shard %d/%d: %ld task(s), %ld resumed, %ld planned, %ld feasible, %ld infeasible, "
+               "%zu failed, %s -> %s/index.yaml\n",
+               spec.name.c_str(), opt.shard_index + 1, opt.shard_count, r.shard_tasks, r.resumed, r.planned,
+               r.feasible, r.infeasible, r.errors.size(), ProgressBar::formatDuration(r.seconds).c_str(),
+               opt.out_dir.c_str());
+  for (const auto& e : r.errors) std::fprintf(stderr, "  failed: %s\n", e.c_str());
+  if (r.stopped_early) return 5;
+  return r.errors.empty() ? 0 : 1;
+}
+
+// Exit codes: 0 chosen; 3 refused (reason and distance printed); 1 the library could not be loaded; 2 bad
+// arguments.
+int runSelectCommand(int argc, char** argv) {
+  CLI::App app{"Choose the library trajectory for a task: nearest within the family and obstacle layout, "
+               "least energy within tolerance, certified first.",
+               "jump_planner select"};
+  std::string dir;
+  TaskFlags flags;
+  SelectorOptions opt;
+  bool json = false, permissive = false;
+  app.add_option("--library", dir, "library directory (holds index.yaml)")->required();
+  addTaskFlags(app, &flags);
+  app.add_option("--tolerance", opt.tolerance, "largest normalised feature distance accepted (default 1)");
+  app.add_flag("--require-certified", opt.require_certified, "only entries the simulator certified");
+  app.add_flag("--allow-lower-obstacles", permissive,
+               "also accept entries planned for a lower ground obstacle / higher aerial edge than the task's");
+  app.add_flag("--json", json, "print one JSON object on stdout");
+  if (const int rc = parseOrExit(app, argc, argv); rc >= 0) return rc;
+  opt.conservative_obstacles = !permissive;
+  JumpTask task;
+  try {
+    task = taskFromFlags(flags);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jump_planner select: %s\n", e.what());
+    return 2;
+  }
+  IndexLoadReport report;
+  TrajectoryLibrary lib;
+  try {
+    lib = TrajectoryLibrary::load(dir, &report);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jump_planner select: %s\n", e.what());
+    return 1;
+  }
+  for (const auto& e : report.errors) std::fprintf(stderr, "library: refused %s\n", e.c_str());
+  const Selection s = lib.select(task, opt);
+  if (json) {
+    std::string o = "{\"ok\":" + std::string(s.ok ? "true" : "false") + ",\"task\":" + jsonString(describeTask(task));
+    o += ",\"distance\":" + jsonNumber(s.distance);
+    if (s.ok) {
+      o += ",\"id\":" + jsonString(s.entry->id) + ",\"file\":" + jsonString(dir + "/" + s.entry->file);
+      o += ",\"energy_j\":" + jsonNumber(s.entry->optimal_energy_cost);
+      o += ",\"certified\":" + std::string(s.entry->has_certification && s.entry->certification.certified ? "true" : "false");
+      o += ",\"entry_task\":" + jsonString(describeTask(s.entry->task));
+      o += ",\"duration_s\":" + jsonNumber(s.trajectory->duration());
+    } else {
+      o += ",\"reason\":" + jsonString(s.reason);
+    }
+    o += ",\"library_entries\":" + std::to_string(lib.size()) + ",\"load_errors\":" + std::to_string(report.errors.size()) + "}";
+    std::printf("%s\n", o.c_str());
+  } else if (s.ok) {
+    std::printf("chose %s (%s/%s)\n  planned for: %s\n  distance %.4g (tolerance %.4g), energy %.4g J, %s, %.3f s\n",
+                s.entry->id.c_str(), dir.c_str(), s.entry->file.c_str(), describeTask(s.entry->task).c_str(),
+                s.distance, opt.tolerance, s.entry->optimal_energy_cost,
+                s.entry->has_certification && s.entry->certification.certified ? "certified" : "not certified",
+                s.trajectory->duration());
+  } else {
+    if (s.distance > 0)
+      std::printf("refused: %s (nearest distance %.4g, tolerance %.4g) for %s\n", s.reason, s.distance,
+                  opt.tolerance, describeTask(task).c_str());
+    else
+      std::printf("refused: %s for %s\n", s.reason, describeTask(task).c_str());
+  }
+  return s.ok ? 0 : 3;
+}
+
+// Exit codes: 0 merged cleanly; 1 some entries could not be merged (listed; the rest are in the index);
+// 2 bad arguments.
+int runMergeCommand(int argc, char** argv) {
+  CLI::App app{"Merge library shard directories (e.g. a Slurm job array's --shard K/N outputs) into one library.",
+               "jump_planner merge"};
+  std::string out;
+  std::vector<std::string> shards;
+  app.add_option("--out", out, "merged library directory")->required();
+  app.add_option("shards", shards, "shard directories")->required();
+  if (const int rc = parseOrExit(app, argc, argv); rc >= 0) return rc;
+  std::vector<std::string> errors;
+  const LibraryIndex idx = mergeLibraries(shards, out, &errors);
+  long feasible = 0;
+  for (const auto& e : idx.entries) feasible += e.feasible;
+  std::fprintf(stderr, "merged %zu shard(s): %zu entries (%ld feasible) -> %s/index.yaml\n", shards.size(),
+               idx.entries.size(), feasible, out.c_str());
+  for (const auto& e : errors) std::fprintf(stderr, "  not merged: %s\n", e.c_str());
+  return errors.empty() ? 0 : 1;
+}
+
 }  // namespace jump::planner::app

@@ -24,8 +24,8 @@ TEST(LibrarySpec, SmallSpecCoversEveryFamilyAndTheShowcases) {
   ASSERT_TRUE(by_id.count("showcase_back_flip"));
   EXPECT_EQ(by_id["showcase_back_flip"]->task.family, JumpFamily::kBackFlip);
   EXPECT_DOUBLE_EQ(by_id["showcase_back_flip"]->task.rotation, -2 * M_PI);  // nose up and over
-  ASSERT_TRUE(by_id.count("showcase_left_flip_obstacle_27cm"));
-  const JumpTask& lf = by_id["showcase_left_flip_obstacle_27cm"]->task;
+  ASSERT_TRUE(by_id.count("showcase_left_flip_over_27cm"));
+  const JumpTask& lf = by_id["showcase_left_flip_over_27cm"]->task;
   EXPECT_LT(lf.rotation, 0);  // left flip: right side rises (negative roll)
   EXPECT_GT(lf.distance, 0);  // lands to the left (+y)
   ASSERT_EQ(lf.num_obstacles, 1);
