@@ -9,7 +9,10 @@ VCAN_CONFIG="$(dirname "$0")/../../config/robot_interface/can_vcan.yaml"
 
 gtests="$("$B/test_can_guest" --gtest_list_tests | awk '/^[^ ]/{suite=$1} /^  /{print suite $1}')"
 n_gtests="$(echo "$gtests" | grep -c .)"
-plan $((n_gtests + 7))
+plan $((n_gtests + 8))
+# A test binary that lists nothing (not built right, libraries missing) must not shrink the plan silently.
+if [ "$n_gtests" -ge 10 ]; then pass test_can_guest_lists "$n_gtests tests"; else
+  fail test_can_guest_lists "test_can_guest lists $n_gtests tests"; fi
 
 # --- test_can_guest, one case per test ---------------------------------------------------------------------
 for t in $gtests; do
