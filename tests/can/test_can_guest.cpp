@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <thread>
 
@@ -398,6 +399,33 @@ TEST_F(CanGuest, BridgeTurnsANonFiniteJointCommandIntoDamping) {
   bridge->write(c);
   ASSERT_TRUE(bridge->read(&s));
   EXPECT_GT(std::abs(s.tau_est[kFL * 3 + kKnee]), 20.0);
+}
+
+TEST_F(CanGuest, RealTimeBridgeKeepsTheAbsoluteTick) {
+  // timing.realtime: advance() sleeps to the next absolute tick, so 50 ticks of 4 ms take at least 196 ms.
+  const std::string path = ::testing::TempDir() + "/can_vcan_realtime.yaml";
+  {
+    std::ifstream in(kVcanConfig);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "realtime: false";
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, from.size(), "realtime: true");
+    std::ofstream(path) << text;
+  }
+  EmulatorThread emu(config_, stand_);
+  auto bridge = makeCanBridge(model_, path);
+  JointCommands c;
+  c.q_des = stand_;
+  RobotSensors s;
+  const auto start = Clock::now();
+  for (int t = 0; t < 50; ++t) {
+    ASSERT_TRUE(bridge->read(&s));
+    bridge->write(c);
+    bridge->advance(0.004);
+  }
+  EXPECT_GE(Clock::now() - start, std::chrono::milliseconds(196));
+  EXPECT_NEAR(s.time, 49 * 0.004, 1e-9);
 }
 
 TEST_F(CanGuest, BridgeReadsJointsAndImuAndFailsOnASilentMotor) {
