@@ -70,6 +70,32 @@ Poly phase2Shape(double d) {
   return fromScaled(cs, 5, d);
 }
 
+// Unit-peak shapes that change no boundary condition (docs/formulation.md, "shape parameters"):
+//  phase 1: psi(s) = s - 4 s^2 + 10/3 s^3 (zero at s = 0, zero impulse and first moment over the phase);
+//  phase 2: phi2(s) = s (1 - s)(s - 1/2)(s^2 - s + 1/7) (zero at both ends, zero impulse and first moment).
+Poly normalisedShape(const double* cs, int n, double d) {
+  static_assert(Poly::kCapacity >= 6, "shape degree");
+  double peak = 0;
+  for (int i = 0; i <= 200; ++i) {
+    const double u = i / 200.0;
+    double v = 0;
+    for (int k = n - 1; k >= 0; --k) v = v * u + cs[k];
+    peak = std::max(peak, std::abs(v));
+  }
+  double scaled[8];
+  for (int k = 0; k < n; ++k) scaled[k] = cs[k] / peak;
+  return fromScaled(scaled, n, d);
+}
+Poly phase1Shape(double d) {
+  static const double cs[4] = {0.0, 1.0, -4.0, 10.0 / 3.0};
+  return normalisedShape(cs, 4, d);
+}
+Poly phase2SecondShape(double d) {
+  // s (1 - s)(s - 1/2)(s^2 - s + 1/7) expanded.
+  static const double cs[6] = {0.0, -1.0 / 14, 5.0 / 7, -15.0 / 7, 2.5, -1.0};
+  return normalisedShape(cs, 6, d);
+}
+
 AxisMotion motion(double x0, double v0, const Poly& acc) {
   AxisMotion m;
   m.x0 = x0;
@@ -155,6 +181,14 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
   // Phase 1: translation from rest at the stand.
   P.p1u = phase1Axis(0.0, s1.u, s1.du, P.d1);
   P.p1z = phase1Axis(setup.stand_z, s1.z, s1.dz, P.d1);
+  double b2u = 0, b2z = 0;
+  if (planar && setup.design_dim >= 17) {
+    const Poly psi = phase1Shape(P.d1);
+    P.p1u = motion(P.p1u.x0, 0.0, P.p1u.acc + sg * x[13] * psi);
+    P.p1z = motion(P.p1z.x0, 0.0, P.p1z.acc + x[14] * psi);
+    b2u = sg * x[15];
+    b2z = x[16];
+  }
   const double Fu1 = m * P.p1u.accel(P.d1), Fz1 = m * (P.p1z.accel(P.d1) + g);
   if (planar) {
     // The lifting pair reaches zero force at T1: the whole wrench passes through the pushing foot.
@@ -230,8 +264,13 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
 
   // Phase 2.
   const double f0u = Fu1 / m, f0z = Fz1 / m;
-  const Poly fu = phase2Force(f0u, s1.u, s1.du, s2.u, s2.du, 0.0, P.d2);
-  const Poly fz = phase2Force(f0z, s1.z, s1.dz, s2.z, s2.dz, g, P.d2);
+  Poly fu = phase2Force(f0u, s1.u, s1.du, s2.u, s2.du, 0.0, P.d2);
+  Poly fz = phase2Force(f0z, s1.z, s1.dz, s2.z, s2.dz, g, P.d2);
+  if (b2u != 0 || b2z != 0) {
+    const Poly phi2 = phase2SecondShape(P.d2);
+    fu = fu + b2u * phi2;
+    fz = fz + b2z * phi2;
+  }
   const Poly minus_g = Poly::constant(-g);
   if (planar) {
     const Poly phi = phase2Shape(P.d2);

@@ -229,6 +229,15 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
         if (!(b.tuck[0] <= b.tuck[1])) r.fail("bounds." + name + ".tuck", "lower must not exceed upper");
       }
       if (b.tuck[0] < 0.0 || b.tuck[1] > 1.0) r.fail("bounds." + name + ".tuck", "must lie in [0, 1]");
+      if (!yaw) {
+        const YAML::Node sn = r.node("bounds." + name + ".shape");
+        if (!sn || !sn.IsSequence() || sn.size() != 2) {
+          r.fail("bounds." + name + ".shape", "must be a [lower, upper] pair");
+        } else {
+          b.shape = {sn[0].as<double>(0.0), sn[1].as<double>(0.0)};
+          if (!(b.shape[0] <= b.shape[1])) r.fail("bounds." + name + ".shape", "lower must not exceed upper");
+        }
+      }
       cfg->bounds[name] = b;
     }
   }

@@ -73,7 +73,7 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
   }
   for (size_t i = 0; i < arms.size(); ++i) {
     ArmSummary& a = arms[i];
-    std::vector<double> energies, evals_ff, secs_ff, fitness, seconds, evaluations, cpu_per_eval;
+    std::vector<double> energies, evals_ff, secs_ff, evals_grid_ff, fitness, seconds, evaluations, cpu_per_eval;
     int refused = 0;
     std::set<std::string> notes;
     for (const StudyRun* r : members[i]) {
@@ -85,13 +85,21 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
         continue;
       }
       if (res.stop_reason.rfind("error", 0) == 0) notes.insert(res.stop_reason);
-      const bool feasible = !res.best_x.empty() && res.best.feasible;
+      const bool grid_feasible = !res.best_x.empty() && res.best.feasible;
+      a.grid_feasible_runs += grid_feasible;
+      const bool checked = r->final_feasible >= 0;
+      a.final_checked_runs += checked;
+      const bool feasible = checked ? r->final_feasible == 1 : grid_feasible;
       if (feasible) {
         ++a.feasible_runs;
-        energies.push_back(res.best.energy);
+        energies.push_back(checked ? r->final_energy_j : res.best.energy);
       }
-      evals_ff.push_back(res.evaluations_to_first_feasible >= 0 ? static_cast<double>(res.evaluations_to_first_feasible) : kInf);
-      secs_ff.push_back(res.seconds_to_first_feasible >= 0 ? res.seconds_to_first_feasible : kInf);
+      const long first = checked ? r->evals_to_first_final_feasible : res.evaluations_to_first_feasible;
+      const double first_s = checked ? r->seconds_to_first_final_feasible : res.seconds_to_first_feasible;
+      evals_ff.push_back(first >= 0 ? static_cast<double>(first) : kInf);
+      secs_ff.push_back(first_s >= 0 ? first_s : kInf);
+      evals_grid_ff.push_back(res.evaluations_to_first_feasible >= 0 ? static_cast<double>(res.evaluations_to_first_feasible)
+                                                                     : kInf);
       fitness.push_back(res.best_x.empty() ? kInf : res.best.fitness);
       seconds.push_back(res.seconds);
       evaluations.push_back(static_cast<double>(res.evaluations));
@@ -103,6 +111,7 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
     a.median_energy = median(energies);
     a.median_evals_to_first_feasible = median(evals_ff);
     a.median_seconds_to_first_feasible = median(secs_ff);
+    a.median_evals_to_first_grid_feasible = median(evals_grid_ff);
     a.median_best_fitness = median(fitness);
     a.median_seconds = median(seconds);
     a.median_evaluations = median(evaluations);
@@ -113,7 +122,8 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
 
 std::string runsCsvHeader() {
   return "task,family,solver,mode,seed,feasible,best_fitness,best_energy_j,best_tier,evaluations,seconds,cpu_seconds,"
-         "evals_to_first_feasible,seconds_to_first_feasible,stop_reason\n";
+         "evals_to_first_feasible,seconds_to_first_feasible,final_feasible,final_energy_j,evals_to_first_final_feasible,"
+         "seconds_to_first_final_feasible,stop_reason\n";
 }
 
 std::string runCsvLine(const StudyRun& r) {
@@ -127,6 +137,9 @@ std::string runCsvLine(const StudyRun& r) {
      << ',' << res.evaluations << ',' << num(res.seconds, "%.4f") << ',' << num(r.cpu_seconds, "%.4f") << ','
      << res.evaluations_to_first_feasible << ','
      << (res.seconds_to_first_feasible >= 0 ? num(res.seconds_to_first_feasible, "%.4f") : "-1") << ','
+     << r.final_feasible << ',' << (r.final_feasible == 1 ? num(r.final_energy_j, "%.6f") : "") << ','
+     << r.evals_to_first_final_feasible << ','
+     << (r.seconds_to_first_final_feasible >= 0 ? num(r.seconds_to_first_final_feasible, "%.4f") : "-1") << ','
      << csvField(res.stop_reason) << '\n';
   return os.str();
 }
@@ -154,8 +167,12 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
   os << "- machine: " << h.machine << "\n";
   os << "- budget: " << h.budget << " evaluations per run, seeds per arm: " << h.seeds << ", parallel runs: " << h.workers
      << ", wall time: " << num(h.wall_seconds, "%.0f") << " s\n";
-  os << "- energies over the feasible runs; medians of evaluations / seconds to the first feasible design over all "
-        "runs, a never-feasible run counting as never (so \"never\" when fewer than half the runs got feasible)\n\n";
+  os << "- feasible: the best design passes the planner's final check on the 1 ms grid (what `jump_planner plan` "
+        "reports); evaluations / seconds to 1st feasible: until the run's best-so-far first passed it. \"on opt. "
+        "grid\": the optimised Problem's own verdict (coarse grid, limits tightened)\n";
+  os << "- energies (of the final check) over the feasible runs; medians of evaluations / seconds to the first "
+        "feasible design over all runs, a never-feasible run counting as never (so \"never\" when fewer than half "
+        "the runs got feasible)\n\n";
 
   // Overall: per solver and mode across tasks.
   struct Total {
@@ -196,16 +213,18 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
       task = a.task;
       os << "## " << a.task << " (" << a.family << ")\n\n"
          << "| solver | mode | feasible | best E [J] | median E [J] | median evals to 1st feasible | median s to 1st "
-            "feasible | median evals used | median wall s per run | CPU us per eval | note |\n"
-         << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+            "feasible | feasible on opt. grid | median evals to 1st feasible on opt. grid | median evals used | median wall s "
+            "per run | CPU us per eval | note |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
     if (a.not_applicable) {
-      os << "| " << a.solver << " | " << a.mode << " | n/a | n/a | n/a | n/a | n/a | 0 | - | - | " << mdEscape(a.note) << " |\n";
+      os << "| " << a.solver << " | " << a.mode << " | n/a | n/a | n/a | n/a | n/a | n/a | n/a | 0 | - | - | " << mdEscape(a.note) << " |\n";
       continue;
     }
     os << "| " << a.solver << " | " << a.mode << " | " << a.feasible_runs << "/" << a.runs << " | "
        << cell(a.best_energy, "%.2f") << " | " << cell(a.median_energy, "%.2f") << " | "
        << cell(a.median_evals_to_first_feasible, "%.0f") << " | " << cell(a.median_seconds_to_first_feasible, "%.3f")
+       << " | " << a.grid_feasible_runs << "/" << a.runs << " | " << cell(a.median_evals_to_first_grid_feasible, "%.0f")
        << " | " << cell(a.median_evaluations, "%.0f") << " | " << cell(a.median_seconds, "%.2f") << " | "
        << cell(a.median_cpu_us_per_evaluation, "%.0f") << " | "
        << mdEscape(a.note) << " |\n";

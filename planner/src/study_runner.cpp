@@ -2,6 +2,8 @@
 #include "jump_planner/study_runner.h"
 
 #include <atomic>
+#include <chrono>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -19,6 +21,46 @@ double threadCpuSeconds() {
 }
 }  // namespace
 
+// Forwards to the shared problem and watches the run's best-so-far: on each improvement (by the
+// problem's fitness) it applies the final check until one passes. One per run; serialised by a mutex
+// (the study runs every optimizer single-threaded, so the evaluation order is the optimizer's own).
+class FinalCheckWatch final : public Problem {
+ public:
+  FinalCheckWatch(const Problem& inner, const StudyFinalCheck& check)
+      : inner_(inner), check_(check), start_(std::chrono::steady_clock::now()) {}
+  int dimension() const override { return inner_.dimension(); }
+  const std::vector<double>& lowerBounds() const override { return inner_.lowerBounds(); }
+  const std::vector<double>& upperBounds() const override { return inner_.upperBounds(); }
+  std::string name() const override { return inner_.name(); }
+  Evaluation evaluate(const double* x) const override {
+    const Evaluation e = inner_.evaluate(x);
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++evaluations_;
+    if (first_pass_ < 0 && e.fitness < best_) {
+      best_ = e.fitness;
+      double energy = 0;
+      const auto pass = check_(inner_, x, &energy);
+      if (pass && *pass) {
+        first_pass_ = evaluations_;
+        first_pass_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      }
+    }
+    return e;
+  }
+  long firstPass() const { return first_pass_; }
+  double firstPassSeconds() const { return first_pass_seconds_; }
+
+ private:
+  const Problem& inner_;
+  const StudyFinalCheck& check_;
+  std::chrono::steady_clock::time_point start_;
+  mutable std::mutex mutex_;
+  mutable long evaluations_ = 0;
+  mutable double best_ = std::numeric_limits<double>::infinity();
+  mutable long first_pass_ = -1;
+  mutable double first_pass_seconds_ = -1;
+};
+
 bool StudyRun::notApplicable() const { return result.stop_reason.rfind("not applicable", 0) == 0; }
 
 std::vector<StudyArm> crossArms(const std::vector<std::string>& solvers, const std::vector<std::string>& modes) {
@@ -35,7 +77,8 @@ StudyArm parseArm(const std::string& text, const std::string& default_mode) {
 }
 
 std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory& makeProblem,
-                               const StudyOptimizerFactory& makeOptimizer, const StudyRunDone& onRunDone) {
+                               const StudyOptimizerFactory& makeOptimizer, const StudyRunDone& onRunDone,
+                               const StudyFinalCheck& check) {
   if (plan.tasks.empty() || plan.arms.empty() || plan.seeds < 1)
     throw std::invalid_argument("study: need at least one task, arm and seed");
   if (plan.budget < 1) throw std::invalid_argument("study: budget must be >= 1 evaluation");
@@ -75,14 +118,26 @@ std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory&
       settings.max_evaluations = plan.budget;
       settings.seed = job.seed;
       settings.threads = 1;  // parallel over runs, not within one
+      const Problem& shared = *problems.at({job.task, run.mode});
+      std::unique_ptr<FinalCheckWatch> watch;
+      if (check) watch = std::make_unique<FinalCheckWatch>(shared, check);
       const double cpu0 = threadCpuSeconds();
       try {
-        run.result = makeOptimizer(run.solver)->minimize(*problems.at({job.task, run.mode}), settings);
+        run.result = makeOptimizer(run.solver)->minimize(watch ? static_cast<const Problem&>(*watch) : shared, settings);
       } catch (const std::exception& e) {
         run.result = OptimizerResult{};
         run.result.stop_reason = std::string("error: ") + e.what();
       }
       run.cpu_seconds = threadCpuSeconds() - cpu0;
+      if (watch && !run.result.best_x.empty()) {
+        double energy = 0;
+        if (const auto pass = check(shared, run.result.best_x.data(), &energy)) {
+          run.final_feasible = *pass ? 1 : 0;
+          run.final_energy_j = energy;
+          run.evals_to_first_final_feasible = watch->firstPass();
+          run.seconds_to_first_final_feasible = watch->firstPassSeconds();
+        }
+      }
       std::lock_guard<std::mutex> lock(done_mutex);
       ++done;
       if (onRunDone) onRunDone(run, done, jobs.size());

@@ -130,7 +130,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
 
   // Design bounds (canonical orientation).
   const DesignBounds& b = cfg.boundsFor(t.family);
-  design_dim = planar() ? 13 : 10;
+  design_dim = planar() ? 17 : 10;
   lower.clear();
   upper.clear();
   auto push = [&](const Bound& bd) {
@@ -141,6 +141,8 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   for (const auto& bd : b.s1) push(bd);
   for (const auto& bd : b.touchdown) push(bd);
   push(b.tuck);
+  if (planar())
+    for (int i = 0; i < 4; ++i) push(b.shape);  // phase-1 and phase-2 force shapes (u, z)
   if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
 }
 

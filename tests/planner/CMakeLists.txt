@@ -4,6 +4,10 @@ if(TARGET jump::planner)
     test_config.cpp
     test_kinematics_model.cpp
     test_grf_mapping.cpp
+    test_constraints.cpp
+    test_fitness.cpp
+    test_optimizers.cpp
+    test_plan.cpp
   )
   target_include_directories(test_planner PRIVATE ${CMAKE_SOURCE_DIR}/planner/src)
   target_link_libraries(test_planner PRIVATE jump::planner GTest::gtest_main)

@@ -36,6 +36,7 @@ struct DesignBounds {
   std::vector<Bound> s1;             // state at T1 (6 planar, 4 yaw)
   std::vector<Bound> touchdown;      // velocities at T3 (3 planar, 2 yaw)
   Bound tuck{0.0, 1.0};              // tuck depth
+  Bound shape{0.0, 0.0};             // m/s^2, amplitudes of the GRF shape parameters (planar)
 };
 
 // Which planar leg pushes last in phase 2.

@@ -11,7 +11,11 @@ namespace jump::planner {
 struct ArmSummary {
   std::string task, family, solver, mode;
   int runs = 0;
+  // "Feasible" is the planner's final 1 ms check of the best design where the run has one (the jump
+  // problem: what `jump_planner plan` reports), else the Problem's own verdict (analytic problems).
   int feasible_runs = 0;
+  int final_checked_runs = 0;     // runs judged by the final check
+  int grid_feasible_runs = 0;     // best design feasible by the optimised Problem itself (optimisation grid)
   bool not_applicable = false;   // every run refused by the solver
   std::string note;              // the solver's reason when not applicable, or error messages
   // Energies (J) over the feasible runs; NaN when none was feasible.
@@ -20,6 +24,7 @@ struct ArmSummary {
   // the runs got feasible.
   double median_evals_to_first_feasible = 0;
   double median_seconds_to_first_feasible = 0;
+  double median_evals_to_first_grid_feasible = 0;  // the optimiser's own first-feasible figure
   double median_best_fitness = 0;  // over all runs (mode-dependent scale)
   double median_seconds = 0;       // wall time of a whole run
   double median_evaluations = 0;   // evaluations used (< budget when a solver stopped early)

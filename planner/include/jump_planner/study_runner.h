@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct StudyRun {
   uint64_t seed = 0;
   OptimizerResult result;
   double cpu_seconds = 0;  // CPU time of the run's thread (the wall seconds in `result` suffer from load)
+  // The planner's final check (study_final_check.h) of the best design (-1: not checked / not a jump
+  // problem), and evaluations / wall seconds until the best-so-far design first passed it (-1: never).
+  int final_feasible = -1;
+  double final_energy_j = 0;
+  long evals_to_first_final_feasible = -1;
+  double seconds_to_first_final_feasible = -1;
   bool notApplicable() const;  // the solver refused the problem (GN_AGS with n > 10)
 };
 
@@ -48,12 +55,16 @@ struct StudyRun {
 // shared by the workers (Problem::evaluate is thread-safe).
 using StudyProblemFactory = std::function<std::unique_ptr<Problem>(const StudyTask&, const std::string& mode)>;
 using StudyOptimizerFactory = std::function<std::unique_ptr<Optimizer>(const std::string& name)>;
+// A final check of a design (true = passes, *energy_j its energy); nullopt = not checkable. Called on
+// every improvement of a run's best-so-far until it passes, and on the run's best design.
+using StudyFinalCheck = std::function<std::optional<bool>(const Problem& problem, const double* x, double* energy_j)>;
 // Called after each finished run (from a worker thread, serialised), with the count done so far.
 using StudyRunDone = std::function<void(const StudyRun&, size_t done, size_t total)>;
 
 // Throws std::invalid_argument for an empty plan or an unknown solver (before running anything). A run
 // that throws is recorded with stop_reason "error: ..." and the study goes on.
 std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory& makeProblem,
-                               const StudyOptimizerFactory& makeOptimizer, const StudyRunDone& onRunDone = {});
+                               const StudyOptimizerFactory& makeOptimizer, const StudyRunDone& onRunDone = {},
+                               const StudyFinalCheck& check = {});
 
 }  // namespace jump::planner
