@@ -130,6 +130,14 @@ def plot_fitness(runs, conv, mode, out, beta):
     print(f"plot_convergence: wrote {out}")
 
 
+def first_feasible(run):
+    """Evaluations until the run first had a feasible best: by the planner's final 1 ms check where the run
+    has one (final_feasible != -1), else by the optimised problem's own verdict."""
+    if run.get("final_feasible", "-1") != "-1":
+        return int(run["evals_to_first_final_feasible"])
+    return int(run["evals_to_first_feasible"])
+
+
 def plot_feasible_share(runs, out):
     tasks = list(dict.fromkeys(r["task"] for r in runs))
     arms = list(dict.fromkeys(f'{r["solver"]}:{r["mode"]}' for r in runs))
@@ -145,7 +153,7 @@ def plot_feasible_share(runs, out):
             members = groups.get((task, arm), [])
             if not members or all(m["stop_reason"].startswith("not applicable") for m in members):
                 continue
-            first = np.array([int(m["evals_to_first_feasible"]) for m in members])
+            first = np.array([first_feasible(m) for m in members])
             share = [(np.count_nonzero((first >= 0) & (first <= g)) / len(members)) for g in grid]
             ax.plot(grid, share, label=arm, lw=1.4, **styles[arm])
         ax.set_xscale("log")
@@ -156,7 +164,7 @@ def plot_feasible_share(runs, out):
         ax.tick_params(labelsize=7)
         ax.grid(True, alpha=0.3)
     legend_rows = figure_legend(fig, axes, min(4, len(tasks)))
-    fig.suptitle("share of runs with a feasible design against evaluations", fontsize=10)
+    fig.suptitle("share of runs whose best design passes the planner's final check, against evaluations", fontsize=10)
     fig.tight_layout(rect=(0, legend_rows * 0.2 / fig.get_figheight(), 1, 1 - 0.35 / fig.get_figheight()))
     fig.savefig(out, dpi=110)
     print(f"plot_convergence: wrote {out}")

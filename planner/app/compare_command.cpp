@@ -25,6 +25,7 @@
 #include "jump/robot_model.h"
 #include "jump_planner/optimizer.h"
 #include "jump_planner/plan.h"
+#include "jump_planner/study_final_check.h"
 #include "jump_planner/study_report.h"
 #include "jump_planner/study_runner.h"
 #include "jump_planner/study_suite.h"
@@ -216,8 +217,13 @@ int runCompareCommand(int argc, char** argv) {
       std::snprintf(best, sizeof best, "feasible E=%.2f J", res.best.energy);
     else
       std::snprintf(best, sizeof best, "infeasible (worst tier %d)", res.best.worst_tier);
-    std::fprintf(stderr, "[%zu/%zu] %s %s:%s seed %llu: %s, %ld evals, first feasible %ld, %.2f s wall %.2f s CPU (%s)\n",
-                 done, all, r.task.c_str(), r.solver.c_str(), r.mode.c_str(), static_cast<unsigned long long>(r.seed), best,
+    char final_check[64] = "";
+    if (r.final_feasible == 1)
+      std::snprintf(final_check, sizeof final_check, ", 1 ms check feasible E=%.2f J", r.final_energy_j);
+    else if (r.final_feasible == 0)
+      std::snprintf(final_check, sizeof final_check, ", 1 ms check infeasible");
+    std::fprintf(stderr, "[%zu/%zu] %s %s:%s seed %llu: %s%s, %ld evals, first feasible %ld, %.2f s wall %.2f s CPU (%s)\n",
+                 done, all, r.task.c_str(), r.solver.c_str(), r.mode.c_str(), static_cast<unsigned long long>(r.seed), best, final_check,
                  res.evaluations, res.evaluations_to_first_feasible, res.seconds, r.cpu_seconds, res.stop_reason.c_str());
   };
   auto makeProblem = [&](const StudyTask& t, const std::string& mode) {
@@ -232,7 +238,13 @@ int runCompareCommand(int argc, char** argv) {
   };
   std::vector<StudyRun> runs;
   try {
-    runs = runStudy(plan, makeProblem, makeSolver, onRunDone);
+    StudyFinalCheck finalCheck = [](const Problem& problem, const double* x, double* energy) -> std::optional<bool> {
+      const auto c = finalCheckOfDesign(problem, std::vector<double>(x, x + problem.dimension()));
+      if (!c) return std::nullopt;
+      *energy = c->energy_j;
+      return c->feasible;
+    };
+    runs = runStudy(plan, makeProblem, makeSolver, onRunDone, finalCheck);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "jump_planner compare: %s (known: ", e.what());
     for (const auto& n : optimizerNames()) std::fprintf(stderr, "%s ", n.c_str());

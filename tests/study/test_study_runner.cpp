@@ -2,6 +2,7 @@
 // solver gets a row (AGS as not applicable), statistics as documented, suites validated as a whole.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -127,6 +128,42 @@ TEST(StudyRunner, ARunThatThrowsIsRecordedAndTheStudyGoesOn) {
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_NE(runs[0].result.stop_reason.find("rollout exploded"), std::string::npos) << runs[0].result.stop_reason;
   EXPECT_TRUE(runs[1].result.best.feasible);
+}
+
+// The final check is applied to every improvement of the best-so-far until it passes: its first pass is
+// the first history point that satisfies it, and the best design is checked at the end.
+TEST(StudyRunner, FinalCheckWatchesTheBestSoFar) {
+  auto plan = smallPlan(2);
+  plan.arms = crossArms({"nlopt_crs2_lm", "nlopt_isres"}, {"priority"});
+  plan.budget = 2000;
+  std::atomic<int> calls{0};
+  StudyFinalCheck check = [&](const Problem& p, const double* x, double* energy) -> std::optional<bool> {
+    ++calls;
+    const Evaluation e = p.evaluate(x);
+    *energy = e.energy;
+    return e.feasible && e.fitness < 0.3;
+  };
+  const auto runs = runStudy(plan, sphereFor, makeNloptOptimizer, {}, check);
+  int passed = 0;
+  for (const auto& r : runs) {
+    ASSERT_NE(r.final_feasible, -1);
+    EXPECT_EQ(r.final_feasible == 1, r.result.best.fitness < 0.3) << r.solver;
+    long expected = -1;
+    for (const auto& h : r.result.history)
+      if (h.best_fitness < 0.3) {
+        expected = h.evaluations;
+        break;
+      }
+    EXPECT_EQ(r.evals_to_first_final_feasible, expected) << r.task << " " << r.solver << " " << r.seed;
+    passed += r.final_feasible == 1;
+    if (r.final_feasible == 1) {
+      EXPECT_DOUBLE_EQ(r.final_energy_j, r.result.best.energy);
+    }
+  }
+  EXPECT_GT(passed, 0);
+  EXPECT_GT(calls.load(), static_cast<int>(runs.size()));
+  // The summary's headline feasibility is the final check's.
+  for (const auto& a : summarizeStudy(runs)) EXPECT_EQ(a.final_checked_runs, a.runs);
 }
 
 StudyRun fakeRun(uint64_t seed, bool feasible, double energy, long first_feasible) {
