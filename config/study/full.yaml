@@ -22,23 +22,16 @@ tasks:
   - {name: back_flip, family: back_flip}
   - {name: left_flip_0.3, family: left_flip, distance: 0.3}
   - {name: right_flip_0.3, family: right_flip, distance: -0.3}
-  # Showcase obstacle tasks (paper Fig. 1 / Sec. V): a box, a desk, a window, a side jump over a box.
-  - name: front_jump_over_box_15cm
+  # Showcase obstacle tasks (paper Fig. 1 / Sec. V): the planner's presets (jump_planner/presets.h: geometry
+  # placed against the robot's footprint) and two plain obstacle jumps placed the same way.
+  - {preset: window_30cm}
+  - {preset: desk_27cm}
+  - {preset: left_flip_over_27cm}
+  - name: front_jump_over_box_15cm      # the window without its lintel, a lower wall
     family: front_jump
-    distance: 0.6
-    obstacles: [{kind: ground, start: 0.25, end: 0.35, height: 0.15}]
-  - name: jump_onto_desk_20cm
-    family: front_jump
-    distance: 0.55
-    landing_height: 0.20
-    landing_surface_start: 0.30
-  - name: front_jump_through_window
-    family: front_jump
-    distance: 0.6
-    obstacles:
-      - {kind: ground, start: 0.25, end: 0.35, height: 0.10}
-      - {kind: aerial, start: 0.25, end: 0.35, height: 0.65}
-  - name: left_jump_over_box_10cm
+    distance: 0.75
+    obstacles: [{kind: ground, start: 0.28, end: 0.33, height: 0.15}]
+  - name: left_jump_over_box_10cm       # the left flip's wall, lower, without the flip
     family: left_jump
-    distance: 0.4
-    obstacles: [{kind: ground, start: 0.15, end: 0.25, height: 0.10}]
+    distance: 0.50
+    obstacles: [{kind: ground, start: 0.20, end: 0.25, height: 0.10}]

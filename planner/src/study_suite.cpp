@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "jump/types.h"
+#include "jump_planner/presets.h"
 
 namespace jump::planner {
 namespace {
@@ -59,7 +60,24 @@ Obstacle readObstacle(const YAML::Node& node, const std::string& where, Problems
 
 StudyTask readTask(const YAML::Node& node, const std::string& where, Problems& problems) {
   StudyTask t;
-  if (!readOptional(node, "name", t.name, where, problems) || t.name.empty()) problems.add(where + ".name: missing");
+  readOptional(node, "name", t.name, where, problems);
+  if (t.name.empty() && !node["preset"]) problems.add(where + ".name: missing");
+  std::string preset;
+  if (readOptional(node, "preset", preset, where, problems)) {
+    // The planner's showcase task (jump_planner/presets.h), geometry chosen against the footprint.
+    const auto task = presetTask(preset);
+    if (!task) {
+      std::string known;
+      for (const auto& n : presetNames()) known += (known.empty() ? "" : ", ") + n;
+      problems.add(where + ".preset: unknown preset '" + preset + "' (known: " + known + ")");
+      return t;
+    }
+    if (node["family"] || node["distance"] || node["rotation"] || node["obstacles"] || node["landing_height"])
+      problems.add(where + ": a preset task takes no family, distance, rotation, landing or obstacles");
+    t.task = *task;
+    if (t.name.empty()) t.name = preset;
+    return t;
+  }
   std::string family;
   if (!readOptional(node, "family", family, where, problems)) {
     problems.add(where + ".family: missing");

@@ -229,6 +229,7 @@ name: demo
 defaults: {solvers: [lshade, nlopt_isres], modes: [priority, deb], seeds: 3, budget: 5000}
 tasks:
   - {name: back_flip, family: back_flip}
+  - {preset: desk_27cm}
   - name: over_box
     family: front_jump
     distance: 0.6
@@ -236,12 +237,14 @@ tasks:
 )");
   const auto suite = loadStudySuite(path);
   EXPECT_EQ(suite.name, "demo");
-  ASSERT_EQ(suite.tasks.size(), 2u);
+  ASSERT_EQ(suite.tasks.size(), 3u);
   EXPECT_EQ(suite.tasks[0].task.family, JumpFamily::kBackFlip);
   EXPECT_DOUBLE_EQ(suite.tasks[0].task.rotation, -2 * M_PI);  // the family's default sign
-  EXPECT_DOUBLE_EQ(suite.tasks[1].task.distance, 0.6);
-  ASSERT_EQ(suite.tasks[1].task.num_obstacles, 1);
-  EXPECT_DOUBLE_EQ(suite.tasks[1].task.obstacles[0].height, 0.1);
+  EXPECT_EQ(suite.tasks[1].name, "desk_27cm");                 // a preset is named after itself
+  EXPECT_GT(suite.tasks[1].task.landing_height, 0.2);
+  EXPECT_DOUBLE_EQ(suite.tasks[2].task.distance, 0.6);
+  ASSERT_EQ(suite.tasks[2].task.num_obstacles, 1);
+  EXPECT_DOUBLE_EQ(suite.tasks[2].task.obstacles[0].height, 0.1);
   EXPECT_EQ(suite.defaults.seeds, 3);
   EXPECT_EQ(suite.defaults.budget, 5000);
   EXPECT_EQ(suite.defaults.modes.size(), 2u);
@@ -254,6 +257,7 @@ tasks:
   - {name: a, family: moon_jump}
   - {family: front_jump}
   - {name: a, family: back_flip, obstacles: [{kind: floating, start: 0.1}]}
+  - {preset: moon_landing}
 )");
   try {
     loadStudySuite(path);
@@ -261,7 +265,7 @@ tasks:
   } catch (const ConfigError& e) {
     const std::string msg = e.what();
     for (const char* expected : {"seeds", "moon_jump", "tasks[1].name: missing", "duplicate name 'a'", "floating",
-                                 "obstacles[0].end: missing"})
+                                 "obstacles[0].end: missing", "unknown preset 'moon_landing'"})
       EXPECT_NE(msg.find(expected), std::string::npos) << expected << " not in: " << msg;
   }
 }
