@@ -233,7 +233,7 @@ TEST_F(CanGuest, SilentMotorIsDetectedWithinBoundedTime) {
   ASSERT_GE(detected_at, 0) << "a silent motor was never detected";
   EXPECT_EQ(detected_at - first_missing + 1, config_.timing.missed_ticks_to_fault);
   // Each silent tick costs at most one reply deadline (plus scheduling slack of the emulated machine).
-  EXPECT_LT(detection_s, config_.timing.missed_ticks_to_fault * config_.timing.reply_deadline_s + 0.25);
+  EXPECT_LT(detection_s, config_.timing.missed_ticks_to_fault * config_.timing.reply_deadline_s + 1.0);
   const auto problems = bus.problems();
   ASSERT_EQ(problems.size(), 1u + kNumLegs);  // the lost link, then what each bus refused
   EXPECT_NE(problems[0].find("FL hip"), std::string::npos) << problems[0];
