@@ -42,7 +42,10 @@ untuck_duration: 0.08            # s, tuck -> landing posture
 landing_front_hip_offset: 0.3    # rad added to the stand hip angle of the front legs (+: foot forward)
 landing_rear_hip_offset: -0.2    # rad, rear legs
 landing_knee: 1.2                # rad (stand 1.6)
-landing_velocity_gain: 0.05      # m foot shift per m/s of horizontal body velocity (measured, else planned)
+landing_posture_from_plan_for_jumps: false  # true: the plan's touchdown joints instead of the three above
+landing_posture_from_plan_for_flips: false
+landing_velocity_gain: 0.01      # m foot shift per m/s of horizontal body velocity (measured, else planned);
+                                 # 0.05 made a 1.5 m/s front-jump landing vault (94 ms airborne again, MuJoCo)
 landing_max_foot_shift: 0.10     # m
 landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotated for
 # Touchdown detection from the measured leg state: vertical ground force estimated from the joint torques
@@ -55,6 +58,9 @@ touchdown_confirm_time: 0.002    # s a cue must persist
 touchdown_late_timeout: 0.25     # s after the planned touchdown without contact: land anyway
 # Landing: Eq. 16 low-pass of the joint command, alpha = exp(-Ts / t) with Ts the control period.
 landing_filter_time_constant: 0.03   # s
+landing_stiffness_ramp_time: 0.1     # s, landing kp ramps from landing_initial_stiffness x kp to kp (0 = off):
+                                     # the legs catch the impact as dampers, stiffen as it is absorbed
+landing_initial_stiffness: 0.2
 landing_stand_blend_duration: 0.4    # s, landing posture -> stand (the filter's input)
 settle_duration: 0.5                 # s after touchdown before the standing check may hand over
 settle_timeout: 3.0                  # s after touchdown: still not standing -> Damping

@@ -173,6 +173,8 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.landing_front_hip_offset = r.scalar("landing_front_hip_offset", -1.5, 1.5);
   c.landing_rear_hip_offset = r.scalar("landing_rear_hip_offset", -1.5, 1.5);
   c.landing_knee = r.scalar("landing_knee", 0, 3);
+  c.landing_posture_from_plan_for_jumps = r.flag("landing_posture_from_plan_for_jumps");
+  c.landing_posture_from_plan_for_flips = r.flag("landing_posture_from_plan_for_flips");
   c.landing_velocity_gain = r.scalar("landing_velocity_gain", 0, 1);
   c.landing_max_foot_shift = r.scalar("landing_max_foot_shift", 0, 0.3);
   c.landing_max_attitude_compensation = r.scalar("landing_max_attitude_compensation", 0, 1.5);
@@ -182,6 +184,8 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.touchdown_confirm_time = r.scalar("touchdown_confirm_time", 0, 0.1);
   c.touchdown_late_timeout = r.scalar("touchdown_late_timeout", 0, 2);
   c.landing_filter_time_constant = r.scalar("landing_filter_time_constant", 1e-4, 2);
+  c.landing_stiffness_ramp_time = r.scalar("landing_stiffness_ramp_time", 0, 2);
+  c.landing_initial_stiffness = r.scalar("landing_initial_stiffness", 0, 1);
   c.landing_stand_blend_duration = r.scalar("landing_stand_blend_duration", 0.001, 5);
   c.settle_duration = r.scalar("settle_duration", 0, 10);
   c.settle_timeout = r.scalar("settle_timeout", 0.01, 60);

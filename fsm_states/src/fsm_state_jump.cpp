@@ -15,7 +15,8 @@ void setLeg(JointVector* v, int leg, const Vec3& q) {
 }
 }  // namespace
 
-void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out) {
+void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
+                    const JointVector* plan_posture) {
   const ControllerConfig& c = *data.config;
   const LegController& L = *data.legController;
   const LegKinematics& kin = L.kinematics();
@@ -38,7 +39,9 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 stand = L.standQ(leg);
     const double hip_offset = frontSign(leg) > 0 ? c.landing_front_hip_offset : c.landing_rear_hip_offset;
-    const Vec3 q_posture(stand.x(), stand.y() + hip_offset, c.landing_knee);
+    Vec3 q_posture(stand.x(), stand.y() + hip_offset, c.landing_knee);
+    if (plan_posture)
+      q_posture = Vec3((*plan_posture)[leg * 3], (*plan_posture)[leg * 3 + 1], (*plan_posture)[leg * 3 + 2]);
     const Vec3 p_level = kin.footInBody(leg, q_posture) + shift;
     // Rotate about the leg's own ab/ad joint: each leg keeps its length and points along gravity.
     const Vec3 hip = data.model->hipOffset(leg);
@@ -94,6 +97,9 @@ void FSM_State_Jump::onEnter() {
   R_final_ = rotationFromRpy(last.body_rpy);
   traj_->sample(traj_->info.touchdown_time, &ref_);
   planned_touchdown_vel_W_ = ref_.body_vel_W;
+  // The plan's own touchdown posture, when the config prefers it to the configured one.
+  plan_landing_q_ = ref_.q;
+  use_plan_landing_ = flip ? c.landing_posture_from_plan_for_flips : c.landing_posture_from_plan_for_jumps;
   ref_ = traj_->frames.front();
 
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -169,7 +175,7 @@ void FSM_State_Jump::runUntuck(double tau) {
   const ControllerConfig& c = config();
   // Landing posture from the measured attitude and the velocity (measured, else the plan's).
   const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-  landingPosture(*data_, v_W, &q_landing_);
+  landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
   const double s = smootherstep((tau - untuck_start_) / c.untuck_duration);
   JointVector q{};
   for (int i = 0; i < kNumJoints; ++i) q[i] = lerp(q_phase_start_[i], q_landing_[i], s);
@@ -189,7 +195,7 @@ void FSM_State_Jump::startLanding(double tj, bool detected) {
   // The landing target starts at the current landing posture (or, if the untuck never ran, the command).
   if (r.stage != JumpStage::kUntuck) {
     const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-    landingPosture(*data_, v_W, &q_landing_);
+    landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
   }
 }
 
@@ -228,6 +234,10 @@ void FSM_State_Jump::runLanding(double tj) {
   PdGains g = c.landing_gains;
   g.kp *= c.landing_gains_scale;
   g.kd *= c.landing_gains_scale;
+  // Stiffness ramp: the legs catch the impact as dampers first and stiffen over landing_stiffness_ramp_time,
+  // so the impact's energy is dissipated instead of stored in the PD spring and returned as a bounce.
+  if (c.landing_stiffness_ramp_time > 0)
+    g.kp *= lerp(c.landing_initial_stiffness, 1.0, smoothstep(since / c.landing_stiffness_ramp_time));
   JointVector tau{};
   gravityFeedForward(*data_, &tau);
   for (auto& t : tau) t *= s;

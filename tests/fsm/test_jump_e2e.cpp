@@ -18,6 +18,8 @@ struct JumpRun {
   JumpStatus final_status;
   Vec3 final_pos;
   double max_abs_tau_ff = 0;
+  double knee_kp_at_touchdown = -1;  // Nm/rad, first landing tick
+  double knee_kp_after_ramp = -1;    // Nm/rad, 0.15 s later
 };
 
 JumpRun standAndJump(double rate_hz, double distance) {
@@ -32,8 +34,16 @@ JumpRun standAndJump(double rate_hz, double distance) {
   std::string why;
   EXPECT_TRUE(ctrl.requestJump(frontJump(distance), 1, &why)) << why;
   const double dt = ctrl.dt();
+  double t_landing = -1;
   for (double t = 0; t < 2.5; t += dt) {
     runControlLoop(bridge, ctrl, dt, 1);
+    const JumpStatus st = ctrl.status();
+    if (st.stage == JumpStage::kLanding && t_landing < 0) {
+      t_landing = t;
+      r.knee_kp_at_touchdown = bridge.lastCommands().kp[kFR * 3 + kKnee];
+    }
+    if (t_landing >= 0 && r.knee_kp_after_ramp < 0 && t - t_landing >= 0.15 - 1e-9)
+      r.knee_kp_after_ramp = bridge.lastCommands().kp[kFR * 3 + kKnee];
     r.max_height = std::max(r.max_height, bridge.bodyPositionW().z());
     if (bridge.feetInContact() == 0) r.min_contacts_time += dt;
     r.trunk_touched_after_stand |= bridge.trunkTouching();
@@ -61,6 +71,11 @@ TEST(JumpEndToEnd, StandsJumpsLandsAndStandsAgainAt1kHz) {
   EXPECT_GT(r.final_pos.x(), 0.05) << "a front jump moves forward (+x)";
   EXPECT_LE(r.max_abs_tau_ff, 24.0 + 1e-9);
   EXPECT_TRUE(s.fault.empty()) << s.fault;
+  // Landing gains: the paper's knee kp 45 x landing_gains_scale, starting at landing_initial_stiffness of it.
+  const ControllerConfig c = defaultConfig();
+  const double kp_full = c.landing_gains.kp[kKnee] * c.landing_gains_scale;
+  EXPECT_NEAR(r.knee_kp_at_touchdown, kp_full * c.landing_initial_stiffness, kp_full * 0.05);
+  EXPECT_NEAR(r.knee_kp_after_ramp, kp_full, 1e-9);
 }
 
 TEST(JumpEndToEnd, SameJumpAt500Hz) {

@@ -153,6 +153,8 @@ struct PostureFixture {
 
 TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
   PostureFixture f;
+  f.cfg.landing_velocity_gain = 0.05;  // m per m/s
+  f.cfg.landing_max_foot_shift = 0.10;
   const LegKinematics kin(robot());
   const JointVector still = f.posture(Quat::Identity(), Vec3::Zero());
   const JointVector forward = f.posture(Quat::Identity(), Vec3(1.5, 0, -1.0));
@@ -165,8 +167,8 @@ TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
     if (frontSign(leg) > 0) {
       EXPECT_GT(qs.y(), stand_hip) << "front feet forward, " << legName(leg);
     }
-    // Moving forward: feet further forward (+x in B) than when falling straight down.
-    EXPECT_GT(kin.footInBody(leg, qf).x(), kin.footInBody(leg, qs).x() + 0.05) << legName(leg);
+    // Moving forward at 1.5 m/s: feet 0.05 x 1.5 = 0.075 m further forward (+x in B), level trunk.
+    EXPECT_NEAR(kin.footInBody(leg, qf).x() - kin.footInBody(leg, qs).x(), 0.075, 1e-6) << legName(leg);
     EXPECT_NEAR(qf.x(), qs.x(), 1e-6) << "no sideways travel, no ab/ad change, " << legName(leg);
   }
   // Moving left (+y): feet shift to +y.
@@ -174,8 +176,12 @@ TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 ql(left[leg * 3], left[leg * 3 + 1], left[leg * 3 + 2]);
     const Vec3 qs(still[leg * 3], still[leg * 3 + 1], still[leg * 3 + 2]);
-    EXPECT_GT(kin.footInBody(leg, ql).y(), kin.footInBody(leg, qs).y() + 0.03) << legName(leg);
+    EXPECT_NEAR(kin.footInBody(leg, ql).y() - kin.footInBody(leg, qs).y(), 0.05, 1e-6) << legName(leg);
   }
+  // Fast travel: the shift is bounded by landing_max_foot_shift.
+  const JointVector fast = f.posture(Quat::Identity(), Vec3(5.0, 0, 0));
+  const Vec3 qfast(fast[0], fast[1], fast[2]), qstill(still[0], still[1], still[2]);
+  EXPECT_NEAR(kin.footInBody(kFR, qfast).x() - kin.footInBody(kFR, qstill).x(), 0.10, 1e-6);
 }
 
 TEST(LandingPosture, LegsReachAlongGravityWhenTheTrunkIsPitched) {

@@ -52,6 +52,10 @@ struct ControllerConfig {
   double landing_front_hip_offset = 0.3;   // rad added to the stand hip (positive: foot forward)
   double landing_rear_hip_offset = -0.2;   // rad
   double landing_knee = 1.2;               // rad (straighter than the stand's 1.6)
+  // Use the plan's touchdown joints instead of the three numbers above (still re-placed by attitude and
+  // velocity).
+  bool landing_posture_from_plan_for_jumps = false;
+  bool landing_posture_from_plan_for_flips = false;
   double landing_velocity_gain = 0.05;     // m of foot shift per m/s of body velocity (direction of travel)
   double landing_max_foot_shift = 0.10;    // m, bound on that shift
   double landing_max_attitude_compensation = 0.7;  // rad, largest tilt the posture is rotated for
@@ -63,6 +67,8 @@ struct ControllerConfig {
   double touchdown_late_timeout = 0.25;      // s after the planned touchdown: assume contact
   // Landing (Eq. 16 low-pass) and settle.
   double landing_filter_time_constant = 0.05;  // s, t in alpha = exp(-Ts / t)
+  double landing_stiffness_ramp_time = 0.0;    // s over which landing kp ramps up from the initial fraction (0 = off)
+  double landing_initial_stiffness = 1.0;      // fraction of landing kp at touchdown
   double landing_stand_blend_duration = 0.4;   // s, landing posture -> stand (the filter's input)
   double settle_duration = 0.5;                // s after touchdown before the stand check may hand over
   double settle_timeout = 3.0;                 // s after touchdown: not standing by then -> Damping

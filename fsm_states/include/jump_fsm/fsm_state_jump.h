@@ -49,6 +49,8 @@ class FSM_State_Jump : public FSM_State {
   bool done_ = false;
   bool planned_rotation_ = false;  // the plan turns more than ~30 deg: no attitude check in flight
   bool use_plan_flight_ = true;
+  bool use_plan_landing_ = false;  // landing posture from the plan's touchdown frame
+  JointVector plan_landing_q_{};
   double t_first_ = 0;             // s, time of the first frame
   double takeoff_ = 0;             // s, planned take-off, trajectory clock
   double touchdown_ = 0;           // s, planned touchdown, trajectory clock
@@ -67,9 +69,11 @@ class FSM_State_Jump : public FSM_State {
   LandingFilter filter_;
 };
 
-// The landing posture: configured hips/knees, feet shifted along the horizontal velocity (W) and rotated
+// The landing posture: configured hips/knees (or the plan's touchdown joints), feet shifted along the horizontal velocity (W) and rotated
 // through the measured tilt (bounded) so the legs reach along gravity; IK per leg (fallback: the joint
 // posture). Exposed for tests.
-void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out);
+// `plan_posture` (may be null) replaces the configured hips/knees with the plan's touchdown joints.
+void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
+                    const JointVector* plan_posture = nullptr);
 
 }  // namespace jump::fsm
