@@ -52,9 +52,15 @@ class FsmLoopController final : public LoopController {
 }  // namespace
 
 std::unique_ptr<LoopController> makeFsmController(const RobotModel& robot, const std::string& path,
-                                                  const TrajectoryLibrary* library, bool allow_uncertified) {
+                                                  const TrajectoryLibrary* library, bool allow_uncertified,
+                                                  const ControllerConfigEdit& edit) {
   fsm::ControllerConfig config = fsm::loadControllerConfig(path.empty() ? fsm::defaultControllerConfigPath() : path);
   if (allow_uncertified) config.allow_uncertified = true;
+  if (edit) {
+    edit(&config);
+    const std::string problems = fsm::validateControllerConfig(config);
+    if (!problems.empty()) throw ConfigError("edited controller config: " + problems);
+  }
   return std::make_unique<FsmLoopController>(robot, config, library);
 }
 
@@ -62,8 +68,10 @@ namespace {
 // Owns its one-entry library (declared first: it must outlive the controller).
 class OwningFsmController final : public LoopController {
  public:
-  OwningFsmController(const RobotModel& robot, const std::string& path, const JumpTask& task, const Trajectory& traj)
-      : library_(singleEntryLibrary(task, traj, robot)), inner_(makeFsmController(robot, path, &library_, true)) {}
+  OwningFsmController(const RobotModel& robot, const std::string& path, const JumpTask& task, const Trajectory& traj,
+                      const ControllerConfigEdit& edit)
+      : library_(singleEntryLibrary(task, traj, robot)),
+        inner_(makeFsmController(robot, path, &library_, true, edit)) {}
   std::string name() const override { return inner_->name(); }
   double dt() const override { return inner_->dt(); }
   void tick(const RobotSensors& s, bool ok, JointCommands* c) override { inner_->tick(s, ok, c); }
@@ -83,8 +91,9 @@ class OwningFsmController final : public LoopController {
 }  // namespace
 
 std::unique_ptr<LoopController> makeFsmControllerForTrajectory(const RobotModel& robot, const std::string& path,
-                                                               const JumpTask& task, const Trajectory& trajectory) {
-  return std::make_unique<OwningFsmController>(robot, path, task, trajectory);
+                                                               const JumpTask& task, const Trajectory& trajectory,
+                                                               const ControllerConfigEdit& edit) {
+  return std::make_unique<OwningFsmController>(robot, path, task, trajectory, edit);
 }
 
 TrajectoryLibrary singleEntryLibrary(const JumpTask& task, const Trajectory& trajectory, const RobotModel& robot,

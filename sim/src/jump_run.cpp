@@ -151,7 +151,8 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
     // Sequencing.
     const LoopStage stage = controller.stage();
     if (stage == LoopStage::kFault) {
-      stop_reason = "controller fault: " + controller.fault();
+      stop_reason = "controller fault: " + controller.fault() + " (in " + controller.detail() + " at " +
+                    std::to_string(plan_start >= 0 ? t - plan_start : t) + " s)";
       m.fault = controller.fault();
       break;
     }

@@ -16,8 +16,9 @@ struct SimPlannedJumps : ::testing::Test {
   jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
 
-  jump::sim::JumpMetrics run(const jump::JumpTask& task, const jump::Trajectory& traj) {
-    auto ctrl = jump::sim::makeFsmControllerForTrajectory(robot, "", task, traj);
+  jump::sim::JumpMetrics run(const jump::JumpTask& task, const jump::Trajectory& traj,
+                             const jump::sim::ControllerConfigEdit& edit = {}) {
+    auto ctrl = jump::sim::makeFsmControllerForTrajectory(robot, "", task, traj, edit);
     jump::sim::MujocoPlant plant(robot, config, &task);
     jump::sim::RunOptions opt;
     opt.plan = &traj;
@@ -52,6 +53,38 @@ TEST_F(SimPlannedJumps, RefinedFrontJumpLandsOnTarget) {
   task.distance = 0.4;
   const jump::sim::JumpMetrics m = run(task, traj);
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, RearJumpLandsOnTarget) {
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/rear_jump_0p3.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kRearJump);
+  task.distance = -0.3;
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.final_pos_W.x(), -0.2);  // it went backwards
+}
+
+TEST_F(SimPlannedJumps, YawSpinTurnsNinetyDegreesAndLands) {
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/yaw_spin_90deg.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kYawSpin);
+  task.rotation = 1.571;
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+  EXPECT_NEAR(m.rotation, 1.571, 0.17);
+}
+
+TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
+  // The planner models its own tuck (composite inertia): followed, the flip turns 2 pi as planned and the robot
+  // stands after. (The plan as it is lands ~0.18 m off: backward drift after a 10 rad/s touchdown.)
+  const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_flip_0p2.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontFlip);
+  task.distance = 0.2;
+  auto plan_flight = [](jump::fsm::ControllerConfig* c) { c->use_plan_flight_for_flips = true; };
+  const jump::sim::JumpMetrics m = run(task, plan, plan_flight);
+  EXPECT_NEAR(m.touchdown_rotation, 2 * M_PI, 0.15) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.landing_orientation_error_rad, 0.17);
+  EXPECT_EQ(m.non_foot_contacts, 0);
+  EXPECT_TRUE(m.stood_after);
 }
 
 }  // namespace
