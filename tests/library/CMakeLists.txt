@@ -11,3 +11,12 @@ gtest_discover_tests(test_library DISCOVERY_TIMEOUT 60)
 add_executable(test_library_no_alloc test_selector_no_alloc.cpp)
 target_link_libraries(test_library_no_alloc PRIVATE jump::planner jump::common GTest::gtest_main)
 gtest_discover_tests(test_library_no_alloc DISCOVERY_TIMEOUT 60)
+
+# With the real planner and the jump_planner binary (tiny budgets).
+if(TARGET jump_planner)
+  add_executable(test_library_planner test_library_planner.cpp)
+  target_link_libraries(test_library_planner PRIVATE jump::planner jump::common GTest::gtest_main)
+  target_compile_definitions(test_library_planner PRIVATE JUMP_PLANNER_BIN="$<TARGET_FILE:jump_planner>")
+  add_dependencies(test_library_planner jump_planner)
+  gtest_discover_tests(test_library_planner DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
