@@ -61,6 +61,7 @@ imu:
   interface: can4
   base_id: 0x100
   missed_ticks_to_fault: 20
+  synchronous: false # asynchronous relay: take the latest sample each tick, never wait for one
 
 # Replies decoding to joint values beyond these are dropped and counted.
 reply_checks:

@@ -63,6 +63,7 @@ imu:
   interface: vcan4
   base_id: 0x100
   missed_ticks_to_fault: 20
+  synchronous: true # the emulator sends one sample per tick right after the replies: wait for it
 
 # Replies decoding to joint values beyond these are dropped and counted.
 reply_checks:

@@ -99,7 +99,7 @@ class CanBridge : public RobotBridge {
     for (int m = 0; m < kNumJoints; ++m) updateJoint(m);
     ++ticks_since_imu_;
     // The IMU frames of this tick follow the last reply; wait for them no longer than a reply deadline.
-    if (imu_socket_) waitForImu(config_.timing.reply_deadline_s);
+    if (imu_socket_ && config_.imu.synchronous) waitForImu(config_.timing.reply_deadline_s);
   }
 
   void advance(double dt) override {

@@ -186,6 +186,7 @@ CanConfig loadCanConfig(const std::string& path) {
     get(imu, "interface", "imu.", &c.imu.interface, &problems);
     get(imu, "base_id", "imu.", &c.imu.base_id, &problems);
     get(imu, "missed_ticks_to_fault", "imu.", &c.imu.missed_ticks_to_fault, &problems);
+    get(imu, "synchronous", "imu.", &c.imu.synchronous, &problems);
     if (c.imu.base_id + 4 > 0x7FFu) problems.add("imu.base_id: base_id + 4 must be an 11-bit id");
     if (c.imu.missed_ticks_to_fault < 1) problems.add("imu.missed_ticks_to_fault: at least 1");
     if (seen_interfaces.count(c.imu.interface)) {

@@ -39,6 +39,9 @@ struct ImuChannel {
   std::string interface;
   uint32_t base_id = 0x100;       // base+0 quaternion, +1 gyro, +2 accel, +3 body position, +4 body velocity
   int missed_ticks_to_fault = 20; // ticks without a fresh orientation before read() fails
+  // true: one sample per tick right after the motor replies (the emulator); the bridge waits for it up to a
+  // reply deadline. false: an asynchronous source (an IMU relay); the bridge takes the latest sample, no wait.
+  bool synchronous = true;
 };
 
 // Plausibility of replies in the joint frame: decoded values beyond these are dropped and counted.
