@@ -188,6 +188,7 @@ CanConfig loadCanConfig(const std::string& path) {
     get(imu, "missed_ticks_to_fault", "imu.", &c.imu.missed_ticks_to_fault, &problems);
     get(imu, "synchronous", "imu.", &c.imu.synchronous, &problems);
     if (c.imu.base_id + 4 > 0x7FFu) problems.add("imu.base_id: base_id + 4 must be an 11-bit id");
+    if (c.imu.base_id % 8 != 0) problems.add("imu.base_id: must be a multiple of 8 (one kernel filter covers its 5 ids)");
     if (c.imu.missed_ticks_to_fault < 1) problems.add("imu.missed_ticks_to_fault: at least 1");
     if (seen_interfaces.count(c.imu.interface)) {
       problems.add("imu.interface: " + c.imu.interface + " is a motor bus; the IMU channel has its own");
