@@ -32,10 +32,13 @@ def main():
     ap.add_argument("--title", default="")
     ap.add_argument("--legs", default="FR,RR", help="legs to plot (FR, FL, RR, RL)")
     ap.add_argument("--tmin", type=float, default=-0.2)
-    ap.add_argument("--tmax", type=float, default=1.2)
+    ap.add_argument("--tmax", type=float, default=None, help="default: 0.6 s after the plan ends")
     args = ap.parse_args()
     c = read_csv(args.csv)
     t = c["t"]
+    if args.tmax is None:
+        planned = [tv for tv, q in zip(t, c["q_plan_FR_hip"]) if q == q]  # not NaN
+        args.tmax = (planned[-1] if planned else t[-1]) + 0.6
     keep = [i for i, v in enumerate(t) if args.tmin <= v <= args.tmax]
     tt = [t[i] for i in keep]
     legs = args.legs.split(",")
