@@ -66,6 +66,7 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
       it = index.emplace(key, arms.size()).first;
       ArmSummary a;
       a.task = r.task, a.family = r.family, a.solver = r.solver, a.mode = r.mode;
+      a.dimension = r.dimension;
       arms.push_back(a);
       members.emplace_back();
     }
@@ -211,7 +212,7 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
   for (const auto& a : arms) {
     if (a.task != task) {
       task = a.task;
-      os << "## " << a.task << " (" << a.family << ")\n\n"
+      os << "## " << a.task << " (" << a.family << ", " << a.dimension << "-D design)\n\n"
          << "| solver | mode | feasible | best E [J] | median E [J] | median evals to 1st feasible | median s to 1st "
             "feasible | feasible on opt. grid | median evals to 1st feasible on opt. grid | median evals used | median wall s "
             "per run | CPU us per eval | note |\n"

@@ -119,6 +119,7 @@ std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory&
       settings.seed = job.seed;
       settings.threads = 1;  // parallel over runs, not within one
       const Problem& shared = *problems.at({job.task, run.mode});
+      run.dimension = shared.dimension();
       std::unique_ptr<FinalCheckWatch> watch;
       if (check) watch = std::make_unique<FinalCheckWatch>(shared, check);
       const double cpu0 = threadCpuSeconds();

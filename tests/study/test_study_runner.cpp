@@ -75,8 +75,8 @@ TEST(StudyRunner, AgsIsARowNotApplicableOnTwelveDimensionsOnly) {
   EXPECT_EQ(ags_rows, 2);
   const std::string md = studyMarkdown(arms, StudyReportHeader{"t", "cmd", describeMachine(), 600, 3, 2, 1.0});
   EXPECT_NE(md.find("| nlopt_ags | priority | n/a"), std::string::npos) << md;
-  EXPECT_NE(md.find("## sphere4"), std::string::npos);
-  EXPECT_NE(md.find("## sphere12"), std::string::npos);
+  EXPECT_NE(md.find("## sphere4 (back_flip, 4-D design)"), std::string::npos) << md;
+  EXPECT_NE(md.find("## sphere12 (front_jump, 12-D design)"), std::string::npos);
 }
 
 TEST(StudyRunner, ArmsParseAndCross) {

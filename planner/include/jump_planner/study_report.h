@@ -10,6 +10,7 @@ namespace jump::planner {
 // One arm (task, solver, fitness mode) over its seeds.
 struct ArmSummary {
   std::string task, family, solver, mode;
+  int dimension = 0;
   int runs = 0;
   // "Feasible" is the planner's final 1 ms check of the best design where the run has one (the jump
   // problem: what `jump_planner plan` reports), else the Problem's own verdict (analytic problems).

@@ -40,6 +40,7 @@ struct StudyRun {
   std::string solver;
   std::string mode;
   uint64_t seed = 0;
+  int dimension = 0;  // of the task's design vector
   OptimizerResult result;
   double cpu_seconds = 0;  // CPU time of the run's thread (the wall seconds in `result` suffer from load)
   // The planner's final check (study_final_check.h) of the best design (-1: not checked / not a jump
