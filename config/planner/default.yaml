@@ -60,34 +60,39 @@ families:
 # Design bounds [lower, upper] in the family's canonical orientation: u and theta (and their rates) are
 # multiplied by the family's mirror sign (+1 front_jump, left_jump, back_flip, left_flip, yaw_spin; -1 the
 # mirrored ones), so "forward" is positive. dz1 is relative to the stand height. Planar design vector:
-# [d1, d2, d3, u1, dz1, th1, du1, dz1dot, dth1, du3, dz3, dth3, tuck, a1u, a1z, a2u, a2z]: the last four
-# scale unit-peak GRF shapes (m/s^2 of force per mass) that change no boundary state (docs/formulation.md).
+# [d1, d2, d3, u1, dz1, th1, du1, dz1dot, dth1, du3, dz3, dth3, tuck, a1u, a1z, a2u, a2z, a1th]: the last
+# five scale unit-peak GRF shapes (m/s^2 of force per mass; rad/s^2 for the phase-1 moment) that change no
+# boundary state (docs/formulation.md).
 # Yaw: [d1, d2, d3, dz1, psi1, dz1dot, dpsi1, dz3, dpsi3, tuck].
 bounds:
   jump:
     d: [[0.12, 0.45], [0.06, 0.35], [0.12, 0.6]]
     s1: [[-0.05, 0.15], [-0.10, 0.06], [-0.5, 0.5], [-0.5, 2.0], [-0.8, 1.5], [-6.0, 6.0]]
-    touchdown: [[0.0, 1.8], [-1.5, -0.1], [-3.0, 3.0]]
+    touchdown: [[0.0, 1.2], [-1.5, -0.1], [-3.0, 3.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]
+    shape_rotation: [-60.0, 60.0]
   side_jump:
     d: [[0.12, 0.45], [0.06, 0.35], [0.12, 0.6]]
     s1: [[-0.05, 0.12], [-0.10, 0.06], [-0.5, 0.5], [-0.5, 1.5], [-0.8, 1.5], [-6.0, 6.0]]
-    touchdown: [[0.0, 1.5], [-1.5, -0.1], [-3.0, 3.0]]
+    touchdown: [[0.0, 1.0], [-1.5, -0.1], [-3.0, 3.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]
+    shape_rotation: [-60.0, 60.0]
   flip:
     d: [[0.12, 0.45], [0.08, 0.40], [0.30, 0.75]]
     s1: [[-0.10, 0.10], [-0.10, 0.08], [-1.2, 0.3], [-1.0, 1.0], [-0.8, 2.0], [-12.0, 3.0]]
-    touchdown: [[-1.5, 1.5], [-2.8, -0.1], [-14.0, -2.0]]
+    touchdown: [[-1.0, 1.0], [-2.8, -0.1], [-10.0, -1.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]
+    shape_rotation: [-60.0, 60.0]
   side_flip:
     d: [[0.12, 0.45], [0.08, 0.40], [0.30, 0.75]]
     s1: [[-0.10, 0.15], [-0.10, 0.08], [-1.2, 0.3], [-1.0, 1.5], [-0.8, 2.0], [-14.0, 3.0]]
-    touchdown: [[-1.0, 1.5], [-2.8, -0.1], [-20.0, -2.0]]
+    touchdown: [[-1.0, 1.0], [-2.8, -0.1], [-14.0, -1.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]
+    shape_rotation: [-60.0, 60.0]
   yaw:
     d: [[0.12, 0.45], [0.06, 0.35], [0.15, 0.6]]
     # [dz1, psi1, dz1dot, dpsi1]

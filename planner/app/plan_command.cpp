@@ -87,6 +87,9 @@ int runPlanCommand(int argc, char** argv) {
   app.add_option("--robot", robot_path, "robot config YAML");
   app.add_flag("--json", json, "print one JSON summary on stdout");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  bool write_infeasible = false;
+  app.add_flag("--write-infeasible", write_infeasible,
+               "also write the best design's trajectory when it is infeasible (its index record says feasible: false)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -109,6 +112,7 @@ int runPlanCommand(int argc, char** argv) {
     return 2;
   }
   opt.budget = budget;
+  opt.keep_infeasible_trajectory = write_infeasible;
   opt.seed = seed;
   opt.threads = threads;
   const long total = budget > 0 ? budget : cfg->budget;
@@ -138,11 +142,12 @@ int runPlanCommand(int argc, char** argv) {
   const std::string traj_name = id + ".traj";
   const std::string traj_path = out_dir + "/" + traj_name;
   const std::string csv_name = id + "_convergence.csv";
-  if (r.feasible) writeTrajectory(traj_path, r.trajectory);
+  const bool has_traj = !r.trajectory.frames.empty();
+  if (has_traj) writeTrajectory(traj_path, r.trajectory);
   writeConvergence(out_dir + "/" + csv_name, r, *cfg);
   LibraryIndex index;
   index.robot = robot.name;
-  index.entries.push_back(r.toLibraryEntry(task, id, r.feasible ? traj_name : csv_name));
+  index.entries.push_back(r.toLibraryEntry(task, id, has_traj ? traj_name : csv_name));
   writeLibraryIndex(out_dir + "/" + id + ".yaml", index);
 
   std::string violated;
@@ -164,7 +169,7 @@ int runPlanCommand(int argc, char** argv) {
         r.optimizer.evaluations_to_first_feasible,
         r.optimizer.seconds_to_first_feasible < 0 ? "null" : jsonNumber(r.optimizer.seconds_to_first_feasible).c_str(),
         vj.c_str(), gv.c_str(), jsonNumber(r.landing_position_error_m).c_str(), jsonNumber(r.landing_orientation_error_rad).c_str(),
-        r.feasible ? jsonString(traj_path).c_str() : "null", jsonString(r.solver).c_str(),
+        has_traj ? jsonString(traj_path).c_str() : "null", jsonString(r.solver).c_str(),
         static_cast<unsigned long long>(r.seed), jsonString(r.optimizer.stop_reason).c_str(),
         jsonNumber(r.phase_durations.x()).c_str(), jsonNumber(r.phase_durations.y()).c_str(),
         jsonNumber(r.phase_durations.z()).c_str(), dj.c_str());

@@ -25,9 +25,10 @@ class JointHeight : public Constraint {
         (*v)[0] += deficit(p.hip, zmin) + deficit(p.knee, zmin) + deficit(p.abad, zmin);
         if (!s.contact[leg]) {
           // A swinging foot stays above the surface; 1 mm of the 2 cm foot sphere is tolerated, and on the
-          // coarse grid a clearance of 0.1 * tighten m is asked for from 30 ms after its lift-off.
+          // coarse grid a clearance of 0.1 * tighten m is asked for from 30 ms after its lift-off ...
           const double lift = su.planar() && leg == su.lift_leg ? c.plan.T1 : c.plan.T2;
-          const double ramp = std::min(1.0, std::max(0.0, (s.t - lift) / 0.03));
+          // ... and back to none at the planned touchdown, where the feet reach the surface by construction.
+          const double ramp = std::min({1.0, std::max(0.0, (s.t - lift) / 0.03), std::max(0.0, (c.plan.T3 - s.t) / 0.03)});
           (*v)[1] += deficit(p.foot, su.robot.foot_radius - 0.001 + 0.1 * c.tighten * ramp);
         }
       }

@@ -196,6 +196,11 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     const Vec2 r = p - Vec2(s1.u, s1.z);
     const double M_end = setup.kappa * (r.y() * Fu1 - r.x() * Fz1);
     P.p1th = phase1Rotation(s1.theta, s1.dtheta, M_end / I, P.d1);
+    if (setup.design_dim >= 18) {
+      // Moment shape: zero at both ends, zero angular impulse and first moment (the phase-2 null shape).
+      const Poly phi = phase2Shape(P.d1);
+      P.p1th = motion(0.0, 0.0, P.p1th.acc + (sg * x[17] / 0.0125) * phi);  // 0.0125: peak of phi
+    }
   } else {
     P.p1th = phase1Free(s1.theta, s1.dtheta, P.d1);
   }

@@ -42,6 +42,7 @@ struct TaskSetup {
   std::array<bool, kNumLegs> lifts_at_T1{};      // legs of the pair that lifts first (planar)
   // Target touchdown pose (u along the axis, CoM height, rotation about normal_W).
   double u3 = 0, z3 = 0, theta3 = 0;
+  double foot_lead = 0;  // m, mean foot lead of the landing posture along the axis (touchdown aimed short by it)
   std::array<Vec3, kNumLegs> q_land{}, q_tuck{};  // landing and full-tuck postures per physical leg
   // Obstacles in the plane (enlarged by the margin) and the raised landing surface.
   std::vector<Rect2> obstacles_nonfoot, obstacles_foot;

@@ -49,13 +49,22 @@ struct BuildState {
   bool stop = false;
 };
 
-void writeIndex(const std::string& dir, const std::string& robot, const std::map<std::string, LibraryEntry>& finished) {
+// index.partial.yaml while the shard is incomplete (rewritten after every finished task), index.yaml once
+// every task of the shard is finished; so "index.yaml exists" means "the build is complete".
+void writeIndex(const std::string& dir, const std::string& robot, const std::map<std::string, LibraryEntry>& finished,
+                bool complete) {
   LibraryIndex index;
   index.robot = robot;
   index.entries.reserve(finished.size());
   for (const auto& kv : finished) index.entries.push_back(kv.second);
   index.sortByEnergy();
+  if (!complete) {
+    writeLibraryIndex(dir + "/" + kPartialIndexName, index);
+    return;
+  }
   writeLibraryIndex(dir + "/index.yaml", index);
+  std::error_code ignored;
+  fs::remove(dir + "/" + kPartialIndexName, ignored);
 }
 
 }  // namespace
@@ -89,8 +98,13 @@ BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const
       todo.push_back(&t);
     }
   }
-  // Resumed entries are indexed at once (the index may be missing or older than the records).
-  writeIndex(opt.out_dir, robot, st.finished);
+  // Resumed entries are indexed at once (the index may be missing or older than the records). A rerun that
+  // changes nothing still rewrites index.yaml (same content).
+  if (!todo.empty()) {
+    std::error_code ignored;
+    fs::remove(opt.out_dir + "/index.yaml", ignored);  // no longer complete
+  }
+  writeIndex(opt.out_dir, robot, st.finished, todo.empty());
 
   // Parallel across tasks; spare threads go to each task's population evaluation. Results do not depend on
   // the split (the planner is deterministic in its seed).
@@ -146,7 +160,7 @@ BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const
         st.finished[t.id] = std::move(entry);
         ++st.planned;
         try {
-          writeIndex(opt.out_dir, robot, st.finished);
+          writeIndex(opt.out_dir, robot, st.finished, false);
         } catch (const std::exception& ex) {
           st.errors.push_back(std::string("index: ") + ex.what());
         }
@@ -176,7 +190,7 @@ BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const
   report.infeasible = st.infeasible;
   report.errors = st.errors;
   report.stopped_early = st.stop;
-  if (!st.stop) writeIndex(opt.out_dir, robot, st.finished);
+  if (!todo.empty()) writeIndex(opt.out_dir, robot, st.finished, !st.stop && st.errors.empty());
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

@@ -51,7 +51,9 @@ LibraryIndex mergeLibraries(const std::vector<std::string>& shard_dirs, const st
     // The shard's index gives the robot name; the records give the entries.
     try {
       IndexLoadReport ignored;
-      const LibraryIndex idx = readLibraryIndex(dir + "/index.yaml", &ignored);
+      const std::string complete = dir + "/index.yaml";
+      const LibraryIndex idx =
+          readLibraryIndex(fs::exists(complete) ? complete : dir + "/" + kPartialIndexName, &ignored);
       if (robot.empty()) robot = idx.robot;
       else if (!idx.robot.empty() && idx.robot != robot)
         errors->push_back(dir + ": planned for robot '" + idx.robot + "', not '" + robot + "'");

@@ -58,7 +58,8 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   const Resimulation sim = resimulate(problem.setup(), fine.plan);
   r.landing_position_error_m = sim.landing_position_error_m;
   r.landing_orientation_error_rad = sim.landing_orientation_error_rad;
-  if (r.feasible) r.trajectory = buildTrajectory(problem.setup(), fine.plan);
+  if (r.feasible || (options.keep_infeasible_trajectory && fine.plan.ok))
+    r.trajectory = buildTrajectory(problem.setup(), fine.plan);
   return r;
 }
 

@@ -238,6 +238,16 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
           if (!(b.shape[0] <= b.shape[1])) r.fail("bounds." + name + ".shape", "lower must not exceed upper");
         }
       }
+      if (!yaw) {
+        const YAML::Node sn = r.node("bounds." + name + ".shape_rotation");
+        if (!sn || !sn.IsSequence() || sn.size() != 2) {
+          r.fail("bounds." + name + ".shape_rotation", "must be a [lower, upper] pair");
+        } else {
+          b.shape_rotation = {sn[0].as<double>(0.0), sn[1].as<double>(0.0)};
+          if (!(b.shape_rotation[0] <= b.shape_rotation[1]))
+            r.fail("bounds." + name + ".shape_rotation", "lower must not exceed upper");
+        }
+      }
       cfg->bounds[name] = b;
     }
   }

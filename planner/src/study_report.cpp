@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace jump::planner {
@@ -124,7 +125,7 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
 std::string runsCsvHeader() {
   return "task,family,solver,mode,seed,feasible,best_fitness,best_energy_j,best_tier,evaluations,seconds,cpu_seconds,"
          "evals_to_first_feasible,seconds_to_first_feasible,final_feasible,final_energy_j,evals_to_first_final_feasible,"
-         "seconds_to_first_final_feasible,stop_reason\n";
+         "seconds_to_first_final_feasible,dimension,stop_reason\n";
 }
 
 std::string runCsvLine(const StudyRun& r) {
@@ -141,6 +142,7 @@ std::string runCsvLine(const StudyRun& r) {
      << r.final_feasible << ',' << (r.final_feasible == 1 ? num(r.final_energy_j, "%.6f") : "") << ','
      << r.evals_to_first_final_feasible << ','
      << (r.seconds_to_first_final_feasible >= 0 ? num(r.seconds_to_first_final_feasible, "%.4f") : "-1") << ','
+     << r.dimension << ','
      << csvField(res.stop_reason) << '\n';
   return os.str();
 }
@@ -149,6 +151,93 @@ std::string runsCsv(const std::vector<StudyRun>& runs) {
   std::string out = runsCsvHeader();
   for (const auto& r : runs) out += runCsvLine(r);
   return out;
+}
+
+namespace {
+// Splits one CSV line (fields optionally quoted, "" inside quotes).
+std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else if (c != '\r') {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+}  // namespace
+
+std::vector<StudyRun> readRunsCsv(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw std::invalid_argument("runs CSV: empty");
+  const std::vector<std::string> header = splitCsvLine(line);
+  auto column = [&](const char* name) -> size_t {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::invalid_argument(std::string("runs CSV: no column '") + name + "'");
+    return static_cast<size_t>(it - header.begin());
+  };
+  const size_t c_task = column("task"), c_family = column("family"), c_solver = column("solver"), c_mode = column("mode"),
+               c_seed = column("seed"), c_feasible = column("feasible"), c_fitness = column("best_fitness"),
+               c_energy = column("best_energy_j"), c_tier = column("best_tier"), c_evals = column("evaluations"),
+               c_seconds = column("seconds"), c_cpu = column("cpu_seconds"), c_ff = column("evals_to_first_feasible"),
+               c_ffs = column("seconds_to_first_feasible"), c_final = column("final_feasible"),
+               c_final_e = column("final_energy_j"), c_fff = column("evals_to_first_final_feasible"),
+               c_fffs = column("seconds_to_first_final_feasible"), c_dim = column("dimension"),
+               c_stop = column("stop_reason");
+  std::vector<StudyRun> runs;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const auto f = splitCsvLine(line);
+    if (f.size() != header.size())
+      throw std::invalid_argument("runs CSV line " + std::to_string(number) + ": " + std::to_string(f.size()) +
+                                  " fields, header has " + std::to_string(header.size()));
+    try {
+      auto toD = [](const std::string& s) { return s.empty() ? 0.0 : std::stod(s); };
+      StudyRun r;
+      r.task = f[c_task], r.family = f[c_family], r.solver = f[c_solver], r.mode = f[c_mode];
+      r.seed = std::stoull(f[c_seed]);
+      OptimizerResult& res = r.result;
+      res.evaluations = std::stol(f[c_evals]);
+      if (!f[c_fitness].empty()) {
+        res.best_x = {0.0};  // marks "evaluated"; the design itself is not in the CSV
+        res.best.fitness = toD(f[c_fitness]);
+        res.best.worst_tier = f[c_tier].empty() ? -1 : std::stoi(f[c_tier]);
+      }
+      res.best.feasible = f[c_feasible] == "1";
+      res.best.energy = toD(f[c_energy]);
+      res.seconds = toD(f[c_seconds]);
+      r.cpu_seconds = toD(f[c_cpu]);
+      res.evaluations_to_first_feasible = std::stol(f[c_ff]);
+      res.seconds_to_first_feasible = toD(f[c_ffs]);
+      r.final_feasible = std::stoi(f[c_final]);
+      r.final_energy_j = toD(f[c_final_e]);
+      r.evals_to_first_final_feasible = std::stol(f[c_fff]);
+      r.seconds_to_first_final_feasible = toD(f[c_fffs]);
+      res.stop_reason = f[c_stop];
+      r.dimension = std::stoi(f[c_dim]);
+      runs.push_back(std::move(r));
+    } catch (const std::logic_error& e) {
+      throw std::invalid_argument("runs CSV line " + std::to_string(number) + ": " + e.what());
+    }
+  }
+  return runs;
 }
 
 std::string convergenceCsv(const std::vector<StudyRun>& runs) {

@@ -91,15 +91,15 @@ std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory&
     for (const auto& a : plan.arms)
       if (!problems.count({t, a.mode})) problems[{t, a.mode}] = makeProblem(plan.tasks[t], a.mode);
 
-  // Run order: task, arm, seed.
+  // Run order: seed, task, arm - an interrupted study has every task and arm on its first seeds.
   struct Job {
     size_t task, arm;
     uint64_t seed;
   };
   std::vector<Job> jobs;
-  for (size_t t = 0; t < plan.tasks.size(); ++t)
-    for (size_t a = 0; a < plan.arms.size(); ++a)
-      for (int k = 0; k < plan.seeds; ++k) jobs.push_back({t, a, plan.first_seed + static_cast<uint64_t>(k)});
+  for (int k = 0; k < plan.seeds; ++k)
+    for (size_t t = 0; t < plan.tasks.size(); ++t)
+      for (size_t a = 0; a < plan.arms.size(); ++a) jobs.push_back({t, a, plan.first_seed + static_cast<uint64_t>(k)});
 
   std::vector<StudyRun> runs(jobs.size());
   std::atomic<size_t> next{0};

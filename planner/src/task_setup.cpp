@@ -103,6 +103,19 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
     lowest = std::min(lowest, (R3 * p.foot).z());
   }
   z3 = t.landing_height + r.foot_radius - lowest;
+  // Aim the touchdown short of the target by the landing posture's mean foot lead along the axis: the
+  // landing controller settles the body over the feet, so the robot stands at the target (sim finding).
+  if (kind != ModelKind::kYaw) {
+    double lead = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      LegPoints pl, ps;
+      geom.compute(leg, q_land[leg], &pl);
+      geom.compute(leg, r.standJointAngles(leg), &ps);
+      lead += ((R3 * pl.foot).dot(axis_u_W) - ps.foot.dot(axis_u_W)) / kNumLegs;
+    }
+    foot_lead = lead;
+    u3 -= lead;
+  }
 
   // Obstacles in the plane, enlarged by the safety margin (paper Fig. 5).
   const double m = cfg.obstacle_margin;
@@ -130,7 +143,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
 
   // Design bounds (canonical orientation).
   const DesignBounds& b = cfg.boundsFor(t.family);
-  design_dim = planar() ? 17 : 10;
+  design_dim = planar() ? 18 : 10;
   lower.clear();
   upper.clear();
   auto push = [&](const Bound& bd) {
@@ -143,6 +156,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   push(b.tuck);
   if (planar())
     for (int i = 0; i < 4; ++i) push(b.shape);  // phase-1 and phase-2 force shapes (u, z)
+  if (planar()) push(b.shape_rotation);         // phase-1 moment shape
   if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
 }
 

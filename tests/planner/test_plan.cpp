@@ -38,7 +38,10 @@ TEST(PlanJump, FrontJumpIsFeasibleAndValidated) {
   for (int leg = 0; leg < kNumLegs; ++leg) fz += f0.foot_force_W[leg].z();
   EXPECT_NEAR(fz, test::robot().mass * test::robot().gravity, 1e-6);
   for (int j = 0; j < kNumJoints; ++j) EXPECT_NEAR(f0.q[j], test::robot().standJointVector()[j], 1e-6);
-  EXPECT_NEAR(t.frames.back().body_pos_W.x(), 0.4, 1e-6);
+  // Touchdown aimed short of the target by the landing posture's foot lead (the body settles over the feet).
+  EXPECT_NEAR(t.frames.back().body_pos_W.x(), r.touchdown_position_W.x(), 1e-6);
+  EXPECT_LT(r.touchdown_position_W.x(), 0.4);
+  EXPECT_GT(r.touchdown_position_W.x(), 0.25);
   // Ab/ad mirrored by side, hips and knees equal within a pair.
   for (const auto& f : t.frames) {
     EXPECT_NEAR(f.q[kFR * 3 + kAbad], -f.q[kFL * 3 + kAbad], 1e-12);

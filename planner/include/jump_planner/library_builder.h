@@ -43,12 +43,14 @@ struct BuildReport {
   long feasible = 0;     // feasible entries in the index (resumed + planned)
   long infeasible = 0;   // recorded as infeasible
   std::vector<std::string> errors;  // tasks that failed with an exception (not recorded; rerun retries them)
-  bool stopped_early = false;       // stop_after reached: the index was not rewritten
+  bool stopped_early = false;       // stop_after reached: only index.partial.yaml was written
   double seconds = 0;
 };
 
-// File layout in the library directory: index.yaml; <id>.traj per feasible task; tasks/<id>.yaml per task
-// (the record, written after the trajectory). Infeasible entries name their record as `file`.
+// File layout in the library directory: <id>.traj per feasible task; tasks/<id>.yaml per task (the record,
+// written after the trajectory; infeasible entries name their record as `file`); index.partial.yaml during
+// the build, replaced by index.yaml once every task of the shard is finished.
+constexpr const char* kPartialIndexName = "index.partial.yaml";
 std::string taskRecordPath(const std::string& dir, const std::string& id);
 std::string trajectoryFileName(const std::string& id);
 std::string recordFileName(const std::string& id);  // relative to the library dir: "tasks/<id>.yaml"

@@ -31,6 +31,7 @@ struct PlanOptions {
   int threads = 0;                // 0 = all hardware threads; results do not depend on it
   FitnessMode fitness_mode = FitnessMode::kPriority;
   std::function<void(const ConvergencePoint&)> progress;
+  bool keep_infeasible_trajectory = false;  // build the best design's trajectory even when infeasible
 };
 
 struct PlanResult {

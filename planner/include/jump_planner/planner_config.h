@@ -37,6 +37,7 @@ struct DesignBounds {
   std::vector<Bound> touchdown;      // velocities at T3 (3 planar, 2 yaw)
   Bound tuck{0.0, 1.0};              // tuck depth
   Bound shape{0.0, 0.0};             // m/s^2, amplitudes of the GRF shape parameters (planar)
+  Bound shape_rotation{0.0, 0.0};    // rad/s^2, amplitude of the phase-1 moment shape (planar)
 };
 
 // Which planar leg pushes last in phase 2.

@@ -43,6 +43,9 @@ std::string runCsvLine(const StudyRun& run);
 // convergence.csv: every improvement of every run (task, solver, mode, seed, evaluations, best fitness,
 // best tier, seconds); the plot script turns them into median curves.
 std::string convergenceCsv(const std::vector<StudyRun>& runs);
+// Reads runs.csv (or runs.partial.csv) back: every column of runsCsv, no history. Throws
+// std::invalid_argument naming the line of a malformed row.
+std::vector<StudyRun> readRunsCsv(const std::string& text);
 
 struct StudyReportHeader {
   std::string title;

@@ -62,6 +62,7 @@ using StudyFinalCheck = std::function<std::optional<bool>(const Problem& problem
 // Called after each finished run (from a worker thread, serialised), with the count done so far.
 using StudyRunDone = std::function<void(const StudyRun&, size_t done, size_t total)>;
 
+// Runs in the order seed, task, arm (results in that order).
 // Throws std::invalid_argument for an empty plan or an unknown solver (before running anything). A run
 // that throws is recorded with stop_reason "error: ..." and the study goes on.
 std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory& makeProblem,
