@@ -29,6 +29,8 @@ struct Crafted {
       for (int leg = 0; leg < kNumLegs; ++leg) {
         s.contact[leg] = 1;
         s.q[leg] = test::robot().standJointAngles(leg);
+        s.qd[leg].setZero();
+        s.tau[leg].setZero();
         s.force_W[leg] = Vec3(0, 0, setup->mass * setup->gravity / 4);
         setup->geom.compute(leg, s.q[leg], &s.pts[leg]);
       }
