@@ -34,7 +34,8 @@ cp=$!
 step_ok=1
 cmd() {  # name args...
   n="$1"; shift
-  if timeout 300 "$B/jump_cmd" --timeout 240 "$@" >>"$W/jump_cmd.log" 2>&1; then log "jump_cmd $*: ok"; else
+  kill -0 $cp 2>/dev/null || { log "jump_ctrl is gone before $n"; step_ok=0; return; }
+  if timeout 150 "$B/jump_cmd" --timeout 120 "$@" >>"$W/jump_cmd.log" 2>&1; then log "jump_cmd $*: ok"; else
     log "jump_cmd $* failed"; step_ok=0; fi
 }
 cmd enable_stand mode stand_up
@@ -42,15 +43,19 @@ cmd enable_stand mode stand_up
 # The stand check wants the robot still for a moment after BALANCE_STAND: retry a refused jump (bounded).
 if [ $step_ok -eq 1 ]; then
   tries=0
-  until timeout 300 "$B/jump_cmd" --timeout 240 jump front_jump --distance 0.2 >>"$W/jump_cmd.log" 2>&1; do
+  until timeout 150 "$B/jump_cmd" --timeout 120 jump front_jump --distance 0.2 >>"$W/jump_cmd.log" 2>&1; do
     tries=$((tries + 1))
+    kill -0 $cp 2>/dev/null || { log "jump_ctrl is gone"; step_ok=0; break; }
     [ $tries -lt 20 ] || { log "jump_cmd jump refused $tries times"; step_ok=0; break; }
     sleep 0.5
   done
   [ $step_ok -eq 1 ] && log "jump_cmd jump front_jump --distance 0.2: accepted after $tries refusal(s)"
 fi
 [ $step_ok -eq 1 ] && cmd landed wait --jumps 1
-[ $step_ok -eq 1 ] || kill $cp 2>/dev/null
+if [ $step_ok -ne 1 ]; then  # do not wait out the run limits of processes that lost their peer
+  kill $cp 2>/dev/null
+  kill $ep 2>/dev/null
+fi
 wait $cp; crc=$?
 wait $ep; erc=$?
 val() { sed -n "s/^$1: //p" "$report" | tr -d '[]'; }
