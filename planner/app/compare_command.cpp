@@ -53,6 +53,7 @@ void printUsage() {
                "  --robot FILE        robot YAML (default: config/robot/mini_cheetah.yaml)\n"
                "  --planner-config F  planner YAML (default: config/planner/default.yaml)\n"
                "  --list-solvers      print every optimizer name and exit\n"
+               "  --summarize DIR     (alone) rewrite DIR/summary.md from DIR/runs.csv or runs.partial.csv\n"
                "Results do not depend on --threads.\n");
 }
 
@@ -172,9 +173,39 @@ std::string commandLine(int argc, char** argv) {
 
 void writeText(const std::string& path, const std::string& text) { writeFileAtomically(path, text.data(), text.size()); }
 
+// --summarize DIR: summary.md again from DIR/runs.csv, or from DIR/runs.partial.csv of an interrupted study.
+int summarizeOnly(const std::string& dir) {
+  std::string path = dir + "/runs.csv";
+  bool partial = false;
+  if (!std::filesystem::exists(path)) {
+    path = dir + "/runs.partial.csv";
+    partial = true;
+  }
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "jump_planner compare --summarize: no %s/runs.csv or runs.partial.csv\n", dir.c_str());
+    return 2;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<StudyRun> runs = readRunsCsv(text.str());
+  std::set<uint64_t> seeds;
+  for (const auto& r : runs) seeds.insert(r.seed);
+  StudyReportHeader header;
+  header.title = std::string("Solver study") + (partial ? " (interrupted: the runs finished so far)" : "");
+  header.command = "jump_planner compare --summarize " + dir + " (from " + path + ")";
+  header.machine = describeMachine();
+  for (const auto& r : runs) header.budget = std::max(header.budget, r.result.evaluations);
+  header.seeds = static_cast<int>(seeds.size());
+  writeText(dir + "/summary.md", studyMarkdown(summarizeStudy(runs), header));
+  std::fprintf(stderr, "compare: %zu runs from %s -> %s/summary.md\n", runs.size(), path.c_str(), dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int runCompareCommand(int argc, char** argv) {
+  if (argc == 3 && !std::strcmp(argv[1], "--summarize")) return summarizeOnly(argv[2]);
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
       printUsage();

@@ -46,12 +46,15 @@ TEST(StudyRunner, SameResultsWhateverTheWorkerCount) {
     EXPECT_EQ(serial[i].result.best_x, parallel[i].result.best_x) << serial[i].solver << " " << serial[i].seed;
     EXPECT_EQ(serial[i].result.evaluations, parallel[i].result.evaluations);
   }
-  // Order: task, mode, solver, seed; seeds first_seed.. for every arm.
+  // Order: seed, task, arm; seeds first_seed.. for every arm.
   EXPECT_EQ(serial[0].task, "sphere12");
   EXPECT_EQ(serial[0].solver, "nlopt_crs2_lm");
   EXPECT_EQ(serial[0].seed, 5u);
-  EXPECT_EQ(serial[2].seed, 7u);
-  EXPECT_EQ(serial[3].solver, "nlopt_isres");
+  EXPECT_EQ(serial[1].solver, "nlopt_isres");
+  EXPECT_EQ(serial[3].task, "sphere4");
+  EXPECT_EQ(serial[3].seed, 5u);
+  EXPECT_EQ(serial[6].seed, 6u);
+  EXPECT_EQ(serial[17].seed, 7u);
 }
 
 TEST(StudyRunner, AgsIsARowNotApplicableOnTwelveDimensionsOnly) {
@@ -215,6 +218,30 @@ TEST(StudyReport, CsvHasOneQuotedLinePerRun) {
   size_t lines = 0;
   for (char c : csv) lines += c == '\n';
   EXPECT_EQ(lines, 3u);
+}
+
+TEST(StudyReport, RunsCsvReadsBackToTheSameTables) {
+  const auto runs = runStudy(smallPlan(2), sphereFor, makeNloptOptimizer);
+  const auto back = readRunsCsv(runsCsv(runs));
+  ASSERT_EQ(back.size(), runs.size());
+  EXPECT_EQ(runsCsv(back), runsCsv(runs));
+  const auto a = summarizeStudy(runs), b = summarizeStudy(back);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {  // timings are rounded in the CSV; the rest must agree
+    EXPECT_EQ(a[i].task, b[i].task);
+    EXPECT_EQ(a[i].solver, b[i].solver);
+    EXPECT_EQ(a[i].dimension, b[i].dimension);
+    EXPECT_EQ(a[i].feasible_runs, b[i].feasible_runs);
+    EXPECT_EQ(a[i].not_applicable, b[i].not_applicable);
+    if (!a[i].not_applicable) {
+      EXPECT_EQ(a[i].median_evals_to_first_feasible, b[i].median_evals_to_first_feasible);
+    }
+    if (a[i].feasible_runs) {
+      EXPECT_NEAR(a[i].best_energy, b[i].best_energy, 1e-6);
+    }
+  }
+  EXPECT_THROW(readRunsCsv(runsCsvHeader() + "a,b,c\n"), std::invalid_argument);
+  EXPECT_THROW(readRunsCsv("task,seed\n"), std::invalid_argument);
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
