@@ -26,20 +26,17 @@ struct SimPlannedJumps : ::testing::Test {
   }
 };
 
-TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndLandsUprightButDriftsPastTheTarget) {
-  // Planner output of 12:08 UTC (front jump 0.4 m, 52 J). The plan as it is: take-off on time, upright, no
-  // non-foot contact, standing; it ends ~0.11 m past the target (drift after a 1.5 m/s touchdown).
+TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndLandsOnTarget) {
+  // Planner output of 12:08 UTC (front jump 0.4 m, 52 J). Take-off on time, upright, no non-foot contact,
+  // standing, within 10 cm (0.083 m with the controller of 12:40 UTC; 0.111 m before its landing fix).
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_0p4.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
   task.distance = 0.4;
   const jump::sim::JumpMetrics m = run(task, traj);
   EXPECT_TRUE(m.jumped);
   EXPECT_NEAR(m.takeoff_time, traj.info.takeoff_time, 0.01);
-  EXPECT_LT(m.landing_orientation_error_rad, 0.1);
-  EXPECT_EQ(m.non_foot_contacts, 0);
-  EXPECT_TRUE(m.stood_after);
-  EXPECT_GT(m.final_pos_W.x(), 0.3);
-  EXPECT_LT(m.landing_position_error_m, 0.2) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.max_stance_slip_m, 0.01);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
 TEST_F(SimPlannedJumps, RefinedFrontJumpLandsOnTarget) {
