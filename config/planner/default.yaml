@@ -3,9 +3,12 @@
 fitness:
   mode: priority            # priority (paper Eq. 13 / Algorithm 2) | flat_penalty | feasibility_rules
   beta: 1000.0              # paper III-D
-  # Constraint groups, LOWEST priority first (k_ij = i * max_j + j grows along this list). Paper order,
-  # with our validity group (solver residual, leg reach, absurd speeds) on top.
-  tiers: [contact_force, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, validity]
+  # Constraint groups, LOWEST priority first (k_ij = i * max_j + j grows along this list), our validity group
+  # (solver residual, leg reach, absurd speeds) on top. The paper's order is
+  #   [contact_force, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, validity];
+  # with it DE satisfied every other group and stalled on friction/contact (0 of 4 front jumps and back flips
+  # feasible at 60k evaluations, docs/formulation.md), so the default reverses it: contact and friction weigh most.
+  tiers: [obstacle, joint_height, joint_torque, joint_speed, joint_angle, friction_cone, contact_force, validity]
   # Weights of the groups in flat_penalty mode (same names as tiers).
   flat_weights: {contact_force: 1, friction_cone: 1, joint_angle: 1, joint_speed: 1, joint_torque: 1,
                  joint_height: 1, obstacle: 1, validity: 10}
@@ -82,7 +85,7 @@ bounds:
   flip:
     d: [[0.12, 0.45], [0.08, 0.40], [0.30, 0.75]]
     s1: [[-0.10, 0.10], [-0.10, 0.08], [-1.2, 0.3], [-1.0, 1.0], [-0.8, 2.0], [-12.0, 3.0]]
-    touchdown: [[-1.0, 1.0], [-2.8, -0.1], [-10.0, -1.0]]
+    touchdown: [[-1.0, 1.0], [-2.8, -0.1], [-12.0, -1.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]
     shape_rotation: [-60.0, 60.0]

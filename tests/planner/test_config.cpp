@@ -15,8 +15,8 @@ TEST(PlannerConfig, ShippedDefaultLoadsWithThePaperOrder) {
   EXPECT_DOUBLE_EQ(cfg->beta, 1000.0);
   EXPECT_LE(cfg->mu_plan, 0.5);
   EXPECT_LE(cfg->torque_fraction, 0.8);
-  EXPECT_EQ(cfg->tiers.front(), ConstraintGroup::kContactForce);
   EXPECT_EQ(cfg->tiers.back(), ConstraintGroup::kValidity);
+  EXPECT_EQ(cfg->tiers[kNumConstraintGroups - 2], ConstraintGroup::kContactForce);
   for (int g = 0; g < kNumConstraintGroups; ++g) EXPECT_EQ(cfg->tiers[cfg->tier_of[g]], static_cast<ConstraintGroup>(g));
 }
 
@@ -30,7 +30,7 @@ TEST(PlannerConfig, InvalidFileListsEveryProblem) {
   };
   replace("mu_plan: 0.5", "mu_plan: -3");
   replace("beta: 1000.0", "beta: lots");
-  replace("joint_torque, joint_height, obstacle, validity]", "joint_torque, joint_height, obstacle, obstacle]");
+  replace("friction_cone, contact_force, validity]", "friction_cone, contact_force, obstacle]");
   const std::string path = testing::TempDir() + "/bad_planner.yaml";
   std::ofstream(path) << text;
   try {

@@ -19,7 +19,7 @@ TEST(PlanJump, FrontJumpIsFeasibleAndValidated) {
   o.budget = 40000;
   o.seed = 1;
   o.threads = 2;
-  o.fitness_mode = FitnessMode::kFeasibilityRules;
+  o.fitness_mode = test::config()->mode;
   const PlanResult r = planJump(test::robot(), test::config(), defaultTask(JumpFamily::kFrontJump), o);
   ASSERT_TRUE(r.feasible) << "violated: " << (r.violated.empty() ? "" : r.violated[0]);
   EXPECT_TRUE(r.violated.empty());
