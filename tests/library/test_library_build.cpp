@@ -119,9 +119,10 @@ TEST(LibraryBuild, ResumeAfterStopEqualsUninterrupted) {
   const BuildReport first = buildLibrary(spec, [&] { auto o = quiet(dir); o.stop_after = 5; return o; }(), fakePlanner());
   EXPECT_TRUE(first.stopped_early);
   EXPECT_EQ(first.planned, 5);
-  // The partial index names only the finished tasks.
+  // The partial index names only the finished tasks; index.yaml (= complete) is not there yet.
   IndexLoadReport partial_report;
-  EXPECT_EQ(readLibraryIndex(dir + "/index.yaml", &partial_report, dir).entries.size(), 5u);
+  EXPECT_EQ(readLibraryIndex(dir + "/index.partial.yaml", &partial_report, dir).entries.size(), 5u);
+  EXPECT_FALSE(fs::exists(dir + "/index.yaml"));
   const BuildReport second = buildLibrary(spec, quiet(dir, 2), fakePlanner());
   EXPECT_EQ(second.resumed, 5);
   EXPECT_EQ(second.planned, static_cast<long>(spec.tasks.size()) - 5);
@@ -151,7 +152,8 @@ TEST(LibraryBuild, ResumeAfterSigkillEqualsUninterrupted) {
   // The index left behind only names complete entries.
   {
     IndexLoadReport rep;
-    const LibraryIndex partial = readLibraryIndex(dir + "/index.yaml", &rep, dir);
+    EXPECT_FALSE(fs::exists(dir + "/index.yaml"));
+    const LibraryIndex partial = readLibraryIndex(dir + "/index.partial.yaml", &rep, dir);
     EXPECT_TRUE(rep.errors.empty()) << ::testing::PrintToString(rep.errors);
     for (const auto& e : partial.entries) {
       if (e.feasible) {
@@ -163,6 +165,7 @@ TEST(LibraryBuild, ResumeAfterSigkillEqualsUninterrupted) {
   EXPECT_GE(resumed.resumed, on_disk - 1);  // a record may be mid-write at the kill: never half-indexed
   EXPECT_EQ(resumed.resumed + resumed.planned, static_cast<long>(spec.tasks.size()));
   EXPECT_EQ(canonicalIndex(dir), canonicalIndex(ref));
+  EXPECT_FALSE(fs::exists(dir + "/index.partial.yaml"));
 }
 
 TEST(LibraryBuild, ThreeShardsMergedEqualASingleRun) {
@@ -232,6 +235,8 @@ TEST(LibraryBuild, PlannerExceptionsAreReportedAndRetriedNextRun) {
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_NE(r.errors[0].find("fj_003"), std::string::npos);
   EXPECT_FALSE(fs::exists(taskRecordPath(dir, "fj_003")));
+  EXPECT_FALSE(fs::exists(dir + "/index.yaml"));  // incomplete: only the partial index
+  EXPECT_TRUE(fs::exists(dir + "/index.partial.yaml"));
   EXPECT_EQ(buildLibrary(spec, quiet(dir), fakePlanner()).planned, 1);
 }
 
