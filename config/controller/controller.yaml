@@ -44,15 +44,21 @@ landing_rear_hip_offset: -0.2    # rad, rear legs
 landing_knee: 1.2                # rad (stand 1.6)
 landing_posture_from_plan_for_jumps: false  # true: the plan's touchdown joints instead of the three above
 landing_posture_from_plan_for_flips: false
-landing_velocity_gain: 0.01      # m foot shift per m/s of horizontal body velocity (measured, else planned);
+landing_capture_gain: 1.0        # feet shifted so the footprint reaches the capture point v sqrt(h/g) along the
+                                 # travel (x sqrt(h/g); 0 = off): sideways mostly, the stance is narrow
+landing_capture_reach_factor: 1.15 # the footprint's reach (feet around the CoM) counts this much (compliance);
+                                   # MuJoCo: 1.0 made the 0.4 m front jump vault, 1.25 pitched it 0.26 rad
+landing_velocity_gain: 0.0       # m extra foot shift per m/s of horizontal velocity (measured, else planned);
                                  # 0.05 made a 1.5 m/s front-jump landing vault (94 ms airborne again, MuJoCo)
-landing_max_foot_shift: 0.10     # m
+landing_max_foot_shift: 0.12     # m
 landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotated for
 # Touchdown detection from the measured leg state: vertical ground force estimated from the joint torques
-# (f = -J^-T tau_est, world z), armed when the untuck has finished (after it at 3x the threshold), or the
-# knee pushed past its command.
+# (f = -J^-T tau_est, world z) or the knee pushed past its command, counted only while the IMU's specific
+# force shows an impact (in free fall it reads < 1 m/s^2, at contact 15-60 m/s^2 in MuJoCo). Without an
+# accelerometer (touchdown_min_specific_force: 0) the cues arm when the untuck has finished.
 touchdown_force_threshold: 20.0  # N per leg
 touchdown_knee_deflection: 0.25  # rad
+touchdown_min_specific_force: 4.0  # m/s^2 (0 = back end without accelerometer)
 touchdown_min_flight_time: 0.05  # s after take-off
 touchdown_confirm_time: 0.002    # s a cue must persist
 touchdown_late_timeout: 0.25     # s after the planned touchdown without contact: land anyway

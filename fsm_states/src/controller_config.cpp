@@ -175,11 +175,14 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.landing_knee = r.scalar("landing_knee", 0, 3);
   c.landing_posture_from_plan_for_jumps = r.flag("landing_posture_from_plan_for_jumps");
   c.landing_posture_from_plan_for_flips = r.flag("landing_posture_from_plan_for_flips");
+  c.landing_capture_gain = r.scalar("landing_capture_gain", 0, 3);
+  c.landing_capture_reach_factor = r.scalar("landing_capture_reach_factor", 0.5, 3);
   c.landing_velocity_gain = r.scalar("landing_velocity_gain", 0, 1);
   c.landing_max_foot_shift = r.scalar("landing_max_foot_shift", 0, 0.3);
   c.landing_max_attitude_compensation = r.scalar("landing_max_attitude_compensation", 0, 1.5);
   c.touchdown_force_threshold = r.scalar("touchdown_force_threshold", 0.1, 1000);
   c.touchdown_knee_deflection = r.scalar("touchdown_knee_deflection", 0.01, 2);
+  c.touchdown_min_specific_force = r.scalar("touchdown_min_specific_force", 0, 100);
   c.touchdown_min_flight_time = r.scalar("touchdown_min_flight_time", 0, 1);
   c.touchdown_confirm_time = r.scalar("touchdown_confirm_time", 0, 0.1);
   c.touchdown_late_timeout = r.scalar("touchdown_late_timeout", 0, 2);

@@ -32,21 +32,42 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
     Q = Quat::Identity().slerp(c.landing_max_attitude_compensation / angle, Q);
   // Horizontal velocity in the heading frame H (level, yaw of the body): v_H = (R Q)^T v_W.
   const Mat3 RQ = R * Q.toRotationMatrix();
-  Vec3 v_H = RQ.transpose() * velocity_W;
-  Vec3 shift(c.landing_velocity_gain * v_H.x(), c.landing_velocity_gain * v_H.y(), 0.0);
-  const double n = shift.norm();
-  if (n > c.landing_max_foot_shift) shift *= c.landing_max_foot_shift / n;
+  const Vec3 v_H = RQ.transpose() * velocity_W;
+  // The posture's feet (B, level trunk) and their footprint around the CoM.
+  std::array<Vec3, kNumLegs> q_posture, p_level;
+  double x_max = -1e9, x_min = 1e9, y_max = -1e9, y_min = 1e9;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 stand = L.standQ(leg);
     const double hip_offset = frontSign(leg) > 0 ? c.landing_front_hip_offset : c.landing_rear_hip_offset;
-    Vec3 q_posture(stand.x(), stand.y() + hip_offset, c.landing_knee);
+    q_posture[leg] = Vec3(stand.x(), stand.y() + hip_offset, c.landing_knee);
     if (plan_posture)
-      q_posture = Vec3((*plan_posture)[leg * 3], (*plan_posture)[leg * 3 + 1], (*plan_posture)[leg * 3 + 2]);
-    const Vec3 p_level = kin.footInBody(leg, q_posture) + shift;
+      q_posture[leg] = Vec3((*plan_posture)[leg * 3], (*plan_posture)[leg * 3 + 1], (*plan_posture)[leg * 3 + 2]);
+    p_level[leg] = kin.footInBody(leg, q_posture[leg]);
+    x_max = std::max(x_max, p_level[leg].x());
+    x_min = std::min(x_min, p_level[leg].x());
+    y_max = std::max(y_max, p_level[leg].y());
+    y_min = std::min(y_min, p_level[leg].y());
+  }
+  // Capture point (linear inverted pendulum): the robot stops over a support that reaches
+  // v sqrt(h / g) in the direction of travel. Where the footprint falls short of it (sideways, mostly: the
+  // stance is 0.24 m wide but 0.5 m long), shift all feet by the missing part; plus an optional linear term.
+  const double h = std::max(0.1, data.model->standHeight());
+  const double t_cp = c.landing_capture_gain * std::sqrt(h / data.model->gravity);
+  auto missing = [](double cp, double reach_pos, double reach_neg) {
+    if (cp > 0) return std::max(0.0, cp - reach_pos);
+    return std::min(0.0, cp + reach_neg);
+  };
+  const double k = c.landing_capture_reach_factor;
+  Vec3 shift(missing(t_cp * v_H.x(), k * x_max, -k * x_min) + c.landing_velocity_gain * v_H.x(),
+             missing(t_cp * v_H.y(), k * y_max, -k * y_min) + c.landing_velocity_gain * v_H.y(), 0.0);
+  const double n = shift.norm();
+  if (n > c.landing_max_foot_shift) shift *= c.landing_max_foot_shift / n;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 p_shifted = p_level[leg] + shift;
     // Rotate about the leg's own ab/ad joint: each leg keeps its length and points along gravity.
     const Vec3 hip = data.model->hipOffset(leg);
-    Vec3 q = q_posture;
-    if (!kin.inverse(leg, hip + Q * (p_level - hip), &q) || !q.allFinite()) q = q_posture;
+    Vec3 q = q_posture[leg];
+    if (!kin.inverse(leg, hip + Q * (p_shifted - hip), &q) || !q.allFinite()) q = q_posture[leg];
     setLeg(q_out, leg, q);
   }
 }
@@ -202,15 +223,23 @@ void FSM_State_Jump::startLanding(double tj, bool detected) {
 void FSM_State_Jump::detectTouchdown(double tau, double tj) {
   const ControllerConfig& c = config();
   if (tau < takeoff_ + c.touchdown_min_flight_time) return;
-  // Armed once the legs hold the landing posture (in free fall they then need almost no torque); while
-  // they still swing, only a force three times the threshold counts.
-  const bool armed = tau >= untuck_start_ + c.untuck_duration;
-  const double threshold = armed ? c.touchdown_force_threshold : 3.0 * c.touchdown_force_threshold;
+  // Armed once the legs hold the landing posture: swinging legs need torque, which the torque-based force
+  // estimate would read as contact, and their reaction shakes the trunk (MuJoCo: up to 22 m/s^2 on the IMU
+  // during a fast untuck). Once armed, a held posture in free fall needs almost no torque and the IMU reads
+  // almost no specific force (< 1 m/s^2), while a foot touching down makes it jump (15-60 m/s^2): with an
+  // accelerometer (touchdown_min_specific_force > 0) the cue must coincide with such an impact.
+  // An earlier contact waits for the arming (at most untuck_duration): every pre-arming cue tried (three
+  // times the force with twice the impact reading) also fired on fast untucks in MuJoCo.
+  if (tau < untuck_start_ + c.untuck_duration) {
+    cue_since_ = -1;
+    return;
+  }
+  const bool impact = c.touchdown_min_specific_force <= 0 || estimate().aBody.norm() > c.touchdown_min_specific_force;
   const auto& f = data_->stateEstimator->footForceW();
   bool cue = false;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    if (f[leg].z() > threshold) cue = true;
-    if (armed && legs().datas[leg].q[kKnee] - q_cmd_[leg * 3 + kKnee] > c.touchdown_knee_deflection) cue = true;
+  for (int leg = 0; leg < kNumLegs && impact; ++leg) {
+    if (f[leg].z() > c.touchdown_force_threshold) cue = true;
+    if (legs().datas[leg].q[kKnee] - q_cmd_[leg * 3 + kKnee] > c.touchdown_knee_deflection) cue = true;
   }
   if (!cue) {
     cue_since_ = -1;

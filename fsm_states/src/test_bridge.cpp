@@ -24,6 +24,8 @@ struct TestRobotBridge::State {
   JointCommands cmd{};
   int contacts = 0;
   bool trunk_touching = false;
+  Vec3 contact_force_W = Vec3::Zero();  // N, sum of floor forces of the last step (the IMU's specific force x m)
+  bool accelerometer = true;
   bool read_fails = false, motors_ok = true, sensor_nan = false, force_orientation = false;
   Quat forced = Quat::Identity();
 
@@ -69,6 +71,7 @@ struct TestRobotBridge::State {
       qd[i] += h * qdd;
       q[i] += h * qd[i];
     }
+    contact_force_W = f_body + Vec3(0, 0, model.mass * model.gravity);
     vel_W += h * f_body / model.mass;
     vel_W.y() = 0;
     pos_W += h * vel_W;
@@ -103,7 +106,8 @@ bool TestRobotBridge::read(RobotSensors* out) {
   out->tau_est = s.tau;
   out->orientation = s.force_orientation ? s.forced : Quat::Identity();
   out->gyro_B.setZero();
-  out->accel_B = Vec3(0, 0, s.model.gravity);
+  // Specific force: what an accelerometer on the (level) trunk reads, zero in free fall.
+  out->accel_B = s.accelerometer ? Vec3(s.contact_force_W / s.model.mass) : Vec3::Zero();
   out->has_body_position = true;
   out->pos_W = s.pos_W;
   out->vel_W = s.vel_W;
@@ -122,6 +126,7 @@ void TestRobotBridge::advance(double dt) {
 }
 
 void TestRobotBridge::setReadFails(bool fails) { s_->read_fails = fails; }
+void TestRobotBridge::setAccelerometer(bool present) { s_->accelerometer = present; }
 void TestRobotBridge::setMotorsOk(bool ok) { s_->motors_ok = ok; }
 void TestRobotBridge::setSensorNan(bool nan) { s_->sensor_nan = nan; }
 void TestRobotBridge::forceOrientation(bool on, const Quat& q) {

@@ -153,6 +153,7 @@ struct PostureFixture {
 
 TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
   PostureFixture f;
+  f.cfg.landing_capture_gain = 0.0;    // the linear term alone here (capture point: next test)
   f.cfg.landing_velocity_gain = 0.05;  // m per m/s
   f.cfg.landing_max_foot_shift = 0.10;
   const LegKinematics kin(robot());
@@ -182,6 +183,33 @@ TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
   const JointVector fast = f.posture(Quat::Identity(), Vec3(5.0, 0, 0));
   const Vec3 qfast(fast[0], fast[1], fast[2]), qstill(still[0], still[1], still[2]);
   EXPECT_NEAR(kin.footInBody(kFR, qfast).x() - kin.footInBody(kFR, qstill).x(), 0.10, 1e-6);
+}
+
+TEST(LandingPosture, CapturePointShiftsFeetOnlyWhereTheFootprintFallsShort) {
+  PostureFixture f;
+  f.cfg.landing_velocity_gain = 0.0;
+  f.cfg.landing_capture_gain = 1.0;
+  f.cfg.landing_capture_reach_factor = 1.0;
+  f.cfg.landing_max_foot_shift = 0.2;
+  const LegKinematics kin(robot());
+  const JointVector still = f.posture(Quat::Identity(), Vec3::Zero());
+  const double t_cp = std::sqrt(robot().standHeight() / robot().gravity);  // ~0.177 s
+  // Footprint of the landing posture around the CoM (B): the left feet's y and the front feet's x.
+  const Vec3 p_fl = kin.footInBody(kFL, Vec3(still[3], still[4], still[5]));
+  const Vec3 p_fr = kin.footInBody(kFR, Vec3(still[0], still[1], still[2]));
+  // Sideways at 1.2 m/s: capture point 1.2 t_cp ~ 0.21 m, beyond the left feet (~0.12 m): shift the difference.
+  const JointVector side = f.posture(Quat::Identity(), Vec3(0, 1.2, 0));
+  const double expected_y = 1.2 * t_cp - p_fl.y();
+  ASSERT_GT(expected_y, 0.05);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 qs(still[leg * 3], still[leg * 3 + 1], still[leg * 3 + 2]);
+    const Vec3 qm(side[leg * 3], side[leg * 3 + 1], side[leg * 3 + 2]);
+    EXPECT_NEAR(kin.footInBody(leg, qm).y() - kin.footInBody(leg, qs).y(), expected_y, 1e-6) << legName(leg);
+  }
+  // Forward at 1.0 m/s: capture point ~0.18 m lies inside the long footprint (front feet ~0.22 m ahead): no shift.
+  ASSERT_LT(1.0 * t_cp, p_fr.x());
+  const JointVector fwd = f.posture(Quat::Identity(), Vec3(1.0, 0, 0));
+  for (int i = 0; i < kNumJoints; ++i) EXPECT_NEAR(fwd[i], still[i], 1e-9);
 }
 
 TEST(LandingPosture, LegsReachAlongGravityWhenTheTrunkIsPitched) {

@@ -56,12 +56,16 @@ struct ControllerConfig {
   // velocity).
   bool landing_posture_from_plan_for_jumps = false;
   bool landing_posture_from_plan_for_flips = false;
-  double landing_velocity_gain = 0.05;     // m of foot shift per m/s of body velocity (direction of travel)
+  double landing_capture_gain = 1.0;       // x sqrt(h/g): capture-point reach the footprint must cover (0 = off)
+  double landing_capture_reach_factor = 1.0;  // the footprint's reach counts this much (leg compliance adds reach)
+  double landing_velocity_gain = 0.0;      // m of foot shift per m/s of body velocity (direction of travel)
   double landing_max_foot_shift = 0.10;    // m, bound on that shift
   double landing_max_attitude_compensation = 0.7;  // rad, largest tilt the posture is rotated for
   // Touchdown detection from the measured leg state.
   double touchdown_force_threshold = 20.0;   // N, estimated vertical foot force (from tau_est, J^-T)
   double touchdown_knee_deflection = 0.15;   // rad, knee pushed past its command (second cue)
+  double touchdown_min_specific_force = 4.0; // m/s^2, IMU reading that confirms an impact (0: no accelerometer,
+                                             // cues then arm only after the untuck)
   double touchdown_min_flight_time = 0.05;   // s after take-off before contact counts
   double touchdown_confirm_time = 0.002;     // s a cue must persist
   double touchdown_late_timeout = 0.25;      // s after the planned touchdown: assume contact

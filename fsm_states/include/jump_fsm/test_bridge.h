@@ -5,6 +5,7 @@
 //  - each joint a rotor inertia driven by the motor law tau = tau_ff + kp (q_des - q) + kd (qd_des - qd)
 //    (clamped to the robot's torque limit) plus the ground force mapped through the leg Jacobian;
 //  - feet and trunk touch a flat floor at z = 0 through spring-dampers with Coulomb friction.
+// The IMU's accelerometer reads the specific force (floor forces / mass: zero in free fall).
 // Fault injection: failed reads, motors not ok, NaN sensors, a forced attitude.
 #include <memory>
 
@@ -34,6 +35,7 @@ class TestRobotBridge : public RobotBridge {
   // Fault injection.
   void setReadFails(bool fails);
   void setMotorsOk(bool ok);
+  void setAccelerometer(bool present);         // false: accel_B reads zero (an IMU without accelerometer)
   void setSensorNan(bool nan);                 // q of joint 0 reads NaN
   void forceOrientation(bool on, const Quat& orientation_W_B = Quat::Identity());
 
