@@ -29,9 +29,12 @@ flight_gains: {kp: [60, 60, 60], kd: [1.5, 1.5, 1.5]}
 # these for the back flip in MuJoCo; landing_gains_scale multiplies both.
 landing_gains: {kp: [25, 45, 45], kd: [1.5, 2.5, 2.5]}
 landing_gains_scale: 3.0
-# Flight reference: the plan's own swing, or the configured tuck (DESIGN.md section 12: flips need the tuck).
+# Flight reference: the plan's swing (the planner plans the tuck and untuck with the posture's composite
+# inertia), or the configured tuck below (DESIGN.md section 12, for plans without a tuck). MuJoCo, 12:55 UTC:
+# the planned back flip and front flip land upright following the plan; with the configured tuck the back flip
+# over-rotated by ~0.5 rad and the front flip fell.
 use_plan_flight_for_jumps: true
-use_plan_flight_for_flips: false
+use_plan_flight_for_flips: true
 tuck_ramp_duration: 0.08         # s, take-off posture -> tuck
 tuck_front_q: [0.0, -1.2, 2.6]   # rad, front legs (ab/ad as for a left leg)
 tuck_rear_q: [0.0, 0.4, 2.6]     # rad, rear legs
