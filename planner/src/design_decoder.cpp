@@ -239,8 +239,8 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
   s2.dtheta = s3.dtheta;
   double tail = 0.0, change = 1.0;
   bool tail_done = false;
-  const double tol = flight_intervals > 0 ? 1e-11 : 1e-7;
-  for (int it = 0; it < 12 && change > tol; ++it) {
+  const double tol = flight_intervals > 0 ? 1e-10 : 1e-7;
+  for (int it = 0; it < 40 && change > tol; ++it) {
     for (int i = 0; i < n_push; ++i) {
       const int leg = push_legs[i];
       Vec3 q, qd;
@@ -264,7 +264,9 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     s2.dtheta = rate2;
   }
   P.s2 = s2;
-  P.residual = change > 10 * tol ? change : 0.0;
+  // An unconverged fixed point shows up as a landing-orientation error of about `change` rad: only one that
+  // matters (> 1e-5 rad) is a validity violation.
+  P.residual = change > 1e-5 ? change : 0.0;
   // Planar copies of the representative legs' swings to their partners are made by the rollout.
 
   // Phase 2.

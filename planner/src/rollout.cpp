@@ -1,6 +1,7 @@
 // Rollout of a decoded plan: body motion, per-foot GRFs, joint angles (IK) and speeds (Jacobian), feed-
 // forward torques tau = J^T (-R^T f) per physical leg (a planar leg stands for a pair: each physical leg
 // carries half the pair's force), and the flight swing.
+#include <algorithm>
 #include <cmath>
 
 #include "jump_model.h"
@@ -63,9 +64,18 @@ std::vector<double> sampleTimes(const DecodedPlan& p, double stance_dt, double f
     const int n = std::max(1, static_cast<int>(std::ceil(d / dt - 1e-9)));
     for (int k = include_start ? 0 : 1; k <= n; ++k) t.push_back(t0 + d * k / n);
   };
+  // Forces ramp to zero at the end of each stance phase: sample the last few ms as well, where a coarse
+  // grid would miss the friction ratio of the vanishing force.
+  auto tail = [&](double t_end) {
+    for (double back : {0.003, 0.001})
+      if (back < 0.5 * stance_dt) t.push_back(t_end - back);
+  };
   phase(0.0, p.d1, stance_dt, true);
+  tail(p.T1);
   phase(p.T1, p.d2, stance_dt, false);
+  tail(p.T2);
   phase(p.T2, p.d3, flight_dt, false);
+  std::sort(t.begin(), t.end());
   return t;
 }
 

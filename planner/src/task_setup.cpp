@@ -94,6 +94,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   // touches the landing surface.
   const Vec3 target = t.targetPosition(r);
   u3 = kind == ModelKind::kFrontal ? target.y() : kind == ModelKind::kSagittal ? target.x() : 0.0;
+  const double target_u = u3;
   theta3 = t.rotation;
   const Mat3 R3 = rotation(theta3);
   double lowest = kInf;
@@ -137,7 +138,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
     feet.z_hi = desk_height;  // feet land on the top
     obstacles_nonfoot.push_back(body);
     obstacles_foot.push_back(feet);
-    if (desk_dir * (u3 - desk_start) < 0.25)
+    if (desk_dir * (target_u - desk_start) < 0.25)
       throw std::invalid_argument("the landing point must lie at least 0.25 m onto the raised surface");
   }
 

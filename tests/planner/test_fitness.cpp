@@ -58,8 +58,10 @@ TEST(PriorityFitness, ViolatedGroupsAreNamedHighestFirst) {
   v[static_cast<int>(ConstraintGroup::kObstacle)][2] = 1;
   const auto names = violatedGroups(cfg, v);
   ASSERT_EQ(names.size(), 2u);
-  EXPECT_EQ(names[0], "obstacle");
-  EXPECT_EQ(names[1], "friction_cone");
+  const bool obstacle_higher = cfg.tier_of[static_cast<int>(ConstraintGroup::kObstacle)] >
+                               cfg.tier_of[static_cast<int>(ConstraintGroup::kFrictionCone)];
+  EXPECT_EQ(names[0], obstacle_higher ? "obstacle" : "friction_cone");
+  EXPECT_EQ(names[1], obstacle_higher ? "friction_cone" : "obstacle");
 }
 
 }  // namespace
