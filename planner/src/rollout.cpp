@@ -49,6 +49,14 @@ bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int 
   const Vec3 vfoot_B = -(R.transpose() * (omegaOf(s, body).cross(rel_W) + velocityOf(s, body)));
   *qd = pts->J.inverse() * vfoot_B;
   pts->foot_vel = vfoot_B;
+  // Ab/ad singularity: with the foot near the hip's x axis (leg along the body) ab/ad no longer moves the
+  // foot and its angle swings wildly; keep the leg's length below the hip above kMinLegDrop.
+  constexpr double kMinLegDrop = 0.06;  // m
+  const double drop = s.robot.thigh_link_length * std::cos((*q)[1]) + s.robot.shank_link_length * std::cos((*q)[1] + (*q)[2]);
+  if (drop < kMinLegDrop) {
+    *excess = kMinLegDrop - drop;
+    return false;
+  }
   return true;
 }
 }  // namespace
