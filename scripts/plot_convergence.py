@@ -178,9 +178,15 @@ def main():
     p.add_argument("--feasible-share", help="also draw the share-of-feasible-runs plot to this file")
     p.add_argument("--beta", type=float, default=1000.0, help="draw the feasibility level (0 = none)")
     a = p.parse_args()
+    def study_file(name):
+        """DIR/name.csv, or DIR/name.partial.csv of an interrupted study."""
+        path = os.path.join(a.study_dir, name + ".csv")
+        partial = os.path.join(a.study_dir, name + ".partial.csv")
+        return path if os.path.exists(path) or not os.path.exists(partial) else partial
+
     try:
-        runs = read_csv(os.path.join(a.study_dir, "runs.csv"))
-        conv = read_csv(os.path.join(a.study_dir, "convergence.csv"))
+        runs = read_csv(study_file("runs"))
+        conv = read_csv(study_file("convergence"))
     except OSError as e:
         sys.exit(f"plot_convergence: {e}")
     if not runs:

@@ -238,9 +238,16 @@ int runCompareCommand(int argc, char** argv) {
   const std::string partial_path = options.out + "/runs.partial.csv";
   std::ofstream partial(partial_path, std::ios::trunc);
   partial << runsCsvHeader() << std::flush;
+  const std::string partial_convergence_path = options.out + "/convergence.partial.csv";
+  std::ofstream partial_convergence(partial_convergence_path, std::ios::trunc);
+  bool convergence_header = true;
   const auto start = std::chrono::steady_clock::now();
   auto onRunDone = [&](const StudyRun& r, size_t done, size_t all) {
     partial << runCsvLine(r) << std::flush;
+    std::string rows = convergenceCsv({r});
+    if (!convergence_header) rows.erase(0, rows.find('\n') + 1);
+    convergence_header = false;
+    partial_convergence << rows << std::flush;
     const auto& res = r.result;
     const bool feasible = res.best.feasible && !res.best_x.empty();
     char best[64];
@@ -296,7 +303,9 @@ int runCompareCommand(int argc, char** argv) {
   header.wall_seconds = wall;
   writeText(options.out + "/summary.md", studyMarkdown(summarizeStudy(runs), header));
   partial.close();
+  partial_convergence.close();
   std::filesystem::remove(partial_path);
+  std::filesystem::remove(partial_convergence_path);
   std::fprintf(stderr, "compare: %zu runs in %.1f s; wrote %s/{runs.csv,convergence.csv,summary.md}\n", runs.size(), wall,
                options.out.c_str());
   return 0;
