@@ -4,6 +4,8 @@
 #   JUMP_LIBRARY_DIR  library to use/build (default results/library-small)
 #   JUMP_RESULTS_DIR  output directory (default results/)
 #   JUMP_BUDGET_SCALE planner budget scale for the library build (default 1)
+#   JUMP_DEMO_PRESETS jumps to run (default "back_flip window_30cm")
+#   JUMP_DEMO_SKIP_BUILD=1 skip install and build (binaries already in $JUMP_BUILD_DIR/bin)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${JUMP_BUILD_DIR:-$root/build}"
@@ -12,44 +14,38 @@ library="${JUMP_LIBRARY_DIR:-$results/library-small}"
 bin="$build_dir/bin"
 py=/usr/bin/python3
 
-"$root/scripts/install_deps.sh"
-"$root/scripts/build.sh"
+if [ "${JUMP_DEMO_SKIP_BUILD:-0}" != 1 ]; then
+  "$root/scripts/install_deps.sh"
+  "$root/scripts/build.sh"
+fi
 mkdir -p "$results"
 
 # 1. The small library (paper III-E): every family plus the showcase tasks. Built once; resumable.
 if [ ! -f "$library/index.yaml" ]; then
   echo "demo: building the small library into $library (niced; resumable)"
-  if ! nice -n 10 "$bin/jump_planner" library --spec "$root/config/library/small.yaml" --out "$library" \
-      --budget-scale "${JUMP_BUDGET_SCALE:-1}"; then
-    echo "demo: library build failed; planning the two showcase tasks directly" >&2
-    for preset in back_flip window_30cm; do
-      nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$results/plan-$preset" --id "$preset" ||
-        echo "demo: no feasible plan for $preset" >&2
-    done
-  fi
+  nice -n 10 "$bin/jump_planner" library --spec "$root/config/library/small.yaml" --out "$library" \
+    --budget-scale "${JUMP_BUDGET_SCALE:-1}" || echo "demo: the library build failed" >&2
 fi
 
-# 2. The two jumps, closed loop in MuJoCo, with pictures.
-status=0
-for preset in back_flip window_30cm; do
-  echo "=== $preset ==="
-  if [ -f "$library/index.yaml" ]; then
-    args=(--library "$library" --preset "$preset")
-  else
-    traj="$(ls "$results/plan-$preset"/*.traj 2>/dev/null | head -n 1 || true)"
-    if [ -z "$traj" ]; then
-      echo "demo: no trajectory for $preset" >&2
-      status=1
-      continue
-    fi
-    args=(--trajectory "$traj")  # the task comes from the plan's record next to it
+# A preset the library has no feasible entry for is planned directly.
+plan_directly() {
+  local preset="$1" out="$results/plan-$1"
+  if ! ls "$out"/*.traj > /dev/null 2>&1; then
+    echo "demo: planning $preset directly (niced)" >&2
+    nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$out" --id "$preset" --quiet >&2 ||
+      echo "demo: no feasible plan for $preset" >&2
   fi
-  if ! "$bin/sim_jump" "${args[@]}" --name "$preset" --render "$results" --json > "$results/${preset}_metrics.json"; then
-    status=1
-  fi
-  "$py" - "$results/${preset}_metrics.json" <<'PY'
+  ls "$out"/*.traj 2> /dev/null | head -n 1 || true
+}
+
+print_metrics() {
+  "$py" - "$1" <<'PY'
 import json, sys
-m = json.load(open(sys.argv[1]))
+try:
+    m = json.load(open(sys.argv[1]))
+except (OSError, ValueError):
+    print("  (no metrics)")
+    sys.exit(0)
 keys = ["success", "landing_position_error_m", "landing_orientation_error_rad", "non_foot_contacts",
         "stood_after", "peak_torque_nm", "realtime_factor"]
 for k in keys:
@@ -57,6 +53,31 @@ for k in keys:
 if not m["success"]:
     print(f"  why: {m['failure']}")
 PY
+}
+
+# 2. The two jumps, closed loop in MuJoCo, with pictures.
+status=0
+presets="${JUMP_DEMO_PRESETS:-back_flip window_30cm}"
+for preset in $presets; do
+  echo "=== $preset ==="
+  metrics="$results/${preset}_metrics.json"
+  rm -f "$metrics"
+  rc=2
+  if [ -f "$library/index.yaml" ]; then
+    rc=0
+    "$bin/sim_jump" --library "$library" --preset "$preset" --name "$preset" --render "$results" --json \
+      > "$metrics" || rc=$?
+  fi
+  if [ "$rc" -eq 2 ]; then  # no usable library entry
+    traj="$(plan_directly "$preset")"
+    if [ -n "$traj" ]; then
+      rc=0
+      # The task comes from the plan's record next to the trajectory.
+      "$bin/sim_jump" --trajectory "$traj" --name "$preset" --render "$results" --json > "$metrics" || rc=$?
+    fi
+  fi
+  [ "$rc" -eq 0 ] || status=1
+  print_metrics "$metrics"
   if [ -f "$results/${preset}_run.csv" ]; then
     "$py" "$root/scripts/plot_joints.py" "$results/${preset}_run.csv" "$results/${preset}_joints.png" \
       --title "$preset: planned vs simulated" --legs "FR,RR"

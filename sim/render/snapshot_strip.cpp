@@ -105,11 +105,12 @@ void renderSnapshotStrip(const RobotModel& robot, const SimConfig& config, const
   const double aspect = static_cast<double>(o.width) / o.height;
   // MuJoCo's default vertical field of view is 45 deg: visible width ~ 2 D tan(22.5 deg) * aspect.
   const double fit_width = (along + 1.3) / (2 * std::tan(22.5 * M_PI / 180) * aspect);
-  const double fit_height = (hi.z() + 0.35) / (2 * std::tan(22.5 * M_PI / 180));
+  // Vertically from just below the ground to the legs above an inverted trunk (~0.45 m above B).
+  const double fit_height = (hi.z() + 0.5) / (2 * std::tan(22.5 * M_PI / 180));
   cam.type = mjCAMERA_FREE;
   cam.lookat[0] = 0.5 * (lo.x() + hi.x());
   cam.lookat[1] = 0.5 * (lo.y() + hi.y());
-  cam.lookat[2] = 0.5 * (hi.z() + 0.1);
+  cam.lookat[2] = 0.5 * (hi.z() + 0.4);
   cam.distance = std::max(fit_width, fit_height);
   cam.azimuth = frontal ? 180.0 : 90.0;  // side view of sagittal jumps (x to the right), front view of frontal
   cam.elevation = task.family == JumpFamily::kYawSpin ? -35.0 : -5.0;

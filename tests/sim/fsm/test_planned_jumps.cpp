@@ -84,4 +84,18 @@ TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
   EXPECT_TRUE(m.stood_after);
 }
 
+TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
+  // The showcase back flip: rotation as planned (-6.31 at touchdown for -6.27 planned with the controller of
+  // 12:50 UTC), upright, standing, no non-foot contact; it lands ~0.15 m off (drift after touchdown).
+  const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/back_flip.traj");
+  const jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kBackFlip);
+  auto plan_flight = [](jump::fsm::ControllerConfig* c) { c->use_plan_flight_for_flips = true; };
+  const jump::sim::JumpMetrics m = run(task, plan, plan_flight);
+  EXPECT_NEAR(m.touchdown_rotation, -2 * M_PI, 0.15) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.landing_orientation_error_rad, 0.17);
+  EXPECT_EQ(m.non_foot_contacts, 0);
+  EXPECT_TRUE(m.stood_after);
+  EXPECT_LT(m.landing_position_error_m, 0.25);
+}
+
 }  // namespace
