@@ -62,6 +62,10 @@ landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotat
 touchdown_force_threshold: 20.0  # N per leg
 touchdown_knee_deflection: 0.25  # rad
 touchdown_min_specific_force: 4.0  # m/s^2 (0 = back end without accelerometer)
+touchdown_arm_joint_speed: 4.0   # rad/s: the cues arm after the untuck once every joint is slower than this
+touchdown_arm_timeout: 0.0       # s after the untuck ramp: arm anyway. 0 = arm at the ramp end; the planned flights
+                                 # need no wait, and waiting delays an early contact (hop: 8 -> 18 ms). The configured
+                                 # tuck (use_plan_flight_*: false) swings harder: 0.04 kept its untuck from reading as contact
 touchdown_min_flight_time: 0.05  # s after take-off
 touchdown_confirm_time: 0.002    # s a cue must persist
 touchdown_late_timeout: 0.25     # s after the planned touchdown without contact: land anyway

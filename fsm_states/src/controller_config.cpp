@@ -183,6 +183,8 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.touchdown_force_threshold = r.scalar("touchdown_force_threshold", 0.1, 1000);
   c.touchdown_knee_deflection = r.scalar("touchdown_knee_deflection", 0.01, 2);
   c.touchdown_min_specific_force = r.scalar("touchdown_min_specific_force", 0, 100);
+  c.touchdown_arm_joint_speed = r.scalar("touchdown_arm_joint_speed", 0.1, 100);
+  c.touchdown_arm_timeout = r.scalar("touchdown_arm_timeout", 0, 1);
   c.touchdown_min_flight_time = r.scalar("touchdown_min_flight_time", 0, 1);
   c.touchdown_confirm_time = r.scalar("touchdown_confirm_time", 0, 0.1);
   c.touchdown_late_timeout = r.scalar("touchdown_late_timeout", 0, 2);

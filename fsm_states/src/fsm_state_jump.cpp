@@ -89,6 +89,7 @@ void FSM_State_Jump::onEnter() {
   done_ = false;
   stage_ = JumpStage::kIdle;
   cue_since_ = -1;
+  armed_ = false;
   FsmReport& r = data_->report;
   r.touchdown_detected = false;
   r.touchdown_time = 0;
@@ -230,7 +231,15 @@ void FSM_State_Jump::detectTouchdown(double tau, double tj) {
   // accelerometer (touchdown_min_specific_force > 0) the cue must coincide with such an impact.
   // An earlier contact waits for the arming (at most untuck_duration): every pre-arming cue tried (three
   // times the force with twice the impact reading) also fired on fast untucks in MuJoCo.
-  if (tau < untuck_start_ + c.untuck_duration) {
+  // Armed (latched) when the untuck ramp is over and the legs have caught up with it (every joint slower than
+  // touchdown_arm_joint_speed), or at the latest touchdown_arm_timeout after the ramp.
+  if (!armed_) {
+    const double since = tau - (untuck_start_ + c.untuck_duration);
+    double fastest = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) fastest = std::max(fastest, legs().datas[leg].qd.cwiseAbs().maxCoeff());
+    armed_ = since >= 0 && (fastest < c.touchdown_arm_joint_speed || since >= c.touchdown_arm_timeout);
+  }
+  if (!armed_) {
     cue_since_ = -1;
     return;
   }

@@ -67,6 +67,8 @@ struct ControllerConfig {
   double touchdown_min_specific_force = 4.0; // m/s^2, IMU reading that confirms an impact (0: no accelerometer,
                                              // cues then arm only after the untuck)
   double touchdown_min_flight_time = 0.05;   // s after take-off before contact counts
+  double touchdown_arm_joint_speed = 4.0;    // rad/s: cues arm once every joint is slower (legs caught up)
+  double touchdown_arm_timeout = 0.04;       // s after the untuck ramp: arm anyway
   double touchdown_confirm_time = 0.002;     // s a cue must persist
   double touchdown_late_timeout = 0.25;      // s after the planned touchdown: assume contact
   // Landing (Eq. 16 low-pass) and settle.

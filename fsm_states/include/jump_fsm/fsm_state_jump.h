@@ -57,6 +57,7 @@ class FSM_State_Jump : public FSM_State {
   double untuck_start_ = 0;        // s, trajectory clock
   double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown
   double cue_since_ = -1;          // s, jump clock since a touchdown cue holds
+  bool armed_ = false;             // touchdown cues count (legs hold the landing posture)
   Mat3 R_final_ = Mat3::Identity();  // planned final attitude (body -> world)
   Vec3 planned_touchdown_vel_W_ = Vec3::Zero();
   TrajectoryFrame ref_;            // sampled reference (member: no allocation in run)
