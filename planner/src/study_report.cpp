@@ -297,6 +297,36 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
   }
   os << "\n";
 
+  // Pivot: one row per arm, one column per task: feasible runs and median energy.
+  std::vector<std::string> tasks;
+  std::map<std::tuple<std::string, std::string, std::string>, const ArmSummary*> by_key;
+  for (const auto& a : arms) {
+    if (std::find(tasks.begin(), tasks.end(), a.task) == tasks.end()) tasks.push_back(a.task);
+    by_key[{a.solver, a.mode, a.task}] = &a;
+  }
+  os << "## Feasible runs / median energy [J] per task\n\n| solver | mode |";
+  for (const auto& t : tasks) os << " " << t << " |";
+  os << "\n|---|---|";
+  for (size_t i = 0; i < tasks.size(); ++i) os << "---|";
+  os << "\n";
+  for (const auto& key : order) {
+    os << "| " << key.first << " | " << key.second << " |";
+    for (const auto& t : tasks) {
+      const auto it = by_key.find({key.first, key.second, t});
+      if (it == by_key.end()) {
+        os << " |";
+      } else if (it->second->not_applicable) {
+        os << " n/a |";
+      } else {
+        os << " " << it->second->feasible_runs << "/" << it->second->runs;
+        if (it->second->feasible_runs) os << " · " << num(it->second->median_energy, "%.1f");
+        os << " |";
+      }
+    }
+    os << "\n";
+  }
+  os << "\n";
+
   std::string task;
   for (const auto& a : arms) {
     if (a.task != task) {
