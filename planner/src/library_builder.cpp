@@ -3,6 +3,8 @@
 #include "jump_planner/library_builder.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -11,6 +13,11 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include "jump/robot_model.h"
 #include "jump_planner/library_progress.h"
@@ -67,6 +74,44 @@ void writeIndex(const std::string& dir, const std::string& robot, const std::map
   fs::remove(dir + "/" + kPartialIndexName, ignored);
 }
 
+// Holds an exclusive lock on DIR/.build.lock for the build's lifetime: two builders on one directory would
+// plan the same tasks twice and race on the index.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::string& dir) {
+    const std::string path = dir + "/.build.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot open " + path);
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw std::runtime_error("another jump_planner library is building into " + dir + " (" + path + " is locked)");
+    }
+  }
+  ~DirectoryLock() { ::close(fd_); }  // closing releases the lock
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Temporary files a killed writer left behind ("<name>.tmp.<pid>" of writeFileAtomically), removed when
+// their process is gone. They are never indexed; this only tidies the directory.
+void removeStaleTemporaries(const std::string& dir) {
+  for (const std::string& d : {dir, dir + "/tasks"}) {
+    std::error_code ec;
+    for (const auto& f : fs::directory_iterator(d, ec)) {
+      const std::string name = f.path().filename().string();
+      const size_t at = name.rfind(".tmp.");
+      if (at == std::string::npos) continue;
+      char* end = nullptr;
+      const long pid = std::strtol(name.c_str() + at + 5, &end, 10);
+      if (pid <= 0 || *end != '\0') continue;
+      if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove(f.path(), ec);
+    }
+  }
+}
+
 }  // namespace
 
 BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const TaskPlanner& planner) {
@@ -77,6 +122,8 @@ BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const
     throw std::invalid_argument("library: bad shard");
   if (!(opt.budget_scale > 0)) throw std::invalid_argument("library: budget scale must be > 0");
   fs::create_directories(opt.out_dir + "/tasks");
+  const DirectoryLock lock(opt.out_dir);
+  removeStaleTemporaries(opt.out_dir);
   const std::string robot = loadRobotModel(spec.robot_path).name;
 
   // This shard's tasks; finished ones (record present, matching, trajectory verified) are skipped.

@@ -161,7 +161,10 @@ TEST(LibraryBuild, ResumeAfterSigkillEqualsUninterrupted) {
       }
     }
   }
+  // A temporary file of a dead writer is tidied away (pid 999999999 does not exist).
+  std::ofstream(dir + "/fj_000.traj.tmp.999999999") << "half";
   const BuildReport resumed = buildLibrary(spec, quiet(dir, 1), fakePlanner());
+  EXPECT_FALSE(fs::exists(dir + "/fj_000.traj.tmp.999999999"));
   EXPECT_GE(resumed.resumed, on_disk - 1);  // a record may be mid-write at the kill: never half-indexed
   EXPECT_EQ(resumed.resumed + resumed.planned, static_cast<long>(spec.tasks.size()));
   EXPECT_EQ(canonicalIndex(dir), canonicalIndex(ref));
@@ -238,6 +241,28 @@ TEST(LibraryBuild, PlannerExceptionsAreReportedAndRetriedNextRun) {
   EXPECT_FALSE(fs::exists(dir + "/index.yaml"));  // incomplete: only the partial index
   EXPECT_TRUE(fs::exists(dir + "/index.partial.yaml"));
   EXPECT_EQ(buildLibrary(spec, quiet(dir), fakePlanner()).planned, 1);
+}
+
+TEST(LibraryBuild, TwoBuildersOnOneDirectoryAreRefused) {
+  const LibrarySpec spec = tinySpec();
+  const std::string dir = freshDir("locked");
+  std::string second_error;
+  // The first build holds the lock while its planner runs; a second build into the same directory fails.
+  const BuildReport r = buildLibrary(spec, quiet(dir), [&](const LibraryTaskSpec& t, long b, int th) {
+    if (second_error.empty()) {
+      try {
+        buildLibrary(spec, quiet(dir), fakePlanner());
+        second_error = "no error";
+      } catch (const std::exception& e) {
+        second_error = e.what();
+      }
+    }
+    return fakePlanner()(t, b, th);
+  });
+  EXPECT_NE(second_error.find("another jump_planner library is building"), std::string::npos) << second_error;
+  EXPECT_TRUE(r.errors.empty());
+  // Released at the end: a rerun works.
+  EXPECT_EQ(buildLibrary(spec, quiet(dir), fakePlanner()).resumed, static_cast<long>(spec.tasks.size()));
 }
 
 TEST(LibraryBuild, ShardFlagParsing) {
