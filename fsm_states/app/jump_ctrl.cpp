@@ -1,7 +1,7 @@
 // jump_ctrl: the jump controller process (docs/controller.md, docs/lcm-channels.md).
 //   jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library] [--config controller.yaml]
 //             [--process-config jump_ctrl.yaml] [--lcm-url URL] [--realtime | --fast] [--duration S]
-//             [--exit-after-jumps N] [--can-config can.yaml] [--allow-uncertified]
+//             [--exit-after-jumps N] [--can-config can.yaml] [--allow-uncertified] [--stand-up]
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -27,12 +27,15 @@ const char* kUsage =
     "usage: jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library]\n"
     "                 [--config controller.yaml] [--process-config jump_ctrl.yaml] [--lcm-url URL]\n"
     "                 [--realtime | --fast] [--duration S] [--exit-after-jumps N] [--can-config can.yaml]\n"
-    "                 [--allow-uncertified]\n";
+    "                 [--allow-uncertified] [--stand-up]\n"
+    "  --stand-up: request stand_up at the first tick (the simulator starts the robot standing: without it the\n"
+    "  robot collapses in PASSIVE until a command arrives, and a stand-up from the collapse leaves the feet ~1 cm\n"
+    "  off the nominal stance, enough to spoil a back flip in MuJoCo)\n";
 
 struct Args {
   std::string backend = "test";
   std::string library, config, process_config, lcm_url, can_config;
-  bool synthetic = false, allow_uncertified = false;
+  bool synthetic = false, allow_uncertified = false, stand_up = false;
   int realtime = -1;  // -1: from the process config
   double duration = 0;
   unsigned exit_after_jumps = 0;
@@ -55,6 +58,7 @@ bool parse(int argc, char** argv, Args* a, std::string* err) {
     else if (k == "--can-config") { if (!value(&a->can_config)) return false; }
     else if (k == "--synthetic-library") a->synthetic = true;
     else if (k == "--allow-uncertified") a->allow_uncertified = true;
+    else if (k == "--stand-up") a->stand_up = true;
     else if (k == "--realtime") a->realtime = 1;
     else if (k == "--fast") a->realtime = 0;
     else if (k == "--duration") { if (!value(&v)) return false; a->duration = std::atof(v.c_str()); }
@@ -121,6 +125,10 @@ int main(int argc, char** argv) {
     std::unique_ptr<jump::RobotBridge> bridge = makeBridge(a, model);
     jump::fsm::JumpController controller(model, cfg, library.get());
     jump::fsm::ControllerProcess process(lcm, *bridge, controller, pc);
+    if (a.stand_up) {
+      std::string why;
+      if (!controller.requestControlMode(jump::fsm::ControlMode::kStandUp, &why)) throw std::runtime_error(why);
+    }
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
