@@ -54,9 +54,10 @@ int runLibraryCommand(int argc, char** argv) {
   std::string spec_path, shard = "1/1";
   BuildOptions opt;
   opt.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool quiet = false;
+  bool quiet = false, list = false;
   app.add_option("--spec", spec_path, "library spec YAML (config/library/small.yaml, full.yaml)")->required();
-  app.add_option("--out", opt.out_dir, "library directory (created; reused to resume)")->required();
+  app.add_option("--out", opt.out_dir, "library directory (created; reused to resume)");
+  app.add_flag("--list", list, "print the spec's tasks of this shard (id, seed, budget, task) and exit");
   app.add_option("--threads", opt.threads, "threads (default: all cores); results do not depend on it")
       ->check(CLI::PositiveNumber);
   app.add_option("--shard", shard, "plan only shard K of N (1-based, task i belongs to shard i % N + 1)");
@@ -70,6 +71,24 @@ int runLibraryCommand(int argc, char** argv) {
     spec = loadLibrarySpec(spec_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_planner library: %s\n", e.what());
+    return 2;
+  }
+  if (list) {
+    long budget_total = 0, n = 0;
+    for (size_t i = 0; i < spec.tasks.size(); ++i) {
+      if (static_cast<int>(i % static_cast<size_t>(opt.shard_count)) != opt.shard_index) continue;
+      const LibraryTaskSpec& t = spec.tasks[i];
+      const long budget = std::max(1L, std::lround(static_cast<double>(t.budget) * opt.budget_scale));
+      std::printf("%s\tseed %llu\tbudget %ld\t%s\n", t.id.c_str(), static_cast<unsigned long long>(t.seed), budget,
+                  describeTask(t.task).c_str());
+      budget_total += budget;
+      ++n;
+    }
+    std::printf("# %ld task(s), %ld evaluations in total\n", n, budget_total);
+    return 0;
+  }
+  if (opt.out_dir.empty()) {
+    std::fprintf(stderr, "jump_planner library: --out DIR is required\n");
     return 2;
   }
   opt.progress = quiet ? nullptr : stderr;
