@@ -1,6 +1,6 @@
 // Group validity (ours, top tier; DESIGN.md section 11): without it DE games the fitness with impossible
 // states. j = 0: the GRF solve's residual (the plan does not reach its own boundary states); j = 1: leg
-// reach (a stance foot out of the leg's workspace); j = 2: absurd speeds (body, rotation, joints far above
+// reach (a stance foot out of the leg's workspace, or a stance leg along the body: ab/ad singular); j = 2: absurd speeds (body, rotation, joints far above
 // their limits).
 #include <algorithm>
 #include <cmath>
@@ -19,6 +19,8 @@ class Validity : public Constraint {
     if (!c.plan.ok || c.plan.residual > 1e-6) (*v)[0] += std::min(1e3, 1.0 + c.plan.residual);
     for (const Sample& s : c.samples) {
       (*v)[1] += s.reach_excess * 10.0;
+      // Ab/ad singularity: the stance leg along the body (6 cm, 3 mm more on the coarse grid).
+      (*v)[1] += 10.0 * std::max(0.0, 0.06 + 0.1 * c.tighten - s.min_leg_drop);
       const double speed = std::hypot(s.body.du, s.body.dz);
       (*v)[2] += std::max(0.0, speed - cfg.max_body_speed) + std::max(0.0, std::abs(s.body.dtheta) - cfg.max_body_rate);
       for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {

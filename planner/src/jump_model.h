@@ -101,6 +101,7 @@ struct Sample {
   std::array<Vec3, kNumLegs> q{}, qd{}, tau{};
   std::array<LegPoints, kNumLegs> pts{};     // body frame
   double reach_excess = 0;                   // > 0: a stance foot out of reach (m)
+  double min_leg_drop = 1.0;                 // m, shortest stance leg below its hip (ab/ad singularity at 0)
   double force_rate = 0;                     // N/s, largest |dF/dt| of a pushing pair (planar)
 };
 

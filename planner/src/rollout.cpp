@@ -49,15 +49,14 @@ bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int 
   const Vec3 vfoot_B = -(R.transpose() * (omegaOf(s, body).cross(rel_W) + velocityOf(s, body)));
   *qd = pts->J.inverse() * vfoot_B;
   pts->foot_vel = vfoot_B;
-  // Ab/ad singularity: with the foot near the hip's x axis (leg along the body) ab/ad no longer moves the
-  // foot and its angle swings wildly; keep the leg's length below the hip above kMinLegDrop.
-  constexpr double kMinLegDrop = 0.06;  // m
-  const double drop = s.robot.thigh_link_length * std::cos((*q)[1]) + s.robot.shank_link_length * std::cos((*q)[1] + (*q)[2]);
-  if (drop < kMinLegDrop) {
-    *excess = kMinLegDrop - drop;
-    return false;
-  }
   return true;
+}
+
+// Length of the leg below its hip along the leg's own downward axis. Near zero (foot near the hip's x axis,
+// leg along the body) ab/ad no longer moves the foot and its angle swings wildly: the validity group keeps
+// it above a minimum.
+double legDrop(const TaskSetup& s, const Vec3& q) {
+  return s.robot.thigh_link_length * std::cos(q[1]) + s.robot.shank_link_length * std::cos(q[1] + q[2]);
 }
 }  // namespace
 
@@ -107,6 +106,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
       o.tau[leg].setZero();
     }
     o.reach_excess = 0;
+    o.min_leg_drop = 1.0;
     o.force_rate = 0;
     const bool ph1 = t <= p.T1, ph2 = !ph1 && t <= p.T2;
     o.phase = ph1 ? JumpPhase::kFourFeet : ph2 ? JumpPhase::kTwoFeet : JumpPhase::kFlight;
@@ -148,6 +148,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
             double excess = 0;
             if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
               o.reach_excess = std::max(o.reach_excess, excess);
+            o.min_leg_drop = std::min(o.min_leg_drop, legDrop(s, o.q[leg]));
             o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
           } else {
             p.swing[leg].eval(t, &o.q[leg], &o.qd[leg]);
@@ -173,6 +174,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
           double excess = 0;
           if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
             o.reach_excess = std::max(o.reach_excess, excess);
+          o.min_leg_drop = std::min(o.min_leg_drop, legDrop(s, o.q[leg]));
           o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
         }
       }

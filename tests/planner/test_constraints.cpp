@@ -102,6 +102,9 @@ TEST(Constraints, ValidityDetectsReachAndResidual) {
   Crafted d;
   d.plan.residual = 0.1;
   EXPECT_GT(d.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][0], 0.0);
+  Crafted s;
+  s.samples[1].min_leg_drop = 0.01;  // stance leg along the body: ab/ad singular
+  EXPECT_GT(s.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][1], 0.0);
   Crafted e;
   e.samples[1].body.dz = 20.0;
   EXPECT_GT(e.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][2], 0.0);
