@@ -65,8 +65,10 @@ for preset in $presets; do
   rc=2
   if [ -f "$library/index.yaml" ]; then
     rc=0
-    "$bin/sim_jump" --library "$library" --preset "$preset" --name "$preset" --render "$results" --json \
-      > "$metrics" || rc=$?
+    # The demo shows the jump whether or not the entry is certified (the controller refuses uncertified
+    # entries by default; `sim_jump --certify --library DIR` certifies them).
+    "$bin/sim_jump" --library "$library" --preset "$preset" --allow-uncertified --name "$preset" \
+      --render "$results" --json > "$metrics" || rc=$?
   fi
   if [ "$rc" -eq 2 ]; then  # no usable library entry
     traj="$(plan_directly "$preset")"

@@ -30,7 +30,7 @@ using namespace jump::sim;
 struct Args {
   std::string trajectory, library, preset, family, distance, rotation, landing_height, landing_start;
   std::vector<std::string> obstacles;
-  bool hop = false, json = false, certify = false, no_write = false, refine = false;
+  bool hop = false, json = false, certify = false, no_write = false, refine = false, allow_uncertified = false;
   int rollouts = 40;
   std::string render_dir, log_csv, name;
   std::string controller =
@@ -181,7 +181,8 @@ int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   }
   std::unique_ptr<LoopController> controller;
 #ifdef JUMP_SIM_HAVE_FSM
-  if (a.controller == "fsm" && library) controller = makeFsmController(robot, a.controller_config, library.get());
+  if (a.controller == "fsm" && library)
+    controller = makeFsmController(robot, a.controller_config, library.get(), a.allow_uncertified);
 #endif
   if (!controller) controller = makeFactory(a, robot)(task, traj);
 
@@ -240,6 +241,8 @@ int main(int argc, char** argv) {
   app.add_option("--sim-config", a.sim_config, "sim YAML (default config/sim/mujoco.yaml)");
   app.add_option("--cone", a.cone, "override the friction cone")->check(CLI::IsMember({"elliptic", "pyramidal"}));
   app.add_option("--impratio", a.impratio, "override impratio")->check(CLI::Range(1.0, 1000.0));
+  app.add_flag("--allow-uncertified", a.allow_uncertified,
+               "with --library: let the controller play entries the simulator has not certified");
   app.add_flag("--json", a.json, "print the metrics as one JSON object");
   app.add_option("--render", a.render_dir, "write <name>_strip.png and <name>_run.csv into this directory");
   app.add_option("--log", a.log_csv, "write the run as CSV (simulated vs planned joints)");
