@@ -18,7 +18,9 @@ class ContactForce : public Constraint {
         if (!s.contact[leg]) continue;
         const bool lifts_at_T1 = c.setup.lifts_at_T1[leg];
         const double to_liftoff = (lifts_at_T1 ? c.plan.T1 : c.plan.T2) - s.t;
-        const double fmin = cfg.f_zmin * (cfg.f_zmin_fade > 0 ? std::min(1.0, to_liftoff / cfg.f_zmin_fade) : 1.0);
+        // On the coarse grid 100 * tighten N more (3 N): dips between its samples stay above f_zmin.
+        const double fz_floor = cfg.f_zmin + 100.0 * c.tighten;
+        const double fmin = fz_floor * (cfg.f_zmin_fade > 0 ? std::min(1.0, to_liftoff / cfg.f_zmin_fade) : 1.0);
         (*v)[0] += std::max(0.0, fmin - s.force_W[leg].z()) / weight;
       }
       (*v)[1] += std::max(0.0, s.force_rate - cfg.max_force_rate) / cfg.max_force_rate;
