@@ -32,8 +32,10 @@ plan_directly() {
   local preset="$1" out="$results/plan-$1"
   if ! ls "$out"/*.traj > /dev/null 2>&1; then
     echo "demo: planning $preset directly (niced)" >&2
-    nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$out" --id "$preset" --quiet >&2 ||
-      echo "demo: no feasible plan for $preset" >&2
+    # --write-infeasible: a task the planner cannot solve under its margins is still shown in MuJoCo, as
+    # the near-miss it is (its record says feasible: false).
+    nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$out" --id "$preset" --quiet \
+      --write-infeasible >&2 || echo "demo: no feasible plan for $preset; simulating the best infeasible one" >&2
   fi
   ls "$out"/*.traj 2> /dev/null | head -n 1 || true
 }
@@ -55,8 +57,10 @@ if not m["success"]:
 PY
 }
 
-# 2. The two jumps, closed loop in MuJoCo, with pictures.
+# 2. The two jumps, closed loop in MuJoCo, with pictures. A jump that runs but fails is a result, shown
+# as such; the demo fails only when a jump could not be run at all.
 status=0
+summary=()
 presets="${JUMP_DEMO_PRESETS:-back_flip window_30cm}"
 for preset in $presets; do
   echo "=== $preset ==="
@@ -78,12 +82,21 @@ for preset in $presets; do
       "$bin/sim_jump" --trajectory "$traj" --name "$preset" --render "$results" --json > "$metrics" || rc=$?
     fi
   fi
-  [ "$rc" -eq 0 ] || status=1
+  if [ ! -s "$metrics" ]; then
+    status=1
+    summary+=("$preset: could not run")
+  elif [ "$rc" -eq 0 ]; then
+    summary+=("$preset: landed (success)")
+  else
+    summary+=("$preset: ran, did not meet the success criteria (see its metrics)")
+  fi
   print_metrics "$metrics"
   if [ -f "$results/${preset}_run.csv" ]; then
     "$py" "$root/scripts/plot_joints.py" "$results/${preset}_run.csv" "$results/${preset}_joints.png" \
       --title "$preset: planned vs simulated" --legs "FR,RR"
   fi
 done
+echo "demo summary:"
+printf '  %s\n' "${summary[@]}"
 echo "demo: pictures in $results (*_strip.png snapshot strips, *_joints.png joint plots, *_metrics.json)"
 exit $status
