@@ -63,6 +63,7 @@ int runLibraryCommand(int argc, char** argv) {
   app.add_option("--shard", shard, "plan only shard K of N (1-based, task i belongs to shard i % N + 1)");
   app.add_option("--budget-scale", opt.budget_scale, "multiply every task's evaluation budget")->check(CLI::PositiveNumber);
   app.add_option("--stop-after", opt.stop_after, "testing: stop after planning this many tasks, as if killed");
+  app.add_flag("--retry-infeasible", opt.retry_infeasible, "replan tasks recorded infeasible (after a planner change)");
   app.add_flag("--quiet", quiet, "no progress bar");
   if (const int rc = parseOrExit(app, argc, argv); rc >= 0) return rc;
   LibrarySpec spec;

@@ -136,12 +136,14 @@ BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const
     ++report.shard_tasks;
     LibraryEntry e;
     std::string why;
-    if (readFinishedTask(opt.out_dir, t, scaledBudget(t.budget, opt.budget_scale), &e, &why)) {
+    const bool finished = readFinishedTask(opt.out_dir, t, scaledBudget(t.budget, opt.budget_scale), &e, &why);
+    if (finished && !e.feasible && opt.retry_infeasible) why = "retrying an infeasible task";
+    if (finished && (e.feasible || !opt.retry_infeasible)) {
       (e.feasible ? st.feasible : st.infeasible)++;
       st.finished.emplace(t.id, std::move(e));
       ++report.resumed;
     } else {
-      if (why != "no record" && opt.progress) std::fprintf(opt.progress, "library: replanning %s: %s\n", t.id.c_str(), why.c_str());
+      if (why != "no record" && why != "retrying an infeasible task" && opt.progress) std::fprintf(opt.progress, "library: replanning %s: %s\n", t.id.c_str(), why.c_str());
       todo.push_back(&t);
     }
   }

@@ -243,6 +243,18 @@ TEST(LibraryBuild, PlannerExceptionsAreReportedAndRetriedNextRun) {
   EXPECT_EQ(buildLibrary(spec, quiet(dir), fakePlanner()).planned, 1);
 }
 
+TEST(LibraryBuild, RetryInfeasibleReplansOnlyInfeasibleTasks) {
+  const LibrarySpec spec = tinySpec();
+  const std::string dir = freshDir("retry");
+  const BuildReport first = buildLibrary(spec, quiet(dir), fakePlanner());
+  ASSERT_GT(first.infeasible, 0);
+  BuildOptions o = quiet(dir);
+  o.retry_infeasible = true;
+  const BuildReport again = buildLibrary(spec, o, fakePlanner());
+  EXPECT_EQ(again.planned, first.infeasible);
+  EXPECT_EQ(again.resumed, first.feasible);
+}
+
 TEST(LibraryBuild, TwoBuildersOnOneDirectoryAreRefused) {
   const LibrarySpec spec = tinySpec();
   const std::string dir = freshDir("locked");

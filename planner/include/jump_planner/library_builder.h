@@ -33,6 +33,7 @@ struct BuildOptions {
   int shard_count = 1;        // ... of this many (task i belongs to shard i % shard_count)
   double budget_scale = 1.0;  // multiplies every task's budget
   long stop_after = -1;       // test hook: stop (as if killed) after this many newly planned tasks; -1 = off
+  bool retry_infeasible = false;  // replan tasks recorded infeasible (e.g. after a planner improvement)
   std::FILE* progress = stderr;  // progress bar and ETA; nullptr = silent
 };
 
