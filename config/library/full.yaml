@@ -81,7 +81,7 @@ groups:
     family: front_jump
     count: 80
     distance: [0.45, 0.8]
-    desk: {height: [0.10, 0.30], edge_before_landing: [0.20, 0.30]}
+    desk: {height: [0.10, 0.30], edge_before_landing: [0.28, 0.36]}   # the planner wants >= 0.25 m onto the desk
     budget_factor: 2
 
 tasks:

@@ -64,7 +64,7 @@ groups:
     family: front_jump
     count: 2
     distance: [0.5, 0.6]
-    desk: {height: [0.10, 0.20], edge_before_landing: 0.25}
+    desk: {height: [0.10, 0.20], edge_before_landing: 0.30}   # the planner wants >= 0.25 m onto the desk
     budget_factor: 2
 
 # The paper's showcase tasks (section V, Fig. 1, 7-9) with the planner's preset geometry

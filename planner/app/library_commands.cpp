@@ -74,6 +74,12 @@ int runLibraryCommand(int argc, char** argv) {
     std::fprintf(stderr, "jump_planner library: %s\n", e.what());
     return 2;
   }
+  // Refuse the spec up front if the planner would refuse some of its tasks (not hours into the build).
+  if (const auto refused = tasksThePlannerRefuses(spec); !refused.empty()) {
+    std::fprintf(stderr, "jump_planner library: %s: the planner refuses %zu task(s):\n", spec_path.c_str(), refused.size());
+    for (const auto& r : refused) std::fprintf(stderr, "  %s\n", r.c_str());
+    return 2;
+  }
   if (list) {
     long budget_total = 0, n = 0;
     for (size_t i = 0; i < spec.tasks.size(); ++i) {

@@ -25,4 +25,18 @@ TaskPlanner makeJumpTaskPlanner(const LibrarySpec& spec) {
   };
 }
 
+std::vector<std::string> tasksThePlannerRefuses(const LibrarySpec& spec) {
+  const RobotModel robot = loadRobotModel(spec.robot_path);
+  std::shared_ptr<const PlannerConfig> config = loadPlannerConfig(spec.planner_config_path);
+  std::vector<std::string> refused;
+  for (const LibraryTaskSpec& t : spec.tasks) {
+    try {
+      makeJumpProblem(robot, config, t.task);
+    } catch (const std::invalid_argument& e) {
+      refused.push_back(t.id + " (" + describeTask(t.task) + "): " + e.what());
+    }
+  }
+  return refused;
+}
+
 }  // namespace jump::planner

@@ -25,6 +25,9 @@ using TaskPlanner = std::function<TaskPlanOutcome(const LibraryTaskSpec& task, l
 
 // The production planner: planJump with the spec's robot and planner config.
 TaskPlanner makeJumpTaskPlanner(const LibrarySpec& spec);
+// Tasks the planner would refuse (its own geometric checks, e.g. a desk landing too close to the edge), one
+// "id: reason" line each; empty when every task can be planned.
+std::vector<std::string> tasksThePlannerRefuses(const LibrarySpec& spec);
 
 struct BuildOptions {
   std::string out_dir;
