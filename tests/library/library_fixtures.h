@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 #include <unistd.h>
 
 #include "jump/library_index.h"
@@ -74,12 +75,26 @@ inline planner::TaskPlanner fakePlanner(int sleep_ms = 0) {
   };
 }
 
-// A fresh empty directory under the test temp dir.
+// Directories made by freshDir, removed when the test process exits normally (forked children _exit).
+struct TempDirs {
+  std::vector<std::filesystem::path> paths;
+  ~TempDirs() {
+    std::error_code ec;
+    for (const auto& p : paths) std::filesystem::remove_all(p, ec);
+  }
+};
+inline TempDirs& tempDirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+
+// A fresh empty directory under the system temp dir.
 inline std::string freshDir(const std::string& name) {
   const std::filesystem::path p =
       std::filesystem::temp_directory_path() / ("jump_library_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  tempDirs().paths.push_back(p);
   return p.string();
 }
 
