@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
   app.add_option("--only", a.only, "with --certify: only entries whose id contains this text");
   app.add_flag("--no-write", a.no_write, "with --certify: report only, leave the index untouched");
   app.add_option("--jobs", a.jobs, "with --certify: entries in parallel")->check(CLI::Range(1, 16));
-  app.add_option("--preset", a.preset, "showcase task: back_flip, left_flip_27cm, window_30cm, desk_27cm");
+  app.add_option("--preset", a.preset, "showcase task: back_flip, left_flip_over_27cm, window_30cm, desk_27cm");
   app.add_option("--family", a.family, "task family (front_jump ... right_flip)");
   app.add_option("--distance", a.distance, "m along the family's axis");
   app.add_option("--rotation", a.rotation, "rad about the family's axis");

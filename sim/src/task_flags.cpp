@@ -1,5 +1,7 @@
 #include "jump_sim/task_flags.h"
 
+#include "jump/showcase_tasks.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -19,38 +21,16 @@ bool parseNumber(const std::string& text, double* out) {
 }  // namespace
 
 const std::vector<std::string>& presetNames() {
-  static const std::vector<std::string> names = {"back_flip", "left_flip_27cm", "window_30cm", "desk_27cm"};
+  static const std::vector<std::string> names = showcaseTaskNames();
   return names;
 }
 
 bool presetTask(const std::string& name, JumpTask* t) {
-  // The showcase tasks of config/library/small.yaml (paper section V, Fig. 1, 7-9).
-  if (name == "back_flip") {
-    *t = defaultTask(JumpFamily::kBackFlip);
-    t->distance = 0.0;
-    return true;
-  }
-  if (name == "left_flip_27cm" || name == "left_flip_over_27cm") {
-    *t = defaultTask(JumpFamily::kLeftFlip);
-    t->distance = 0.5;
-    t->addObstacle({Obstacle::Kind::kGround, 0.22, 0.28, 0.27});
-    return true;
-  }
-  if (name == "window_30cm") {
-    *t = defaultTask(JumpFamily::kFrontJump);
-    t->distance = 0.8;
-    t->addObstacle({Obstacle::Kind::kGround, 0.30, 0.36, 0.30});
-    t->addObstacle({Obstacle::Kind::kAerial, 0.30, 0.36, 0.75});
-    return true;
-  }
-  if (name == "desk_27cm") {
-    *t = defaultTask(JumpFamily::kFrontJump);
-    t->distance = 0.55;
-    t->landing_height = 0.27;
-    t->landing_surface_start = 0.30;
-    return true;
-  }
-  return false;
+  // One table for every tool (common/include/jump/showcase_tasks.h); "left_flip_27cm" is an older alias.
+  const auto task = showcaseTask(name == "left_flip_27cm" ? "left_flip_over_27cm" : name);
+  if (!task) return false;
+  *t = *task;
+  return true;
 }
 
 std::string taskFromFlags(const std::string& preset, const std::string& family, const std::string& distance,

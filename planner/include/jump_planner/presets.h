@@ -1,17 +1,11 @@
 #pragma once
-// The paper's showcase tasks with geometry chosen relative to the robot's footprint (docs/planner.md):
-// the front toe stands about 0.20 m ahead of the CoM at the start, the rear knee sits about 0.15 m behind
-// the rear hip (0.34 m behind the CoM) at landing, the outer toe about 0.14 m to the side of the CoM.
-#include <optional>
-#include <string>
-#include <vector>
-
-#include "jump/jump_task.h"
+// The showcase tasks live in common (jump/showcase_tasks.h) so that every tool shares them; these are the
+// planner's names for them.
+#include "jump/showcase_tasks.h"
 
 namespace jump::planner {
 
-// "back_flip", "left_flip_over_27cm", "window_30cm", "desk_27cm".
-std::optional<JumpTask> presetTask(const std::string& name);
-std::vector<std::string> presetNames();
+inline std::optional<JumpTask> presetTask(const std::string& name) { return showcaseTask(name); }
+inline std::vector<std::string> presetNames() { return showcaseTaskNames(); }
 
 }  // namespace jump::planner

@@ -2,7 +2,7 @@
 // Command-line task flags shared by the sim's tools, and the paper's showcase tasks.
 //   --family NAME --distance M --rotation RAD --landing-height M --landing-start M
 //   --obstacle ground|aerial:START:END:HEIGHT (repeatable; extents along the family's axis)
-//   --preset back_flip | left_flip_27cm | window_30cm | desk_27cm (geometry of config/library/small.yaml)
+//   --preset back_flip | left_flip_over_27cm | window_30cm | desk_27cm (jump/showcase_tasks.h)
 #include <string>
 #include <vector>
 

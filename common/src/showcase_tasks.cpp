@@ -1,12 +1,12 @@
-#include "jump_planner/presets.h"
+#include "jump/showcase_tasks.h"
 
 #include <cmath>
 
-namespace jump::planner {
+namespace jump {
 
-std::vector<std::string> presetNames() { return {"back_flip", "left_flip_over_27cm", "window_30cm", "desk_27cm"}; }
+std::vector<std::string> showcaseTaskNames() { return {"back_flip", "left_flip_over_27cm", "window_30cm", "desk_27cm"}; }
 
-std::optional<JumpTask> presetTask(const std::string& name) {
+std::optional<JumpTask> showcaseTask(const std::string& name) {
   JumpTask t;
   if (name == "back_flip") {
     // In place, one full turn nose-up and over (pitch -2 pi).
@@ -38,4 +38,4 @@ std::optional<JumpTask> presetTask(const std::string& name) {
   return t;
 }
 
-}  // namespace jump::planner
+}  // namespace jump
