@@ -13,7 +13,7 @@ endforeach()
 
 # The allocation counter replaces global operator new: its own binary.
 add_executable(test_run_allocations test_run_allocations.cpp)
-target_link_libraries(test_run_allocations PRIVATE jump_fsm_test_support GTest::gtest_main)
+target_link_libraries(test_run_allocations PRIVATE jump_test_allocation_counter jump_fsm_test_support GTest::gtest_main)
 gtest_discover_tests(test_run_allocations DISCOVERY_TIMEOUT 60)
 
 # The controller against MuJoCo, when the sim's library exists (sim/ configures before tests/).

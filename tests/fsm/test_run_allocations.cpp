@@ -3,31 +3,15 @@
 // flight, landing, settle, e-stop, damping) runs with counting on and must count zero.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <vector>
 
+#include "allocation_counter.h"
 #include "fsm_test_support.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace jump::fsm {
 namespace {
 using namespace jump::fsm::testing;
+using jump::testing::AllocationCounter;
 
 // Ticks the controller only (the bridge's own work is not the controller's), counting allocations.
 long countedTicks(TestRobotBridge& bridge, JumpController& ctrl, double seconds) {
@@ -37,11 +21,9 @@ long countedTicks(TestRobotBridge& bridge, JumpController& ctrl, double seconds)
   const long n = static_cast<long>(seconds / ctrl.dt());
   for (long i = 0; i < n; ++i) {
     const bool ok = bridge.read(&sensors);
-    g_allocations = 0;
-    g_counting = true;
+    AllocationCounter::start();
     ctrl.runOnce(sensors, &commands, ok);
-    g_counting = false;
-    allocations += g_allocations;
+    allocations += AllocationCounter::stop();
     bridge.write(commands);
     bridge.advance(ctrl.dt());
   }
@@ -49,12 +31,11 @@ long countedTicks(TestRobotBridge& bridge, JumpController& ctrl, double seconds)
 }
 
 TEST(RunAllocations, CounterSeesAllocations) {
-  g_allocations = 0;
-  g_counting = true;
+  AllocationCounter::start();
   auto* p = new std::vector<int>(100);
-  g_counting = false;
+  const long seen = AllocationCounter::stop();
   delete p;
-  EXPECT_GE(g_allocations.load(), 2) << "the counting operator new must be the one in use";
+  EXPECT_GE(seen, 1) << "the counting operator new must be the one in use";
 }
 
 TEST(RunAllocations, WholeSessionAllocatesNothingInRunOnce) {

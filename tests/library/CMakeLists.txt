@@ -9,7 +9,7 @@ gtest_discover_tests(test_library DISCOVERY_TIMEOUT 60)
 
 # Replaces the global operator new: its own executable.
 add_executable(test_library_no_alloc test_selector_no_alloc.cpp)
-target_link_libraries(test_library_no_alloc PRIVATE jump::planner jump::common GTest::gtest_main)
+target_link_libraries(test_library_no_alloc PRIVATE jump_test_allocation_counter jump::planner jump::common GTest::gtest_main)
 gtest_discover_tests(test_library_no_alloc DISCOVERY_TIMEOUT 60)
 
 # With the real planner and the jump_planner binary (tiny budgets).

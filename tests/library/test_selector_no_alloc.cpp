@@ -2,40 +2,23 @@
 // checks that selecting (hits and refusals) performs zero heap allocations.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include <vector>
 
 #include "jump/trajectory_library.h"
+#include "allocation_counter.h"
 #include "library_fixtures.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace jump {
 namespace {
+using jump::testing::AllocationCounter;
 
 TEST(SelectorNoAllocation, CountingWorks) {
   // The counter must see an allocation, or the zero below proves nothing.
-  g_allocations = 0;
-  g_counting = true;
+  AllocationCounter::start();
   auto* v = new std::vector<int>(100);
-  g_counting = false;
+  const long seen = AllocationCounter::stop();
   delete v;
-  EXPECT_GE(g_allocations.load(), 1);
+  EXPECT_GE(seen, 1);
 }
 
 TEST(SelectorNoAllocation, SelectAllocatesNothing) {
@@ -62,8 +45,7 @@ TEST(SelectorNoAllocation, SelectAllocatesNothing) {
   SelectorOptions certified_only;
   certified_only.require_certified = true;
   int ok = 0;
-  g_allocations = 0;
-  g_counting = true;
+  AllocationCounter::start();
   for (int k = 0; k < 100; ++k) {
     ok += lib.select(hit, opt).ok;
     ok += lib.select(far, opt).ok;
@@ -71,8 +53,7 @@ TEST(SelectorNoAllocation, SelectAllocatesNothing) {
     ok += lib.select(hit, certified_only).ok;
     ok += lib.select(defaultTask(JumpFamily::kBackFlip), opt).ok;
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(AllocationCounter::stop(), 0);
   EXPECT_EQ(ok, 200);  // hit and back flip found; far, obstacle and certified-only refused
 }
 
