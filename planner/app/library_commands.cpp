@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "jump/json_text.h"
 #include "jump/trajectory_library.h"
 #include "jump_planner/library_builder.h"
 #include "jump_planner/library_progress.h"
@@ -14,26 +15,6 @@
 
 namespace jump::planner::app {
 namespace {
-
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') {
-      o += "\\n";
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
-}
-
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 int parseOrExit(CLI::App& app, int argc, char** argv) {
   try {

@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 
 #include "commands.h"
+#include "jump/json_text.h"
 #include "jump/library_index.h"
 #include "jump/robot_model.h"
 #include "jump/trajectory.h"
@@ -20,22 +21,6 @@
 
 namespace jump::planner::app {
 namespace {
-
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
-
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 void makeDirs(const std::string& dir) {
   std::string cur;
