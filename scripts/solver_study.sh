@@ -6,6 +6,7 @@
 # usage: scripts/solver_study.sh [--publish] [compare options...]
 #   compare options override the suite's defaults, e.g. a reduced study:
 #     scripts/solver_study.sh --seeds 5 --budget 20000
+#   an interrupted study continues with --resume; a job array runs --shard K/N parts (docs/solver-comparison.md)
 #   --publish copies summary.md, runs.csv and the plots into docs/solver-study/ (what the doc shows).
 # env: JUMP_BUILD_DIR (default build/), STUDY_OUT (default $JUMP_BUILD_DIR/study/full), STUDY_THREADS (default
 #      nproc), STUDY_NICE (default 10).

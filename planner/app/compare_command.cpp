@@ -3,6 +3,9 @@
 //   OUT/runs.csv         one line per run
 //   OUT/convergence.csv  every improvement of every run (for scripts/plot_convergence.py)
 //   OUT/summary.md       the tables per task and solver
+//   OUT/study-meta.txt   budget and checksums of the suite, robot and planner files (guards --resume)
+// A long study is resumable (--resume skips the runs already in OUT) and splits into shards
+// (--shard K/N on a cluster's job array, then --merge).
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -22,12 +25,14 @@
 
 #include "commands.h"
 #include "jump/atomic_file.h"
+#include "jump/crc32.h"
 #include "jump/robot_model.h"
 #include "jump_planner/optimizer.h"
 #include "jump_planner/plan.h"
 #include "jump_planner/study_final_check.h"
 #include "jump_planner/study_report.h"
 #include "jump_planner/study_runner.h"
+#include "jump_planner/study_store.h"
 #include "jump_planner/study_suite.h"
 
 namespace jump::planner::app {
@@ -53,7 +58,11 @@ void printUsage() {
                "  --robot FILE        robot YAML (default: config/robot/mini_cheetah.yaml)\n"
                "  --planner-config F  planner YAML (default: config/planner/default.yaml)\n"
                "  --list-solvers      print every optimizer name and exit\n"
+               "  --resume            keep the runs already in OUT (runs.csv or runs.partial.csv of an interrupted\n"
+               "                      study) and run only the missing ones; refused if budget or input files changed\n"
+               "  --shard K/N         run only shard K of N (1-based) of the run matrix, e.g. one job of an array\n"
                "  --summarize DIR     (alone) rewrite DIR/summary.md from DIR/runs.csv or runs.partial.csv\n"
+               "  --merge OUT DIR...  (alone) join the runs.csv and convergence.csv of shard directories into OUT\n"
                "Results do not depend on --threads.\n");
 }
 
@@ -83,7 +92,20 @@ struct CompareOptions {
   int threads = 0;
   std::string out = "study-out";
   std::string robot, planner_config;
+  bool resume = false;
+  int shard_index = 0, shard_count = 1;  // 0-based index
 };
+
+// "K/N" with 1 <= K <= N.
+void parseShard(const std::string& text, CompareOptions* o) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw std::invalid_argument("--shard: expected K/N, got '" + text + "'");
+  const long k = parseLong("--shard", text.substr(0, slash), 1);
+  const long n = parseLong("--shard", text.substr(slash + 1), 1);
+  if (k > n) throw std::invalid_argument("--shard: K must be <= N, got '" + text + "'");
+  o->shard_index = static_cast<int>(k - 1);
+  o->shard_count = static_cast<int>(n);
+}
 
 CompareOptions parseOptions(int argc, char** argv) {
   CompareOptions o;
@@ -106,6 +128,8 @@ CompareOptions parseOptions(int argc, char** argv) {
     else if (arg == "--out") o.out = value();
     else if (arg == "--robot") o.robot = value();
     else if (arg == "--planner-config") o.planner_config = value();
+    else if (arg == "--resume") o.resume = true;
+    else if (arg == "--shard") parseShard(value(), &o);
     else throw std::invalid_argument("unknown option '" + arg + "' (see jump_planner compare --help)");
   }
   if (o.quick && o.suite.empty()) o.suite = studySuitePath("quick");
@@ -162,6 +186,8 @@ StudyPlan buildPlan(const StudySuite& suite, const CompareOptions& o) {
   plan.first_seed = static_cast<uint64_t>(o.first_seed.value_or(static_cast<long>(suite.defaults.first_seed)));
   plan.budget = o.budget.value_or(suite.defaults.budget);
   plan.workers = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  plan.shard_index = o.shard_index;
+  plan.shard_count = o.shard_count;
   return plan;
 }
 
@@ -202,10 +228,30 @@ int summarizeOnly(const std::string& dir) {
   return 0;
 }
 
+// --merge OUT DIR...: the shards of one study joined into OUT.
+int mergeOnly(const std::string& out, const std::vector<std::string>& dirs) {
+  StoredStudy all;
+  std::string meta;
+  try {
+    all = mergeStoredStudies(dirs, &meta);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "jump_planner compare --merge: %s\n", e.what());
+    return 2;
+  }
+  std::filesystem::create_directories(out);
+  writeText(out + "/study-meta.txt", meta);
+  writeText(out + "/runs.csv", all.runs_csv);
+  writeText(out + "/convergence.csv", all.convergence_csv);
+  std::fprintf(stderr, "compare: merged %zu runs from %zu shards into %s\n", all.runs.size(), dirs.size(), out.c_str());
+  return summarizeOnly(out);
+}
+
 }  // namespace
 
 int runCompareCommand(int argc, char** argv) {
   if (argc == 3 && !std::strcmp(argv[1], "--summarize")) return summarizeOnly(argv[2]);
+  if (argc >= 4 && !std::strcmp(argv[1], "--merge"))
+    return mergeOnly(argv[2], std::vector<std::string>(argv + 3, argv + argc));
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
       printUsage();
@@ -226,28 +272,63 @@ int runCompareCommand(int argc, char** argv) {
     printUsage();
     return 2;
   }
-  const RobotModel robot = loadRobotModel(options.robot.empty() ? defaultRobotConfigPath() : options.robot);
-  const auto config = loadPlannerConfig(options.planner_config.empty() ? defaultPlannerConfigPath() : options.planner_config);
+  const std::string robot_path = options.robot.empty() ? defaultRobotConfigPath() : options.robot;
+  const std::string planner_path = options.planner_config.empty() ? defaultPlannerConfigPath() : options.planner_config;
+  const RobotModel robot = loadRobotModel(robot_path);
+  const auto config = loadPlannerConfig(planner_path);
   std::filesystem::create_directories(options.out);
+
+  // What the runs depend on; a resumed study must not mix runs of another budget or other input files.
+  const std::string meta = studyMeta(plan.budget, options.suite, robot_path, planner_path);
+  const std::string meta_path = options.out + "/study-meta.txt";
+  StoredStudy previous;
+  if (options.resume && (std::filesystem::exists(options.out + "/runs.partial.csv") ||
+                         std::filesystem::exists(options.out + "/runs.csv"))) {
+    std::ifstream meta_in(meta_path);
+    std::stringstream old_meta;
+    old_meta << meta_in.rdbuf();
+    if (!meta_in || old_meta.str() != meta) {
+      std::fprintf(stderr,
+                   "jump_planner compare --resume: %s was run with another budget or other suite, robot or planner "
+                   "files (%s differs or is missing); use a new --out\n",
+                   options.out.c_str(), meta_path.c_str());
+      return 2;
+    }
+    try {
+      previous = loadStoredStudy(options.out);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "jump_planner compare --resume: %s\n", e.what());
+      return 2;
+    }
+    plan.skip = [&previous](const std::string& task, const StudyArm& arm, uint64_t seed) {
+      return previous.keys.count(studyRunKey(task, arm.solver, arm.mode, seed)) > 0;
+    };
+  }
+  writeText(meta_path, meta);
 
   const size_t total = plan.tasks.size() * plan.arms.size() * static_cast<size_t>(plan.seeds);
   std::fprintf(stderr, "compare: %zu tasks x %zu arms x %d seeds = %zu runs of %ld evaluations, %d in parallel -> %s\n",
                plan.tasks.size(), plan.arms.size(), plan.seeds, total, plan.budget, plan.workers, options.out.c_str());
+  if (plan.shard_count > 1)
+    std::fprintf(stderr, "compare: shard %d of %d (every %d-th run)\n", plan.shard_index + 1, plan.shard_count,
+                 plan.shard_count);
+  if (!previous.runs.empty()) std::fprintf(stderr, "compare: resuming, %zu runs already done\n", previous.runs.size());
 
-  // Finished runs are appended as they come (in completion order) so an interrupted study loses nothing.
+  // Finished runs are appended as they come (in completion order) so an interrupted study loses nothing:
+  // a run's convergence rows first, then its run line (a run without its line is redone on resume).
   const std::string partial_path = options.out + "/runs.partial.csv";
-  std::ofstream partial(partial_path, std::ios::trunc);
-  partial << runsCsvHeader() << std::flush;
   const std::string partial_convergence_path = options.out + "/convergence.partial.csv";
-  std::ofstream partial_convergence(partial_convergence_path, std::ios::trunc);
-  bool convergence_header = true;
+  writeText(partial_path, previous.runs.empty() ? runsCsvHeader() : previous.runs_csv);
+  writeText(partial_convergence_path, previous.runs.empty() ? std::string("task,solver,mode,seed,evaluations,best_fitness,best_tier,seconds\n")
+                                                            : previous.convergence_csv);
+  std::ofstream partial(partial_path, std::ios::app);
+  std::ofstream partial_convergence(partial_convergence_path, std::ios::app);
   const auto start = std::chrono::steady_clock::now();
   auto onRunDone = [&](const StudyRun& r, size_t done, size_t all) {
-    partial << runCsvLine(r) << std::flush;
     std::string rows = convergenceCsv({r});
-    if (!convergence_header) rows.erase(0, rows.find('\n') + 1);
-    convergence_header = false;
+    rows.erase(0, rows.find('\n') + 1);
     partial_convergence << rows << std::flush;
+    partial << runCsvLine(r) << std::flush;
     const auto& res = r.result;
     const bool feasible = res.best.feasible && !res.best_x.empty();
     char best[64];
@@ -291,8 +372,14 @@ int runCompareCommand(int argc, char** argv) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  writeText(options.out + "/runs.csv", runsCsv(runs));
-  writeText(options.out + "/convergence.csv", convergenceCsv(runs));
+  partial.close();
+  partial_convergence.close();
+  std::vector<StudyRun> all_runs = previous.runs;
+  all_runs.insert(all_runs.end(), runs.begin(), runs.end());
+  sortRunsInPlanOrder(plan, &all_runs);
+  writeText(options.out + "/runs.csv", runsCsv(all_runs));
+  // Every run's rows, previous ones included (the partial file holds them all, in completion order).
+  std::filesystem::rename(partial_convergence_path, options.out + "/convergence.csv");
   StudyReportHeader header;
   header.title = "Solver study: " + suite.name;
   header.command = commandLine(argc, argv);
@@ -301,12 +388,12 @@ int runCompareCommand(int argc, char** argv) {
   header.seeds = plan.seeds;
   header.workers = plan.workers;
   header.wall_seconds = wall;
-  writeText(options.out + "/summary.md", studyMarkdown(summarizeStudy(runs), header));
-  partial.close();
-  partial_convergence.close();
+  if (!previous.runs.empty())
+    header.command += " (resumed: " + std::to_string(previous.runs.size()) + " runs from earlier invocations)";
+  writeText(options.out + "/summary.md", studyMarkdown(summarizeStudy(all_runs), header));
   std::filesystem::remove(partial_path);
-  std::filesystem::remove(partial_convergence_path);
-  std::fprintf(stderr, "compare: %zu runs in %.1f s; wrote %s/{runs.csv,convergence.csv,summary.md}\n", runs.size(), wall,
+  std::fprintf(stderr, "compare: %zu runs in %.1f s (%zu in all); wrote %s/{runs.csv,convergence.csv,summary.md}\n",
+               runs.size(), wall, all_runs.size(),
                options.out.c_str());
   return 0;
 }

@@ -96,10 +96,19 @@ std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory&
     size_t task, arm;
     uint64_t seed;
   };
+  if (plan.shard_count < 1 || plan.shard_index < 0 || plan.shard_index >= plan.shard_count)
+    throw std::invalid_argument("study: shard " + std::to_string(plan.shard_index) + " of " +
+                                std::to_string(plan.shard_count) + " does not exist");
   std::vector<Job> jobs;
+  size_t index = 0;
   for (int k = 0; k < plan.seeds; ++k)
     for (size_t t = 0; t < plan.tasks.size(); ++t)
-      for (size_t a = 0; a < plan.arms.size(); ++a) jobs.push_back({t, a, plan.first_seed + static_cast<uint64_t>(k)});
+      for (size_t a = 0; a < plan.arms.size(); ++a, ++index) {
+        const Job job{t, a, plan.first_seed + static_cast<uint64_t>(k)};
+        if (static_cast<int>(index % static_cast<size_t>(plan.shard_count)) != plan.shard_index) continue;
+        if (plan.skip && plan.skip(plan.tasks[t].name, plan.arms[a], job.seed)) continue;
+        jobs.push_back(job);
+      }
 
   std::vector<StudyRun> runs(jobs.size());
   std::atomic<size_t> next{0};

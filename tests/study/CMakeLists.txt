@@ -13,4 +13,9 @@ if(TARGET jump_planner)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_quick_preset.sh $<TARGET_FILE:jump_planner>
                    ${CMAKE_CURRENT_BINARY_DIR}/quick_preset)
   set_tests_properties(study_quick_preset PROPERTIES TIMEOUT 600)
+  # Resume after an interruption, shards + merge: the same runs as one uninterrupted study.
+  add_test(NAME study_resume_shards
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_study_resume.sh $<TARGET_FILE:jump_planner>
+                   ${CMAKE_CURRENT_BINARY_DIR}/resume)
+  set_tests_properties(study_resume_shards PROPERTIES TIMEOUT 300)
 endif()

@@ -32,6 +32,11 @@ struct StudyPlan {
   uint64_t first_seed = 1;
   long budget = 1000;                   // evaluations per run
   int workers = 1;                      // runs in parallel
+  // A cluster job array or a later session splits the matrix: shard k of n (0-based) takes the runs whose
+  // index in the seed, task, arm order is k mod n; runs that `skip` names (already done: a resumed study)
+  // are left out. Neither changes any run's result.
+  int shard_index = 0, shard_count = 1;
+  std::function<bool(const std::string& task, const StudyArm& arm, uint64_t seed)> skip;
 };
 
 struct StudyRun {
@@ -62,7 +67,8 @@ using StudyFinalCheck = std::function<std::optional<bool>(const Problem& problem
 // Called after each finished run (from a worker thread, serialised), with the count done so far.
 using StudyRunDone = std::function<void(const StudyRun&, size_t done, size_t total)>;
 
-// Runs in the order seed, task, arm (results in that order).
+// Runs in the order seed, task, arm (results in that order), restricted to the plan's shard and without
+// the skipped runs.
 // Throws std::invalid_argument for an empty plan or an unknown solver (before running anything). A run
 // that throws is recorded with stop_reason "error: ..." and the study goes on.
 std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory& makeProblem,
