@@ -7,10 +7,15 @@ description: every motion family and the showcase obstacle tasks
 defaults:
   solvers: [all]
   modes: [priority]
-  arms: ["de:flat_penalty", "de:feasibility_rules", "lshade:flat_penalty", "lshade:feasibility_rules"]
+  arms: ["de:flat_penalty", "de:feasibility_rules", "lshade:flat_penalty", "lshade:feasibility_rules",
+         "de:priority@paper", "lshade:priority@paper"]
   seeds: 25
   first_seed: 1
   budget: 60000
+# The paper's tier order (lowest priority first, validity on top), for the arms "<solver>:priority@paper";
+# the planner's default order (config/planner/default.yaml) puts contact force and friction highest.
+tier_orders:
+  paper: [contact_force, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, validity]
 tasks:
   # One task per motion family.
   - {name: front_jump_0.4, family: front_jump, distance: 0.4}

@@ -167,7 +167,12 @@ StudyPlan buildPlan(const StudySuite& suite, const CompareOptions& o) {
   }
   const auto solvers = expandSolvers(o.solvers ? *o.solvers : suite.defaults.solvers);
   const auto modes = o.modes ? *o.modes : suite.defaults.modes;
-  for (const auto& m : modes) fitnessModeFromName(m);  // throws with the known names
+  // Throw with the known names / variants.
+  auto checkMode = [&](const std::string& m) {
+    fitnessModeFromName(splitModeVariant(m).first);
+    configForMode(PlannerConfig{}, suite, m);
+  };
+  for (const auto& m : modes) checkMode(m);
   plan.arms = crossArms(solvers, modes);
   std::vector<std::string> extra;
   if (o.arms)
@@ -176,7 +181,7 @@ StudyPlan buildPlan(const StudySuite& suite, const CompareOptions& o) {
     extra = suite.defaults.arms;
   for (const auto& text : extra) {
     const StudyArm a = parseArm(text, modes.empty() ? "priority" : modes.front());
-    fitnessModeFromName(a.mode);
+    checkMode(a.mode);
     const bool dup = std::any_of(plan.arms.begin(), plan.arms.end(),
                                  [&](const StudyArm& b) { return b.solver == a.solver && b.mode == a.mode; });
     if (!dup) plan.arms.push_back(a);
@@ -346,7 +351,8 @@ int runCompareCommand(int argc, char** argv) {
                  res.evaluations, res.evaluations_to_first_feasible, res.seconds, r.cpu_seconds, res.stop_reason.c_str());
   };
   auto makeProblem = [&](const StudyTask& t, const std::string& mode) {
-    return makeJumpProblem(robot, config, t.task, fitnessModeFromName(mode));
+    const auto variant = std::make_shared<const PlannerConfig>(configForMode(*config, suite, mode));
+    return makeJumpProblem(robot, variant, t.task, fitnessModeFromName(splitModeVariant(mode).first));
   };
   auto makeSolver = [](const std::string& name) -> std::unique_ptr<Optimizer> {
     try {

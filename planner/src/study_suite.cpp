@@ -139,6 +139,34 @@ StudySuite loadStudySuite(const std::string& path) {
   readOptional(root, "name", suite.name, "suite", problems);
   readOptional(root, "description", suite.description, "suite", problems);
   suite.defaults = readDefaults(root["defaults"], problems);
+  if (const auto orders = root["tier_orders"]) {
+    if (!orders.IsMap()) problems.add("tier_orders: must map names to lists of constraint groups");
+    for (const auto& kv : orders) {
+      const std::string name = kv.first.as<std::string>("");
+      const std::string where = "tier_orders." + name;
+      const YAML::Node list = kv.second;
+      if (name.empty() || !list.IsSequence() || list.size() != static_cast<size_t>(kNumConstraintGroups)) {
+        problems.add(where + ": must list all " + std::to_string(kNumConstraintGroups) + " constraint groups once");
+        continue;
+      }
+      TierOrder order{};
+      std::array<bool, kNumConstraintGroups> seen{};
+      bool ok = true;
+      for (int i = 0; i < kNumConstraintGroups; ++i) {
+        const std::string g = list[i].as<std::string>("");
+        if (!constraintGroupFromName(g, &order[i])) {
+          problems.add(where + ": unknown group '" + g + "'");
+          ok = false;
+        } else if (seen[static_cast<int>(order[i])]) {
+          problems.add(where + ": group '" + g + "' listed twice");
+          ok = false;
+        } else {
+          seen[static_cast<int>(order[i])] = true;
+        }
+      }
+      if (ok) suite.tier_orders[name] = order;
+    }
+  }
   const auto tasks = root["tasks"];
   if (!tasks || !tasks.IsSequence() || tasks.size() == 0) {
     problems.add("tasks: missing or empty list");
@@ -153,6 +181,24 @@ StudySuite loadStudySuite(const std::string& path) {
   problems.throwIfAny(path);
   if (suite.name.empty()) suite.name = path;
   return suite;
+}
+
+std::pair<std::string, std::string> splitModeVariant(const std::string& mode) {
+  const auto at = mode.find('@');
+  if (at == std::string::npos) return {mode, ""};
+  return {mode.substr(0, at), mode.substr(at + 1)};
+}
+
+PlannerConfig configForMode(const PlannerConfig& base, const StudySuite& suite, const std::string& mode) {
+  const std::string variant = splitModeVariant(mode).second;
+  if (variant.empty()) return base;
+  const auto it = suite.tier_orders.find(variant);
+  if (it == suite.tier_orders.end())
+    throw std::invalid_argument("mode '" + mode + "': the suite has no tier order '" + variant + "' (tier_orders)");
+  PlannerConfig cfg = base;
+  cfg.tiers = it->second;
+  for (int i = 0; i < kNumConstraintGroups; ++i) cfg.tier_of[static_cast<int>(cfg.tiers[i])] = i;
+  return cfg;
 }
 
 std::string studySuitePath(const std::string& name) { return std::string(JUMP_CONFIG_DIR) + "/study/" + name + ".yaml"; }

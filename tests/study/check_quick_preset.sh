@@ -26,7 +26,7 @@ for s in "${solvers[@]}"; do
   grep -q "^| $s | priority |" "$summary" || { echo "solver $s: no row in summary.md"; fail=1; }
 done
 # The fitness ablation arms of the preset.
-for m in flat_penalty feasibility_rules; do
+for m in flat_penalty feasibility_rules priority@paper; do
   grep -q "^| lshade | $m |" "$summary" || { echo "no lshade:$m row in summary.md"; fail=1; }
 done
 # GN_AGS is reported as not applicable (n = 12 > 10), with zero evaluations, not hidden.

@@ -297,6 +297,45 @@ tasks:
   }
 }
 
+TEST(StudySuite, TierOrderVariantReordersTheTiersOfOneArm) {
+  const auto path = writeTemp("suite_tiers.yaml", R"(
+tier_orders:
+  paper: [contact_force, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, validity]
+tasks:
+  - {name: bf, family: back_flip}
+)");
+  const auto suite = loadStudySuite(path);
+  PlannerConfig base;
+  base.tiers = {ConstraintGroup::kObstacle,    ConstraintGroup::kJointHeight, ConstraintGroup::kJointTorque,
+                ConstraintGroup::kJointSpeed,  ConstraintGroup::kJointAngle,  ConstraintGroup::kFrictionCone,
+                ConstraintGroup::kContactForce, ConstraintGroup::kValidity};
+  const PlannerConfig same = configForMode(base, suite, "priority");
+  EXPECT_EQ(same.tiers, base.tiers);
+  const PlannerConfig paper = configForMode(base, suite, "priority@paper");
+  EXPECT_EQ(paper.tiers[0], ConstraintGroup::kContactForce);  // lowest priority in the paper's order
+  EXPECT_EQ(paper.tier_of[static_cast<int>(ConstraintGroup::kObstacle)], 6);
+  EXPECT_EQ(paper.tier_of[static_cast<int>(ConstraintGroup::kValidity)], 7);
+  EXPECT_THROW(configForMode(base, suite, "priority@nope"), std::invalid_argument);
+  EXPECT_EQ(splitModeVariant("feasibility_rules@paper").first, "feasibility_rules");
+
+  const auto bad = writeTemp("suite_tiers_bad.yaml", R"(
+tier_orders:
+  short: [contact_force]
+  twice: [contact_force, contact_force, joint_angle, joint_speed, joint_torque, joint_height, obstacle, validity]
+  typo: [contact_forces, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, validity]
+tasks:
+  - {name: bf, family: back_flip}
+)");
+  try {
+    loadStudySuite(bad);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    for (const char* expected : {"tier_orders.short", "listed twice", "unknown group 'contact_forces'"})
+      EXPECT_NE(msg.find(expected), std::string::npos) << expected << " not in: " << msg;
+  }
+}
+
 TEST(StudySuite, ShippedSuitesLoad) {
   for (const char* name : {"quick", "full"}) {
     const auto suite = loadStudySuite(studySuitePath(name));

@@ -1,11 +1,14 @@
 #pragma once
 // A solver-study task suite (config/study/*.yaml): named jump tasks plus the study's default arms,
 // seeds and budget (docs/solver-comparison.md).
+#include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "jump/jump_task.h"
+#include "jump_planner/planner_config.h"
 
 namespace jump::planner {
 
@@ -24,12 +27,24 @@ struct StudyDefaults {
   long budget = 60000;
 };
 
+using TierOrder = std::array<ConstraintGroup, kNumConstraintGroups>;  // lowest priority first
+
 struct StudySuite {
   std::string name;
   std::string description;
   std::vector<StudyTask> tasks;
   StudyDefaults defaults;
+  // Named tier orders (YAML `tier_orders: {paper: [contact_force, ...]}`) that an arm's mode selects with
+  // a suffix: "de:priority@paper" runs DE under the priority fitness with that order instead of the
+  // planner config's.
+  std::map<std::string, TierOrder> tier_orders;
 };
+
+// "priority@paper" -> {"priority", "paper"}; "priority" -> {"priority", ""}.
+std::pair<std::string, std::string> splitModeVariant(const std::string& mode);
+// The planner config with the tier order of a mode's variant (none: unchanged). Throws
+// std::invalid_argument naming an unknown variant.
+PlannerConfig configForMode(const PlannerConfig& base, const StudySuite& suite, const std::string& mode);
 
 // Reads and validates a suite; throws ConfigError listing every problem found (unknown family, invalid
 // task, duplicate name, bad default).
