@@ -84,10 +84,10 @@ int runLibraryCommand(int argc, char** argv) {
   const BuildReport r = buildLibrary(spec, opt, planner);
   std::fprintf(stderr,
                "library %s shard %d/%d: %ld task(s), %ld resumed, %ld planned, %ld feasible, %ld infeasible, "
-               "%zu failed, %s -> %s/index.yaml\n",
+               "%zu failed, %s wall, %s CPU -> %s/index.yaml\n",
                spec.name.c_str(), opt.shard_index + 1, opt.shard_count, r.shard_tasks, r.resumed, r.planned,
                r.feasible, r.infeasible, r.errors.size(), ProgressBar::formatDuration(r.seconds).c_str(),
-               opt.out_dir.c_str());
+               ProgressBar::formatDuration(r.cpu_seconds).c_str(), opt.out_dir.c_str());
   for (const auto& e : r.errors) std::fprintf(stderr, "  failed: %s\n", e.c_str());
   if (r.stopped_early) return 5;
   return r.errors.empty() ? 0 : 1;

@@ -8,6 +8,8 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -17,6 +19,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "jump/robot_model.h"
@@ -112,10 +115,43 @@ void removeStaleTemporaries(const std::string& dir) {
   }
 }
 
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// One line per build run (see kBuildLogName). O_APPEND: shards of one directory never interleave a line.
+void appendBuildLog(const BuildOptions& opt, const std::string& started, const BuildReport& r) {
+  const std::string path = opt.out_dir + "/" + kBuildLogName;
+  const bool fresh = !fs::exists(path);
+  char line[256];
+  const int n = std::snprintf(line, sizeof line, "%s%s,%d/%d,%ld,%ld,%ld,%.1f,%.1f,%d\n",
+                              fresh ? "started_utc,shard,planned,feasible_in_index,resumed,wall_s,cpu_s,threads\n" : "",
+                              started.c_str(), opt.shard_index + 1, opt.shard_count, r.planned, r.feasible, r.resumed,
+                              r.seconds, r.cpu_seconds, opt.threads);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd < 0) return;  // the log is a measurement aid; the library itself is complete without it
+  [[maybe_unused]] const ssize_t written = ::write(fd, line, static_cast<size_t>(n));  // best effort, as above
+  ::close(fd);
+}
+
 }  // namespace
 
 BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const TaskPlanner& planner) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = processCpuSeconds();
+  const std::string started = utcNow();
   if (opt.out_dir.empty()) throw std::invalid_argument("library: an output directory is required");
   if (opt.threads < 1) throw std::invalid_argument("library: threads must be >= 1");
   if (opt.shard_count < 1 || opt.shard_index < 0 || opt.shard_index >= opt.shard_count)
@@ -241,6 +277,8 @@ BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const
   report.stopped_early = st.stop;
   if (!todo.empty()) writeIndex(opt.out_dir, robot, st.finished, !st.stop && st.errors.empty());
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.cpu_seconds = processCpuSeconds() - cpu0;
+  appendBuildLog(opt, started, report);
   return report;
 }
 

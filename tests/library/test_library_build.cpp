@@ -127,6 +127,15 @@ TEST(LibraryBuild, ResumeAfterStopEqualsUninterrupted) {
   EXPECT_EQ(second.resumed, 5);
   EXPECT_EQ(second.planned, static_cast<long>(spec.tasks.size()) - 5);
   EXPECT_EQ(canonicalIndex(dir), canonicalIndex(ref));
+  // Each run logged its measured cost: a header and one line per run, tasks planned 5 then the rest.
+  std::ifstream log(dir + "/" + kBuildLogName);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(log, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("started_utc,shard,planned,", 0), 0u);
+  EXPECT_NE(lines[1].find(",1/1,5,"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find(",1/1," + std::to_string(spec.tasks.size() - 5) + ","), std::string::npos) << lines[2];
+  EXPECT_GE(second.cpu_seconds, 0.0);
 }
 
 TEST(LibraryBuild, ResumeAfterSigkillEqualsUninterrupted) {

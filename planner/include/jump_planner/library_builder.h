@@ -48,8 +48,14 @@ struct BuildReport {
   long infeasible = 0;   // recorded as infeasible
   std::vector<std::string> errors;  // tasks that failed with an exception (not recorded; rerun retries them)
   bool stopped_early = false;       // stop_after reached: only index.partial.yaml was written
-  double seconds = 0;
+  double seconds = 0;               // wall time of this run
+  double cpu_seconds = 0;           // CPU time of the process during this run (all threads)
 };
+
+// Every build run appends one line to <out_dir>/build-log.csv (started UTC, shard, tasks planned, feasible,
+// wall and CPU seconds, threads), so the cost of a library built over several resumed runs is summed from
+// measurements, not guessed.
+constexpr const char* kBuildLogName = "build-log.csv";
 
 // File layout in the library directory: <id>.traj per feasible task; tasks/<id>.yaml per task (the record,
 // written after the trajectory; infeasible entries name their record as `file`); index.partial.yaml during
