@@ -73,8 +73,7 @@ Poly phase2Shape(double d) {
 // Unit-peak shapes that change no boundary condition (docs/formulation.md, "shape parameters"):
 //  phase 1: psi(s) = s - 4 s^2 + 10/3 s^3 (zero at s = 0, zero impulse and first moment over the phase);
 //  phase 2: phi2(s) = s (1 - s)(s - 1/2)(s^2 - s + 1/7) (zero at both ends, zero impulse and first moment).
-Poly normalisedShape(const double* cs, int n, double d) {
-  static_assert(Poly::kCapacity >= 6, "shape degree");
+double shapePeak(const double* cs, int n) {
   double peak = 0;
   for (int i = 0; i <= 200; ++i) {
     const double u = i / 200.0;
@@ -82,18 +81,24 @@ Poly normalisedShape(const double* cs, int n, double d) {
     for (int k = n - 1; k >= 0; --k) v = v * u + cs[k];
     peak = std::max(peak, std::abs(v));
   }
+  return peak;
+}
+Poly normalisedShape(const double* cs, int n, double peak, double d) {
+  static_assert(Poly::kCapacity >= 6, "shape degree");
   double scaled[8];
   for (int k = 0; k < n; ++k) scaled[k] = cs[k] / peak;
   return fromScaled(scaled, n, d);
 }
 Poly phase1Shape(double d) {
   static const double cs[4] = {0.0, 1.0, -4.0, 10.0 / 3.0};
-  return normalisedShape(cs, 4, d);
+  static const double peak = shapePeak(cs, 4);  // once: the shape does not depend on d
+  return normalisedShape(cs, 4, peak, d);
 }
 Poly phase2SecondShape(double d) {
   // s (1 - s)(s - 1/2)(s^2 - s + 1/7) expanded.
   static const double cs[6] = {0.0, -1.0 / 14, 5.0 / 7, -15.0 / 7, 2.5, -1.0};
-  return normalisedShape(cs, 6, d);
+  static const double peak = shapePeak(cs, 6);
+  return normalisedShape(cs, 6, peak, d);
 }
 
 AxisMotion motion(double x0, double v0, const Poly& acc) {
@@ -136,21 +141,26 @@ Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& q
   return s;
 }
 
-// Trunk rotation rate (L - h) / I at time t for the given leg swings.
-double flightRate(const TaskSetup& setup, const std::array<Swing, kNumLegs>& sw, double L, double t) {
-  std::array<Vec3, kNumLegs> q{}, qd{};
-  for (int leg = 0; leg < kNumLegs; ++leg) sw[leg].eval(t, &q[leg], &qd[leg]);
+// Trunk rotation rate (L - h) / I at time t for the plan's leg swings.
+double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t) {
+  std::array<Vec3, kNumLegs> q, qd;
   double I, h;
-  compositeAboutNormal(setup, q, qd, &I, &h);
+  flightComposite(setup, plan, t, &q, &qd, &I, &h);
   return (L - h) / I;
 }
 
-double simpson(const TaskSetup& setup, const std::array<Swing, kNumLegs>& sw, double L, double a, double b,
-               int n) {
-  if (b <= a) return 0.0;
+// Simpson's rule for the rotation over [a, b] with n intervals; *rate_a (if given) receives the rate at a.
+double simpson(const TaskSetup& setup, const DecodedPlan& plan, double L, double a, double b, int n,
+               double* rate_a = nullptr) {
+  if (b <= a) {
+    if (rate_a) *rate_a = flightRate(setup, plan, L, a);
+    return 0.0;
+  }
   const double h = (b - a) / n;
-  double sum = flightRate(setup, sw, L, a) + flightRate(setup, sw, L, b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * flightRate(setup, sw, L, a + i * h);
+  const double fa = flightRate(setup, plan, L, a);
+  if (rate_a) *rate_a = fa;
+  double sum = fa + flightRate(setup, plan, L, b);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * flightRate(setup, plan, L, a + i * h);
   return sum * h / 3.0;
 }
 
@@ -224,13 +234,8 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
   s2.dz = s3.dz + g * P.d3;
   s2.z = s3.z - s3.dz * P.d3 - 0.5 * g * P.d3 * P.d3;
   // Angular momentum in flight from the landing posture (legs at rest relative to the trunk at T3).
-  {
-    std::array<Vec3, kNumLegs> q{}, qd{};
-    for (int leg = 0; leg < kNumLegs; ++leg) q[leg] = setup.q_land[leg];
-    double I3, h3;
-    compositeAboutNormal(setup, q, qd, &I3, &h3);
-    P.flight_L = I3 * s3.dtheta;
-  }
+  computeLandedRest(setup, &P);
+  P.flight_L = P.rest.I_landed * s3.dtheta;
   const double L = P.flight_L;
   const int n_push = planar ? 1 : 4;
   const int push_legs[4] = {planar ? setup.push_leg : 0, 1, 2, 3};
@@ -253,11 +258,12 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     // The part of the flight after the pushing legs' tuck ramp does not depend on the iteration.
     const double t_a = sw[push_legs[0]].t_tucked;
     if (!tail_done) {
-      tail = simpson(setup, sw, L, t_a, P.T3, flight_intervals > 0 ? flight_intervals : setup.config->flight_rotation_intervals);
+      computeTuckedRest(setup, &P);  // every counted leg's swing is made now
+      tail = simpson(setup, P, L, t_a, P.T3, flight_intervals > 0 ? flight_intervals : setup.config->flight_rotation_intervals);
       tail_done = true;
     }
-    const double head = simpson(setup, sw, L, P.T2, t_a, flight_intervals > 0 ? 16 : 4);
-    const double rate2 = flightRate(setup, sw, L, P.T2);
+    double rate2;
+    const double head = simpson(setup, P, L, P.T2, t_a, flight_intervals > 0 ? 16 : 4, &rate2);
     const double theta2 = s3.theta - head - tail;
     change = std::abs(theta2 - s2.theta) + std::abs(rate2 - s2.dtheta) * 0.01;
     s2.theta = theta2;

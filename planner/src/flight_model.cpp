@@ -9,7 +9,7 @@
 
 namespace jump::planner {
 
-void Swing::eval(double t, Vec3* q, Vec3* qd) const {
+SwingSegment Swing::eval(double t, Vec3* q, Vec3* qd) const {
   if (t <= t0) {
     *q = q0;
     *qd = qd0;
@@ -23,6 +23,7 @@ void Swing::eval(double t, Vec3* q, Vec3* qd) const {
   } else if (t < t_untuck) {
     *q = q_tuck;
     *qd = Vec3::Zero();
+    return SwingSegment::kTucked;
   } else if (t < t_landed) {
     const double h = t_landed - t_untuck, s = (t - t_untuck) / h;
     *q = q_tuck + smootherstep(s) * (q_land - q_tuck);
@@ -30,12 +31,15 @@ void Swing::eval(double t, Vec3* q, Vec3* qd) const {
   } else {
     *q = q_land;
     *qd = Vec3::Zero();
+    return SwingSegment::kLanded;
   }
+  return SwingSegment::kMoving;
 }
 
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
                           const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal,
-                          std::array<LegPoints, kNumLegs>* points) {
+                          std::array<LegPoints, kNumLegs>* points,
+                          const std::array<const LegPoints*, kNumLegs>* known) {
   const RobotModel& r = setup.robot;
   const Vec3& n = setup.normal_W;  // in B the normal axis has the same coordinates
   const bool planar = setup.planar();
@@ -49,8 +53,10 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
   for (int i = 0; i < count; ++i) {
     const int leg = legs[i];
     LegPoints local;
-    LegPoints& p = points ? (*points)[leg] : local;
-    setup.geom.compute(leg, q[leg], &p, &qd[leg]);
+    const LegPoints* given = known ? (*known)[leg] : nullptr;
+    if (given && points) (*points)[leg] = *given;
+    if (!given) setup.geom.compute(leg, q[leg], points ? &(*points)[leg] : &local, &qd[leg]);
+    const LegPoints& p = given ? *given : points ? (*points)[leg] : local;
     const Vec3 hip = proj(p.hip), knee = proj(p.knee), foot = proj(p.foot);
     const Vec3 vh = proj(p.hip_vel), vk = proj(p.knee_vel), vf = proj(p.foot_vel);
     const double ma = weight * r.abad_link_mass, mt = weight * r.thigh_mass, ms = weight * r.shank_mass;
@@ -73,6 +79,65 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
   h -= mtot * c.cross(cv);
   *inertia = I;
   *internal = n.dot(h);
+}
+
+namespace {
+constexpr int kFlightLegs[4] = {kFR, kRL, kFL, kRR};  // counted legs first (planar: the first two)
+
+// Points of the counted legs at rest in postures q, and the composite inertia / internal momentum there.
+void restPostures(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q, std::array<LegPoints, kNumLegs>* pts,
+                  double* inertia, double* internal) {
+  const Vec3 zero = Vec3::Zero();
+  const std::array<Vec3, kNumLegs> qd{};
+  std::array<const LegPoints*, kNumLegs> known{};
+  const int count = setup.planar() ? 2 : 4;
+  for (int i = 0; i < count; ++i) {
+    const int leg = kFlightLegs[i];
+    setup.geom.compute(leg, q[leg], &(*pts)[leg], &zero);
+    known[leg] = &(*pts)[leg];
+  }
+  compositeAboutNormal(setup, q, qd, inertia, internal, nullptr, &known);
+}
+}  // namespace
+
+void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan) {
+  RestPostures& r = plan->rest;
+  for (int leg = 0; leg < kNumLegs; ++leg) r.q_landed[leg] = setup.q_land[leg];
+  restPostures(setup, r.q_landed, &r.landed, &r.I_landed, &r.h_landed);
+  r.has_landed = true;
+}
+
+void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan) {
+  RestPostures& r = plan->rest;
+  for (int leg = 0; leg < kNumLegs; ++leg) r.q_tucked[leg] = plan->swing[leg].q_tuck;
+  restPostures(setup, r.q_tucked, &r.tucked, &r.I_tucked, &r.h_tucked);
+  r.has_tucked = true;
+}
+
+void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, std::array<Vec3, kNumLegs>* q,
+                     std::array<Vec3, kNumLegs>* qd, double* inertia, double* internal,
+                     std::array<LegPoints, kNumLegs>* points) {
+  const int count = setup.planar() ? 2 : 4;
+  std::array<const LegPoints*, kNumLegs> known{};
+  bool all_tucked = true, all_landed = true;
+  for (int i = 0; i < count; ++i) {
+    const int leg = kFlightLegs[i];
+    const SwingSegment seg = plan.swing[leg].eval(t, &(*q)[leg], &(*qd)[leg]);
+    all_tucked = all_tucked && seg == SwingSegment::kTucked;
+    all_landed = all_landed && seg == SwingSegment::kLanded;
+    const RestPostures& r = plan.rest;
+    if (seg == SwingSegment::kTucked && r.has_tucked && (*q)[leg] == r.q_tucked[leg]) known[leg] = &r.tucked[leg];
+    else if (seg == SwingSegment::kLanded && r.has_landed && (*q)[leg] == r.q_landed[leg]) known[leg] = &r.landed[leg];
+    else all_tucked = all_landed = false;  // moving, or a posture the cache does not hold
+  }
+  if (all_tucked || all_landed) {
+    *inertia = all_tucked ? plan.rest.I_tucked : plan.rest.I_landed;
+    *internal = all_tucked ? plan.rest.h_tucked : plan.rest.h_landed;
+    if (points)
+      for (int i = 0; i < count; ++i) (*points)[kFlightLegs[i]] = *known[kFlightLegs[i]];
+    return;
+  }
+  compositeAboutNormal(setup, *q, *qd, inertia, internal, points, &known);
 }
 
 }  // namespace jump::planner

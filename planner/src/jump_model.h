@@ -68,12 +68,26 @@ struct TaskSetup {
   Mat3 rotation(double c, double s) const;
 };
 
+// Segment of a swing at a time: moving, or at rest in the tuck or the landing posture.
+enum class SwingSegment { kMoving, kTucked, kLanded };
+
 // Joint-space flight swing of one physical leg: Hermite from the lift-off state into the tuck, hold,
 // smooth untuck into the landing posture, hold (docs/formulation.md, "flight").
 struct Swing {
   double t0 = 0, t_tucked = 0, t_untuck = 0, t_landed = 0;
   Vec3 q0 = Vec3::Zero(), qd0 = Vec3::Zero(), q_tuck = Vec3::Zero(), q_land = Vec3::Zero();
-  void eval(double t, Vec3* q, Vec3* qd) const;
+  SwingSegment eval(double t, Vec3* q, Vec3* qd) const;
+};
+
+// The flight postures at rest, computed once per decode (speed: most flight samples hold a posture):
+// the counted legs' points with zero joint speed in their swings' tuck and in the landing posture, and the
+// composite inertia / internal momentum with every counted leg tucked or landed. Used only where a swing
+// holds exactly the cached posture, so results are bit-identical to computing them afresh.
+struct RestPostures {
+  bool has_tucked = false, has_landed = false;
+  std::array<Vec3, kNumLegs> q_tucked{}, q_landed{};
+  std::array<LegPoints, kNumLegs> tucked{}, landed{};
+  double I_tucked = 0, h_tucked = 0, I_landed = 0, h_landed = 0;
 };
 
 // A decoded design: phase times, polynomial motions, GRFs, flight swing and rotation.
@@ -88,6 +102,7 @@ struct DecodedPlan {
   double flight_L = 0;         // angular momentum in flight about the normal axis (composite model)
   std::array<Swing, kNumLegs> swing{};
   std::array<bool, kNumLegs> swing_valid{};
+  RestPostures rest;
 };
 
 // One rollout sample.
@@ -110,6 +125,8 @@ struct Sample {
 void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, int flight_intervals = 0);
 // Sample times: the phases split into intervals of at most stance_dt / flight_dt, boundaries included.
 std::vector<double> sampleTimes(const DecodedPlan& plan, double stance_dt, double flight_dt);
+// Same into *out (reuses its storage: no allocation in steady state).
+void sampleTimes(const DecodedPlan& plan, double stance_dt, double flight_dt, std::vector<double>* out);
 // Roll the plan out at the given sorted times (within [0, T3]).
 void rollout(const TaskSetup& setup, const DecodedPlan& plan, const std::vector<double>& times,
              std::vector<Sample>* out);
@@ -121,8 +138,19 @@ bool stanceLeg(const TaskSetup& setup, const PlanarState& body, int leg, Vec3* q
 Vec3 bodyPosition(const TaskSetup& setup, const PlanarState& body);
 // Composite (whole-robot) inertia about the normal axis and the legs' internal angular momentum about
 // the composite CoM, for joint angles/speeds of all four legs.
+// `known`: per leg, points already computed for (q, qd) (nullptr: compute them).
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
                           const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal_momentum,
-                          std::array<LegPoints, kNumLegs>* points = nullptr);
+                          std::array<LegPoints, kNumLegs>* points = nullptr,
+                          const std::array<const LegPoints*, kNumLegs>* known = nullptr);
+// Fill plan->rest: the landing posture from setup.q_land, the tuck from the counted legs' swings (all made).
+void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan);
+void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan);
+// Swing states of the legs that count in flight (planar: FR and RL; the others are left untouched) at time
+// t of the flight and the composite inertia / internal momentum there, using plan.rest where legs hold a
+// posture. `points` (optional) receives the counted legs' points.
+void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, std::array<Vec3, kNumLegs>* q,
+                     std::array<Vec3, kNumLegs>* qd, double* inertia, double* internal_momentum,
+                     std::array<LegPoints, kNumLegs>* points = nullptr);
 
 }  // namespace jump::planner

@@ -67,6 +67,13 @@ bool stanceLeg(const TaskSetup& s, const PlanarState& body, int leg, Vec3* q, Ve
 
 std::vector<double> sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt) {
   std::vector<double> t;
+  sampleTimes(p, stance_dt, flight_dt, &t);
+  return t;
+}
+
+void sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt, std::vector<double>* out) {
+  std::vector<double>& t = *out;
+  t.clear();
   auto phase = [&](double t0, double d, double dt, bool include_start) {
     const int n = std::max(1, static_cast<int>(std::ceil(d / dt - 1e-9)));
     for (int k = include_start ? 0 : 1; k <= n; ++k) t.push_back(t0 + d * k / n);
@@ -83,7 +90,6 @@ std::vector<double> sampleTimes(const DecodedPlan& p, double stance_dt, double f
   tail(p.T2);
   phase(p.T2, p.d3, flight_dt, false);
   std::sort(t.begin(), t.end());
-  return t;
 }
 
 void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>& times, std::vector<Sample>* out) {
@@ -151,8 +157,11 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
             o.min_leg_drop = std::min(o.min_leg_drop, legDrop(s, o.q[leg]));
             o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
           } else {
-            p.swing[leg].eval(t, &o.q[leg], &o.qd[leg]);
-            s.geom.compute(leg, o.q[leg], &o.pts[leg], &o.qd[leg]);
+            const SwingSegment seg = p.swing[leg].eval(t, &o.q[leg], &o.qd[leg]);
+            const RestPostures& r = p.rest;
+            if (seg == SwingSegment::kTucked && r.has_tucked && o.q[leg] == r.q_tucked[leg]) o.pts[leg] = r.tucked[leg];
+            else if (seg == SwingSegment::kLanded && r.has_landed && o.q[leg] == r.q_landed[leg]) o.pts[leg] = r.landed[leg];
+            else s.geom.compute(leg, o.q[leg], &o.pts[leg], &o.qd[leg]);
           }
           copyToPartner(s, leg, &o);
         }
@@ -187,10 +196,8 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
       o.body.z = p.s2.z + p.s2.dz * tau - 0.5 * g * tau * tau;
       o.body.dz = p.s2.dz - g * tau;
       std::array<Vec3, kNumLegs> q{}, qd{};
-      for (int leg = 0; leg < kNumLegs; ++leg)
-        if (!planar || leg == kFR || leg == kRL) p.swing[leg].eval(t, &q[leg], &qd[leg]);
       double Ic, h;
-      compositeAboutNormal(s, q, qd, &Ic, &h, &o.pts);
+      flightComposite(s, p, t, &q, &qd, &Ic, &h, &o.pts);
       const double rate = (p.flight_L - h) / Ic;
       fl_theta += 0.5 * (rate + fl_rate) * (t - fl_t);
       fl_t = t;
