@@ -1,7 +1,9 @@
 // Group validity (ours, top tier; DESIGN.md section 11): without it DE games the fitness with impossible
 // states. j = 0: the GRF solve's residual (the plan does not reach its own boundary states); j = 1: leg
-// reach (a stance foot out of the leg's workspace, or a stance leg along the body: ab/ad singular); j = 2: absurd speeds (body, rotation, joints far above
-// their limits).
+// reach (a stance foot out of the leg's workspace, or a stance leg along the body: ab/ad singular) and absurd
+// postures (a joint more than kAbsurdAngle beyond its limit, the CoM inside the ground: DE otherwise found
+// side flips that "satisfy" contact and friction with the trunk rolled through the floor on legs bent over
+// the back); j = 2: absurd speeds (body, rotation, joints far above their limits).
 #include <algorithm>
 #include <cmath>
 
@@ -9,6 +11,9 @@
 
 namespace jump::planner {
 namespace {
+
+constexpr double kAbsurdAngle = 0.5;   // rad beyond a joint limit
+constexpr double kMinComHeight = 0.05;  // m, CoM above the local surface
 
 class Validity : public Constraint {
  public:
@@ -21,12 +26,16 @@ class Validity : public Constraint {
       (*v)[1] += s.reach_excess * 10.0;
       // Ab/ad singularity: the stance leg along the body (6 cm, 3 mm more on the coarse grid).
       (*v)[1] += 10.0 * std::max(0.0, 0.06 + 0.1 * c.tighten - s.min_leg_drop);
+      (*v)[1] += std::max(0.0, c.setup.surfaceHeight(s.body.u) + kMinComHeight - s.body.z);
       const double speed = std::hypot(s.body.du, s.body.dz);
       (*v)[2] += std::max(0.0, speed - cfg.max_body_speed) + std::max(0.0, std::abs(s.body.dtheta) - cfg.max_body_rate);
       for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
         const int leg = c.setup.checkedLeg(i);
-        for (int j = 0; j < kJointsPerLeg; ++j)
+        for (int j = 0; j < kJointsPerLeg; ++j) {
           (*v)[2] += std::max(0.0, std::abs(s.qd[leg][j]) - cfg.absurd_joint_speed_factor * r.qd_max[j]) / r.qd_max[j];
+          const double q = j == kAbad ? sideSign(leg) * s.q[leg][j] : s.q[leg][j];
+          (*v)[1] += std::max({0.0, q - (r.q_max[j] + kAbsurdAngle), (r.q_min[j] - kAbsurdAngle) - q});
+        }
       }
       if (!std::isfinite(s.body.z) || !std::isfinite(s.body.theta)) (*v)[0] += 1e3;
     }

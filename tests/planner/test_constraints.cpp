@@ -108,6 +108,32 @@ TEST(Constraints, ValidityDetectsReachAndResidual) {
   Crafted e;
   e.samples[1].body.dz = 20.0;
   EXPECT_GT(e.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][2], 0.0);
+  // The stand itself is valid.
+  Crafted ok;
+  const AllViolations all = ok.evaluate();
+  for (double f : all[static_cast<int>(ConstraintGroup::kValidity)]) EXPECT_EQ(f, 0.0);
+}
+
+TEST(Constraints, ValidityDetectsAbsurdPostures) {
+  // A leg bent far past its ab/ad limit (the side-flip basin where the trunk rolled through the floor on legs
+  // folded over the back): absurd, not merely a joint-angle violation.
+  Crafted a;
+  a.samples[1].q[kRL][kAbad] = 3.0;
+  EXPECT_GT(a.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][1], 0.0);
+  EXPECT_GT(a.evaluate()[static_cast<int>(ConstraintGroup::kJointAngle)][kAbad], 0.0);
+  // Just past the limit is a joint-angle violation only.
+  Crafted b;
+  b.samples[1].q[kRL][kAbad] = test::robot().q_max[kAbad] + 0.1;
+  EXPECT_EQ(b.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][1], 0.0);
+  EXPECT_GT(b.evaluate()[static_cast<int>(ConstraintGroup::kJointAngle)][kAbad], 0.0);
+  // A right leg mirrors the ab/ad limits.
+  Crafted r;
+  r.samples[1].q[kFR][kAbad] = -3.0;
+  EXPECT_GT(r.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][1], 0.0);
+  // The CoM inside the ground.
+  Crafted g;
+  g.samples[1].body.z = 0.02;
+  EXPECT_GT(g.evaluate()[static_cast<int>(ConstraintGroup::kValidity)][1], 0.0);
 }
 
 TEST(Constraints, ObstacleIsSweptSoNothingTunnels) {

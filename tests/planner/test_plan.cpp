@@ -49,6 +49,39 @@ TEST(PlanJump, FrontJumpIsFeasibleAndValidated) {
   }
 }
 
+TEST(PlanJump, LeftFlipIsFeasibleRightLegsLiftFirst) {
+  // Left flip 0.3 m, roll -2 pi, at the default budget; seed 4 is feasible (5 of 5 seeds, docs/planner.md).
+  PlanOptions o;
+  o.solver = "lshade";
+  o.seed = 4;
+  o.threads = 2;
+  o.fitness_mode = test::config()->mode;
+  const JumpTask task = defaultTask(JumpFamily::kLeftFlip);
+  const PlanResult r = planJump(test::robot(), test::config(), task, o);
+  ASSERT_TRUE(r.feasible) << "violated: " << (r.violated.empty() ? "" : r.violated[0]);
+  EXPECT_LT(r.landing_position_error_m, 0.01);
+  EXPECT_LT(r.landing_orientation_error_rad, M_PI / 180);
+  const Trajectory& t = r.trajectory;
+  ASSERT_GT(t.frames.size(), 50u);
+  // Rolls -2 pi (left side down first) and lands to the left.
+  EXPECT_NEAR(t.frames.back().body_rpy.x(), -2 * M_PI, 1e-6);
+  EXPECT_GT(t.frames.back().body_pos_W.y(), 0.2);
+  double min_roll = 0;
+  for (const auto& f : t.frames) min_roll = std::min(min_roll, f.body_rpy.x());
+  EXPECT_LT(min_roll, -2 * M_PI + 1e-6);
+  // The right legs (FR, RR) lift first, the left ones push last (paper V), and the legs of a side move together.
+  bool right_up_left_down = false;
+  for (const auto& f : t.frames) {
+    EXPECT_FALSE(f.contact[kFL] == 0 && f.contact[kFR] == 1) << "left legs lifted before the right ones at t " << f.t;
+    right_up_left_down |= f.contact[kFR] == 0 && f.contact[kRR] == 0 && f.contact[kFL] == 1 && f.contact[kRL] == 1;
+    EXPECT_NEAR(f.q[kFR * 3 + kAbad], f.q[kRR * 3 + kAbad], 1e-12);
+    EXPECT_NEAR(f.q[kFL * 3 + kKnee], f.q[kRL * 3 + kKnee], 1e-12);
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      EXPECT_LE(std::abs(f.q[leg * 3 + kAbad]), test::robot().q_max[kAbad] + 1e-9);
+  }
+  EXPECT_TRUE(right_up_left_down);
+}
+
 TEST(PlanJump, ThreeMetreJumpIsInfeasibleAndNamesTheGroups) {
   JumpTask task = defaultTask(JumpFamily::kFrontJump);
   task.distance = 3.0;
