@@ -26,10 +26,12 @@ std::optional<JumpTask> showcaseTask(const std::string& name) {
     t.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.28, 0.33, 0.30});
     t.addObstacle(Obstacle{Obstacle::Kind::kAerial, 0.28, 0.33, 0.75});
   } else if (name == "desk_27cm") {
-    // Front jump onto a 27 cm desk whose edge is 0.30 m ahead (10 cm beyond the front toe); landing
-    // 0.60 m ahead puts the rear feet 0.40 m ahead, 10 cm onto the desk.
+    // Front jump onto a 27 cm desk whose edge is 0.30 m ahead (10 cm beyond the front toe); standing 0.55 m
+    // ahead puts the rear feet 0.35 m ahead, 5 cm onto the desk. (0.60 m is out of reach under the planner's
+    // touchdown bounds, <= 1.2 m/s forward: a plain 0.6 m front jump on flat ground is not feasible either;
+    // docs/planner.md.)
     t = defaultTask(JumpFamily::kFrontJump);
-    t.distance = 0.60;
+    t.distance = 0.55;
     t.landing_height = 0.27;
     t.landing_surface_start = 0.30;
   } else {

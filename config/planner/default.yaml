@@ -47,6 +47,20 @@ swing:
   tuck_rear: [0.0, 0.4, 2.6]
   tuck_side: [0.0, -0.6, 2.6]
 
+# Obstacle tasks (ground or aerial obstacles, or a raised landing surface) of the sagittal families: the
+# design vector gets five more variables after the 18 (docs/formulation.md, "obstacle swing"):
+#   [tuck depth of the rear pair (`tuck` is then the front pair's), full-tuck hip angle of the front pair,
+#    of the rear pair, untuck lead of the front pair, of the rear pair]
+# so each pair can fold out of the way of an edge and unfold onto the far side when it is clear.
+obstacle_swing:
+  enabled: true
+  tuck_hip: [[-1.6, -0.4], [-1.4, 1.5]]   # rad, front pair, rear pair (the tuck knee stays the configured 2.6)
+  untuck_lead: [[0.06, 0.35]]             # s before the planned touchdown the untuck starts (ramp <= lead)
+  budget_factor: 1.0                      # default budget x this for obstacle tasks
+  bounds: {jump: jump_obstacle}           # obstacle tasks of a family with bounds `jump` use `jump_obstacle`
+  landing_hip_forward: 0.45               # rad, replaces swing.landing_hip_forward for obstacle jumps (not flips):
+                                          # the feet land further ahead, the touchdown is aimed shorter by the lead
+
 # Families: which planar leg pushes last (phase 2) and the design bounds set.
 # Planar legs: 0 = front (sagittal) or right (frontal) pair, 3 = rear or left pair.
 families:
@@ -71,6 +85,14 @@ bounds:
   jump:
     d: [[0.12, 0.45], [0.06, 0.35], [0.12, 0.6]]
     s1: [[-0.05, 0.15], [-0.10, 0.06], [-0.5, 0.5], [-0.5, 2.0], [-0.8, 1.5], [-6.0, 6.0]]
+    touchdown: [[0.0, 1.2], [-1.5, -0.1], [-3.0, 3.0]]
+    tuck: [0.0, 1.0]
+    shape: [-6.0, 6.0]
+    shape_rotation: [-60.0, 60.0]
+  # Jumps over obstacles and onto a desk: longer stance, more pitch in stance (the nose lifts over an edge).
+  jump_obstacle:
+    d: [[0.12, 0.50], [0.06, 0.40], [0.12, 0.6]]
+    s1: [[-0.10, 0.15], [-0.12, 0.08], [-0.9, 0.5], [-0.8, 2.0], [-0.8, 2.0], [-10.0, 6.0]]
     touchdown: [[0.0, 1.2], [-1.5, -0.1], [-3.0, 3.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]

@@ -100,7 +100,7 @@ int runPlanCommand(int argc, char** argv) {
   opt.keep_infeasible_trajectory = write_infeasible;
   opt.seed = seed;
   opt.threads = threads;
-  const long total = budget > 0 ? budget : cfg->budget;
+  const long total = budget > 0 ? budget : defaultBudget(*cfg, task);
   auto last = std::chrono::steady_clock::now();
   if (!quiet) {
     opt.progress = [&](const ConvergencePoint& p) {

@@ -55,7 +55,9 @@ class ObstacleAvoidance : public Constraint {
         for (int i = 0; i < 2; ++i) {
           const int b0 = 4 * i;
           (*v)[1] += segmentDepth(r, cur.p[b0], cur.p[b0 + 1]) + segmentDepth(r, cur.p[b0 + 1], cur.p[b0 + 2]);
-          if (!s.contact[su.checkedLeg(i)]) (*v)[1] += segmentDepth(r, cur.p[b0 + 2], cur.p[b0 + 3]);
+          // The shank ends in the foot: it is held to the feet's rectangle, which for a raised landing surface
+          // lets the foot end reach the top it lands on (the same rectangle for other obstacles).
+          if (!s.contact[su.checkedLeg(i)]) (*v)[1] += segmentDepth(su.obstacles_foot[o], cur.p[b0 + 2], cur.p[b0 + 3]);
         }
         (*v)[2] += boxDepth(r, centre, ea, ez, ha, hz);
       }

@@ -9,6 +9,7 @@
 //  flight [T2, T3]: ballistic CoM; rotation by the composite-inertia model (flight_model.cpp); s(T2)
 //          follows from s(T3) by a short fixed-point iteration (the lift-off posture depends on s(T2)).
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "jump_model.h"
@@ -118,7 +119,30 @@ bool finite(const PlanarState& s) {
 // In-plane (u, z) of a world point.
 Vec2 planeOf(const TaskSetup& setup, const Vec3& p_W) { return Vec2(p_W.dot(setup.axis_u_W), p_W.z()); }
 
-Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& qd0, int leg, double depth,
+// How one pair folds in flight: tuck depth, full-tuck posture and untuck lead (the config's, or the
+// obstacle-swing design entries).
+struct PairSwing {
+  double depth = 0;
+  Vec3 q_tuck_full = Vec3::Zero();
+  double lead = 0;
+};
+
+PairSwing pairSwing(const TaskSetup& setup, const double* x, int leg, double depth) {
+  const PlannerConfig& c = *setup.config;
+  PairSwing p;
+  p.depth = depth;
+  p.q_tuck_full = setup.q_tuck[leg];
+  p.lead = c.untuck_lead;
+  if (setup.obstacle_swing) {
+    const bool front = frontSign(leg) > 0;
+    if (!front) p.depth = x[18];
+    p.q_tuck_full[1] = front ? x[19] : x[20];
+    p.lead = front ? x[21] : x[22];
+  }
+  return p;
+}
+
+Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& qd0, int leg, const PairSwing& ps,
                 double T3) {
   const PlannerConfig& c = *setup.config;
   Swing s;
@@ -126,8 +150,8 @@ Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& q
   s.q0 = q0;
   s.qd0 = qd0;
   s.q_land = setup.q_land[leg];
-  s.q_tuck = s.q_land + depth * (setup.q_tuck[leg] - s.q_land);
-  double ramp = c.tuck_ramp, lead = c.untuck_lead, uramp = c.untuck_ramp;
+  s.q_tuck = s.q_land + ps.depth * (ps.q_tuck_full - s.q_land);
+  double ramp = c.tuck_ramp, lead = ps.lead, uramp = std::min(c.untuck_ramp, ps.lead);
   const double avail = T3 - t0;
   if (ramp + lead > avail) {
     const double k = avail / (ramp + lead);
@@ -222,7 +246,7 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     LegPoints pts;
     double excess;
     stanceLeg(setup, s1, setup.lift_leg, &q, &qd, &pts, &excess);
-    sw[setup.lift_leg] = makeSwing(setup, P.T1, q, qd, setup.lift_leg, P.tuck_depth, P.T3);
+    sw[setup.lift_leg] = makeSwing(setup, P.T1, q, qd, setup.lift_leg, pairSwing(setup, x, setup.lift_leg, P.tuck_depth), P.T3);
     P.swing_valid[setup.lift_leg] = true;
   }
 
@@ -239,6 +263,8 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
   const double L = P.flight_L;
   const int n_push = planar ? 1 : 4;
   const int push_legs[4] = {planar ? setup.push_leg : 0, 1, 2, 3};
+  std::array<PairSwing, 4> push_swing{};
+  for (int i = 0; i < n_push; ++i) push_swing[i] = pairSwing(setup, x, push_legs[i], P.tuck_depth);
   // Initial guess, then the fixed point (lift-off posture <-> state at T2).
   s2.theta = s3.theta - s3.dtheta * P.d3;
   s2.dtheta = s3.dtheta;
@@ -252,7 +278,7 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
       LegPoints pts;
       double excess;
       stanceLeg(setup, s2, leg, &q, &qd, &pts, &excess);
-      sw[leg] = makeSwing(setup, P.T2, q, qd, leg, P.tuck_depth, P.T3);
+      sw[leg] = makeSwing(setup, P.T2, q, qd, leg, push_swing[i], P.T3);
       P.swing_valid[leg] = true;
     }
     // The part of the flight after the pushing legs' tuck ramp does not depend on the iteration.

@@ -49,6 +49,9 @@ struct TaskSetup {
   bool has_desk = false;
   double desk_height = 0, desk_start = 0, desk_dir = 1;  // surface at z = height for dir*(u - start) >= 0
   Mat3 trunk_inertia;      // B, trunk alone (composite model)
+  // Sagittal obstacle task with the obstacle-swing design extension (config obstacle_swing): design entries
+  // 18..22 = rear pair's tuck depth, full-tuck hip of the front and rear pair, untuck lead of each pair.
+  bool obstacle_swing = false;
   int design_dim = 13;
   std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
 
@@ -95,7 +98,7 @@ struct DecodedPlan {
   bool ok = false;             // false: the design could not be decoded (see residual)
   double residual = 0;         // boundary-state mismatch / solver failure measure (validity group)
   double T1 = 0, T2 = 0, T3 = 0, d1 = 0, d2 = 0, d3 = 0;
-  double tuck_depth = 0;
+  double tuck_depth = 0;       // of the front / right pair (and every leg without the obstacle swing)
   PlanarState s1, s2, s3;      // states at T1, T2, T3 (u along the axis; yaw: u = 0, theta = yaw)
   AxisMotion p1u, p1z, p1th;   // phase 1, tau = t
   AxisMotion p2u, p2z, p2th;   // phase 2, tau = t - T1

@@ -2,6 +2,7 @@
 // the RK4 re-simulation.
 #include "jump_planner/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,6 +12,13 @@
 #include "plan_outputs.h"
 
 namespace jump::planner {
+
+long defaultBudget(const PlannerConfig& config, const JumpTask& task) {
+  const bool obstacle_task = task.num_obstacles > 0 || task.landing_height > 0;
+  if (!(config.obstacle_swing && obstacle_task && !isFrontal(task.family) && task.family != JumpFamily::kYawSpin))
+    return config.budget;
+  return std::max(1L, std::lround(static_cast<double>(config.budget) * config.obstacle_budget_factor));
+}
 
 PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
                     const PlanOptions& options) {
@@ -23,7 +31,7 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   JumpProblem problem(robot, config, task, options.fitness_mode);
 
   OptimizerSettings settings;
-  settings.max_evaluations = options.budget > 0 ? options.budget : config->budget;
+  settings.max_evaluations = options.budget > 0 ? options.budget : defaultBudget(*config, task);
   settings.seed = options.seed;
   settings.threads = options.threads;
   settings.stagnation_evaluations = config->stagnation;

@@ -206,6 +206,27 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
   cfg->tuck_side = r.vec3("swing.tuck_side");
   if (cfg->untuck_ramp > cfg->untuck_lead + 1e-9) r.fail("swing.untuck_ramp", "must not exceed untuck_lead");
 
+  // Obstacle swing (sagittal obstacle tasks).
+  {
+    const YAML::Node en = r.node("obstacle_swing.enabled");
+    if (!en || !en.IsScalar()) {
+      r.fail("obstacle_swing.enabled", "must be true or false");
+    } else {
+      try {
+        cfg->obstacle_swing = en.as<bool>();
+      } catch (const YAML::Exception&) {
+        r.fail("obstacle_swing.enabled", "must be true or false");
+      }
+    }
+    const auto hips = r.bounds("obstacle_swing.tuck_hip", 2);
+    cfg->obstacle_tuck_hip_front = hips[0];
+    cfg->obstacle_tuck_hip_rear = hips[1];
+    cfg->obstacle_untuck_lead = r.bounds("obstacle_swing.untuck_lead", 1)[0];
+    if (cfg->obstacle_untuck_lead[0] <= 0.0) r.fail("obstacle_swing.untuck_lead", "must be positive");
+    cfg->obstacle_budget_factor = r.number("obstacle_swing.budget_factor", 0.1, 100.0);
+    cfg->obstacle_landing_hip_forward = r.number("obstacle_swing.landing_hip_forward", -1.0, 1.0);
+  }
+
   // Design bounds per class.
   const YAML::Node bnodes = r.node("bounds");
   if (!bnodes || !bnodes.IsMap()) {
@@ -249,6 +270,25 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
         }
       }
       cfg->bounds[name] = b;
+    }
+  }
+
+  // Obstacle tasks' bounds classes (family class -> obstacle class).
+  {
+    const YAML::Node ob = r.node("obstacle_swing.bounds");
+    if (ob && !ob.IsMap()) {
+      r.fail("obstacle_swing.bounds", "must map a bounds class to another");
+    } else if (ob) {
+      for (const auto& kv : ob) {
+        const std::string from = kv.first.as<std::string>(), to = kv.second.as<std::string>("");
+        if (!cfg->bounds.count(from) || !cfg->bounds.count(to)) {
+          r.fail("obstacle_swing.bounds." + from, "must map an entry of 'bounds' to another");
+        } else if (cfg->bounds.at(from).s1.size() != cfg->bounds.at(to).s1.size()) {
+          r.fail("obstacle_swing.bounds." + from, "both classes need the same layout");
+        } else {
+          cfg->obstacle_bounds[from] = to;
+        }
+      }
     }
   }
 

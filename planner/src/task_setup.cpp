@@ -76,10 +76,13 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   const double knee = cfg.landing_knee;
   const double hip0 = hipUnderFoot(l1, l2, knee);
   const bool flip = isFlip(t.family);
+  const bool obstacle_task = cfg.obstacle_swing && kind == ModelKind::kSagittal && (t.num_obstacles > 0 || t.landing_height > 0);
+  // Obstacle jumps land with the feet further ahead (the touchdown is aimed shorter by the larger lead).
+  const double hip_forward = obstacle_task && !flip ? cfg.obstacle_landing_hip_forward : cfg.landing_hip_forward;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     Vec3 q(0.0, hip0, knee);
     if (kind == ModelKind::kSagittal) {
-      q[1] += flip ? frontSign(leg) * cfg.landing_hip_forward : sigma * cfg.landing_hip_forward;
+      q[1] += flip ? frontSign(leg) * cfg.landing_hip_forward : sigma * hip_forward;
     } else if (kind == ModelKind::kFrontal) {
       q[0] = flip ? sideSign(leg) * cfg.landing_abad_outward : sigma * cfg.landing_abad_outward;
     }
@@ -143,8 +146,9 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   }
 
   // Design bounds (canonical orientation).
-  const DesignBounds& b = cfg.boundsFor(t.family);
-  design_dim = planar() ? 18 : 10;
+  obstacle_swing = obstacle_task;
+  const DesignBounds& b = cfg.boundsFor(t.family, obstacle_swing);
+  design_dim = planar() ? (obstacle_swing ? 23 : 18) : 10;
   lower.clear();
   upper.clear();
   auto push = [&](const Bound& bd) {
@@ -158,6 +162,13 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   if (planar())
     for (int i = 0; i < 4; ++i) push(b.shape);  // phase-1 and phase-2 force shapes (u, z)
   if (planar()) push(b.shape_rotation);         // phase-1 moment shape
+  if (obstacle_swing) {
+    push(b.tuck);                                 // rear pair's tuck depth
+    push(cfg.obstacle_tuck_hip_front);            // full-tuck hip angles (physical, sagittal)
+    push(cfg.obstacle_tuck_hip_rear);
+    push(cfg.obstacle_untuck_lead);               // untuck leads, front and rear pair
+    push(cfg.obstacle_untuck_lead);
+  }
   if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
 }
 

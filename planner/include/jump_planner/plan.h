@@ -59,6 +59,10 @@ struct PlanResult {
 std::unique_ptr<Problem> makeJumpProblem(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config,
                                          const JumpTask& task, FitnessMode mode = FitnessMode::kPriority);
 
+// The evaluation budget planJump uses when PlanOptions::budget is 0: the config's, times
+// obstacle_swing.budget_factor for sagittal tasks with obstacles or a raised landing surface.
+long defaultBudget(const PlannerConfig& config, const JumpTask& task);
+
 // Plans one jump. Throws std::invalid_argument for an invalid task or option.
 PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
                     const PlanOptions& options);

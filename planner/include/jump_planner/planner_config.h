@@ -75,6 +75,17 @@ struct PlannerConfig {
   double landing_hip_forward = 0.25, landing_knee = 1.25, landing_abad_outward = 0.15;
   Vec3 tuck_front = Vec3(0, -1.2, 2.6), tuck_rear = Vec3(0, 0.4, 2.6), tuck_side = Vec3(0, -0.6, 2.6);
 
+  // Obstacle tasks (obstacles or a raised landing surface) of the sagittal families: five more design
+  // variables shape each pair's flight swing (docs/formulation.md, "obstacle swing"): the rear pair's own
+  // tuck depth, each pair's full-tuck hip angle and each pair's untuck lead.
+  bool obstacle_swing = true;
+  Bound obstacle_tuck_hip_front{-1.6, -0.4}, obstacle_tuck_hip_rear{-1.4, 1.5};  // rad
+  Bound obstacle_untuck_lead{0.06, 0.35};                                        // s before touchdown
+  double obstacle_budget_factor = 1.0;  // default budget multiplied by this for obstacle tasks
+  double obstacle_landing_hip_forward = 0.45;  // rad, replaces swing.landing_hip_forward for obstacle jumps
+  // Obstacle tasks use these bounds classes instead of their family's (family class -> obstacle class).
+  std::map<std::string, std::string> obstacle_bounds;
+
   std::array<FamilyConfig, kNumFamilies> families{};
   std::map<std::string, DesignBounds> bounds;
 
@@ -86,6 +97,15 @@ struct PlannerConfig {
 
   const FamilyConfig& family(JumpFamily f) const { return families[static_cast<int>(f)]; }
   const DesignBounds& boundsFor(JumpFamily f) const { return bounds.at(family(f).bounds_name); }
+  // Bounds of a task: its family's, or for an obstacle task with the obstacle swing the mapped class.
+  const DesignBounds& boundsFor(JumpFamily f, bool obstacle_task) const {
+    const std::string& name = family(f).bounds_name;
+    if (obstacle_task && obstacle_swing) {
+      const auto it = obstacle_bounds.find(name);
+      if (it != obstacle_bounds.end()) return bounds.at(it->second);
+    }
+    return bounds.at(name);
+  }
 };
 
 }  // namespace jump::planner

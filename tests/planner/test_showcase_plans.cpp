@@ -1,0 +1,80 @@
+// The sagittal showcase presets end to end at the default budget for a seed known to work: a feasible plan,
+// validated by the RK4 re-simulation, whose touchdown is consistent with the task (feet on the desk's top,
+// touchdown velocities inside the executability bounds). Each runs 60000 evaluations (~20-40 s on 2 threads).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "jump/leg_kinematics.h"
+#include "jump_planner/plan.h"
+#include "jump_planner/presets.h"
+#include "planner_test_support.h"
+
+namespace jump::planner {
+namespace {
+
+PlanResult planPreset(const std::string& name, uint64_t seed) {
+  const auto task = presetTask(name);
+  EXPECT_TRUE(task.has_value()) << name;
+  PlanOptions o;
+  o.solver = test::config()->default_solver;
+  o.seed = seed;
+  o.threads = 2;
+  o.fitness_mode = test::config()->mode;
+  return planJump(test::robot(), test::config(), *task, o);
+}
+
+// Touchdown velocities inside the bounds the landing controller was tuned for (docs/formulation.md).
+void expectSoftTouchdown(const Trajectory& t) {
+  const TrajectoryFrame& td = t.frames.back();
+  EXPECT_GE(td.body_vel_W.x(), 0.0);
+  EXPECT_LE(td.body_vel_W.x(), 1.2 + 1e-9);
+  EXPECT_GE(td.body_vel_W.z(), -1.5 - 1e-9);
+  EXPECT_LT(td.body_vel_W.z(), 0.0);
+  EXPECT_LE(std::abs(td.body_omega_W.y()), 3.0 + 1e-9);
+}
+
+TEST(ShowcasePlans, DeskIsFeasibleAndLandsOnTheDesk) {
+  const JumpTask task = *presetTask("desk_27cm");
+  const PlanResult r = planPreset("desk_27cm", 1);
+  ASSERT_TRUE(r.feasible) << (r.violated.empty() ? "" : r.violated[0]);
+  EXPECT_LT(r.landing_position_error_m, 0.01);
+  EXPECT_LT(r.landing_orientation_error_rad, M_PI / 180);
+  EXPECT_EQ(r.design.size(), 23u);  // the obstacle-swing design
+  const Trajectory& t = r.trajectory;
+  ASSERT_GT(t.frames.size(), 50u);
+  expectSoftTouchdown(t);
+  // At touchdown every foot is on the desk's top: above the desk (x beyond its edge) at its height.
+  const TrajectoryFrame& td = t.frames.back();
+  const RobotModel& robot = test::robot();
+  const LegKinematics kin(robot);
+  const double c = std::cos(td.body_rpy.y()), s = std::sin(td.body_rpy.y());
+  double lowest = 1e9;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 q(td.q[leg * 3], td.q[leg * 3 + 1], td.q[leg * 3 + 2]);
+    const Vec3 p_B = kin.footInBody(leg, q);
+    const double x = td.body_pos_W.x() + c * p_B.x() + s * p_B.z();
+    const double z = td.body_pos_W.z() - s * p_B.x() + c * p_B.z();
+    EXPECT_GT(x, task.landing_surface_start + robot.foot_radius) << "leg " << leg;
+    lowest = std::min(lowest, z);
+  }
+  EXPECT_NEAR(lowest, task.landing_height + robot.foot_radius, 1e-3);
+  // In flight before touchdown no foot is below the desk's top while over it.
+  for (const auto& f : t.frames) {
+    if (f.phase != JumpPhase::kFlight) continue;
+    const double cf = std::cos(f.body_rpy.y()), sf = std::sin(f.body_rpy.y());
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 q(f.q[leg * 3], f.q[leg * 3 + 1], f.q[leg * 3 + 2]);
+      const Vec3 p_B = kin.footInBody(leg, q);
+      const double x = f.body_pos_W.x() + cf * p_B.x() + sf * p_B.z();
+      const double z = f.body_pos_W.z() - sf * p_B.x() + cf * p_B.z();
+      if (x > task.landing_surface_start) {
+        EXPECT_GT(z, task.landing_height + robot.foot_radius - 1e-3) << f.t;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace jump::planner
