@@ -49,12 +49,24 @@ landing_posture_from_plan_for_jumps: false  # true: the plan's touchdown joints 
 landing_posture_from_plan_for_flips: false
 landing_capture_gain: 1.0        # feet shifted so the footprint reaches the capture point v sqrt(h/g) along the
                                  # travel (x sqrt(h/g); 0 = off): sideways mostly, the stance is narrow
-landing_capture_reach_factor: 1.15 # the footprint's reach (feet around the CoM) counts this much (compliance);
+landing_capture_reach_factor: 1.6 # the footprint's reach (feet around the CoM) counts this much (compliance);
                                    # MuJoCo: 1.0 made the 0.4 m front jump vault, 1.25 pitched it 0.26 rad
-landing_velocity_gain: 0.0       # m extra foot shift per m/s of horizontal velocity (measured, else planned);
+landing_velocity_gain: 0.06       # m extra foot shift per m/s of horizontal velocity (measured, else planned);
                                  # 0.05 made a 1.5 m/s front-jump landing vault (94 ms airborne again, MuJoCo)
 landing_max_foot_shift: 0.12     # m
 landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotated for
+# Feet at the stand footprint for the landing (under the hips, landing_foot_extension lower), instead of the
+# three numbers above: the stand after the landing keeps that footprint, so no foot slides to reach it.
+landing_feet_at_stand_footprint: true
+landing_foot_extension: 0.04     # m below the stand's foot height: the stroke that absorbs the impact
+landing_attitude_lead_time_flips: 0.03  # s, flips: posture placed for the attitude this far ahead at the measured rate (flips)
+# Body impedance landing: after touchdown the feet stay where they landed and the joint targets are the IK of
+# a body trajectory that starts at the measured touchdown state (velocity, attitude, rotation rate) and settles
+# critically damped onto the stand above the landed footprint, level (false: joint-space posture -> stand).
+landing_body_tracking: true
+landing_body_settle_rate: 8.0    # 1/s horizontal: from 1.5 m/s the target travels 1.5/8/e = 7 cm before it stops
+landing_body_settle_rate_z: 12.0 # 1/s vertical
+landing_rotation_settle_rate: 10.0  # 1/s roll and pitch back to level (10 rad/s: 0.37 rad overshoot)
 # Touchdown detection from the measured leg state: vertical ground force estimated from the joint torques
 # (f = -J^-T tau_est, world z) or the knee pushed past its command, counted only while the IMU's specific
 # force shows an impact (in free fall it reads < 1 m/s^2, at contact 15-60 m/s^2 in MuJoCo). Without an

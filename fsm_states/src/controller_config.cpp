@@ -180,6 +180,13 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.landing_velocity_gain = r.scalar("landing_velocity_gain", 0, 1);
   c.landing_max_foot_shift = r.scalar("landing_max_foot_shift", 0, 0.3);
   c.landing_max_attitude_compensation = r.scalar("landing_max_attitude_compensation", 0, 1.5);
+  c.landing_feet_at_stand_footprint = r.flag("landing_feet_at_stand_footprint");
+  c.landing_foot_extension = r.scalar("landing_foot_extension", 0, 0.15);
+  c.landing_attitude_lead_time_flips = r.scalar("landing_attitude_lead_time_flips", 0, 0.2);
+  c.landing_body_tracking = r.flag("landing_body_tracking");
+  c.landing_body_settle_rate = r.scalar("landing_body_settle_rate", 0.5, 100);
+  c.landing_body_settle_rate_z = r.scalar("landing_body_settle_rate_z", 0.5, 100);
+  c.landing_rotation_settle_rate = r.scalar("landing_rotation_settle_rate", 0.5, 100);
   c.touchdown_force_threshold = r.scalar("touchdown_force_threshold", 0.1, 1000);
   c.touchdown_knee_deflection = r.scalar("touchdown_knee_deflection", 0.01, 2);
   c.touchdown_min_specific_force = r.scalar("touchdown_min_specific_force", 0, 100);

@@ -16,12 +16,16 @@ void setLeg(JointVector* v, int leg, const Vec3& q) {
 }  // namespace
 
 void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
-                    const JointVector* plan_posture) {
+                    const JointVector* plan_posture, double attitude_lead_time) {
   const ControllerConfig& c = *data.config;
   const LegController& L = *data.legController;
   const LegKinematics& kin = L.kinematics();
   const StateEstimate& e = data.stateEstimator->estimate();
-  const Mat3 R = e.orientation.toRotationMatrix();  // body -> world
+  // Attitude predicted attitude_lead_time ahead at the measured rate (flips still rotate fast when the
+  // feet reach the ground: the posture is placed for the attitude the body will have at contact).
+  Mat3 R = e.orientation.toRotationMatrix();  // body -> world
+  const double turn = e.omegaWorld.norm() * attitude_lead_time;
+  if (turn > 1e-9) R = Eigen::AngleAxisd(turn, e.omegaWorld.normalized()).toRotationMatrix() * R;
   // Tilt: the rotation Q (in B) taking the body's z axis to the world vertical seen from B. Each leg's foot,
   // rotated by Q about its hip, reaches along gravity as it would from a level trunk. Bounded to the
   // configured angle.
@@ -40,6 +44,13 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
     const Vec3 stand = L.standQ(leg);
     const double hip_offset = frontSign(leg) > 0 ? c.landing_front_hip_offset : c.landing_rear_hip_offset;
     q_posture[leg] = Vec3(stand.x(), stand.y() + hip_offset, c.landing_knee);
+    if (c.landing_feet_at_stand_footprint) {
+      // The stand's foot, landing_foot_extension lower (B, level trunk).
+      Vec3 p = kin.footInBody(leg, stand);
+      p.z() -= c.landing_foot_extension;
+      Vec3 q = stand;
+      if (kin.inverse(leg, p, &q) && q.allFinite()) q_posture[leg] = q;
+    }
     if (plan_posture)
       q_posture[leg] = Vec3((*plan_posture)[leg * 3], (*plan_posture)[leg * 3 + 1], (*plan_posture)[leg * 3 + 2]);
     p_level[leg] = kin.footInBody(leg, q_posture[leg]);
@@ -115,6 +126,7 @@ void FSM_State_Jump::onEnter() {
                       isFlip(data_->jump.task.family) || data_->jump.task.family == JumpFamily::kYawSpin;
   const bool flip = isFlip(data_->jump.task.family);
   use_plan_flight_ = flip ? c.use_plan_flight_for_flips : c.use_plan_flight_for_jumps;
+  attitude_lead_ = flip ? c.landing_attitude_lead_time_flips : 0.0;
   // Planned final attitude (continuous rpy, e.g. pitch -2 pi, is the same rotation as 0).
   R_final_ = rotationFromRpy(last.body_rpy);
   traj_->sample(traj_->info.touchdown_time, &ref_);
@@ -197,7 +209,7 @@ void FSM_State_Jump::runUntuck(double tau) {
   const ControllerConfig& c = config();
   // Landing posture from the measured attitude and the velocity (measured, else the plan's).
   const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-  landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
+  landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_);
   const double s = smootherstep((tau - untuck_start_) / c.untuck_duration);
   JointVector q{};
   for (int i = 0; i < kNumJoints; ++i) q[i] = lerp(q_phase_start_[i], q_landing_[i], s);
@@ -217,8 +229,69 @@ void FSM_State_Jump::startLanding(double tj, bool detected) {
   // The landing target starts at the current landing posture (or, if the untuck never ran, the command).
   if (r.stage != JumpStage::kUntuck) {
     const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-    landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
+    landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_);
   }
+  if (config().landing_body_tracking) startBodyLanding(q_meas);
+}
+
+void FSM_State_Jump::startBodyLanding(const JointVector& q_meas) {
+  // Touchdown state: feet relative to B in world axes (d_i = R p_i), all put on the plane of the lowest foot
+  // (flat ground or desk: the legs not yet down reach for it), B's velocity and the attitude relative to the
+  // heading frame H (level, the body's yaw).
+  const LegKinematics& kin = legs().kinematics();
+  const StateEstimate& e = estimate();
+  const Mat3 R = e.orientation.toRotationMatrix();
+  double z_min = 1e9;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 q(q_meas[leg * 3], q_meas[leg * 3 + 1], q_meas[leg * 3 + 2]);
+    land_feet_W_[leg] = R * kin.footInBody(leg, q);
+    z_min = std::min(z_min, land_feet_W_[leg].z());
+  }
+  for (auto& d : land_feet_W_) d.z() = z_min;
+  const double yaw = rpyFromRotation(R).z();
+  R_heading_ = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  // Final body offset from B at touchdown: level, over the landed footprint as the stand footprint sits under B.
+  Vec3 stand_centroid = Vec3::Zero(), landed_centroid = Vec3::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    stand_centroid += kin.footInBody(leg, legs().standQ(leg)) / kNumLegs;
+    landed_centroid += land_feet_W_[leg] / kNumLegs;
+  }
+  land_offset_final_ = landed_centroid - R_heading_ * stand_centroid;
+  land_offset_final_.z() = z_min - stand_centroid.z();
+  land_vel_W_ = data_->stateEstimator->hasBodyPosition() ? e.vWorld : planned_touchdown_vel_W_;
+  // Attitude relative to H as a rotation vector (in H), and the rotation rate in H.
+  const Eigen::AngleAxisd aa(R_heading_.transpose() * R);
+  land_rot0_H_ = aa.angle() * aa.axis();
+  land_rot0_H_.z() = 0;  // yaw stays where it landed
+  land_omega_H_ = R_heading_.transpose() * e.omegaWorld;
+  land_omega_H_.z() = 0;
+  land_q_prev_ = q_meas;
+}
+
+namespace {
+// Critically damped return to 0 from x0 with initial rate v0: x(t) = (x0 + (v0 + w x0) t) e^(-w t).
+double settle(double x0, double v0, double w, double t) { return (x0 + (v0 + w * x0) * t) * std::exp(-w * t); }
+}  // namespace
+
+void FSM_State_Jump::bodyLandingTargets(double since, JointVector* q_target) {
+  const ControllerConfig& c = config();
+  const LegKinematics& kin = legs().kinematics();
+  // Body offset from B at touchdown (W), and attitude R_des = R_H exp(r).
+  Vec3 offset, r;
+  for (int i = 0; i < 3; ++i) {
+    const double w = i < 2 ? c.landing_body_settle_rate : c.landing_body_settle_rate_z;
+    offset[i] = land_offset_final_[i] + settle(-land_offset_final_[i], land_vel_W_[i], w, since);
+    r[i] = settle(land_rot0_H_[i], land_omega_H_[i], c.landing_rotation_settle_rate, since);
+  }
+  const double angle = r.norm();
+  const Mat3 R_des = R_heading_ * (angle > 1e-12 ? Eigen::AngleAxisd(angle, r / angle).toRotationMatrix()
+                                                 : Mat3::Identity());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 p_B = R_des.transpose() * (land_feet_W_[leg] - offset);
+    Vec3 q(land_q_prev_[leg * 3], land_q_prev_[leg * 3 + 1], land_q_prev_[leg * 3 + 2]);
+    if (kin.inverse(leg, p_B, &q) && q.allFinite()) setLeg(&land_q_prev_, leg, q);
+  }
+  *q_target = land_q_prev_;
 }
 
 void FSM_State_Jump::detectTouchdown(double tau, double tj) {
@@ -264,9 +337,13 @@ void FSM_State_Jump::runLanding(double tj) {
   // Filter input: the landing posture decaying into the stand.
   const double s = smoothstep(since / c.landing_stand_blend_duration);
   JointVector target{};
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 qs = legs().standQ(leg);
-    for (int j = 0; j < kJointsPerLeg; ++j) target[leg * 3 + j] = lerp(q_landing_[leg * 3 + j], qs[j], s);
+  if (c.landing_body_tracking) {
+    bodyLandingTargets(since, &target);
+  } else {
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vec3 qs = legs().standQ(leg);
+      for (int j = 0; j < kJointsPerLeg; ++j) target[leg * 3 + j] = lerp(q_landing_[leg * 3 + j], qs[j], s);
+    }
   }
   const JointVector& q = filter_.step(target);
   PdGains g = c.landing_gains;

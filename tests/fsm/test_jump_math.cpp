@@ -135,14 +135,16 @@ struct PostureFixture {
     data.legController = &legs;
     data.stateEstimator = &est;
   }
-  JointVector posture(const Quat& orientation, const Vec3& v_W) {
+  JointVector posture(const Quat& orientation, const Vec3& v_W, const Vec3& omega_W = Vec3::Zero(),
+                      double attitude_lead = 0.0) {
     RobotSensors s;
     s.q = robot().standJointVector();
     s.orientation = orientation;
+    s.gyro_B = orientation.toRotationMatrix().transpose() * omega_W;
     legs.updateData(s);
     est.update(s, legs);
     JointVector q{};
-    landingPosture(data, v_W, &q);
+    landingPosture(data, v_W, &q, nullptr, attitude_lead);
     return q;
   }
   ControllerConfig cfg;
@@ -153,6 +155,7 @@ struct PostureFixture {
 
 TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
   PostureFixture f;
+  f.cfg.landing_feet_at_stand_footprint = false;  // the configured hips and knee (stand footprint: below)
   f.cfg.landing_capture_gain = 0.0;    // the linear term alone here (capture point: next test)
   f.cfg.landing_velocity_gain = 0.05;  // m per m/s
   f.cfg.landing_max_foot_shift = 0.10;
@@ -187,6 +190,7 @@ TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
 
 TEST(LandingPosture, CapturePointShiftsFeetOnlyWhereTheFootprintFallsShort) {
   PostureFixture f;
+  f.cfg.landing_feet_at_stand_footprint = false;
   f.cfg.landing_velocity_gain = 0.0;
   f.cfg.landing_capture_gain = 1.0;
   f.cfg.landing_capture_reach_factor = 1.0;
@@ -229,6 +233,37 @@ TEST(LandingPosture, LegsReachAlongGravityWhenTheTrunkIsPitched) {
     // Nose up, the world vertical points to -x in B: the hips swing the feet back (smaller hip angle).
     EXPECT_LT(pitched[leg * 3 + 1], level[leg * 3 + 1]) << legName(leg);
   }
+}
+
+TEST(LandingPosture, StandFootprintKeepsTheStandFeetLowered) {
+  PostureFixture f;
+  f.cfg.landing_feet_at_stand_footprint = true;
+  f.cfg.landing_foot_extension = 0.04;
+  f.cfg.landing_velocity_gain = 0.0;
+  f.cfg.landing_capture_gain = 0.0;
+  const LegKinematics kin(robot());
+  const JointVector q = f.posture(Quat::Identity(), Vec3::Zero());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 p = kin.footInBody(leg, Vec3(q[leg * 3], q[leg * 3 + 1], q[leg * 3 + 2]));
+    const Vec3 p_stand = kin.footInBody(leg, robot().standJointAngles(leg));
+    EXPECT_NEAR(p.x(), p_stand.x(), 1e-6) << legName(leg);
+    EXPECT_NEAR(p.y(), p_stand.y(), 1e-6) << legName(leg);
+    EXPECT_NEAR(p.z(), p_stand.z() - 0.04, 1e-6) << "4 cm lower than the stand, " << legName(leg);
+    EXPECT_LT(q[leg * 3 + kKnee], robot().stand_q.z()) << "straighter knee, " << legName(leg);
+  }
+}
+
+TEST(LandingPosture, AttitudeLeadPlacesTheLegsForTheAttitudeAhead) {
+  // Nose up 0.3 rad, rotating nose-down (+y, a front flip finishing) at 10 rad/s: 30 ms ahead the trunk is level,
+  // so the posture with a 30 ms lead is the level one; without a lead it is the nose-up one.
+  PostureFixture f;
+  const Quat nose_up(Eigen::AngleAxisd(-0.3, Vec3::UnitY()));
+  const Vec3 omega_W(0, 10.0, 0);
+  const JointVector level = f.posture(Quat::Identity(), Vec3::Zero());
+  const JointVector led = f.posture(nose_up, Vec3::Zero(), omega_W, 0.03);
+  const JointVector unled = f.posture(nose_up, Vec3::Zero(), omega_W, 0.0);
+  for (int i = 0; i < kNumJoints; ++i) EXPECT_NEAR(led[i], level[i], 1e-6) << i;
+  EXPECT_GT(std::abs(unled[kFR * 3 + kHip] - level[kFR * 3 + kHip]), 0.1);
 }
 
 }  // namespace

@@ -61,6 +61,21 @@ struct ControllerConfig {
   double landing_velocity_gain = 0.0;      // m of foot shift per m/s of body velocity (direction of travel)
   double landing_max_foot_shift = 0.10;    // m, bound on that shift
   double landing_max_attitude_compensation = 0.7;  // rad, largest tilt the posture is rotated for
+  // Landing posture with the feet at the stand footprint (feet under the hips, lowered by
+  // landing_foot_extension), instead of the hip offsets and knee above: a footprint that the stand after the
+  // landing keeps, so no foot has to slide to reach the stand.
+  bool landing_feet_at_stand_footprint = false;
+  double landing_attitude_lead_time_flips = 0.0;  // s, flips: the posture is placed for the attitude this far ahead (at the
+                                            // measured rotation rate)
+  double landing_foot_extension = 0.04;    // m the feet reach below the stand's foot height (stroke to absorb)
+  // Body impedance landing: after touchdown the feet stay where they landed (world) and the joint targets come
+  // from the IK of a body trajectory that starts at the touchdown state (position, velocity, attitude,
+  // rotation rate) and settles critically damped onto the stand over the landed footprint, level. false: the
+  // joint-space landing posture decaying into the stand joints.
+  bool landing_body_tracking = false;
+  double landing_body_settle_rate = 8.0;      // 1/s, horizontal (critically damped: braking from v takes ~2/rate)
+  double landing_body_settle_rate_z = 12.0;   // 1/s, vertical
+  double landing_rotation_settle_rate = 10.0; // 1/s, roll and pitch back to level
   // Touchdown detection from the measured leg state.
   double touchdown_force_threshold = 20.0;   // N, estimated vertical foot force (from tau_est, J^-T)
   double touchdown_knee_deflection = 0.15;   // rad, knee pushed past its command (second cue)

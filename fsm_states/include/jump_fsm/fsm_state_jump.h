@@ -40,6 +40,8 @@ class FSM_State_Jump : public FSM_State {
   void runLanding(double tj);
   void detectTouchdown(double tau, double tj);
   void startLanding(double tj, bool detected);
+  void startBodyLanding(const JointVector& q_meas);
+  void bodyLandingTargets(double since, JointVector* q_target);
   void writeJointTargets(const JointVector& q, const JointVector& qd, const JointVector& tau_ff, const PdGains& gains);
   void refuse(const char* why);
 
@@ -49,6 +51,7 @@ class FSM_State_Jump : public FSM_State {
   bool done_ = false;
   bool planned_rotation_ = false;  // the plan turns more than ~30 deg: no attitude check in flight
   bool use_plan_flight_ = true;
+  double attitude_lead_ = 0;       // s, landing posture placed for the attitude this far ahead (flips)
   bool use_plan_landing_ = false;  // landing posture from the plan's touchdown frame
   JointVector plan_landing_q_{};
   double t_first_ = 0;             // s, time of the first frame
@@ -68,13 +71,22 @@ class FSM_State_Jump : public FSM_State {
   JointVector zeros_{};
   JointVector tuck_{};
   LandingFilter filter_;
+  // Body impedance landing (landing_body_tracking), latched at touchdown.
+  std::array<Vec3, kNumLegs> land_feet_W_{};  // feet relative to B at touchdown, world axes, on one plane
+  Mat3 R_heading_ = Mat3::Identity();         // level frame with the body's yaw at touchdown
+  Vec3 land_offset_final_ = Vec3::Zero();     // m, final B relative to B at touchdown (W)
+  Vec3 land_vel_W_ = Vec3::Zero();            // m/s, B's velocity at touchdown (W)
+  Vec3 land_rot0_H_ = Vec3::Zero();           // rad, roll/pitch rotation vector at touchdown (H)
+  Vec3 land_omega_H_ = Vec3::Zero();          // rad/s, roll/pitch rate at touchdown (H)
+  JointVector land_q_prev_{};                 // last IK solution (seed and fallback)
 };
 
 // The landing posture: configured hips/knees (or the plan's touchdown joints), feet shifted along the horizontal velocity (W) and rotated
 // through the measured tilt (bounded) so the legs reach along gravity; IK per leg (fallback: the joint
-// posture). Exposed for tests.
+// posture). `attitude_lead_time` > 0: placed for the attitude predicted that far ahead at the measured rotation
+// rate. Exposed for tests.
 // `plan_posture` (may be null) replaces the configured hips/knees with the plan's touchdown joints.
 void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
-                    const JointVector* plan_posture = nullptr);
+                    const JointVector* plan_posture = nullptr, double attitude_lead_time = 0.0);
 
 }  // namespace jump::fsm

@@ -26,17 +26,46 @@ struct SimPlannedJumps : ::testing::Test {
   }
 };
 
-TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndLandsOnTarget) {
+TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndTheFeetStayWhereTheyLand) {
   // Planner output of 12:08 UTC (front jump 0.4 m, 52 J). Take-off on time, upright, no non-foot contact,
-  // standing, within 10 cm (0.083 m with the controller of 12:40 UTC; 0.111 m before its landing fix).
+  // standing. This plan puts B on the target AT touchdown (1.5 m/s forward); the landing places the feet
+  // landing_velocity_gain x v ahead and the body settles over them, so it ends ~0.09 m beyond its touchdown
+  // point: the final position is the touchdown footprint's, not a slide (the planner aims short for that).
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_0p4.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
   task.distance = 0.4;
+  const jump::fsm::ControllerConfig shipped = jump::fsm::loadControllerConfig(jump::fsm::defaultControllerConfigPath());
   const jump::sim::JumpMetrics m = run(task, traj);
   EXPECT_TRUE(m.jumped);
   EXPECT_NEAR(m.takeoff_time, traj.info.takeoff_time, 0.01);
   EXPECT_LT(m.max_stance_slip_m, 0.01);
+  EXPECT_TRUE(m.stood_after) << jump::sim::metricsJson(m);
+  EXPECT_EQ(m.non_foot_contacts, 0);
+  EXPECT_LT(m.landing_orientation_error_rad, 0.05);
+  const double lead = shipped.landing_velocity_gain * m.touchdown_com_vel_W.x();
+  EXPECT_NEAR(m.final_pos_W.x(), m.touchdown_pos_W.x() + lead, 0.04) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, FrontJumpAimedShortLandsOnTarget) {
+  // Planner output of 12:45 UTC (front jump 0.4 m): touches down 0.31 m at 1.2 m/s and lands on the target.
+  const jump::Trajectory traj =
+      jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_0p4_short.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
+  task.distance = 0.4;
+  const jump::sim::JumpMetrics m = run(task, traj);
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.landing_position_error_m, 0.05);
+}
+
+TEST_F(SimPlannedJumps, RightJumpLandsSidewaysWithoutRollingOver) {
+  // right_jump -0.3 m (feasibility_rules, seed 1): touches down at -0.96 m/s sideways. The session-1 landing
+  // rolled over its right legs (roll 1.2 rad); the capture-point placement sideways and the body landing stop it.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/right_jump_0p3.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kRightJump);
+  task.distance = -0.3;
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.final_pos_W.y(), -0.2);  // it went right
 }
 
 TEST_F(SimPlannedJumps, RefinedFrontJumpLandsOnTarget) {
@@ -72,7 +101,8 @@ TEST_F(SimPlannedJumps, YawSpinTurnsNinetyDegreesAndLands) {
 
 TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
   // The planner models its own tuck (composite inertia): followed, the flip turns 2 pi as planned and the robot
-  // stands after. (The plan as it is lands ~0.18 m off: backward drift after a 10 rad/s touchdown.)
+  // stands after. It touches down at 12 rad/s; the landing posture placed for the attitude 30 ms ahead
+  // (landing_attitude_lead_time_flips) and the body landing land it on target (session 1: 0.18 m backward).
   const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_flip_0p2.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontFlip);
   task.distance = 0.2;
@@ -82,11 +112,12 @@ TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
   EXPECT_LT(m.landing_orientation_error_rad, 0.17);
   EXPECT_EQ(m.non_foot_contacts, 0);
   EXPECT_TRUE(m.stood_after);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
 TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
   // The showcase back flip: rotation as planned (-6.31 at touchdown for -6.27 planned with the controller of
-  // 12:50 UTC), upright, standing, no non-foot contact; it lands ~0.15 m off (drift after touchdown).
+  // 12:50 UTC), upright, standing, no non-foot contact; on target (session 1: ~0.15 m forward drift).
   const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/back_flip.traj");
   const jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kBackFlip);
   auto plan_flight = [](jump::fsm::ControllerConfig* c) { c->use_plan_flight_for_flips = true; };
@@ -95,7 +126,7 @@ TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
   EXPECT_LT(m.landing_orientation_error_rad, 0.17);
   EXPECT_EQ(m.non_foot_contacts, 0);
   EXPECT_TRUE(m.stood_after);
-  EXPECT_LT(m.landing_position_error_m, 0.25);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
 }  // namespace
