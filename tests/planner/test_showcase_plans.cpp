@@ -1,4 +1,4 @@
-// The sagittal showcase presets end to end at the default budget for a seed known to work: a feasible plan,
+// The sagittal showcase presets end to end at the default budget for a seed known to work (the seed depends on the planner: re-measure after formulation changes): a feasible plan,
 // validated by the RK4 re-simulation, whose touchdown is consistent with the task (feet on the desk's top,
 // touchdown velocities inside the executability bounds). Each runs 60000 evaluations (~20-40 s on 2 threads).
 #include <gtest/gtest.h>
@@ -37,7 +37,7 @@ void expectSoftTouchdown(const Trajectory& t) {
 
 TEST(ShowcasePlans, DeskIsFeasibleAndLandsOnTheDesk) {
   const JumpTask task = *presetTask("desk_27cm");
-  const PlanResult r = planPreset("desk_27cm", 1);
+  const PlanResult r = planPreset("desk_27cm", 4);  // seeds 4 and 5 of 1-5 are feasible (docs/planner.md)
   ASSERT_TRUE(r.feasible) << (r.violated.empty() ? "" : r.violated[0]);
   EXPECT_LT(r.landing_position_error_m, 0.01);
   EXPECT_LT(r.landing_orientation_error_rad, M_PI / 180);
