@@ -1,7 +1,7 @@
-# Real-time factor of the MuJoCo plant alone and with a controller in the loop (the project's FSM when
-# fsm_states provides it, the sim's playback controller always).
+# Real-time factor of the MuJoCo plant alone and with a controller in the loop (the project's FSM and the
+# sim's playback controller).
 if(NOT TARGET jump_sim)
   return()
 endif()
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE jump::sim benchmark::benchmark_main $<TARGET_NAME_IF_EXISTS:jump_sim_fsm>)
+target_link_libraries(bench_sim PRIVATE jump::sim benchmark::benchmark_main jump_sim_fsm)

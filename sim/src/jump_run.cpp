@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "jump/json_text.h"
 #include "jump_sim/mujoco_bridge.h"
 
 namespace jump::sim {
@@ -20,19 +21,6 @@ Mat3 rpyToMatrix(const Vec3& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
           Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
       .toRotationMatrix();
-}
-
-std::string jsonEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') {
-      o += "\\n";
-      continue;
-    }
-    o += c;
-  }
-  return o;
 }
 
 }  // namespace
@@ -248,11 +236,11 @@ std::string metricsJson(const JumpMetrics& m) {
      << ", \"landing_orientation_error_rad\": " << m.landing_orientation_error_rad
      << ", \"non_foot_contacts\": " << m.non_foot_contacts << ", \"non_foot_contact_geoms\": [";
   for (size_t i = 0; i < m.non_foot_contact_geoms.size(); ++i)
-    os << (i ? ", " : "") << "\"" << jsonEscape(m.non_foot_contact_geoms[i]) << "\"";
+    os << (i ? ", " : "") << jsonString(m.non_foot_contact_geoms[i]);
   os << "], \"stood_after\": " << (m.stood_after ? "true" : "false") << ", \"peak_torque_nm\": " << m.peak_torque_nm
      << ", \"realtime_factor\": " << m.realtime_factor << ", \"jumped\": " << (m.jumped ? "true" : "false")
-     << ", \"controller\": \"" << jsonEscape(m.controller) << "\", \"failure\": \"" << jsonEscape(m.failure)
-     << "\", \"fault\": \"" << jsonEscape(m.fault) << "\", \"sim_time_s\": " << m.sim_time
+     << ", \"controller\": " << jsonString(m.controller) << ", \"failure\": " << jsonString(m.failure)
+     << ", \"fault\": " << jsonString(m.fault) << ", \"sim_time_s\": " << m.sim_time
      << ", \"wall_time_s\": " << m.wall_time << ", \"takeoff_time_s\": " << m.takeoff_time
      << ", \"planned_takeoff_time_s\": " << m.planned_takeoff_time << ", \"touchdown_time_s\": " << m.touchdown_time
      << ", \"planned_touchdown_time_s\": " << m.planned_touchdown_time

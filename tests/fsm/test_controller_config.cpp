@@ -43,7 +43,7 @@ TEST(ControllerConfig, BrokenFileListsEveryProblem) {
     const std::string m = e.what();
     EXPECT_NE(m.find("control_rate_hz"), std::string::npos) << m;
     EXPECT_NE(m.find("blend_duration is not a number"), std::string::npos) << m;
-    EXPECT_NE(m.find("missing landing_knee"), std::string::npos) << m;
+    EXPECT_NE(m.find("missing field 'landing_knee'"), std::string::npos) << m;
     EXPECT_NE(m.find("unknown key landing_kne"), std::string::npos) << m;
     EXPECT_NE(m.find("flight_gains.kp must be a list of 3"), std::string::npos) << m;
   }

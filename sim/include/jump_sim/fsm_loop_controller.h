@@ -1,7 +1,6 @@
 #pragma once
 // The project's controller (jump::fsm::JumpController, fsm_states/) behind the runner's LoopController seam.
-// Built into library jump_sim_fsm only when fsm_states provides the controller (sim/CMakeLists.txt);
-// JUMP_SIM_HAVE_FSM is then defined for its users.
+// Library jump_sim_fsm (sim + fsm_states); it defines JUMP_SIM_HAVE_FSM for its users.
 #include <functional>
 #include <memory>
 #include <string>
