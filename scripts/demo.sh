@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install, build, build the small library if missing, run a back flip and a window jump in
-# MuJoCo with the controller in the loop, print the metrics and write the pictures (results/).
+# MuJoCo with the controller in the loop, print the metrics and write the pictures (results/). A library it
+# builds is certified in MuJoCo first (sim_jump --certify, --refine for the entries that fail).
 #   JUMP_LIBRARY_DIR  library to use/build (default results/library-small)
 #   JUMP_RESULTS_DIR  output directory (default results/)
 #   JUMP_BUDGET_SCALE planner budget scale for the library build (default 1)
@@ -25,6 +26,13 @@ if [ ! -f "$library/index.yaml" ]; then
   echo "demo: building the small library into $library (niced; resumable)"
   nice -n 10 "$bin/jump_planner" library --spec "$root/config/library/small.yaml" --out "$library" \
     --budget-scale "${JUMP_BUDGET_SCALE:-1}" || echo "demo: the library build failed" >&2
+fi
+# Certification (issue 7): every feasible entry run closed loop in MuJoCo, the result written into the index;
+# the controller then prefers certified entries. Entries that fail are refined once (closed-loop patch).
+if [ -f "$library/index.yaml" ] && ! grep -q "certification:" "$library/index.yaml"; then
+  echo "demo: certifying the library in MuJoCo (sim_jump --certify, then --refine for the failures)"
+  "$bin/sim_jump" --certify --library "$library" --jobs 2 || true
+  nice -n 10 "$bin/sim_jump" --refine --library "$library" --rollouts 30 --jobs 2 || true
 fi
 
 # A preset the library has no feasible entry for is planned directly.
