@@ -54,10 +54,15 @@ void srbAccelerations(const SrbParams& p, const RigidBodyState& s, const std::ve
 
 RigidBodyState srbStepRk4(const SrbParams& p, const RigidBodyState& s, const std::vector<PointForce>& forces,
                           double dt) {
-  const Derivative k1 = derivative(p, s, forces);
-  const Derivative k2 = derivative(p, advanceState(s, k1, dt / 2), forces);
-  const Derivative k3 = derivative(p, advanceState(s, k2, dt / 2), forces);
-  const Derivative k4 = derivative(p, advanceState(s, k3, dt), forces);
+  return srbStepRk4(p, s, forces, forces, forces, dt);
+}
+
+RigidBodyState srbStepRk4(const SrbParams& p, const RigidBodyState& s, const std::vector<PointForce>& f_start,
+                          const std::vector<PointForce>& f_mid, const std::vector<PointForce>& f_end, double dt) {
+  const Derivative k1 = derivative(p, s, f_start);
+  const Derivative k2 = derivative(p, advanceState(s, k1, dt / 2), f_mid);
+  const Derivative k3 = derivative(p, advanceState(s, k2, dt / 2), f_mid);
+  const Derivative k4 = derivative(p, advanceState(s, k3, dt), f_end);
   Derivative k;
   k.vel = (k1.vel + 2 * k2.vel + 2 * k3.vel + k4.vel) / 6;
   k.acc = (k1.acc + 2 * k2.acc + 2 * k3.acc + k4.acc) / 6;

@@ -10,49 +10,53 @@ namespace {
 
 enum class Limit { kAngle, kSpeed, kTorque };
 
+template <Limit kLimit>
 class JointLimit : public Constraint {
  public:
-  explicit JointLimit(Limit l) : limit_(l) {}
   ConstraintGroup group() const override {
-    return limit_ == Limit::kAngle ? ConstraintGroup::kJointAngle
-           : limit_ == Limit::kSpeed ? ConstraintGroup::kJointSpeed
+    return kLimit == Limit::kAngle ? ConstraintGroup::kJointAngle
+           : kLimit == Limit::kSpeed ? ConstraintGroup::kJointSpeed
                                      : ConstraintGroup::kJointTorque;
   }
   void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
     const RobotModel& r = c.setup.robot;
     const PlannerConfig& cfg = *c.setup.config;
+    // Limits per joint type, computed once (the same expressions as per sample).
+    double lo[kJointsPerLeg], hi[kJointsPerLeg], scale[kJointsPerLeg] = {1.0, 1.0, 1.0};
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const double shrink = c.tighten;  // rad: 0.03 on the coarse grid
+      lo[j] = r.q_min[j] + shrink;
+      hi[j] = r.q_max[j] - shrink;
+      if (kLimit == Limit::kSpeed) {
+        hi[j] = (1.0 - c.tighten) * cfg.speed_fraction * r.qd_max[j];
+        scale[j] = r.qd_max[j];
+      } else if (kLimit == Limit::kTorque) {
+        hi[j] = (1.0 - c.tighten) * cfg.torque_fraction * r.tau_max[j];
+        scale[j] = r.tau_max[j];
+      }
+    }
     for (const Sample& s : c.samples)
       for (int leg = 0; leg < kNumLegs; ++leg) {
+        const Vec3& x = kLimit == Limit::kAngle ? s.q[leg] : kLimit == Limit::kSpeed ? s.qd[leg] : s.tau[leg];
         for (int j = 0; j < kJointsPerLeg; ++j) {
-          double viol = 0;
-          switch (limit_) {
-            case Limit::kAngle: {
-              // ab/ad limits are given for a left leg; a right leg mirrors them.
-              const double q = j == kAbad ? sideSign(leg) * s.q[leg][j] : s.q[leg][j];
-              const double shrink = c.tighten;  // rad: 0.03 on the coarse grid
-              viol = std::max({0.0, q - (r.q_max[j] - shrink), (r.q_min[j] + shrink) - q});
-              break;
-            }
-            case Limit::kSpeed:
-              viol = std::max(0.0, std::abs(s.qd[leg][j]) - (1.0 - c.tighten) * cfg.speed_fraction * r.qd_max[j]) / r.qd_max[j];
-              break;
-            case Limit::kTorque:
-              viol = std::max(0.0, std::abs(s.tau[leg][j]) - (1.0 - c.tighten) * cfg.torque_fraction * r.tau_max[j]) / r.tau_max[j];
-              break;
+          double viol;
+          if (kLimit == Limit::kAngle) {
+            // ab/ad limits are given for a left leg; a right leg mirrors them.
+            const double q = j == kAbad ? sideSign(leg) * x[j] : x[j];
+            viol = std::max(std::max(0.0, q - hi[j]), lo[j] - q);
+          } else {
+            viol = std::max(0.0, std::abs(x[j]) - hi[j]) / scale[j];
           }
           (*v)[j] += viol;
         }
       }
   }
-
- private:
-  Limit limit_;
 };
 
 }  // namespace
 
-std::unique_ptr<Constraint> makeJointAngleConstraint() { return std::make_unique<JointLimit>(Limit::kAngle); }
-std::unique_ptr<Constraint> makeJointSpeedConstraint() { return std::make_unique<JointLimit>(Limit::kSpeed); }
-std::unique_ptr<Constraint> makeJointTorqueConstraint() { return std::make_unique<JointLimit>(Limit::kTorque); }
+std::unique_ptr<Constraint> makeJointAngleConstraint() { return std::make_unique<JointLimit<Limit::kAngle>>(); }
+std::unique_ptr<Constraint> makeJointSpeedConstraint() { return std::make_unique<JointLimit<Limit::kSpeed>>(); }
+std::unique_ptr<Constraint> makeJointTorqueConstraint() { return std::make_unique<JointLimit<Limit::kTorque>>(); }
 
 }  // namespace jump::planner

@@ -27,7 +27,7 @@ class Validity : public Constraint {
       // Ab/ad singularity: the stance leg along the body (6 cm, 3 mm more on the coarse grid).
       (*v)[1] += 10.0 * std::max(0.0, 0.06 + 0.1 * c.tighten - s.min_leg_drop);
       (*v)[1] += std::max(0.0, c.setup.surfaceHeight(s.body.u) + kMinComHeight - s.body.z);
-      const double speed = std::hypot(s.body.du, s.body.dz);
+      const double speed = std::sqrt(s.body.du * s.body.du + s.body.dz * s.body.dz);
       (*v)[2] += std::max(0.0, speed - cfg.max_body_speed) + std::max(0.0, std::abs(s.body.dtheta) - cfg.max_body_rate);
       for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
         const int leg = c.setup.checkedLeg(i);

@@ -165,14 +165,6 @@ Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& q
   return s;
 }
 
-// Trunk rotation rate (L - h) / I at time t for the plan's leg swings.
-double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t) {
-  std::array<Vec3, kNumLegs> q, qd;
-  double I, h;
-  flightComposite(setup, plan, t, &q, &qd, &I, &h);
-  return (L - h) / I;
-}
-
 // Simpson's rule for the rotation over [a, b] with n intervals; *rate_a (if given) receives the rate at a.
 double simpson(const TaskSetup& setup, const DecodedPlan& plan, double L, double a, double b, int n,
                double* rate_a = nullptr) {

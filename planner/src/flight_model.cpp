@@ -40,12 +40,25 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
                           const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal,
                           std::array<LegPoints, kNumLegs>* points,
                           const std::array<const LegPoints*, kNumLegs>* known) {
+  // The normal is a coordinate axis k of B (y sagittal, x frontal, z yaw): projecting onto the plane drops
+  // coordinate k, and the normal component of a x b is a[i1] b[i2] - a[i2] b[i1] with i1, i2 the next two
+  // axes. Written in those two coordinates, with the operations of the vector form in the same order
+  // (bit-identical to it).
   const RobotModel& r = setup.robot;
-  const Vec3& n = setup.normal_W;  // in B the normal axis has the same coordinates
+  const int k = setup.kind == ModelKind::kSagittal ? 1 : setup.kind == ModelKind::kFrontal ? 0 : 2;
+  const int i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+  struct P2 {
+    double a, b;
+  };
+  auto in = [&](const Vec3& v) { return P2{v[i1], v[i2]}; };
+  auto sq = [](const P2& v) { return v.a * v.a + v.b * v.b; };
+  auto cross = [](const P2& x, const P2& y) { return x.a * y.b - x.b * y.a; };
+  auto mid = [](const P2& x, const P2& y) { return P2{0.5 * (x.a + y.a), 0.5 * (x.b + y.b)}; };
+  auto diff = [](const P2& x, const P2& y) { return P2{x.a - y.a, x.b - y.b}; };
   const bool planar = setup.planar();
-  auto proj = [&](const Vec3& v) -> Vec3 { return v - v.dot(n) * n; };
-  double I = n.dot(setup.trunk_inertia * n);
-  Vec3 h = Vec3::Zero(), msum_p = Vec3::Zero(), msum_v = Vec3::Zero();
+  double I = setup.trunk_inertia(k, k);
+  double h = 0;
+  P2 msum_p{0, 0}, msum_v{0, 0};
   double mtot = r.trunk_mass;
   const int legs[4] = {kFR, kRL, kFL, kRR};
   const int count = planar ? 2 : 4;
@@ -57,28 +70,30 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
     if (given && points) (*points)[leg] = *given;
     if (!given) setup.geom.compute(leg, q[leg], points ? &(*points)[leg] : &local, &qd[leg]);
     const LegPoints& p = given ? *given : points ? (*points)[leg] : local;
-    const Vec3 hip = proj(p.hip), knee = proj(p.knee), foot = proj(p.foot);
-    const Vec3 vh = proj(p.hip_vel), vk = proj(p.knee_vel), vf = proj(p.foot_vel);
+    const P2 hip = in(p.hip), knee = in(p.knee), foot = in(p.foot);
+    const P2 vh = in(p.hip_vel), vk = in(p.knee_vel), vf = in(p.foot_vel);
     const double ma = weight * r.abad_link_mass, mt = weight * r.thigh_mass, ms = weight * r.shank_mass;
     // Point masses at the element centres.
-    const Vec3 ct = 0.5 * (hip + knee), cs = 0.5 * (knee + foot);
-    const Vec3 vt = 0.5 * (vh + vk), vs = 0.5 * (vk + vf);
-    I += ma * hip.squaredNorm() + mt * ct.squaredNorm() + ms * cs.squaredNorm();
-    h += ma * hip.cross(vh) + mt * ct.cross(vt) + ms * cs.cross(vs);
+    const P2 ct = mid(hip, knee), cs = mid(knee, foot);
+    const P2 vt = mid(vh, vk), vs = mid(vk, vf);
+    I += ma * sq(hip) + mt * sq(ct) + ms * sq(cs);
+    h += ma * cross(hip, vh) + mt * cross(ct, vt) + ms * cross(cs, vs);
     // Rods spinning about their centres: I = m L^2 / 12 about the normal, h = m/12 d x d'.
-    const Vec3 dt = knee - hip, ds = foot - knee;
-    I += mt / 12.0 * dt.squaredNorm() + ms / 12.0 * ds.squaredNorm();
-    h += mt / 12.0 * dt.cross(vk - vh) + ms / 12.0 * ds.cross(vf - vk);
-    msum_p += ma * hip + mt * ct + ms * cs;
-    msum_v += ma * vh + mt * vt + ms * vs;
+    const P2 dt = diff(knee, hip), ds = diff(foot, knee);
+    I += mt / 12.0 * sq(dt) + ms / 12.0 * sq(ds);
+    h += mt / 12.0 * cross(dt, diff(vk, vh)) + ms / 12.0 * cross(ds, diff(vf, vk));
+    msum_p.a += ma * hip.a + mt * ct.a + ms * cs.a;
+    msum_p.b += ma * hip.b + mt * ct.b + ms * cs.b;
+    msum_v.a += ma * vh.a + mt * vt.a + ms * vs.a;
+    msum_v.b += ma * vh.b + mt * vt.b + ms * vs.b;
     mtot += ma + mt + ms;
   }
   // Shift to the composite CoM c: I_c = I_B - M |c|^2, h_c = h_B - M c x c'.
-  const Vec3 c = msum_p / mtot, cv = msum_v / mtot;
-  I -= mtot * c.squaredNorm();
-  h -= mtot * c.cross(cv);
+  const P2 c{msum_p.a / mtot, msum_p.b / mtot}, cv{msum_v.a / mtot, msum_v.b / mtot};
+  I -= mtot * sq(c);
+  h -= mtot * cross(c, cv);
   *inertia = I;
-  *internal = n.dot(h);
+  *internal = h;
 }
 
 namespace {
@@ -88,7 +103,8 @@ constexpr int kFlightLegs[4] = {kFR, kRL, kFL, kRR};  // counted legs first (pla
 void restPostures(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q, std::array<LegPoints, kNumLegs>* pts,
                   double* inertia, double* internal) {
   const Vec3 zero = Vec3::Zero();
-  const std::array<Vec3, kNumLegs> qd{};
+  std::array<Vec3, kNumLegs> qd;
+  qd.fill(Vec3::Zero());
   std::array<const LegPoints*, kNumLegs> known{};
   const int count = setup.planar() ? 2 : 4;
   for (int i = 0; i < count; ++i) {
@@ -138,6 +154,13 @@ void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, 
     return;
   }
   compositeAboutNormal(setup, *q, *qd, inertia, internal, points, &known);
+}
+
+double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t) {
+  std::array<Vec3, kNumLegs> q, qd;
+  double I, h;
+  flightComposite(setup, plan, t, &q, &qd, &I, &h);
+  return (L - h) / I;
 }
 
 }  // namespace jump::planner

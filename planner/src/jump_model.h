@@ -3,6 +3,7 @@
 // (TaskSetup), a design vector decoded into phase-wise polynomial motions and GRFs (DecodedPlan), and the
 // rollout that turns a plan into samples of body motion, foot forces, joint angles, speeds and torques.
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "jump/jump_task.h"
@@ -70,6 +71,32 @@ struct TaskSetup {
   Mat3 rotation(double theta) const;
   Mat3 rotation(double c, double s) const;
 };
+
+// Inline: the constraints call these per point and sample.
+inline Mat3 TaskSetup::rotation(double c, double s) const {
+  Mat3 R;
+  if (kind == ModelKind::kSagittal) R << c, 0, s, 0, 1, 0, -s, 0, c;
+  else if (kind == ModelKind::kFrontal) R << 1, 0, 0, 0, c, -s, 0, s, c;
+  else R << c, -s, 0, s, c, 0, 0, 0, 1;
+  return R;
+}
+inline Mat3 TaskSetup::rotation(double theta) const { return rotation(std::cos(theta), std::sin(theta)); }
+
+inline Vec2 TaskSetup::toPlane(const Vec3& p_B, double u, double z, double c, double s) const {
+  // Components of p_B along the plane axis (a) and z, rotated about the normal.
+  if (kind == ModelKind::kSagittal) {
+    // R_y(theta): x' = c x + s z, z' = -s x + c z
+    return Vec2(u + c * p_B.x() + s * p_B.z(), z - s * p_B.x() + c * p_B.z());
+  }
+  if (kind == ModelKind::kFrontal) {
+    // R_x(theta): y' = c y - s z, z' = s y + c z
+    return Vec2(u + c * p_B.y() - s * p_B.z(), z + s * p_B.y() + c * p_B.z());
+  }
+  return Vec2(0.0, z + p_B.z());  // yaw: heights only
+}
+inline Vec2 TaskSetup::toPlane(const Vec3& p_B, double u, double z, double theta) const {
+  return toPlane(p_B, u, z, std::cos(theta), std::sin(theta));
+}
 
 // Segment of a swing at a time: moving, or at rest in the tuck or the landing posture.
 enum class SwingSegment { kMoving, kTucked, kLanded };
@@ -155,5 +182,7 @@ void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan);
 void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, std::array<Vec3, kNumLegs>* q,
                      std::array<Vec3, kNumLegs>* qd, double* inertia, double* internal_momentum,
                      std::array<LegPoints, kNumLegs>* points = nullptr);
+// Trunk rotation rate (L - h) / I in flight at time t for the plan's leg swings and angular momentum L.
+double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t);
 
 }  // namespace jump::planner

@@ -38,13 +38,12 @@ bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int 
                 LegPoints* pts, double* excess) {
   const Vec3 rel_W = s.foot_W[leg] - bodyPosition(s, body);
   const Vec3 foot_B = R.transpose() * rel_W;
-  if (!s.geom.inverse(leg, foot_B, q, excess)) {
+  if (!s.geom.inverse(leg, foot_B, q, pts, excess)) {
     *q = s.robot.standJointAngles(leg);
     *qd = Vec3::Zero();
     s.geom.compute(leg, *q, pts, qd);
     return false;
   }
-  s.geom.compute(leg, *q, pts);
   // The foot is fixed in W: d/dt foot_B = -R^T (omega x (p - c) + c').
   const Vec3 vfoot_B = -(R.transpose() * (omegaOf(s, body).cross(rel_W) + velocityOf(s, body)));
   *qd = pts->J.inverse() * vfoot_B;
@@ -52,11 +51,16 @@ bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int 
   return true;
 }
 
-// Length of the leg below its hip along the leg's own downward axis. Near zero (foot near the hip's x axis,
-// leg along the body) ab/ad no longer moves the foot and its angle swings wildly: the validity group keeps
-// it above a minimum.
-double legDrop(const TaskSetup& s, const Vec3& q) {
-  return s.robot.thigh_link_length * std::cos(q[1]) + s.robot.shank_link_length * std::cos(q[1] + q[2]);
+// Joints of a stance leg carrying o->force_W[leg]: angles and speeds (IK, Jacobian), reach, torque.
+void stanceJoints(const TaskSetup& s, const Mat3& R, int leg, Sample* o) {
+  double excess = 0;
+  if (!stanceLegR(s, o->body, R, leg, &o->q[leg], &o->qd[leg], &o->pts[leg], &excess))
+    o->reach_excess = std::max(o->reach_excess, excess);
+  // Length of the leg below its hip along the leg's own downward axis, L1 cos q1 + L2 cos(q1 + q2) = J(0, 1).
+  // Near zero (foot near the hip's x axis, leg along the body) ab/ad no longer moves the foot and its angle
+  // swings wildly: the validity group keeps it above a minimum.
+  o->min_leg_drop = std::min(o->min_leg_drop, o->pts[leg].J(0, 1));
+  o->tau[leg] = o->pts[leg].J.transpose() * (-(R.transpose() * o->force_W[leg]));
 }
 }  // namespace
 
@@ -151,11 +155,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
           if (stance) {
             o.contact[leg] = 1;
             o.force_W[leg] = s.pair_share[leg] * (fu[leg] * s.axis_u_W + Vec3(0, 0, fz[leg]));
-            double excess = 0;
-            if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
-              o.reach_excess = std::max(o.reach_excess, excess);
-            o.min_leg_drop = std::min(o.min_leg_drop, legDrop(s, o.q[leg]));
-            o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
+            stanceJoints(s, R, leg, &o);
           } else {
             const SwingSegment seg = p.swing[leg].eval(t, &o.q[leg], &o.qd[leg]);
             const RestPostures& r = p.rest;
@@ -180,11 +180,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
           o.contact[leg] = 1;
           const double ft = frontSign(leg) > 0 ? fa : fb;
           o.force_W[leg] = Vec3(-r.y() / rho * ft, r.x() / rho * ft, fzl);
-          double excess = 0;
-          if (!stanceLegR(s, o.body, R, leg, &o.q[leg], &o.qd[leg], &o.pts[leg], &excess))
-            o.reach_excess = std::max(o.reach_excess, excess);
-          o.min_leg_drop = std::min(o.min_leg_drop, legDrop(s, o.q[leg]));
-          o.tau[leg] = o.pts[leg].J.transpose() * (-(R.transpose() * o.force_W[leg]));
+          stanceJoints(s, R, leg, &o);
         }
       }
     } else {
@@ -228,8 +224,10 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
     const Sample& prev = (*out)[k - 1];
     const double dt = o.t - prev.t;
     if (dt <= 0) continue;
-    for (int leg = 0; leg < kNumLegs; ++leg)
-      o.force_rate = std::max(o.force_rate, (o.force_W[leg] - prev.force_W[leg]).norm() / dt);
+    // max_leg |df| / dt = sqrt(max_leg |df|^2) / dt exactly (sqrt and division are monotone): one sqrt.
+    double m2 = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) m2 = std::max(m2, (o.force_W[leg] - prev.force_W[leg]).squaredNorm());
+    o.force_rate = std::sqrt(m2) / dt;
   }
 }
 

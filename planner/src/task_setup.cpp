@@ -172,31 +172,4 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
 }
 
-Mat3 TaskSetup::rotation(double theta) const { return rotation(std::cos(theta), std::sin(theta)); }
-
-Mat3 TaskSetup::rotation(double c, double s) const {
-  Mat3 R;
-  if (kind == ModelKind::kSagittal) R << c, 0, s, 0, 1, 0, -s, 0, c;
-  else if (kind == ModelKind::kFrontal) R << 1, 0, 0, 0, c, -s, 0, s, c;
-  else R << c, -s, 0, s, c, 0, 0, 0, 1;
-  return R;
-}
-
-Vec2 TaskSetup::toPlane(const Vec3& p_B, double u, double z, double theta) const {
-  return toPlane(p_B, u, z, std::cos(theta), std::sin(theta));
-}
-
-Vec2 TaskSetup::toPlane(const Vec3& p_B, double u, double z, double c, double s) const {
-  // Components of p_B along the plane axis (a) and z, rotated about the normal.
-  if (kind == ModelKind::kSagittal) {
-    // R_y(theta): x' = c x + s z, z' = -s x + c z
-    return Vec2(u + c * p_B.x() + s * p_B.z(), z - s * p_B.x() + c * p_B.z());
-  }
-  if (kind == ModelKind::kFrontal) {
-    // R_x(theta): y' = c y - s z, z' = s y + c z
-    return Vec2(u + c * p_B.y() - s * p_B.z(), z + s * p_B.y() + c * p_B.z());
-  }
-  return Vec2(0.0, z + p_B.z());  // yaw: heights only
-}
-
 }  // namespace jump::planner

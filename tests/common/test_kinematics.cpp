@@ -88,6 +88,47 @@ TEST_F(KinematicsTest, PositiveHipSwingsTheFootForward) {
   }
 }
 
+TEST_F(KinematicsTest, InverseWithPointsAgreesWithInverseAndForwardKinematics) {
+  // The inner-loop IK returns q, the points and the Jacobian from its own sines and cosines: they must be
+  // those of compute(q) and the same q as the plain IK, on every leg.
+  std::mt19937 rng(5);
+  int checked = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int i = 0; i < 2000; ++i) {
+      Vec3 q;
+      for (int j = 0; j < 3; ++j)
+        q[j] = std::uniform_real_distribution<double>(model.q_min[j], model.q_max[j])(rng);
+      const double A = model.thigh_link_length * std::cos(q[1]) + model.shank_link_length * std::cos(q[1] + q[2]);
+      if (A < 0.02) continue;
+      const Vec3 foot = kin.footInBody(leg, q);
+      Vec3 q_plain, q_fused;
+      LegPoints fused, fk;
+      double excess = -1;
+      ASSERT_TRUE(kin.inverse(leg, foot, &q_plain));
+      ASSERT_TRUE(kin.inverse(leg, foot, &q_fused, &fused, &excess));
+      EXPECT_EQ(excess, 0.0);
+      EXPECT_LT((q_fused - q_plain).norm(), 1e-12) << legName(leg) << " q " << q.transpose();
+      EXPECT_LT((q_fused - q).norm(), 1e-9);
+      kin.compute(leg, q_fused, &fk);
+      EXPECT_LT((fused.foot - foot).norm(), 1e-12);
+      EXPECT_LT((fused.knee - fk.knee).norm(), 1e-12);
+      EXPECT_LT((fused.hip - fk.hip).norm(), 1e-12);
+      EXPECT_EQ(fused.abad, model.hipOffset(leg));
+      EXPECT_LT((fused.J - fk.J).norm(), 1e-12);
+      EXPECT_LT((fk.J - kin.jacobian(leg, q_fused)).norm(), 1e-15);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 3000);
+  // Out of reach: refused with the distance, q untouched.
+  Vec3 q(1, 2, 3);
+  LegPoints pts;
+  double excess = 0;
+  EXPECT_FALSE(kin.inverse(kFR, model.hipOffset(kFR) + Vec3(0, 0, -0.6), &q, &pts, &excess));
+  EXPECT_EQ(q, Vec3(1, 2, 3));
+  EXPECT_NEAR(excess, 0.6 - kin.maxReach(), 0.02);  // beyond the reach of the (nearly vertical) leg
+}
+
 TEST_F(KinematicsTest, OutOfReachIsRefused) {
   Vec3 q(1, 2, 3);
   EXPECT_FALSE(kin.inverse(kFR, model.hipOffset(kFR) + Vec3(0, 0, -0.6), &q));

@@ -31,12 +31,15 @@ TEST(LegGeometry, MatchesCommonKinematicsAndJacobian) {
     // IK round trip.
     Vec3 qi;
     double excess;
-    ASSERT_TRUE(geom.inverse(leg, p.foot, &qi, &excess));
+    LegPoints pi;
+    ASSERT_TRUE(geom.inverse(leg, p.foot, &qi, &pi, &excess));
     EXPECT_LT((kin.footInBody(leg, qi) - p.foot).norm(), 1e-9);
+    EXPECT_LT((pi.foot - p.foot).norm(), 1e-12);
   }
   Vec3 q;
   double excess = 0;
-  EXPECT_FALSE(geom.inverse(kFR, Vec3(0.19, -0.12, -0.6), &q, &excess));
+  LegPoints pts;
+  EXPECT_FALSE(geom.inverse(kFR, Vec3(0.19, -0.12, -0.6), &q, &pts, &excess));
   EXPECT_GT(excess, 0.1);
 }
 
@@ -44,6 +47,7 @@ TEST(CompositeModel, InertiaMatchesCommonsCompositeInertia) {
   JumpTask task = defaultTask(JumpFamily::kBackFlip);
   const TaskSetup s(test::robot(), *test::config(), task);
   std::array<Vec3, kNumLegs> q{}, qd{};
+  qd.fill(Vec3::Zero());  // Eigen vectors are not zeroed by {}
   for (const auto& posture : {Vec3(0, -0.8, 1.6), Vec3(0, -1.2, 2.6), Vec3(0, 0.3, 1.0)}) {
     JointVector qv{};
     for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -34,6 +34,10 @@ void srbAccelerations(const SrbParams& p, const RigidBodyState& s, const std::ve
 // modelled: stance feet are fixed in W, which is what contact means).
 RigidBodyState srbStepRk4(const SrbParams& p, const RigidBodyState& s, const std::vector<PointForce>& forces,
                           double dt);
+// Classic RK4 with forces that vary over the step: f_start at the step's start, f_mid at its middle (stages
+// 2 and 3), f_end at its end (e.g. planned GRFs sampled at t, t + dt/2, t + dt).
+RigidBodyState srbStepRk4(const SrbParams& p, const RigidBodyState& s, const std::vector<PointForce>& f_start,
+                          const std::vector<PointForce>& f_mid, const std::vector<PointForce>& f_end, double dt);
 // Angular momentum about the CoM, world frame.
 Vec3 srbAngularMomentum(const SrbParams& p, const RigidBodyState& s);
 
