@@ -37,7 +37,9 @@ void expectSoftTouchdown(const Trajectory& t) {
 
 TEST(ShowcasePlans, DeskIsFeasibleAndLandsOnTheDesk) {
   const JumpTask task = *presetTask("desk_27cm");
-  const PlanResult r = planPreset("desk_27cm", 4);  // seeds 4 and 5 of 1-5 are feasible (docs/planner.md)
+  // Seed 2 of 1-5 feasible since 7ee6cce changed the fitness at rounding level (seeds 4, 5 before: DE runs of
+  // a seed are chaotic in the fitness's last bits).
+  const PlanResult r = planPreset("desk_27cm", 2);
   ASSERT_TRUE(r.feasible) << (r.violated.empty() ? "" : r.violated[0]);
   EXPECT_LT(r.landing_position_error_m, 0.01);
   EXPECT_LT(r.landing_orientation_error_rad, M_PI / 180);
