@@ -47,6 +47,10 @@ landing_rear_hip_offset: -0.2    # rad, rear legs
 landing_knee: 1.2                # rad (stand 1.6)
 landing_posture_from_plan_for_jumps: false  # true: the plan's touchdown joints instead of the three above
 landing_posture_from_plan_for_flips: false
+# A desk or a ground obstacle: the plan's touchdown joints (the planner checked them against it: all feet on the
+# desk). MuJoCo, desk 27 cm: the stand footprint put the rear feet before the desk edge and it fell back; the
+# plan's posture lands it 0.017 m from the target.
+landing_posture_from_plan_for_obstacle_tasks: true
 landing_capture_gain: 1.0        # feet shifted so the footprint reaches the capture point v sqrt(h/g) along the
                                  # travel (x sqrt(h/g); 0 = off): sideways mostly, the stance is narrow
 landing_capture_reach_factor: 1.6 # the footprint's reach (feet around the CoM) counts this much (compliance);

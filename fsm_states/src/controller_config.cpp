@@ -95,6 +95,7 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.landing_knee = r.scalar(root, "landing_knee", 0, 3);
   c.landing_posture_from_plan_for_jumps = r.flag(root, "landing_posture_from_plan_for_jumps");
   c.landing_posture_from_plan_for_flips = r.flag(root, "landing_posture_from_plan_for_flips");
+  c.landing_posture_from_plan_for_obstacle_tasks = r.flag(root, "landing_posture_from_plan_for_obstacle_tasks");
   c.landing_capture_gain = r.scalar(root, "landing_capture_gain", 0, 3);
   c.landing_capture_reach_factor = r.scalar(root, "landing_capture_reach_factor", 0.5, 3);
   c.landing_velocity_gain = r.scalar(root, "landing_velocity_gain", 0, 1);

@@ -134,6 +134,14 @@ void FSM_State_Jump::onEnter() {
   // The plan's own touchdown posture, when the config prefers it to the configured one.
   plan_landing_q_ = ref_.q;
   use_plan_landing_ = flip ? c.landing_posture_from_plan_for_flips : c.landing_posture_from_plan_for_jumps;
+  // Landing on a desk or behind a ground obstacle: the plan's touchdown posture was checked against it (all
+  // four feet on the desk, legs clear of the obstacle); the stand footprint may put the rear feet before the edge.
+  const JumpTask& task = data_->jump.task;
+  bool ground_obstacle = false;
+  for (int i = 0; i < task.num_obstacles && i < kMaxObstacles; ++i)
+    ground_obstacle = ground_obstacle || task.obstacles[i].kind == Obstacle::Kind::kGround;
+  if (c.landing_posture_from_plan_for_obstacle_tasks && (task.landing_height > 0 || ground_obstacle))
+    use_plan_landing_ = true;
   ref_ = traj_->frames.front();
 
   for (int leg = 0; leg < kNumLegs; ++leg) {

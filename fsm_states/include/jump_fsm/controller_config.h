@@ -56,6 +56,8 @@ struct ControllerConfig {
   // velocity).
   bool landing_posture_from_plan_for_jumps = false;
   bool landing_posture_from_plan_for_flips = false;
+  // Tasks with a raised landing surface (desk) or a ground obstacle land in the plan's touchdown posture.
+  bool landing_posture_from_plan_for_obstacle_tasks = false;
   double landing_capture_gain = 1.0;       // x sqrt(h/g): capture-point reach the footprint must cover (0 = off)
   double landing_capture_reach_factor = 1.0;  // the footprint's reach counts this much (leg compliance adds reach)
   double landing_velocity_gain = 0.0;      // m of foot shift per m/s of body velocity (direction of travel)

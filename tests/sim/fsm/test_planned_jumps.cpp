@@ -2,6 +2,7 @@
 // project's controller. Each run is a few seconds of simulation.
 #include <gtest/gtest.h>
 
+#include "jump/showcase_tasks.h"
 #include "jump_sim/fsm_loop_controller.h"
 #include "jump_sim/jump_run.h"
 #include "jump_sim/refinement.h"
@@ -113,6 +114,20 @@ TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
   EXPECT_EQ(m.non_foot_contacts, 0);
   EXPECT_TRUE(m.stood_after);
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, DeskShowcaseLandsOnTheDeskInThePlansPosture) {
+  // The 27 cm desk (edge 0.30 m, target 0.55 m; planner of 15:00 UTC, seed 4): touchdown B at 0.40 with the plan's
+  // landing posture puts all four feet on the desk. The stand footprint would put the rear feet before the edge
+  // (it then fell back off the desk): obstacle tasks land in the plan's posture.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/desk_27cm.traj");
+  const jump::JumpTask task = *jump::showcaseTask("desk_27cm");
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+  EXPECT_NEAR(m.final_pos_W.z(), robot.standHeight() + 0.27, 0.03) << "standing on the desk";
+  auto stand_footprint = [](jump::fsm::ControllerConfig* c) { c->landing_posture_from_plan_for_obstacle_tasks = false; };
+  const jump::sim::JumpMetrics off = run(task, traj, stand_footprint);
+  EXPECT_FALSE(off.success) << "the desk needs the plan's posture: " << jump::sim::metricsJson(off);
 }
 
 TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
