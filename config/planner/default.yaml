@@ -34,6 +34,15 @@ sampling:
   final_dt: 0.001           # s, the final answer is re-checked and re-simulated on this grid
   frame_rate_hz: 200.0      # trajectory frames
 
+# Stance rotation model. The stance phases turn the trunk as a rigid body with a constant inertia about the
+# plane normal. frontal_roll_inertia: effective = for the frontal families the inertia the multibody robot shows
+# while its stance feet stay planted (planted legs do not roll with the trunk; Table I's Ixx 0.070 is mostly
+# legs): at the stand 0.027 with four feet, 0.048 with one side planted; rigid_body = Table I's Ixx (the
+# planned GRFs then carry ~1.4x the angular momentum of the planned joint motion: side flips over-rotate in
+# MuJoCo). Sagittal and yaw stances use Table I (measured within 4 % of their effective value along plans).
+stance:
+  frontal_roll_inertia: effective
+
 # Flight posture schedule per planar leg (q = ab/ad, hip, knee of the representative leg; ab/ad of a left leg).
 swing:
   tuck_ramp: 0.09           # s, from the lift-off posture (and joint speed) into the tuck

@@ -185,7 +185,9 @@ double simpson(const TaskSetup& setup, const DecodedPlan& plan, double L, double
 void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, int flight_intervals) {
   DecodedPlan& P = *plan;
   P = DecodedPlan();
-  const double m = setup.mass, I = setup.inertia, g = setup.gravity, sg = setup.sigma;
+  const double m = setup.mass, Is1 = setup.stance_inertia[0], Is2 = setup.stance_inertia[1], g = setup.gravity,
+               sg = setup.sigma;
+  P.stance_inertia2 = Is2;
   const bool planar = setup.planar();
   P.d1 = x[0];
   P.d2 = x[1];
@@ -221,7 +223,7 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     const Vec2 p = planeOf(setup, setup.foot_W[setup.push_leg]);
     const Vec2 r = p - Vec2(s1.u, s1.z);
     const double M_end = setup.kappa * (r.y() * Fu1 - r.x() * Fz1);
-    P.p1th = phase1Rotation(s1.theta, s1.dtheta, M_end / I, P.d1);
+    P.p1th = phase1Rotation(s1.theta, s1.dtheta, M_end / Is1, P.d1);
     if (setup.design_dim >= 18) {
       // Moment shape: zero at both ends, zero angular impulse and first moment (the phase-2 null shape).
       const Poly phi = phase2Shape(P.d1);
@@ -314,7 +316,20 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     const Poly Phi = integrate(integrate(phi));
     const Vec2 p = planeOf(setup, setup.foot_W[setup.push_leg]);
     const Poly ru = Poly::constant(p.x()) - cu, rz = Poly::constant(p.y()) - cz;
-    const double k = setup.kappa * m / I;
+    // Frontal (effective stance inertia): the phase-2 inertia is calibrated so that the GRFs' angular impulse
+    // over both stance phases equals the flight's angular momentum, i.e. the momentum of the planned joint motion
+    // at take-off (docs/formulation.md, "stance rotation"); blended to the planted-feet value when the phase adds
+    // little rotation (jumps), and kept within [0.7, 1.4] times it.
+    if (setup.stance_inertia[1] != setup.inertia) {
+      const double dw = P.s2.dtheta - s1.dtheta;
+      const double w = std::min(1.0, std::abs(dw) / 2.0);
+      if (w > 0) {
+        const double exact = (P.flight_L - Is1 * s1.dtheta) / dw;
+        const double calibrated = std::min(1.4 * Is2, std::max(0.7 * Is2, std::isfinite(exact) ? exact : Is2));
+        P.stance_inertia2 = w * calibrated + (1.0 - w) * Is2;
+      }
+    }
+    const double k = setup.kappa * m / P.stance_inertia2;
     const Poly G0 = k * (rz * fu - ru * fz);
     const Poly Gu = k * (rz * phi + Phi * fz);
     const Poly Gz = k * (-1.0 * (Phi * fu) - ru * phi);

@@ -34,7 +34,10 @@ struct TaskSetup {
   Vec3 axis_u_W, normal_W; // plane axis (x or y) and rotation axis (y, x, or z for yaw)
   int push_leg = kRL;      // representative physical leg of the pair that pushes last (FR = 0 or RL = 3)
   int lift_leg = kFR;      // the other pair (planar only)
-  double mass = 0, inertia = 0, gravity = 9.81;  // inertia: stance SRB inertia about normal_W
+  double mass = 0, inertia = 0, gravity = 9.81;  // inertia: Table I SRB inertia about normal_W
+  // Stance inertia about normal_W in phase 1 (four feet) and phase 2 (the pushing pair): Table I's, or for
+  // frontal families the effective inertia with those feet planted (config stance.frontal_roll_inertia).
+  std::array<double, 2> stance_inertia{};
   double stand_z = 0;                            // CoM height standing
   std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
   // Share of its pair's force each physical leg carries: 1/2 in the sagittal plane (pairs symmetric about
@@ -130,6 +133,7 @@ struct DecodedPlan {
   AxisMotion p1u, p1z, p1th;   // phase 1, tau = t
   AxisMotion p2u, p2z, p2th;   // phase 2, tau = t - T1
   double flight_L = 0;         // angular momentum in flight about the normal axis (composite model)
+  double stance_inertia2 = 0;  // phase-2 stance inertia about the normal axis used (TaskSetup::stance_inertia)
   std::array<Swing, kNumLegs> swing{};
   std::array<bool, kNumLegs> swing_valid{};
   RestPostures rest;
@@ -166,6 +170,10 @@ bool stanceLeg(const TaskSetup& setup, const PlanarState& body, int leg, Vec3* q
                double* excess);
 // Body position and angular velocity in W for a planar state.
 Vec3 bodyPosition(const TaskSetup& setup, const PlanarState& body);
+// Effective inertia about the normal axis of the robot at the stand turning with its `planted` feet fixed in W
+// (other legs rigid with the trunk): composite inertia plus the planted legs' counter-rotation momentum per
+// unit trunk rate.
+double plantedInertia(const TaskSetup& setup, const std::array<bool, kNumLegs>& planted);
 // Composite (whole-robot) inertia about the normal axis and the legs' internal angular momentum about
 // the composite CoM, for joint angles/speeds of all four legs.
 // `known`: per leg, points already computed for (q, qd) (nullptr: compute them).

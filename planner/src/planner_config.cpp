@@ -194,6 +194,14 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
   cfg->flight_rotation_intervals = static_cast<int>(intervals);
   if (cfg->flight_rotation_intervals % 2) r.fail("sampling.flight_rotation_intervals", "must be even (Simpson)");
 
+  // Stance.
+  {
+    const std::string m = r.text("stance.frontal_roll_inertia");
+    if (m == "effective") cfg->frontal_effective_stance_inertia = true;
+    else if (m == "rigid_body") cfg->frontal_effective_stance_inertia = false;
+    else r.fail("stance.frontal_roll_inertia", "must be effective or rigid_body, got '" + m + "'");
+  }
+
   // Swing.
   cfg->tuck_ramp = r.number("swing.tuck_ramp", 0.01, 0.5);
   cfg->untuck_lead = r.number("swing.untuck_lead", 0.0, 0.5);

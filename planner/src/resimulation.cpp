@@ -20,7 +20,11 @@ Resimulation resimulate(const TaskSetup& s, const DecodedPlan& p) {
   // Stance: phase by phase so the steps end exactly on T1 and T2. Classic RK4 on common's
   // srbAccelerations with the planned per-foot GRFs evaluated at each stage's time (t, t + h/2, t + h).
   double t = 0;
-  for (const double d : {p.d1, p.d2}) {
+  for (const int phase : {0, 1}) {
+    const double d = phase == 0 ? p.d1 : p.d2;
+    // The stance inertia about the plane normal the plan used in this phase (frontal: planted-feet effective).
+    if (s.planar()) prm.inertia_B = Mat3(s.robot.body_inertia_B.asDiagonal()) +
+                                    ((phase == 0 ? s.stance_inertia[0] : p.stance_inertia2) - s.inertia) * s.normal_W * s.normal_W.transpose();
     const int n = std::max(1, static_cast<int>(std::ceil(d / dt - 1e-9)));
     const double h = d / n;
     std::vector<double> times(2 * n + 1);

@@ -98,7 +98,7 @@ void sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt, std::
 
 void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>& times, std::vector<Sample>* out) {
   out->resize(times.size());
-  const double m = s.mass, g = s.gravity, I = s.inertia;
+  const double m = s.mass, g = s.gravity;
   const bool planar = s.planar();
   const int reps[2] = {kFR, kRL};
   // Flight rotation state (trapezoid from T2).
@@ -130,7 +130,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
       o.cth = std::cos(o.body.theta);
       o.sth = std::sin(o.body.theta);
       const Mat3 R = s.rotation(o.cth, o.sth);
-      const double Fu = m * mu.accel(tau), Fz = m * (mz.accel(tau) + g), M = I * mt.accel(tau);
+      const double Fu = m * mu.accel(tau), Fz = m * (mz.accel(tau) + g), M = (ph1 ? s.stance_inertia[0] : p.stance_inertia2) * mt.accel(tau);
       const Vec3 c = bodyPosition(s, o.body);
       if (planar) {
         // Net wrench over the stance pairs: equal friction ratio at both feet; the vertical split

@@ -70,6 +70,15 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
     for (int leg = 0; leg < kNumLegs; ++leg) pair_share[leg] = frontSign(leg) > 0 ? -xr / (xf - xr) : xf / (xf - xr);
   }
 
+  stance_inertia = {inertia, inertia};
+  if (kind == ModelKind::kFrontal && cfg.frontal_effective_stance_inertia) {
+    std::array<bool, kNumLegs> planted;
+    planted.fill(true);
+    stance_inertia[0] = plantedInertia(*this, planted);
+    for (int leg = 0; leg < kNumLegs; ++leg) planted[leg] = !lifts_at_T1[leg];
+    stance_inertia[1] = plantedInertia(*this, planted);
+  }
+
   // Landing posture: knees straighter than the stand, feet ahead of the hips in the direction of travel
   // (flips: spread front/rear or right/left), DESIGN.md section 12.
   const double l1 = r.thigh_link_length, l2 = r.shank_link_length;
@@ -170,6 +179,24 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
     push(cfg.obstacle_untuck_lead);
   }
   if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
+}
+
+double plantedInertia(const TaskSetup& s, const std::array<bool, kNumLegs>& planted) {
+  std::array<Vec3, kNumLegs> q{}, qd{};
+  PlanarState turning;
+  turning.z = s.stand_z;
+  turning.dtheta = 1.0;  // rad/s about the normal, CoM at rest
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    q[leg] = s.robot.standJointAngles(leg);
+    qd[leg].setZero();
+    if (!planted[leg]) continue;
+    LegPoints pts;
+    double excess;
+    stanceLeg(s, turning, leg, &q[leg], &qd[leg], &pts, &excess);
+  }
+  double I, h;
+  compositeAboutNormal(s, q, qd, &I, &h);
+  return I + h / turning.dtheta;
 }
 
 }  // namespace jump::planner

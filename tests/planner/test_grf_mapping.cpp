@@ -59,7 +59,7 @@ TEST_P(GrfMapping, Rk4ResimulationReachesThePlannedTouchdown) {
   const JumpTask task = defaultTask(GetParam());
   JumpProblem problem(test::robot(), test::config(), task, FitnessMode::kPriority);
   int checked = 0;
-  for (const auto& x : test::randomDesigns(problem, 150, 2)) {
+  for (const auto& x : test::randomDesigns(problem, 400, 2)) {
     DecodedPlan p;
     decodeDesign(problem.setup(), x.data(), &p, 48);
     if (!p.ok || p.residual > 1e-6) continue;
@@ -79,6 +79,66 @@ TEST_P(GrfMapping, Rk4ResimulationReachesThePlannedTouchdown) {
     ++checked;
   }
   EXPECT_GE(checked, 1);
+}
+
+TEST(StanceRotation, FrontalStanceUsesThePlantedFeetInertia) {
+  // Planted legs do not roll with the trunk: with Table I's Ixx (0.070, mostly legs) the stance GRFs carried
+  // ~1.4x the angular momentum of the planned joint motion and side flips over-rotated in MuJoCo.
+  JumpProblem flip(test::robot(), test::config(), defaultTask(JumpFamily::kLeftFlip), FitnessMode::kPriority);
+  const TaskSetup& su = flip.setup();
+  EXPECT_NEAR(su.inertia, test::robot().body_inertia_B.x(), 1e-12);
+  EXPECT_GT(su.stance_inertia[0], 0.01);
+  EXPECT_LT(su.stance_inertia[0], su.stance_inertia[1]);  // four feet planted hold the legs back more
+  EXPECT_LT(su.stance_inertia[1], 0.8 * su.inertia);
+  // Sagittal stances keep Table I's pitch inertia (effective within a few % along plans).
+  JumpProblem back(test::robot(), test::config(), defaultTask(JumpFamily::kBackFlip), FitnessMode::kPriority);
+  EXPECT_EQ(back.setup().stance_inertia[0], back.setup().inertia);
+  EXPECT_EQ(back.setup().stance_inertia[1], back.setup().inertia);
+  // The GRFs' angular impulse over both stance phases equals the flight's angular momentum (= the momentum of
+  // the planned joint motion at take-off), so force tracking and joint tracking agree on the flight rotation.
+  int checked = 0;
+  for (const auto& x : test::randomDesigns(flip, 1000, 3)) {
+    DecodedPlan p;
+    decodeDesign(su, x.data(), &p, 48);
+    if (!p.ok || p.residual > 1e-6) continue;
+    const double dw = p.s2.dtheta - p.s1.dtheta;
+    const double exact = (p.flight_L - su.stance_inertia[0] * p.s1.dtheta) / dw;
+    if (std::abs(dw) < 2.0 || exact < 0.7 * su.stance_inertia[1] || exact > 1.4 * su.stance_inertia[1]) continue;
+    // Angular impulse of the planned GRFs about the CoM on a fine grid through T1 and T2.
+    std::vector<double> times;
+    const int n = 1000;
+    for (int k = 0; k <= n; ++k) times.push_back(p.T1 * k / n);
+    for (int k = 1; k <= n; ++k) times.push_back(p.T1 + p.d2 * k / n);
+    std::vector<Sample> s;
+    rollout(su, p, times, &s);
+    auto moment = [&](const Sample& o) {
+      double m = 0;
+      const Vec3 c = bodyPosition(su, o.body);
+      for (int leg = 0; leg < kNumLegs; ++leg) m += (su.foot_W[leg] - c).cross(o.force_W[leg]).dot(su.normal_W);
+      return m;
+    };
+    double fmax = 0;
+    for (const Sample& o : s)
+      for (const Vec3& f : o.force_W) fmax = std::max(fmax, f.norm());
+    if (fmax > 1000) continue;  // only physically plausible pushes (random designs ask for kN)
+    // Simpson per phase (samples 0..n in phase 1, n..2n in phase 2).
+    double impulse = 0;
+    for (int ph = 0; ph < 2; ++ph) {
+      const double h = (ph == 0 ? p.T1 : p.d2) / n;
+      double sum = moment(s[ph * n]) + moment(s[ph * n + n]);
+      for (int k = 1; k < n; ++k) sum += (k % 2 ? 4.0 : 2.0) * moment(s[ph * n + k]);
+      impulse += sum * h / 3.0;
+    }
+    EXPECT_NEAR(impulse, p.flight_L, 1e-3 * std::abs(p.flight_L) + 1e-4);
+    // The flight momentum is the composite model's at take-off: I(q2) theta2' + h(q2, qd2).
+    std::array<Vec3, kNumLegs> q{}, qd{};
+    for (int leg = 0; leg < kNumLegs; ++leg) p.swing[leg].eval(p.T2, &q[leg], &qd[leg]);
+    double I2, h2;
+    compositeAboutNormal(su, q, qd, &I2, &h2);
+    EXPECT_NEAR(I2 * p.s2.dtheta + h2, p.flight_L, 1e-6 * std::abs(p.flight_L) + 1e-9);
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, GrfMapping,

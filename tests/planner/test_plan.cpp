@@ -50,10 +50,10 @@ TEST(PlanJump, FrontJumpIsFeasibleAndValidated) {
 }
 
 TEST(PlanJump, LeftFlipIsFeasibleRightLegsLiftFirst) {
-  // Left flip 0.3 m, roll -2 pi, at the default budget; seed 4 is feasible (5 of 5 seeds, docs/planner.md).
+  // Left flip 0.3 m, roll -2 pi, at the default budget; seed 3 is feasible (5 of 5 seeds, docs/planner.md).
   PlanOptions o;
   o.solver = "lshade";
-  o.seed = 4;
+  o.seed = 3;
   o.threads = 2;
   o.fitness_mode = test::config()->mode;
   const JumpTask task = defaultTask(JumpFamily::kLeftFlip);

@@ -70,6 +70,10 @@ struct PlannerConfig {
   int flight_rotation_intervals = 24;
   double coarse_tightening = 0.03;
 
+  // stance: roll inertia of the frontal stance phases. true: the effective inertia with the stance feet planted
+  // (docs/formulation.md, "stance rotation"); false: the Table I rigid body's
+  bool frontal_effective_stance_inertia = true;
+
   // swing
   double tuck_ramp = 0.09, untuck_lead = 0.15, untuck_ramp = 0.09;
   double landing_hip_forward = 0.25, landing_knee = 1.25, landing_abad_outward = 0.15;
