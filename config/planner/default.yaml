@@ -65,7 +65,7 @@ obstacle_swing:
   enabled: true
   tuck_hip: [[-1.6, -0.4], [-1.4, 1.5]]   # rad, front pair, rear pair (the tuck knee stays the configured 2.6)
   untuck_lead: [[0.06, 0.35]]             # s before the planned touchdown the untuck starts (ramp <= lead)
-  budget_factor: 1.0                      # default budget x this for obstacle tasks
+  budget_factor: 2.0                      # default budget x this for obstacle tasks (desk_27cm: 2/5 at 60k, 4/5 at 120k)
   bounds: {jump: jump_obstacle}           # obstacle tasks of a family with bounds `jump` use `jump_obstacle`
   landing_hip_forward: 0.45               # rad, replaces swing.landing_hip_forward for obstacle jumps (not flips):
                                           # the feet land further ahead, the touchdown is aimed shorter by the lead

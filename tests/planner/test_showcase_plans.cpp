@@ -1,6 +1,7 @@
 // The sagittal showcase presets end to end at the default budget for a seed known to work (the seed depends on the planner: re-measure after formulation changes): a feasible plan,
 // validated by the RK4 re-simulation, whose touchdown is consistent with the task (feet on the desk's top,
-// touchdown velocities inside the executability bounds). Each runs 60000 evaluations (~20-40 s on 2 threads).
+// touchdown velocities inside the executability bounds). The default budget for obstacle tasks is 2 x 60000
+// evaluations (obstacle_swing.budget_factor; ~30-40 s on 2 threads).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,9 +38,7 @@ void expectSoftTouchdown(const Trajectory& t) {
 
 TEST(ShowcasePlans, DeskIsFeasibleAndLandsOnTheDesk) {
   const JumpTask task = *presetTask("desk_27cm");
-  // Seed 2 of 1-5 feasible since 7ee6cce changed the fitness at rounding level (seeds 4, 5 before: DE runs of
-  // a seed are chaotic in the fitness's last bits).
-  const PlanResult r = planPreset("desk_27cm", 2);
+  const PlanResult r = planPreset("desk_27cm", 4);  // seeds 2-5 of 1-5 are feasible (docs/planner.md)
   ASSERT_TRUE(r.feasible) << (r.violated.empty() ? "" : r.violated[0]);
   EXPECT_LT(r.landing_position_error_m, 0.01);
   EXPECT_LT(r.landing_orientation_error_rad, M_PI / 180);
