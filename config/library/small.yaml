@@ -13,7 +13,7 @@ seed: 20220725                      # a task's seed = splitmix64(seed ^ FNV-1a(i
 
 groups:
   # Plain jumps: one sampled parameter -> an even grid including both ends.
-  - {name: front_jump, family: front_jump, count: 3, distance: [0.3, 0.7]}
+  - {name: front_jump, family: front_jump, count: 3, distance: [0.3, 0.55]}
   - {name: rear_jump, family: rear_jump, count: 2, distance: [-0.4, -0.2]}
   - {name: left_jump, family: left_jump, count: 2, distance: [0.2, 0.4]}
   - {name: right_jump, family: right_jump, count: 2, distance: [-0.4, -0.2]}
@@ -25,13 +25,13 @@ groups:
   - {name: front_flip, family: front_flip, count: 2, distance: [0.1, 0.4], budget_factor: 2}
   - {name: left_flip, family: left_flip, count: 2, distance: [0.2, 0.5], budget_factor: 2}
   - {name: right_flip, family: right_flip, count: 2, distance: [-0.5, -0.2], budget_factor: 2}
-  # Ground obstacles 5-35 cm (paper IV-B), placed between the front toes at take-off and the rear knees at
-  # landing (center_fraction of the distance); Halton points over the sampled parameters.
+  # Ground obstacles (paper IV-B: 5-35 cm), placed against the footprint as in full.yaml: a front jump's
+  # front pair passes over it and the rear feet land short of it; Halton points over the sampled parameters.
   - name: front_jump_ground
     family: front_jump
     count: 4
-    distance: [0.75, 1.0]
-    ground_obstacle: {height: [0.05, 0.35], center_fraction: 0.42, width: [0.04, 0.10]}
+    distance: [0.30, 0.37]
+    ground_obstacle: {height: [0.05, 0.15], center: [0.25, 0.28], width: [0.03, 0.05]}
     budget_factor: 2
   - name: left_jump_ground
     family: left_jump
@@ -49,22 +49,22 @@ groups:
   - name: front_jump_aerial
     family: front_jump
     count: 2
-    distance: [0.4, 0.7]
+    distance: [0.3, 0.55]
     aerial_obstacle: {height: [0.50, 0.70], center_fraction: 0.5, width: 0.20}
     budget_factor: 2
   # Window: a ground part `height` tall and an aerial part `opening` above it, same extent.
   - name: front_jump_window
     family: front_jump
     count: 2
-    distance: [0.75, 0.9]
-    window: {height: [0.10, 0.30], opening: 0.45, center_fraction: 0.42, width: 0.06}
+    distance: [0.30, 0.37]
+    window: {height: [0.05, 0.15], opening: 0.45, center: [0.25, 0.28], width: 0.04}
     budget_factor: 3
   # Desk: landing on a raised surface whose edge is edge_before_landing short of the landing point.
   - name: front_jump_desk
     family: front_jump
     count: 2
-    distance: [0.5, 0.6]
-    desk: {height: [0.10, 0.20], edge_before_landing: 0.30}   # the planner wants >= 0.25 m onto the desk
+    distance: [0.52, 0.58]
+    desk: {height: [0.10, 0.20], edge_before_landing: 0.25}   # the planner wants >= 0.25 m onto the desk
     budget_factor: 2
 
 # The paper's showcase tasks (section V, Fig. 1, 7-9) with the planner's preset geometry
