@@ -148,14 +148,15 @@ int runPlanCommand(int argc, char** argv) {
         "{\"id\":%s,\"task\":%s,\"feasible\":%s,\"energy_j\":%s,\"evaluations\":%ld,\"seconds\":%s,"
         "\"evaluations_to_first_feasible\":%ld,\"seconds_to_first_feasible\":%s,\"violated\":[%s],"
         "\"violation\":{%s},\"landing_position_error_m\":%s,\"landing_orientation_error_rad\":%s,\"trajectory\":%s,"
-        "\"solver\":%s,\"seed\":%llu,\"stop_reason\":%s,\"phase_durations\":[%s,%s,%s],\"design\":[%s]}\n",
+        "\"solver\":%s,\"seed\":%llu,\"stop_reason\":%s,\"final_check_fallbacks\":%d,\"phase_durations\":[%s,%s,%s],"
+        "\"design\":[%s]}\n",
         jsonString(id).c_str(), jsonString(describeTask(task)).c_str(), r.feasible ? "true" : "false",
         jsonNumber(r.energy_j).c_str(), r.evaluations, jsonNumber(r.seconds).c_str(),
         r.optimizer.evaluations_to_first_feasible,
         r.optimizer.seconds_to_first_feasible < 0 ? "null" : jsonNumber(r.optimizer.seconds_to_first_feasible).c_str(),
         vj.c_str(), gv.c_str(), jsonNumber(r.landing_position_error_m).c_str(), jsonNumber(r.landing_orientation_error_rad).c_str(),
         has_traj ? jsonString(traj_path).c_str() : "null", jsonString(r.solver).c_str(),
-        static_cast<unsigned long long>(r.seed), jsonString(r.optimizer.stop_reason).c_str(),
+        static_cast<unsigned long long>(r.seed), jsonString(r.optimizer.stop_reason).c_str(), r.final_check_fallbacks,
         jsonNumber(r.phase_durations.x()).c_str(), jsonNumber(r.phase_durations.y()).c_str(),
         jsonNumber(r.phase_durations.z()).c_str(), dj.c_str());
   } else if (r.feasible) {

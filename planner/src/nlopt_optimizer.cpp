@@ -112,6 +112,7 @@ class RunRecorder {
       last_improvement_ = result_.evaluations;
       ConvergencePoint p{result_.evaluations, e.fitness, e.worst_tier, elapsedSeconds()};
       result_.history.push_back(p);
+      if (e.feasible) result_.feasible_trail.push_back(result_.best_x);
       if (settings_.progress) settings_.progress(p);
       if (e.fitness <= settings_.target_fitness) {
         stop_reason_ = "target";

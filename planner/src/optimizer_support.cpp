@@ -104,6 +104,7 @@ bool RunTracker::record(const std::vector<double>& xs, const std::vector<Evaluat
       p.best_tier = e.worst_tier;
       p.seconds = seconds();
       result_.history.push_back(p);
+      if (e.feasible) result_.feasible_trail.push_back(result_.best_x);
       improved = true;
     }
   }

@@ -49,9 +49,28 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
     return r;
   }
 
-  // The final answer on the fine grid (the optimisation ran on a coarser one).
+  // The final answer on the fine grid (the optimisation ran on a coarser one). An optimum pressed against a
+  // limit can fail there by a peak between coarse samples; then the run's earlier feasible bests, newest
+  // first (at most kMaxFallbacks of them, spread over the trail), are checked and the first that passes wins.
   const double dt = config->final_dt;
-  const DetailedEvaluation fine = problem.evaluateDetailed(r.design.data(), dt, dt);
+  DetailedEvaluation fine = problem.evaluateDetailed(r.design.data(), dt, dt);
+  const auto& trail = r.optimizer.feasible_trail;
+  if (!fine.score.feasible && trail.size() > 1) {
+    constexpr int kMaxFallbacks = 48;
+    const int candidates = static_cast<int>(trail.size()) - 1;  // the last one is the best, already checked
+    const int checks = std::min(candidates, kMaxFallbacks);
+    for (int c = 0; c < checks; ++c) {
+      // Newest first; with more candidates than checks, evenly spread back to the first feasible design.
+      const int idx = candidates - 1 - static_cast<int>(static_cast<long>(c) * candidates / checks);
+      ++r.final_check_fallbacks;
+      DetailedEvaluation alt = problem.evaluateDetailed(trail[idx].data(), dt, dt);
+      if (alt.score.feasible) {
+        r.design = trail[idx];
+        fine = std::move(alt);
+        break;
+      }
+    }
+  }
   r.feasible = fine.score.feasible;
   r.energy_j = fine.score.energy;
   r.violated = violatedGroups(*config, fine.violations);

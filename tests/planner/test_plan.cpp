@@ -2,6 +2,7 @@
 // jump ends infeasible naming its groups; the CLI refuses bad arguments with the reason.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <memory>
@@ -47,6 +48,35 @@ TEST(PlanJump, FrontJumpIsFeasibleAndValidated) {
     EXPECT_NEAR(f.q[kFR * 3 + kAbad], -f.q[kFL * 3 + kAbad], 1e-12);
     EXPECT_NEAR(f.q[kRR * 3 + kKnee], f.q[kRL * 3 + kKnee], 1e-12);
   }
+}
+
+TEST(PlanJump, FinalCheckFallsBackToTheNewestEarlierDesignThatPassesTheFineGrid) {
+  // A 45 deg yaw spin's energy optimum presses a joint-speed limit: on the 1 ms grid the best design of the
+  // run exceeds it by ~1 % between the coarse samples. planJump then checks the run's earlier feasible bests,
+  // newest first, and returns the first that passes (measured: seed 1 at 15k evaluations, 26 checks).
+  PlanOptions o;
+  o.solver = "lshade";
+  o.budget = 15000;
+  o.seed = 1;
+  o.threads = 2;
+  o.fitness_mode = test::config()->mode;
+  JumpTask task = defaultTask(JumpFamily::kYawSpin);
+  task.rotation = 0.785;
+  const PlanResult r = planJump(test::robot(), test::config(), task, o);
+  ASSERT_GT(r.final_check_fallbacks, 0) << "the best design passed the fine grid: this test needs another seed";
+  ASSERT_TRUE(r.feasible) << "violated: " << (r.violated.empty() ? "" : r.violated[0]);
+  EXPECT_NE(r.design, r.optimizer.best_x);
+  const auto& trail = r.optimizer.feasible_trail;
+  ASSERT_GE(trail.size(), 2u);
+  EXPECT_EQ(trail.back(), r.optimizer.best_x);
+  EXPECT_NE(std::find(trail.begin(), trail.end(), r.design), trail.end());
+  EXPECT_FALSE(r.trajectory.frames.empty());
+  EXPECT_LT(r.landing_position_error_m, 0.01);
+  // Same answer with one thread (the trail is recorded in evaluation order).
+  o.threads = 1;
+  const PlanResult r1 = planJump(test::robot(), test::config(), task, o);
+  EXPECT_EQ(r1.design, r.design);
+  EXPECT_EQ(r1.final_check_fallbacks, r.final_check_fallbacks);
 }
 
 TEST(PlanJump, LeftFlipIsFeasibleRightLegsLiftFirst) {

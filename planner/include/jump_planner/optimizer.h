@@ -35,6 +35,9 @@ struct OptimizerResult {
   long evaluations_to_first_feasible = -1;  // -1: never feasible
   double seconds_to_first_feasible = -1;
   std::vector<ConvergencePoint> history;   // one point per improvement of the best
+  // The best design at every improvement while feasible (on the optimisation's grid), oldest first; the last
+  // one is best_x. planJump falls back along it when best_x fails the final check on the fine grid.
+  std::vector<std::vector<double>> feasible_trail;
   std::string stop_reason;                 // "budget", "target", "stagnation", or a solver's message
 };
 

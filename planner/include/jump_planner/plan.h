@@ -42,6 +42,9 @@ struct PlanResult {
   std::vector<std::string> violated;       // constraint groups still violated by the best design
   std::vector<std::pair<std::string, double>> group_violation;  // every group's raw violation sum, tier order
   std::vector<double> design;              // best design vector D
+  // Designs of the run's feasible trail checked on the fine grid after the best failed there (0: the best
+  // passed, or nothing was feasible); the design is then the newest one of the trail that passed.
+  int final_check_fallbacks = 0;
   Vec3 phase_durations = Vec3::Zero();     // s, (d1, d2, d3)
   Vec3 touchdown_position_W = Vec3::Zero();  // m, planned CoM at touchdown T3 (feet touching), world
   Trajectory trajectory;                   // 200 Hz frames of all 12 joints (empty when infeasible)
