@@ -50,27 +50,21 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   }
 
   // The final answer on the fine grid (the optimisation ran on a coarser one). An optimum pressed against a
-  // limit can fail there by a peak between coarse samples; then the run's earlier feasible bests, newest
-  // first (at most kMaxFallbacks of them, spread over the trail), are checked and the first that passes wins.
+  // limit can fail there by a peak between coarse samples: then an earlier feasible best that passes.
   const double dt = config->final_dt;
-  DetailedEvaluation fine = problem.evaluateDetailed(r.design.data(), dt, dt);
-  const auto& trail = r.optimizer.feasible_trail;
-  if (!fine.score.feasible && trail.size() > 1) {
-    constexpr int kMaxFallbacks = 48;
-    const int candidates = static_cast<int>(trail.size()) - 1;  // the last one is the best, already checked
-    const int checks = std::min(candidates, kMaxFallbacks);
-    for (int c = 0; c < checks; ++c) {
-      // Newest first; with more candidates than checks, evenly spread back to the first feasible design.
-      const int idx = candidates - 1 - static_cast<int>(static_cast<long>(c) * candidates / checks);
-      ++r.final_check_fallbacks;
-      DetailedEvaluation alt = problem.evaluateDetailed(trail[idx].data(), dt, dt);
-      if (alt.score.feasible) {
-        r.design = trail[idx];
-        fine = std::move(alt);
-        break;
-      }
+  DetailedEvaluation fine, first;
+  bool have_first = false;
+  const FinalDesignChoice choice = chooseFinalDesign(r.optimizer, [&](const double* x) {
+    fine = problem.evaluateDetailed(x, dt, dt);
+    if (!have_first) {
+      first = fine;  // best_x's evaluation: what is reported when nothing passes
+      have_first = true;
     }
-  }
+    return fine.score.feasible;
+  });
+  if (!choice.passed) fine = std::move(first);
+  r.design = *choice.design;
+  r.final_check_fallbacks = choice.fallbacks;
   r.feasible = fine.score.feasible;
   r.energy_j = fine.score.energy;
   r.violated = violatedGroups(*config, fine.violations);
@@ -88,6 +82,27 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   if (r.feasible || (options.keep_infeasible_trajectory && fine.plan.ok))
     r.trajectory = buildTrajectory(problem.setup(), fine.plan);
   return r;
+}
+
+FinalDesignChoice chooseFinalDesign(const OptimizerResult& run, const std::function<bool(const double* x)>& passes) {
+  FinalDesignChoice c;
+  if (run.best_x.empty()) return c;
+  c.design = &run.best_x;
+  if ((c.passed = passes(run.best_x.data()))) return c;
+  const auto& trail = run.feasible_trail;
+  const int candidates = static_cast<int>(trail.size()) - 1;  // the last entry is best_x, already checked
+  const int checks = std::min(candidates, kMaxFinalFallbacks);
+  for (int k = 0; k < checks; ++k) {
+    // Newest first; with more candidates than checks, evenly spread back to the first feasible design.
+    const int idx = candidates - 1 - static_cast<int>(static_cast<long>(k) * candidates / checks);
+    ++c.fallbacks;
+    if (passes(trail[idx].data())) {
+      c.design = &trail[idx];
+      c.passed = true;
+      return c;
+    }
+  }
+  return c;
 }
 
 LibraryEntry PlanResult::toLibraryEntry(const JumpTask& task, const std::string& id, const std::string& file) const {

@@ -11,6 +11,8 @@
 
 #include <time.h>
 
+#include "jump_planner/plan.h"
+
 namespace jump::planner {
 
 namespace {
@@ -140,10 +142,19 @@ std::vector<StudyRun> runStudy(const StudyPlan& plan, const StudyProblemFactory&
       }
       run.cpu_seconds = threadCpuSeconds() - cpu0;
       if (watch && !run.result.best_x.empty()) {
-        double energy = 0;
-        if (const auto pass = check(shared, run.result.best_x.data(), &energy)) {
-          run.final_feasible = *pass ? 1 : 0;
-          run.final_energy_j = energy;
+        // The design planJump would return (chooseFinalDesign: best_x, else the newest passing trail entry).
+        double energy = 0, best_energy = 0;
+        bool checkable = true, first = true;
+        const FinalDesignChoice choice = chooseFinalDesign(run.result, [&](const double* x) {
+          const auto pass = check(shared, x, &energy);
+          if (!pass) checkable = false;
+          if (first) best_energy = energy;
+          first = false;
+          return pass && *pass;
+        });
+        if (checkable) {
+          run.final_feasible = choice.passed ? 1 : 0;
+          run.final_energy_j = choice.passed ? energy : best_energy;
           run.evals_to_first_final_feasible = watch->firstPass();
           run.seconds_to_first_final_feasible = watch->firstPassSeconds();
         }

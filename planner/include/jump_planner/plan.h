@@ -1,5 +1,6 @@
 #pragma once
 // Planning one jump: the task's problem, its optimisation, and the executable trajectory.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,17 @@ struct PlanResult {
   // Index record for the library (id and file chosen by the caller).
   LibraryEntry toLibraryEntry(const JumpTask& task, const std::string& id, const std::string& file) const;
 };
+
+// planJump's choice of the final design of a run: best_x if `passes` (the 1 ms check), else the newest
+// design of the run's feasible trail that passes, checking at most kMaxFinalFallbacks of them (spread back to
+// the first feasible one when the trail is longer). The solver study uses the same rule.
+constexpr int kMaxFinalFallbacks = 48;
+struct FinalDesignChoice {
+  const std::vector<double>* design = nullptr;  // best_x or a trail entry; nullptr if the run has no design
+  bool passed = false;                          // the chosen design passed (false: best_x, nothing passed)
+  int fallbacks = 0;                            // trail designs checked after best_x failed
+};
+FinalDesignChoice chooseFinalDesign(const OptimizerResult& run, const std::function<bool(const double* x)>& passes);
 
 // The task's optimisation problem on its own (the solver study runs every optimiser on it).
 std::unique_ptr<Problem> makeJumpProblem(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config,
