@@ -39,9 +39,14 @@ sampling:
 # while its stance feet stay planted (planted legs do not roll with the trunk; Table I's Ixx 0.070 is mostly
 # legs): at the stand 0.027 with four feet, 0.048 with one side planted; rigid_body = Table I's Ixx (the
 # planned GRFs then carry ~1.4x the angular momentum of the planned joint motion: side flips over-rotate in
-# MuJoCo). Sagittal and yaw stances use Table I (measured within 4 % of their effective value along plans).
+# MuJoCo). Yaw stances and sagittal jumps use Table I.
+# sagittal_pitch_inertia (sagittal flips, phase 2: one pair planted, the trunk pivots freely about its feet):
+# multibody = the trunk turns as the multibody robot does under the planned joint motion (angular momentum of
+# the composite model about the whole-robot CoM, GRF moment about that CoM; docs/formulation.md "stance
+# rotation"); rigid_body = Table I's Iyy about B (the MuJoCo trunk then pitches ~14 % ahead of the plan).
 stance:
   frontal_roll_inertia: effective
+  sagittal_pitch_inertia: multibody
 
 # Flight posture schedule per planar leg (q = ab/ad, hip, knee of the representative leg; ab/ad of a left leg).
 swing:

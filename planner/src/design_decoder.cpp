@@ -315,12 +315,11 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     cz.c[1] += s1.dz;
     const Poly Phi = integrate(integrate(phi));
     const Vec2 p = planeOf(setup, setup.foot_W[setup.push_leg]);
-    const Poly ru = Poly::constant(p.x()) - cu, rz = Poly::constant(p.y()) - cz;
-    // Frontal (effective stance inertia): the phase-2 inertia is calibrated so that the GRFs' angular impulse
+    // Effective stance inertia (frontal): the phase-2 inertia is calibrated so that the GRFs' angular impulse
     // over both stance phases equals the flight's angular momentum, i.e. the momentum of the planned joint motion
     // at take-off (docs/formulation.md, "stance rotation"); blended to the planted-feet value when the phase adds
     // little rotation (jumps), and kept within [0.7, 1.4] times it.
-    if (setup.stance_inertia[1] != setup.inertia) {
+    if (setup.calibrate_stance_rotation) {
       const double dw = P.s2.dtheta - s1.dtheta;
       const double w = std::min(1.0, std::abs(dw) / 2.0);
       if (w > 0) {
@@ -329,27 +328,95 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
         P.stance_inertia2 = w * calibrated + (1.0 - w) * Is2;
       }
     }
-    const double k = setup.kappa * m / P.stance_inertia2;
-    const Poly G0 = k * (rz * fu - ru * fz);
-    const Poly Gu = k * (rz * phi + Phi * fz);
-    const Poly Gz = k * (-1.0 * (Phi * fu) - ru * phi);
-    // int_0^d G and int_0^d (d - tau) G = (double integral)(d).
-    auto I1 = [&](const Poly& G) { return integrate(G)(P.d2); };
-    auto I2 = [&](const Poly& G) { return integrate(integrate(G))(P.d2); };
-    Eigen::Matrix2d A;
-    A << I1(Gu), I1(Gz), I2(Gu), I2(Gz);
-    const Eigen::Vector2d b(s2.dtheta - s1.dtheta - I1(G0), s2.theta - s1.theta - s1.dtheta * P.d2 - I2(G0));
-    const double det = A.determinant();
-    const double scale = A.cwiseAbs().maxCoeff();
+    // The two angular conditions fix the shape amplitudes (alpha). Rotation law: I theta'' = M with M the GRF
+    // moment about the point B + o(tau) (o = 0: the rigid body about B).
     Eigen::Vector2d alpha(0, 0);
-    if (!(std::abs(det) > 1e-14 * scale * scale) || !std::isfinite(det)) {
-      P.residual += 1.0;
-    } else {
-      alpha = A.inverse() * b;
+    auto solveRotation = [&](double I, const Poly& ou, const Poly& oz) {
+      const Poly ru = Poly::constant(p.x()) - cu - ou, rz = Poly::constant(p.y()) - cz - oz;
+      const double k = setup.kappa * m / I;
+      const Poly G0 = k * (rz * fu - ru * fz);
+      const Poly Gu = k * (rz * phi + Phi * fz);
+      const Poly Gz = k * (-1.0 * (Phi * fu) - ru * phi);
+      // int_0^d G and int_0^d (d - tau) G = (double integral)(d).
+      auto I1 = [&](const Poly& G) { return integrate(G)(P.d2); };
+      auto I2 = [&](const Poly& G) { return integrate(integrate(G))(P.d2); };
+      Eigen::Matrix2d A;
+      A << I1(Gu), I1(Gz), I2(Gu), I2(Gz);
+      const Eigen::Vector2d b(s2.dtheta - s1.dtheta - I1(G0), s2.theta - s1.theta - s1.dtheta * P.d2 - I2(G0));
+      const double det = A.determinant();
+      const double scale = A.cwiseAbs().maxCoeff();
+      const bool ok = std::abs(det) > 1e-14 * scale * scale && std::isfinite(det);
+      alpha = ok ? Eigen::Vector2d(A.inverse() * b) : Eigen::Vector2d(0, 0);
+      P.p2u = motion(s1.u, s1.du, fu + alpha[0] * phi);
+      P.p2z = motion(s1.z, s1.dz, fz + alpha[1] * phi + minus_g);
+      P.p2th = motion(s1.theta, s1.dtheta, G0 + alpha[0] * Gu + alpha[1] * Gz);
+      return ok;
+    };
+    bool solved = solveRotation(P.stance_inertia2, Poly(), Poly());
+    // Multibody phase 2 (sagittal flips): with one pair planted the trunk pivots freely about its feet, and the
+    // multibody robot tracking the planned joints turns by dL/dt = M_c, L = I(q) theta' + h(q, qd) its angular
+    // momentum about the whole-robot CoM c = B + o, M_c the GRFs' moment about c. Along the motion just solved,
+    // at nodes over the phase: the effective inertia I_e = I(q) + h_w (h_w: the planted legs' counter-rotation
+    // momentum per unit trunk rate; 0.20-0.23 against Table I's 0.26 on back flips) and the offset o; the phase is
+    // solved again with their mean I_e and the GRF moment about B + o(tau) (o fitted by a cubic), twice
+    // (docs/formulation.md, "stance rotation"). Not modelled: the momentum of the joint motion at theta' = 0
+    // (legs stretching, the lifting pair's swing): as a known moment it made this iteration diverge.
+    if (setup.multibody_stance2 && solved) {
+      constexpr int kNodes = 9;
+      constexpr double kPi = 3.14159265358979323846;
+      constexpr int kPasses = 2;
+      for (int pass = 0; pass < kPasses && solved; ++pass) {
+        double sj[kNodes], Iej[kNodes], ouj[kNodes], ozj[kNodes];
+        double lw = 0, ww = 0;
+        for (int j = 0; j < kNodes; ++j) {
+          const double sn = 0.5 * (1.0 - std::cos(kPi * j / (kNodes - 1)));
+          const double tau = sn * P.d2;
+          const PlanarState b{P.p2u.pos(tau), P.p2z.pos(tau), P.p2th.pos(tau),
+                              P.p2u.vel(tau), P.p2z.vel(tau), P.p2th.vel(tau)};
+          // h_w: the planted legs' joint speeds per unit trunk rate (body translation held still).
+          std::array<Vec3, kNumLegs> q{}, qd{}, qdw{};  // qd: swing speeds (unused here)
+          LegPoints pts;
+          double excess;
+          PlanarState turning = b;
+          turning.du = turning.dz = 0;
+          turning.dtheta = 1.0;
+          stanceLeg(setup, turning, setup.push_leg, &q[setup.push_leg], &qdw[setup.push_leg], &pts, &excess);
+          sw[setup.lift_leg].eval(P.T1 + tau, &q[setup.lift_leg], &qd[setup.lift_leg]);
+          double Ic, hw;
+          Vec3 com_B;
+          compositeAboutNormal(setup, q, qdw, &Ic, &hw, nullptr, nullptr, &com_B);
+          const Vec2 o = setup.toPlane(com_B, 0.0, 0.0, b.theta);
+          sj[j] = sn;
+          Iej[j] = Ic + hw;
+          ouj[j] = o.x();
+          ozj[j] = o.y();
+          const double wt = (j == 0 || j == kNodes - 1) ? 0.5 : 1.0;
+          lw += wt * Iej[j];
+          ww += wt;
+        }
+        const double Ie = std::min(1.5 * Is2, std::max(0.5 * Is2, lw / ww));
+        {
+          // o(s) cubic, least squares.
+          Eigen::Matrix<double, kNodes, 4> Ao;
+          Eigen::Matrix<double, kNodes, 1> bu, bz;
+          for (int j = 0; j < kNodes; ++j) {
+            const double sn = sj[j];
+            Ao.row(j) << 1.0, sn, sn * sn, sn * sn * sn;
+            bu[j] = ouj[j];
+            bz[j] = ozj[j];
+          }
+          const auto qr = Ao.colPivHouseholderQr();
+          const Eigen::Vector4d cu4 = qr.solve(bu), cz4 = qr.solve(bz);
+          const double us[4] = {cu4[0], cu4[1], cu4[2], cu4[3]}, zs[4] = {cz4[0], cz4[1], cz4[2], cz4[3]};
+          P.p2_ou = fromScaled(us, 4, P.d2);
+          P.p2_oz = fromScaled(zs, 4, P.d2);
+        }
+        P.stance_inertia2 = Ie;
+        P.p2_multibody = true;
+        solved = solveRotation(Ie, P.p2_ou, P.p2_oz);
+      }
     }
-    P.p2u = motion(s1.u, s1.du, fu + alpha[0] * phi);
-    P.p2z = motion(s1.z, s1.dz, fz + alpha[1] * phi + minus_g);
-    P.p2th = motion(s1.theta, s1.dtheta, G0 + alpha[0] * Gu + alpha[1] * Gz);
+    if (!solved) P.residual += 1.0;
   } else {
     P.p2u = motion(0.0, 0.0, Poly());
     P.p2z = motion(s1.z, s1.dz, fz + minus_g);

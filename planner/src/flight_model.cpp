@@ -39,7 +39,7 @@ SwingSegment Swing::eval(double t, Vec3* q, Vec3* qd) const {
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
                           const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal,
                           std::array<LegPoints, kNumLegs>* points,
-                          const std::array<const LegPoints*, kNumLegs>* known) {
+                          const std::array<const LegPoints*, kNumLegs>* known, Vec3* com_B) {
   // The normal is a coordinate axis k of B (y sagittal, x frontal, z yaw): projecting onto the plane drops
   // coordinate k, and the normal component of a x b is a[i1] b[i2] - a[i2] b[i1] with i1, i2 the next two
   // axes. Written in those two coordinates, with the operations of the vector form in the same order
@@ -94,6 +94,11 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
   h -= mtot * cross(c, cv);
   *inertia = I;
   *internal = h;
+  if (com_B) {
+    com_B->setZero();
+    (*com_B)[i1] = c.a;
+    (*com_B)[i2] = c.b;
+  }
 }
 
 namespace {

@@ -38,6 +38,11 @@ struct TaskSetup {
   // Stance inertia about normal_W in phase 1 (four feet) and phase 2 (the pushing pair): Table I's, or for
   // frontal families the effective inertia with those feet planted (config stance.frontal_roll_inertia).
   std::array<double, 2> stance_inertia{};
+  // The phase-2 inertia is then calibrated to the flight's angular momentum (design_decoder.cpp).
+  bool calibrate_stance_rotation = false;
+  // Sagittal flips (config stance.sagittal_pitch_inertia: multibody): phase 2 turns the trunk as the multibody
+  // robot does under the planned joint motion (momentum about the whole-robot CoM, design_decoder.cpp).
+  bool multibody_stance2 = false;
   double stand_z = 0;                            // CoM height standing
   std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
   // Share of its pair's force each physical leg carries: 1/2 in the sagittal plane (pairs symmetric about
@@ -134,6 +139,10 @@ struct DecodedPlan {
   AxisMotion p2u, p2z, p2th;   // phase 2, tau = t - T1
   double flight_L = 0;         // angular momentum in flight about the normal axis (composite model)
   double stance_inertia2 = 0;  // phase-2 stance inertia about the normal axis used (TaskSetup::stance_inertia)
+  // Multibody phase 2 (TaskSetup::multibody_stance2): the whole-robot CoM's offset from B in the plane
+  // (u, z), tau = t - T1; the trunk turns by stance_inertia2 theta'' = M_c, M_c the GRF moment about that CoM.
+  bool p2_multibody = false;
+  Poly p2_ou, p2_oz;
   std::array<Swing, kNumLegs> swing{};
   std::array<bool, kNumLegs> swing_valid{};
   RestPostures rest;
@@ -176,11 +185,12 @@ Vec3 bodyPosition(const TaskSetup& setup, const PlanarState& body);
 double plantedInertia(const TaskSetup& setup, const std::array<bool, kNumLegs>& planted);
 // Composite (whole-robot) inertia about the normal axis and the legs' internal angular momentum about
 // the composite CoM, for joint angles/speeds of all four legs.
+// `com_B` (optional): the composite CoM relative to B, in B, its in-plane components (the normal one is 0).
 // `known`: per leg, points already computed for (q, qd) (nullptr: compute them).
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
                           const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal_momentum,
                           std::array<LegPoints, kNumLegs>* points = nullptr,
-                          const std::array<const LegPoints*, kNumLegs>* known = nullptr);
+                          const std::array<const LegPoints*, kNumLegs>* known = nullptr, Vec3* com_B = nullptr);
 // Fill plan->rest: the landing posture from setup.q_land, the tuck from the counted legs' swings (all made).
 void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan);
 void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan);

@@ -200,6 +200,10 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
     if (m == "effective") cfg->frontal_effective_stance_inertia = true;
     else if (m == "rigid_body") cfg->frontal_effective_stance_inertia = false;
     else r.fail("stance.frontal_roll_inertia", "must be effective or rigid_body, got '" + m + "'");
+    const std::string s = r.text("stance.sagittal_pitch_inertia");
+    if (s == "multibody") cfg->sagittal_multibody_stance = true;
+    else if (s == "rigid_body") cfg->sagittal_multibody_stance = false;
+    else r.fail("stance.sagittal_pitch_inertia", "must be multibody or rigid_body, got '" + s + "'");
   }
 
   // Swing.

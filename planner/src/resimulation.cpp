@@ -32,9 +32,23 @@ Resimulation resimulate(const TaskSetup& s, const DecodedPlan& p) {
     rollout(s, p, times, &mid);
     auto forcesAt = [&](int k, std::vector<PointForce>* f) {
       f->clear();
+      Vec3 F = Vec3::Zero();
       for (int leg = 0; leg < kNumLegs; ++leg)
-        if (mid[k].contact[leg] || mid[k].force_W[leg].squaredNorm() > 0)
+        if (mid[k].contact[leg] || mid[k].force_W[leg].squaredNorm() > 0) {
           f->push_back({s.foot_W[leg], mid[k].force_W[leg]});
+          F += mid[k].force_W[leg];
+        }
+      if (phase == 1 && p.p2_multibody) {
+        // Multibody phase 2 (design_decoder.cpp): the trunk turns by I theta'' = M_c, the moment about the
+        // whole-robot CoM B + o, i.e. the moment about B plus the couple -(o x F) about the normal, applied as
+        // two opposite forces.
+        const double tau = times[k] - p.T1;
+        const double Fu = F.dot(s.axis_u_W), Fz = F.z();
+        const double C = -s.kappa * (p.p2_oz(tau) * Fu - p.p2_ou(tau) * Fz);
+        const Vec3 d = s.axis_u_W.cross(s.normal_W);  // d x axis_u = normal
+        f->push_back({x.pos_W + 0.5 * d, C * s.axis_u_W});
+        f->push_back({x.pos_W - 0.5 * d, -C * s.axis_u_W});
+      }
     };
     for (int k = 0; k < n; ++k) {
       forcesAt(2 * k, &f0);

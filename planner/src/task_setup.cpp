@@ -71,7 +71,9 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   }
 
   stance_inertia = {inertia, inertia};
-  if (kind == ModelKind::kFrontal && cfg.frontal_effective_stance_inertia) {
+  calibrate_stance_rotation = kind == ModelKind::kFrontal && cfg.frontal_effective_stance_inertia;
+  multibody_stance2 = kind == ModelKind::kSagittal && isFlip(t.family) && cfg.sagittal_multibody_stance;
+  if (calibrate_stance_rotation) {
     std::array<bool, kNumLegs> planted;
     planted.fill(true);
     stance_inertia[0] = plantedInertia(*this, planted);

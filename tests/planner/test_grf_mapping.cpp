@@ -81,6 +81,11 @@ TEST_P(GrfMapping, Rk4ResimulationReachesThePlannedTouchdown) {
   EXPECT_GE(checked, 1);
 }
 
+// The plan's whole-robot CoM offset from B in W at phase-2 time tau.
+Vec3 o_W(const TaskSetup& su, const DecodedPlan& p, double tau) {
+  return p.p2_ou(tau) * su.axis_u_W + Vec3(0, 0, p.p2_oz(tau));
+}
+
 TEST(StanceRotation, FrontalStanceUsesThePlantedFeetInertia) {
   // Planted legs do not roll with the trunk: with Table I's Ixx (0.070, mostly legs) the stance GRFs carried
   // ~1.4x the angular momentum of the planned joint motion and side flips over-rotated in MuJoCo.
@@ -139,6 +144,76 @@ TEST(StanceRotation, FrontalStanceUsesThePlantedFeetInertia) {
     ++checked;
   }
   EXPECT_GE(checked, 5);
+}
+
+TEST(StanceRotation, SagittalFlipPhaseTwoTurnsAsTheMultibody) {
+  // With the pushing pair planted the trunk pivots freely about its feet: the multibody robot tracking the
+  // planned joints turns with its effective inertia (composite + planted legs' counter-rotation, below Table I's
+  // 0.26) under the GRF moment about the whole-robot CoM. With Table I the MuJoCo trunk pitched ~14 % ahead of
+  // the plan and the tilted GRFs lost forward impulse (back flips landed 8-13 cm short).
+  for (const JumpFamily fam : {JumpFamily::kBackFlip, JumpFamily::kFrontFlip}) {
+    SCOPED_TRACE(familyName(fam));
+    JumpProblem flip(test::robot(), test::config(), defaultTask(fam), FitnessMode::kPriority);
+    const TaskSetup& su = flip.setup();
+    ASSERT_TRUE(su.multibody_stance2);
+    int checked = 0;
+    double mean_inertia = 0, o_error = 0, o_size = 0;
+    for (const auto& x : test::randomDesigns(flip, 2000, 5)) {
+      DecodedPlan p;
+      decodeDesign(su, x.data(), &p, 48);
+      if (!p.ok || p.residual > 1e-6) continue;
+      ASSERT_TRUE(p.p2_multibody);
+      // Phase 2: stance_inertia2 theta'' equals the rollout GRFs' moment about B + o (the composite CoM
+      // measured on the planned posture) at every sample.
+      std::vector<double> times;
+      for (int k = 0; k <= 20; ++k) times.push_back(p.T1 + p.d2 * (0.02 + 0.96 * k / 20.0));
+      std::vector<Sample> s;
+      rollout(su, p, times, &s);
+      double fmax = 0;
+      bool in_reach = true;
+      for (const Sample& o : s) {
+        in_reach = in_reach && o.reach_excess <= 0;
+        for (const Vec3& f : o.force_W) fmax = std::max(fmax, f.norm());
+      }
+      if (fmax > 1000 || !in_reach) continue;  // only physically plausible pushes (random designs ask for kN)
+      EXPECT_GT(p.stance_inertia2, 0.15);
+      EXPECT_LT(p.stance_inertia2, 1.1 * su.inertia);
+      mean_inertia += p.stance_inertia2;
+      for (const Sample& o : s) {
+        const double tau = o.t - p.T1;
+        const Vec3 c = bodyPosition(su, o.body) + o_W(su, p, tau);
+        double m = 0;
+        for (int leg = 0; leg < kNumLegs; ++leg) m += (su.foot_W[leg] - c).cross(o.force_W[leg]).dot(su.normal_W);
+        EXPECT_NEAR(m, p.stance_inertia2 * p.p2th.accel(tau), 1e-6 * (1.0 + fmax));
+        std::array<Vec3, kNumLegs> q{}, qd{};
+        for (int leg = 0; leg < kNumLegs; ++leg) q[leg] = o.q[leg];
+        double I, h;
+        Vec3 com_B;
+        compositeAboutNormal(su, q, qd, &I, &h, nullptr, nullptr, &com_B);
+        o_error += (su.rotation(o.body.theta) * com_B - o_W(su, p, tau)).norm();
+        o_size += o_W(su, p, tau).norm();
+      }
+      ++checked;
+    }
+    EXPECT_GE(checked, 5);
+    EXPECT_LT(mean_inertia / std::max(1, checked), 0.95 * su.inertia);  // the planted legs counter-rotate
+    // o is fitted on the previous pass's motion: close to the final one's on average (random designs).
+    EXPECT_GT(o_size, 0.0);
+    EXPECT_LT(o_error, 0.6 * o_size);
+  }
+  // Jumps keep the rigid body about B; rigid_body restores Table I for flips.
+  JumpProblem jump(test::robot(), test::config(), defaultTask(JumpFamily::kFrontJump), FitnessMode::kPriority);
+  EXPECT_FALSE(jump.setup().multibody_stance2);
+  auto rigid = std::make_shared<PlannerConfig>(*test::config());
+  rigid->sagittal_multibody_stance = false;
+  JumpProblem back(test::robot(), rigid, defaultTask(JumpFamily::kBackFlip), FitnessMode::kPriority);
+  EXPECT_FALSE(back.setup().multibody_stance2);
+  for (const auto& x : test::randomDesigns(back, 20, 5)) {
+    DecodedPlan p;
+    decodeDesign(back.setup(), x.data(), &p, 48);
+    EXPECT_FALSE(p.p2_multibody);
+    EXPECT_EQ(p.stance_inertia2, back.setup().inertia);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, GrfMapping,
