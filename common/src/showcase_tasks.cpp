@@ -12,12 +12,15 @@ std::optional<JumpTask> showcaseTask(const std::string& name) {
     // In place, one full turn nose-up and over (pitch -2 pi).
     t = defaultTask(JumpFamily::kBackFlip);
   } else if (name == "left_flip_over_27cm") {
-    // Roll -2 pi to the left over a 27 cm wall 5 cm thick; its near face 0.20 m left of the CoM (6 cm
-    // beyond the left toe); landing 0.50 m to the left puts the right knees and toes 0.36 m left of the
-    // start, clear of the wall's far face plus margin.
+    // Roll -2 pi to the left over a 27 cm wall 5 cm thick; its near face 0.30 m left of the CoM (16 cm beyond
+    // the left toe); landing 0.60 m to the left puts the right feet ~0.45 m left of the start, 10 cm beyond the
+    // wall's far face. Closer walls are out of reach of the left-pair push: in the frontal plane a stance leg's
+    // thigh and shank lie on its hip-foot line, which must pass above the wall's margin while the CoM moves left
+    // past the pushing foot (near face 0.20: obstacle 10-16 left in every seed and solver; 0.25: 0.6-1.3;
+    // 0.30: 3 of 5 seeds feasible; docs/planner.md, "Frontal families").
     t = defaultTask(JumpFamily::kLeftFlip);
-    t.distance = 0.50;
-    t.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.20, 0.25, 0.27});
+    t.distance = 0.60;
+    t.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.30, 0.35, 0.27});
   } else if (name == "window_30cm") {
     // Front jump through a window: a 30 cm wall 5 cm thick with a lintel 0.75 m up at the same place,
     // 0.28 m ahead (8 cm beyond the front toe); landing 0.75 m ahead puts the rear knees 0.41 m ahead.

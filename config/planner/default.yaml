@@ -75,6 +75,13 @@ obstacle_swing:
   landing_hip_forward: 0.45               # rad, replaces swing.landing_hip_forward for obstacle jumps (not flips):
                                           # the feet land further ahead, the touchdown is aimed shorter by the lead
 
+# Obstacle tasks of the frontal families (left/right jumps and flips with ground obstacles; optional section).
+# Their budget is the obstacle tasks' (obstacle_swing.budget_factor), and on the coarse grid their obstacles grow
+# by 0.1 x sampling.coarse_tightening m as the heights do (docs/planner.md, "Frontal families").
+frontal_obstacle:
+  stance_dt: 0.005          # s, optimiser's stance grid (10 ms let the pushing leg's ab/ad torque and links peak
+                            # between samples: left flip over the wall coarse-feasible in 5/5 seeds, 1 ms check 1/5)
+
 # Families: which planar leg pushes last (phase 2) and the design bounds set.
 # Planar legs: 0 = front (sagittal) or right (frontal) pair, 3 = rear or left pair.
 families:

@@ -61,6 +61,9 @@ struct TaskSetup {
   // Sagittal obstacle task with the obstacle-swing design extension (config obstacle_swing): design entries
   // 18..22 = rear pair's tuck depth, full-tuck hip of the front and rear pair, untuck lead of each pair.
   bool obstacle_swing = false;
+  // Optimiser's stance grid for this task (s): sampling.stance_dt, or frontal_obstacle.stance_dt for a frontal
+  // task with obstacles.
+  double stance_dt = 0.01;
   int design_dim = 13;
   std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
 

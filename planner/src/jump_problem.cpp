@@ -23,7 +23,7 @@ Evaluation JumpProblem::evaluate(const double* x) const {
   for (int i = 0; i < setup_.design_dim; ++i)
     xc[i] = std::min(setup_.upper[i], std::max(setup_.lower[i], std::isfinite(xc[i]) ? xc[i] : setup_.lower[i]));
   decodeDesign(setup_, xc.data(), &plan);
-  sampleTimes(plan, config_->stance_dt, config_->flight_dt, &times);
+  sampleTimes(plan, setup_.stance_dt, config_->flight_dt, &times);
   rollout(setup_, plan, times, &samples);
   const ConstraintContext ctx{setup_, plan, samples, config_->coarse_tightening};
   const AllViolations v = evaluateConstraints(constraints_, ctx);

@@ -15,7 +15,8 @@ namespace jump::planner {
 
 long defaultBudget(const PlannerConfig& config, const JumpTask& task) {
   const bool obstacle_task = task.num_obstacles > 0 || task.landing_height > 0;
-  if (!(config.obstacle_swing && obstacle_task && !isFrontal(task.family) && task.family != JumpFamily::kYawSpin))
+  // Obstacle tasks of every planar family (sagittal since session 2, frontal since session 3).
+  if (!(config.obstacle_swing && obstacle_task && task.family != JumpFamily::kYawSpin))
     return config.budget;
   return std::max(1L, std::lround(static_cast<double>(config.budget) * config.obstacle_budget_factor));
 }

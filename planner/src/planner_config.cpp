@@ -239,6 +239,10 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
     cfg->obstacle_landing_hip_forward = r.number("obstacle_swing.landing_hip_forward", -1.0, 1.0);
   }
 
+  // Frontal obstacle tasks (optional section: older config copies without it keep working).
+  if (r.node("frontal_obstacle.stance_dt"))
+    cfg->frontal_obstacle_stance_dt = r.number("frontal_obstacle.stance_dt", 0.0005, 0.02);
+
   // Design bounds per class.
   const YAML::Node bnodes = r.node("bounds");
   if (!bnodes || !bnodes.IsMap()) {

@@ -156,6 +156,8 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
       throw std::invalid_argument("the landing point must lie at least 0.25 m onto the raised surface");
   }
 
+  stance_dt = kind == ModelKind::kFrontal && t.num_obstacles > 0 ? cfg.frontal_obstacle_stance_dt : cfg.stance_dt;
+
   // Design bounds (canonical orientation).
   obstacle_swing = obstacle_task;
   const DesignBounds& b = cfg.boundsFor(t.family, obstacle_swing);

@@ -95,6 +95,11 @@ struct PlannerConfig {
   // Obstacle tasks use these bounds classes instead of their family's (family class -> obstacle class).
   std::map<std::string, std::string> obstacle_bounds;
 
+  // Obstacle tasks of the frontal families (optional section `frontal_obstacle`; docs/planner.md, "Frontal
+  // families"): the optimiser's stance grid (their pushing leg's links and ab/ad torque peak between 10 ms
+  // samples: coarse-feasible plans failed the 1 ms check).
+  double frontal_obstacle_stance_dt = 0.005;  // s
+
   std::array<FamilyConfig, kNumFamilies> families{};
   std::map<std::string, DesignBounds> bounds;
 

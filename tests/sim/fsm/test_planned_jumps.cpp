@@ -130,6 +130,18 @@ TEST_F(SimPlannedJumps, DeskShowcaseLandsOnTheDeskInThePlansPosture) {
   EXPECT_FALSE(off.success) << "the desk needs the plan's posture: " << jump::sim::metricsJson(off);
 }
 
+TEST_F(SimPlannedJumps, LeftFlipOverTheWallClearsItAndLands) {
+  // The left flip over the 27 cm wall (near face 0.30 m, target 0.60 m; planner of session 3, seed 3, 45 J):
+  // no part but the feet touches the wall or the ground, upright within 10 deg and 10 cm of the target,
+  // standing (measured 0.084 m, 0.071 rad; touchdown at -6.69 rad for -6.28 planned: the landing absorbs it).
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/left_flip_over_27cm.traj");
+  const jump::JumpTask task = *jump::showcaseTask("left_flip_over_27cm");
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
+  EXPECT_GT(m.final_pos_W.y(), task.obstacles[0].end + 0.2) << "landed beyond the wall";
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
 TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
   // The showcase back flip: rotation as planned (-6.31 at touchdown for -6.27 planned with the controller of
   // 12:50 UTC), upright, standing, no non-foot contact; on target (session 1: ~0.15 m forward drift).
