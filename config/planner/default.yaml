@@ -56,6 +56,10 @@ swing:
   landing_hip_forward: 0.25 # rad added to the stand hip toward the direction of travel (feet ahead of hips)
   landing_knee: 1.25        # rad, straighter than the stand 1.6
   landing_abad_outward: 0.15 # rad, frontal families: feet toward the travel direction
+  # rad/s^2, yaw spin: the touchdown yaw is aimed short of the target by rate^2 / (2 x this), the spin the feet
+  # absorb after touchdown (friction torque ~ mu m g r_foot / Izz = 0.7 x 102 N x 0.25 m / 0.24 ~ 75; MuJoCo
+  # with the landing controller: ~100, docs/planner.md "Yaw spin"); 0 = touch down at the target yaw.
+  spin_stop_deceleration: 100.0
   # Full tuck (tuck depth 1) for flips and jumps: front legs, rear legs (sagittal); frontal uses `side`.
   tuck_front: [0.0, -1.2, 2.6]
   tuck_rear: [0.0, 0.4, 2.6]

@@ -213,6 +213,7 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
   cfg->landing_hip_forward = r.number("swing.landing_hip_forward", -1.0, 1.0);
   cfg->landing_knee = r.number("swing.landing_knee", 0.3, 2.7);
   cfg->landing_abad_outward = r.number("swing.landing_abad_outward", -0.8, 0.8);
+  cfg->spin_stop_deceleration = r.number("swing.spin_stop_deceleration", 0.0, 1000.0);
   cfg->tuck_front = r.vec3("swing.tuck_front");
   cfg->tuck_rear = r.vec3("swing.tuck_rear");
   cfg->tuck_side = r.vec3("swing.tuck_side");

@@ -89,7 +89,7 @@ Resimulation resimulate(const TaskSetup& s, const DecodedPlan& p) {
   }
   const Vec3 target = s.u3 * s.axis_u_W + Vec3(0, 0, s.z3);
   out.landing_position_error_m = (x.pos_W - (s.planar() ? target : Vec3(0, 0, s.z3))).norm();
-  out.landing_orientation_error_rad = std::abs(theta - s.theta3) + tilt;
+  out.landing_orientation_error_rad = std::abs(theta - p.s3.theta) + tilt;  // the planned touchdown (yaw: aimed short)
   return out;
 }
 

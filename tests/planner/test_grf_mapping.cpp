@@ -1,6 +1,7 @@
 // The design vector's closed-form GRF polynomials reproduce the phase boundary states; forces are
 // continuous (standing force at t = 0, zero on a pair when it lifts); the RK4 re-simulation of the SRB
 // equations with the planned GRFs reaches the planned touchdown pose.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "plan_outputs.h"
@@ -50,7 +51,11 @@ TEST_P(GrfMapping, PhasePolynomialsReachTheBoundaryStates) {
     }
     EXPECT_NEAR(s[3].body.u, su.u3, 1e-9);
     EXPECT_NEAR(s[3].body.z, su.z3, 1e-9);
-    EXPECT_NEAR(s[3].body.theta, su.theta3, 1e-9);
+    EXPECT_NEAR(s[3].body.theta, p.s3.theta, 1e-9);
+    // The touchdown rotation is the target's; a yaw spin's is short of it by the spin the feet absorb.
+    const double decel = su.config->spin_stop_deceleration;
+    const double absorbed = su.planar() || decel <= 0 ? 0.0 : p.s3.dtheta * std::abs(p.s3.dtheta) / (2 * decel);
+    EXPECT_NEAR(p.s3.theta, su.theta3 - absorbed, 1e-12);
   }
   EXPECT_GT(decoded, 100) << "most random designs decode";
 }

@@ -82,6 +82,9 @@ struct PlannerConfig {
   // swing
   double tuck_ramp = 0.09, untuck_lead = 0.15, untuck_ramp = 0.09;
   double landing_hip_forward = 0.25, landing_knee = 1.25, landing_abad_outward = 0.15;
+  // rad/s^2: the yaw spin's touchdown yaw is aimed short of the target by the spin the feet absorb after
+  // touchdown, rate^2 / (2 x this) (swing.spin_stop_deceleration; 0 = aim at the target).
+  double spin_stop_deceleration = 0.0;
   Vec3 tuck_front = Vec3(0, -1.2, 2.6), tuck_rear = Vec3(0, 0.4, 2.6), tuck_side = Vec3(0, -0.6, 2.6);
 
   // Obstacle tasks (obstacles or a raised landing surface) of the sagittal families: five more design
