@@ -17,7 +17,7 @@ std::optional<JumpTask> showcaseTask(const std::string& name) {
     // wall's far face. Closer walls are out of reach of the left-pair push: in the frontal plane a stance leg's
     // thigh and shank lie on its hip-foot line, which must pass above the wall's margin while the CoM moves left
     // past the pushing foot (near face 0.20: obstacle 10-16 left in every seed and solver; 0.25: 0.6-1.3;
-    // 0.30: 3 of 5 seeds feasible; docs/planner.md, "Frontal families").
+    // 0.30: 5 of 5 seeds feasible; docs/planner.md, "Frontal families").
     t = defaultTask(JumpFamily::kLeftFlip);
     t.distance = 0.60;
     t.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.30, 0.35, 0.27});

@@ -31,8 +31,8 @@ TEST(ShowcasePlans, LeftFlipOverWallIsFeasible) {
   ASSERT_EQ(task.num_obstacles, 1);
   const Obstacle& wall = task.obstacles[0];
   EXPECT_NEAR(wall.height, 0.27, 1e-12);
-  // Seed 3 of 1-5 is feasible at the default (2x) obstacle budget (seeds 1, 3, 4; docs/planner.md) and lands in
-  // MuJoCo (tests/sim/data/left_flip_over_27cm.traj); a seed's DE run changes
+  // Seeds 1-5 are feasible at the default (2x) obstacle budget (2 and 5 through the final-check fallback; seed 3's
+  // best passes the 1 ms check itself; docs/planner.md); a seed's DE run changes
   // with any rounding-level change of the fitness: re-measure after formulation or speed changes.
   PlanOptions o;
   o.solver = test::config()->default_solver;

@@ -131,9 +131,9 @@ TEST_F(SimPlannedJumps, DeskShowcaseLandsOnTheDeskInThePlansPosture) {
 }
 
 TEST_F(SimPlannedJumps, LeftFlipOverTheWallClearsItAndLands) {
-  // The left flip over the 27 cm wall (near face 0.30 m, target 0.60 m; planner of session 3, seed 3, 45 J):
+  // The left flip over the 27 cm wall (near face 0.30 m, target 0.60 m; planner of session 3, seed 2, 44 J):
   // no part but the feet touches the wall or the ground, upright within 10 deg and 10 cm of the target,
-  // standing (measured 0.084 m, 0.071 rad; touchdown at -6.69 rad for -6.28 planned: the landing absorbs it).
+  // standing (measured 0.038 m, 0.049 rad; touchdown at -6.83 rad for -6.28 planned: the landing absorbs it).
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/left_flip_over_27cm.traj");
   const jump::JumpTask task = *jump::showcaseTask("left_flip_over_27cm");
   const jump::sim::JumpMetrics m = run(task, traj);
