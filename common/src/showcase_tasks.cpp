@@ -23,9 +23,11 @@ std::optional<JumpTask> showcaseTask(const std::string& name) {
     t.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.30, 0.35, 0.27});
   } else if (name == "window_30cm") {
     // Front jump through a window: a 30 cm wall 5 cm thick with a lintel 0.75 m up at the same place,
-    // 0.28 m ahead (8 cm beyond the front toe); landing 0.75 m ahead puts the rear knees 0.41 m ahead.
+    // 0.28 m ahead (8 cm beyond the front toe); landing 0.80 m ahead puts the standing rear knees 0.46 m
+    // ahead, 13 cm beyond the wall's far face. (Session 2 had 0.75 m: the rear knee of the landing posture
+    // then passed the far margin only in the last ~10 ms before touchdown; docs/planner.md.)
     t = defaultTask(JumpFamily::kFrontJump);
-    t.distance = 0.75;
+    t.distance = 0.80;
     t.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.28, 0.33, 0.30});
     t.addObstacle(Obstacle{Obstacle::Kind::kAerial, 0.28, 0.33, 0.75});
   } else if (name == "desk_27cm") {

@@ -78,6 +78,22 @@ obstacle_swing:
   bounds: {jump: jump_obstacle}           # obstacle tasks of a family with bounds `jump` use `jump_obstacle`
   landing_hip_forward: 0.45               # rad, replaces swing.landing_hip_forward for obstacle jumps (not flips):
                                           # the feet land further ahead, the touchdown is aimed shorter by the lead
+  # Jumps OVER obstacles (ground or aerial obstacles, e.g. the window; not a desk, not flips): the whole robot
+  # passes the obstacle in flight. The full-tuck hip angle is used as it is (the tuck depth folds only the
+  # knee: a pair can swing forward with the knee straight or folded), the untuck ramps over its whole lead
+  # (a slow unfold of the knees within the joint speed limit), and the landing posture and bounds below.
+  over:
+    landing_hip_forward: 0.45
+    landing_knee: 1.25
+    untuck_lead: [[0.06, 0.35]]
+    # Full-tuck hip bounds: front feet fold up behind the front hips, rear legs fold forward under the trunk
+    # (with the obstacle_swing.tuck_hip ranges DE settled on rear legs trailing backwards, which sweep down
+    # through the obstacle when they unfold).
+    tuck_hip: [[-1.6, -1.0], [0.3, 1.5]]
+    # Tuck ramps long enough for the joint speed limits; the hip's this many times the knee's (knee first:
+    # a lifted foot rises before it travels).
+    tuck_hip_ramp_factor: 1.6
+    bounds: {jump: jump_over}
 
 # Obstacle tasks of the frontal families (left/right jumps and flips with ground obstacles; optional section).
 # Their budget is the obstacle tasks' (obstacle_swing.budget_factor), and on the coarse grid their obstacles grow
@@ -119,6 +135,14 @@ bounds:
     d: [[0.12, 0.50], [0.06, 0.40], [0.12, 0.6]]
     s1: [[-0.10, 0.15], [-0.12, 0.08], [-0.9, 0.5], [-0.8, 2.0], [-0.8, 2.0], [-10.0, 6.0]]
     touchdown: [[0.0, 1.2], [-1.5, -0.1], [-3.0, 3.0]]
+    tuck: [0.0, 1.0]
+    shape: [-6.0, 6.0]
+    shape_rotation: [-60.0, 60.0]
+  # Jumps over obstacles (obstacle_swing.over): touchdown up to 1.6 m/s forward and 2.0 m/s down.
+  jump_over:
+    d: [[0.12, 0.50], [0.06, 0.40], [0.12, 0.6]]
+    s1: [[-0.10, 0.15], [-0.12, 0.08], [-0.9, 0.5], [-0.8, 2.0], [-0.8, 2.0], [-10.0, 6.0]]
+    touchdown: [[0.0, 1.6], [-2.0, -0.1], [-3.0, 3.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]
     shape_rotation: [-60.0, 60.0]

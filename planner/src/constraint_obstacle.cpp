@@ -26,8 +26,9 @@ class ObstacleAvoidance : public Constraint {
     const Vec3 ea_B = frontal ? Vec3::UnitY() : Vec3::UnitX();
     // Frontal tasks: on the optimiser's coarse grid every obstacle grows by 0.1 * tighten m (3 mm), as the
     // heights do, so that a pushing leg's links grazing the margin between stance samples stay outside on the
-    // final 1 ms check (left_flip_over_27cm: coarse-feasible plans missed it by 0.2-1 mm otherwise).
-    const double grow = frontal ? 0.1 * c.tighten : 0.0;
+    // final 1 ms check (left_flip_over_27cm: coarse-feasible plans missed it by 0.2-1 mm otherwise). The same for
+    // sagittal jumps over obstacles (the window: curved flight paths between the coarse flight samples).
+    const double grow = frontal || su.over_obstacle ? 0.1 * c.tighten : 0.0;
     auto grown = [grow](const std::vector<Rect2>& in) {
       std::vector<Rect2> out = in;
       for (Rect2& r : out) r = Rect2{r.u_lo - grow, r.u_hi + grow, r.z_lo - grow, r.z_hi + grow};

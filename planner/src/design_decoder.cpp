@@ -125,6 +125,8 @@ struct PairSwing {
   double depth = 0;
   Vec3 q_tuck_full = Vec3::Zero();
   double lead = 0;
+  bool hip_as_given = false;   // jump over obstacles: the tuck hip is q_tuck_full's, the depth folds the knee
+  bool ramp_whole_lead = false;  // jump over obstacles: the untuck ramps over the whole lead
 };
 
 PairSwing pairSwing(const TaskSetup& setup, const double* x, int leg, double depth) {
@@ -138,6 +140,7 @@ PairSwing pairSwing(const TaskSetup& setup, const double* x, int leg, double dep
     if (!front) p.depth = x[18];
     p.q_tuck_full[1] = front ? x[19] : x[20];
     p.lead = front ? x[21] : x[22];
+    p.hip_as_given = p.ramp_whole_lead = setup.over_obstacle;
   }
   return p;
 }
@@ -151,15 +154,29 @@ Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& q
   s.qd0 = qd0;
   s.q_land = setup.q_land[leg];
   s.q_tuck = s.q_land + ps.depth * (ps.q_tuck_full - s.q_land);
-  double ramp = c.tuck_ramp, lead = ps.lead, uramp = std::min(c.untuck_ramp, ps.lead);
+  double ramp = c.tuck_ramp, lead = ps.lead, uramp = std::min(c.untuck_ramp, ps.lead), knee_ramp = 0;
+  if (ps.hip_as_given) {
+    // Jump over obstacles: the tuck hip as given; the tuck ramp is long enough for the joint speed limits
+    // (a cubic Hermite from rest peaks at 1.5 |dq| / ramp; 1.6 leaves room for the lift-off speed), and the
+    // untuck ramps over its whole lead.
+    s.q_tuck[1] = ps.q_tuck_full[1];
+    auto need = [&](int j) { return 1.6 * std::abs(s.q_tuck[j] - q0[j]) / (c.speed_fraction * setup.robot.qd_max[j]); };
+    knee_ramp = std::max(ramp, need(2));
+    // Knee first: the hip swings over a longer ramp, so a lifted foot rises before it travels (a rear foot
+    // swinging forward under the trunk, a front foot lifting off before an obstacle's near face).
+    ramp = std::max(need(1), c.over_tuck_hip_ramp_factor * knee_ramp);
+  }
+  if (ps.ramp_whole_lead) uramp = ps.lead;
   const double avail = T3 - t0;
   if (ramp + lead > avail) {
     const double k = avail / (ramp + lead);
     ramp *= k;
     lead *= k;
     uramp *= k;
+    knee_ramp *= k;
   }
   s.t_tucked = t0 + ramp;
+  if (knee_ramp > 0 && knee_ramp < ramp) s.t_knee_tucked = t0 + knee_ramp;
   s.t_untuck = T3 - lead;
   s.t_landed = s.t_untuck + uramp;
   return s;
@@ -286,7 +303,12 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
       tail_done = true;
     }
     double rate2;
-    const double head = simpson(setup, P, L, P.T2, t_a, flight_intervals > 0 ? 16 : 4, &rate2);
+    const int n_head = flight_intervals > 0 ? 16 : 4;
+    // A knee-first tuck has a kink where the knee stops: integrate both sides of it separately.
+    const double t_k = sw[push_legs[0]].t_knee_tucked;
+    const double head = t_k > P.T2 && t_k < t_a
+                            ? simpson(setup, P, L, P.T2, t_k, n_head, &rate2) + simpson(setup, P, L, t_k, t_a, n_head)
+                            : simpson(setup, P, L, P.T2, t_a, n_head, &rate2);
     const double theta2 = s3.theta - head - tail;
     change = std::abs(theta2 - s2.theta) + std::abs(rate2 - s2.dtheta) * 0.01;
     s2.theta = theta2;

@@ -20,6 +20,17 @@ SwingSegment Swing::eval(double t, Vec3* q, Vec3* qd) const {
     const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s;
     *q = h00 * q0 + (h10 * h) * qd0 + h01 * q_tuck;
     *qd = (d00 / h) * q0 + d10 * qd0 + (d01 / h) * q_tuck;
+    if (t_knee_tucked > t0 && t_knee_tucked < t_tucked) {
+      // Knee first: its own Hermite over [t0, t_knee_tucked], then held.
+      if (t >= t_knee_tucked) {
+        (*q)[2] = q_tuck[2];
+        (*qd)[2] = 0.0;
+      } else {
+        const double hk = t_knee_tucked - t0, u = (t - t0) / hk, u2 = u * u, u3 = u2 * u;
+        (*q)[2] = (2 * u3 - 3 * u2 + 1) * q0[2] + ((u3 - 2 * u2 + u) * hk) * qd0[2] + (-2 * u3 + 3 * u2) * q_tuck[2];
+        (*qd)[2] = ((6 * u2 - 6 * u) / hk) * q0[2] + (3 * u2 - 4 * u + 1) * qd0[2] + ((-6 * u2 + 6 * u) / hk) * q_tuck[2];
+      }
+    }
   } else if (t < t_untuck) {
     *q = q_tuck;
     *qd = Vec3::Zero();

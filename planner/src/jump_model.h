@@ -64,6 +64,9 @@ struct TaskSetup {
   // Optimiser's stance grid for this task (s): sampling.stance_dt, or frontal_obstacle.stance_dt for a frontal
   // task with obstacles.
   double stance_dt = 0.01;
+  // Jump over obstacles (config obstacle_swing.over; ground or aerial obstacles, no desk): the full-tuck hip
+  // angles are used as they are (the tuck depths fold only the knees) and the untuck ramps over its whole lead.
+  bool over_obstacle = false;
   int design_dim = 13;
   std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
 
@@ -116,6 +119,8 @@ enum class SwingSegment { kMoving, kTucked, kLanded };
 // smooth untuck into the landing posture, hold (docs/formulation.md, "flight").
 struct Swing {
   double t0 = 0, t_tucked = 0, t_untuck = 0, t_landed = 0;
+  // > 0 and < t_tucked: the knee reaches its tuck angle by then (knee first; ab/ad and hip by t_tucked).
+  double t_knee_tucked = 0;
   Vec3 q0 = Vec3::Zero(), qd0 = Vec3::Zero(), q_tuck = Vec3::Zero(), q_land = Vec3::Zero();
   SwingSegment eval(double t, Vec3* q, Vec3* qd) const;
 };

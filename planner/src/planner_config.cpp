@@ -238,6 +238,18 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
     if (cfg->obstacle_untuck_lead[0] <= 0.0) r.fail("obstacle_swing.untuck_lead", "must be positive");
     cfg->obstacle_budget_factor = r.number("obstacle_swing.budget_factor", 0.1, 100.0);
     cfg->obstacle_landing_hip_forward = r.number("obstacle_swing.landing_hip_forward", -1.0, 1.0);
+    // Jumps over obstacles (optional block: absent = off, obstacle tasks all behave alike).
+    if (r.node("obstacle_swing.over")) {
+      cfg->over_enabled = true;
+      cfg->over_landing_hip_forward = r.number("obstacle_swing.over.landing_hip_forward", -1.0, 1.0);
+      cfg->over_landing_knee = r.number("obstacle_swing.over.landing_knee", 0.3, 2.7);
+      cfg->over_untuck_lead = r.bounds("obstacle_swing.over.untuck_lead", 1)[0];
+      if (cfg->over_untuck_lead[0] <= 0.0) r.fail("obstacle_swing.over.untuck_lead", "must be positive");
+      const auto over_hips = r.bounds("obstacle_swing.over.tuck_hip", 2);
+      cfg->over_tuck_hip_front = over_hips[0];
+      cfg->over_tuck_hip_rear = over_hips[1];
+      cfg->over_tuck_hip_ramp_factor = r.number("obstacle_swing.over.tuck_hip_ramp_factor", 1.0, 5.0);
+    }
   }
 
   // Frontal obstacle tasks (optional section: older config copies without it keep working).
@@ -290,20 +302,22 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
     }
   }
 
-  // Obstacle tasks' bounds classes (family class -> obstacle class).
-  {
-    const YAML::Node ob = r.node("obstacle_swing.bounds");
+  // Obstacle tasks' bounds classes (family class -> obstacle class), and those of jumps over obstacles.
+  for (const char* key : {"obstacle_swing.bounds", "obstacle_swing.over.bounds"}) {
+    const bool over = std::string(key) == "obstacle_swing.over.bounds";
+    if (over && !cfg->over_enabled) continue;
+    const YAML::Node ob = r.node(key);
     if (ob && !ob.IsMap()) {
-      r.fail("obstacle_swing.bounds", "must map a bounds class to another");
+      r.fail(key, "must map a bounds class to another");
     } else if (ob) {
       for (const auto& kv : ob) {
         const std::string from = kv.first.as<std::string>(), to = kv.second.as<std::string>("");
         if (!cfg->bounds.count(from) || !cfg->bounds.count(to)) {
-          r.fail("obstacle_swing.bounds." + from, "must map an entry of 'bounds' to another");
+          r.fail(std::string(key) + "." + from, "must map an entry of 'bounds' to another");
         } else if (cfg->bounds.at(from).s1.size() != cfg->bounds.at(to).s1.size()) {
-          r.fail("obstacle_swing.bounds." + from, "both classes need the same layout");
+          r.fail(std::string(key) + "." + from, "both classes need the same layout");
         } else {
-          cfg->obstacle_bounds[from] = to;
+          (over ? cfg->over_bounds : cfg->obstacle_bounds)[from] = to;
         }
       }
     }

@@ -84,12 +84,16 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   // Landing posture: knees straighter than the stand, feet ahead of the hips in the direction of travel
   // (flips: spread front/rear or right/left), DESIGN.md section 12.
   const double l1 = r.thigh_link_length, l2 = r.shank_link_length;
-  const double knee = cfg.landing_knee;
-  const double hip0 = hipUnderFoot(l1, l2, knee);
   const bool flip = isFlip(t.family);
   const bool obstacle_task = cfg.obstacle_swing && kind == ModelKind::kSagittal && (t.num_obstacles > 0 || t.landing_height > 0);
+  // Jumps over obstacles (not onto a desk, not flips) have their own landing posture, swing and bounds.
+  over_obstacle = obstacle_task && cfg.over_enabled && !flip && t.num_obstacles > 0 && t.landing_height <= 0;
+  const double knee = over_obstacle ? cfg.over_landing_knee : cfg.landing_knee;
+  const double hip0 = hipUnderFoot(l1, l2, knee);
   // Obstacle jumps land with the feet further ahead (the touchdown is aimed shorter by the larger lead).
-  const double hip_forward = obstacle_task && !flip ? cfg.obstacle_landing_hip_forward : cfg.landing_hip_forward;
+  const double hip_forward = over_obstacle                ? cfg.over_landing_hip_forward
+                             : obstacle_task && !flip ? cfg.obstacle_landing_hip_forward
+                                                      : cfg.landing_hip_forward;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     Vec3 q(0.0, hip0, knee);
     if (kind == ModelKind::kSagittal) {
@@ -160,7 +164,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
 
   // Design bounds (canonical orientation).
   obstacle_swing = obstacle_task;
-  const DesignBounds& b = cfg.boundsFor(t.family, obstacle_swing);
+  const DesignBounds& b = cfg.boundsFor(t.family, obstacle_swing, over_obstacle);
   design_dim = planar() ? (obstacle_swing ? 23 : 18) : 10;
   lower.clear();
   upper.clear();
@@ -177,10 +181,11 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   if (planar()) push(b.shape_rotation);         // phase-1 moment shape
   if (obstacle_swing) {
     push(b.tuck);                                 // rear pair's tuck depth
-    push(cfg.obstacle_tuck_hip_front);            // full-tuck hip angles (physical, sagittal)
-    push(cfg.obstacle_tuck_hip_rear);
-    push(cfg.obstacle_untuck_lead);               // untuck leads, front and rear pair
-    push(cfg.obstacle_untuck_lead);
+    push(over_obstacle ? cfg.over_tuck_hip_front : cfg.obstacle_tuck_hip_front);  // full-tuck hip angles
+    push(over_obstacle ? cfg.over_tuck_hip_rear : cfg.obstacle_tuck_hip_rear);    // (physical, sagittal)
+    const Bound& lead = over_obstacle ? cfg.over_untuck_lead : cfg.obstacle_untuck_lead;
+    push(lead);                                   // untuck leads, front and rear pair
+    push(lead);
   }
   if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
 }

@@ -97,6 +97,16 @@ struct PlannerConfig {
   double obstacle_landing_hip_forward = 0.45;  // rad, replaces swing.landing_hip_forward for obstacle jumps
   // Obstacle tasks use these bounds classes instead of their family's (family class -> obstacle class).
   std::map<std::string, std::string> obstacle_bounds;
+  // Jumps OVER obstacles (ground or aerial obstacles; not a desk): the whole body and all four legs pass the
+  // obstacle in flight (config obstacle_swing.over, docs/formulation.md "obstacle swing"). The full-tuck hip
+  // angle is used as it is (the tuck depth folds only the knee), the untuck ramps over its whole lead, and
+  // these landing posture values and bounds classes replace the obstacle tasks' ones.
+  bool over_enabled = false;
+  double over_landing_hip_forward = 0.45, over_landing_knee = 1.25;  // rad
+  Bound over_untuck_lead{0.06, 0.35};                                   // s before touchdown
+  Bound over_tuck_hip_front{-1.6, -0.4}, over_tuck_hip_rear{-1.4, 1.5};  // rad, full-tuck hip bounds
+  double over_tuck_hip_ramp_factor = 1.0;  // hip tuck ramp = this x the knee's (knee first when > 1)
+  std::map<std::string, std::string> over_bounds;
 
   // Obstacle tasks of the frontal families (optional section `frontal_obstacle`; docs/planner.md, "Frontal
   // families"): the optimiser's stance grid (their pushing leg's links and ab/ad torque peak between 10 ms
@@ -115,8 +125,12 @@ struct PlannerConfig {
   const FamilyConfig& family(JumpFamily f) const { return families[static_cast<int>(f)]; }
   const DesignBounds& boundsFor(JumpFamily f) const { return bounds.at(family(f).bounds_name); }
   // Bounds of a task: its family's, or for an obstacle task with the obstacle swing the mapped class.
-  const DesignBounds& boundsFor(JumpFamily f, bool obstacle_task) const {
+  const DesignBounds& boundsFor(JumpFamily f, bool obstacle_task, bool over_task = false) const {
     const std::string& name = family(f).bounds_name;
+    if (over_task && obstacle_swing && over_enabled) {
+      const auto it = over_bounds.find(name);
+      if (it != over_bounds.end()) return bounds.at(it->second);
+    }
     if (obstacle_task && obstacle_swing) {
       const auto it = obstacle_bounds.find(name);
       if (it != obstacle_bounds.end()) return bounds.at(it->second);
