@@ -86,8 +86,24 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   const double l1 = r.thigh_link_length, l2 = r.shank_link_length;
   const bool flip = isFlip(t.family);
   const bool obstacle_task = cfg.obstacle_swing && kind == ModelKind::kSagittal && (t.num_obstacles > 0 || t.landing_height > 0);
-  // Jumps over obstacles (not onto a desk, not flips) have their own landing posture, swing and bounds.
-  over_obstacle = obstacle_task && cfg.over_enabled && !flip && t.num_obstacles > 0 && t.landing_height <= 0;
+  // Jumps over obstacles (not onto a desk, not flips) have their own landing posture, swing and bounds: a
+  // ground obstacle the whole robot passes, lying beyond the leading toes at the start and short of the
+  // trailing feet standing at the target (the window). Obstacles the trailing feet land short of keep the
+  // obstacle tasks' swing.
+  over_obstacle = false;
+  if (obstacle_task && cfg.over_enabled && !flip && t.landing_height <= 0) {
+    double lead_foot = -kInf, trail_foot = kInf;  // canonical (sigma) x of the stand feet
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      lead_foot = std::max(lead_foot, sigma * foot_W[leg].x());
+      trail_foot = std::min(trail_foot, sigma * foot_W[leg].x());
+    }
+    const double target = sigma * t.targetPosition(r).x();
+    for (int i = 0; i < t.num_obstacles; ++i) {
+      const Obstacle& o = t.obstacles[i];
+      const double a = std::min(sigma * o.start, sigma * o.end), b = std::max(sigma * o.start, sigma * o.end);
+      if (o.kind == Obstacle::Kind::kGround && a >= lead_foot && b <= target + trail_foot) over_obstacle = true;
+    }
+  }
   const double knee = over_obstacle ? cfg.over_landing_knee : cfg.landing_knee;
   const double hip0 = hipUnderFoot(l1, l2, knee);
   // Obstacle jumps land with the feet further ahead (the touchdown is aimed shorter by the larger lead).
