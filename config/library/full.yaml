@@ -56,18 +56,19 @@ groups:
     distance: [-0.28, -0.20]
     ground_obstacle: {height: [0.05, 0.15], center: -0.21, width: [0.03, 0.05]}
     budget_factor: 1.5
-  # Side flips over a wall (the paper's 27 cm showcase and its neighbours): the whole robot rolls over it.
+  # Side flips over a wall (the paper's 27 cm showcase and its neighbours): the whole robot rolls over it. The
+  # near face stays >= 0.30 m from the CoM: nearer, the pushing leg's hip-foot line crosses it (docs/planner.md).
   - name: left_flip_ground
     family: left_flip
     count: 40
-    distance: [0.45, 0.6]
-    ground_obstacle: {height: [0.10, 0.35], center_fraction: 0.45, width: [0.04, 0.06]}
+    distance: [0.55, 0.65]
+    ground_obstacle: {height: [0.10, 0.35], center: 0.325, width: 0.05}
     budget_factor: 2
   - name: right_flip_ground
     family: right_flip
     count: 40
-    distance: [-0.6, -0.45]
-    ground_obstacle: {height: [0.10, 0.35], center_fraction: 0.45, width: [0.04, 0.06]}
+    distance: [-0.65, -0.55]
+    ground_obstacle: {height: [0.10, 0.35], center: -0.325, width: 0.05}
     budget_factor: 2
   # Aerial obstacles (bars to pass under).
   - name: front_jump_aerial

@@ -15,7 +15,7 @@ groups:
   # Plain jumps: one sampled parameter -> an even grid including both ends.
   - {name: front_jump, family: front_jump, count: 3, distance: [0.3, 0.55]}
   - {name: rear_jump, family: rear_jump, count: 2, distance: [-0.4, -0.2]}
-  - {name: left_jump, family: left_jump, count: 2, distance: [0.2, 0.4]}
+  - {name: left_jump, family: left_jump, count: 2, distance: [0.2, 0.38]}
   - {name: right_jump, family: right_jump, count: 2, distance: [-0.4, -0.2]}
   # Yaw spin: the yaw angle only (paper IV-B: no obstacles); both directions.
   - {name: yaw_spin_ccw, family: yaw_spin, count: 2, rotation: [1.571, 3.142], budget_factor: 1.5}
@@ -36,14 +36,14 @@ groups:
   - name: left_jump_ground
     family: left_jump
     count: 2
-    distance: [0.45, 0.65]
-    ground_obstacle: {height: [0.05, 0.25], center_fraction: 0.5, width: 0.05}
+    distance: [0.22, 0.26]
+    ground_obstacle: {height: [0.05, 0.15], center: 0.21, width: 0.04}
     budget_factor: 2
   - name: left_flip_ground
     family: left_flip
     count: 2
-    distance: [0.45, 0.65]
-    ground_obstacle: {height: [0.05, 0.30], center_fraction: 0.5, width: 0.05}
+    distance: [0.55, 0.65]
+    ground_obstacle: {height: [0.10, 0.30], center: 0.325, width: 0.05}
     budget_factor: 3
   # Aerial obstacle (a bar to pass under: occupies z >= height over its extent).
   - name: front_jump_aerial
@@ -71,6 +71,6 @@ groups:
 # (planner/include/jump_planner/presets.h).
 tasks:
   - {id: showcase_back_flip, preset: back_flip, budget_factor: 2}
-  - {id: showcase_left_flip_over_27cm, preset: left_flip_over_27cm, budget_factor: 3}
-  - {id: showcase_window_30cm, preset: window_30cm, budget_factor: 3}
-  - {id: showcase_desk_27cm, preset: desk_27cm, budget_factor: 3}
+  - {id: showcase_left_flip_over_27cm, preset: left_flip_over_27cm, budget_factor: 4}
+  - {id: showcase_window_30cm, preset: window_30cm, budget_factor: 4}
+  - {id: showcase_desk_27cm, preset: desk_27cm, budget_factor: 4}
