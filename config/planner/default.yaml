@@ -40,13 +40,15 @@ sampling:
 # legs): at the stand 0.027 with four feet, 0.048 with one side planted; rigid_body = Table I's Ixx (the
 # planned GRFs then carry ~1.4x the angular momentum of the planned joint motion: side flips over-rotate in
 # MuJoCo). Yaw stances and sagittal jumps use Table I.
-# sagittal_pitch_inertia (sagittal flips, phase 2: one pair planted, the trunk pivots freely about its feet):
-# multibody = the trunk turns as the multibody robot does under the planned joint motion (angular momentum of
-# the composite model about the whole-robot CoM, GRF moment about that CoM; docs/formulation.md "stance
-# rotation"); rigid_body = Table I's Iyy about B (the MuJoCo trunk then pitches ~14 % ahead of the plan).
+# sagittal_pitch_inertia per flip (phase 2: one pair planted, the trunk pivots freely about its feet):
+# multibody = the trunk turns as the multibody robot does under the planned joint motion (effective inertia
+# with the planted pair, 0.20-0.23 on back flips, GRF moment about the whole-robot CoM; docs/formulation.md
+# "stance rotation"); rigid_body = Table I's Iyy about B. Chosen per flip by the MuJoCo landings measured in
+# docs/results.md: with rigid_body the back flip's trunk pitched ~8-14 % ahead of the plan and landed short;
+# front flips landed as planned with rigid_body and pitched ahead with multibody (not explained yet).
 stance:
   frontal_roll_inertia: effective
-  sagittal_pitch_inertia: multibody
+  sagittal_pitch_inertia: {back_flip: multibody, front_flip: rigid_body}
 
 # Flight posture schedule per planar leg (q = ab/ad, hip, knee of the representative leg; ab/ad of a left leg).
 swing:

@@ -200,10 +200,14 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
     if (m == "effective") cfg->frontal_effective_stance_inertia = true;
     else if (m == "rigid_body") cfg->frontal_effective_stance_inertia = false;
     else r.fail("stance.frontal_roll_inertia", "must be effective or rigid_body, got '" + m + "'");
-    const std::string s = r.text("stance.sagittal_pitch_inertia");
-    if (s == "multibody") cfg->sagittal_multibody_stance = true;
-    else if (s == "rigid_body") cfg->sagittal_multibody_stance = false;
-    else r.fail("stance.sagittal_pitch_inertia", "must be multibody or rigid_body, got '" + s + "'");
+    for (const JumpFamily f : {JumpFamily::kBackFlip, JumpFamily::kFrontFlip}) {
+      const std::string key = std::string("stance.sagittal_pitch_inertia.") + familyName(f);
+      const std::string s = r.text(key);
+      bool& flag = f == JumpFamily::kBackFlip ? cfg->back_flip_multibody_stance : cfg->front_flip_multibody_stance;
+      if (s == "multibody") flag = true;
+      else if (s == "rigid_body") flag = false;
+      else r.fail(key, "must be multibody or rigid_body, got '" + s + "'");
+    }
   }
 
   // Swing.

@@ -156,9 +156,11 @@ TEST(StanceRotation, SagittalFlipPhaseTwoTurnsAsTheMultibody) {
   // planned joints turns with its effective inertia (composite + planted legs' counter-rotation, below Table I's
   // 0.26) under the GRF moment about the whole-robot CoM. With Table I the MuJoCo trunk pitched ~14 % ahead of
   // the plan and the tilted GRFs lost forward impulse (back flips landed 8-13 cm short).
+  auto multibody = std::make_shared<PlannerConfig>(*test::config());
+  multibody->front_flip_multibody_stance = true;  // shipped for back flips only (docs/results.md)
   for (const JumpFamily fam : {JumpFamily::kBackFlip, JumpFamily::kFrontFlip}) {
     SCOPED_TRACE(familyName(fam));
-    JumpProblem flip(test::robot(), test::config(), defaultTask(fam), FitnessMode::kPriority);
+    JumpProblem flip(test::robot(), multibody, defaultTask(fam), FitnessMode::kPriority);
     const TaskSetup& su = flip.setup();
     ASSERT_TRUE(su.multibody_stance2);
     int checked = 0;
@@ -206,11 +208,17 @@ TEST(StanceRotation, SagittalFlipPhaseTwoTurnsAsTheMultibody) {
     EXPECT_GT(o_size, 0.0);
     EXPECT_LT(o_error, 0.6 * o_size);
   }
-  // Jumps keep the rigid body about B; rigid_body restores Table I for flips.
+  // Jumps keep the rigid body about B, so do front flips as shipped; rigid_body restores Table I for back flips.
   JumpProblem jump(test::robot(), test::config(), defaultTask(JumpFamily::kFrontJump), FitnessMode::kPriority);
   EXPECT_FALSE(jump.setup().multibody_stance2);
+  EXPECT_TRUE(JumpProblem(test::robot(), test::config(), defaultTask(JumpFamily::kBackFlip), FitnessMode::kPriority)
+                  .setup()
+                  .multibody_stance2);
+  EXPECT_FALSE(JumpProblem(test::robot(), test::config(), defaultTask(JumpFamily::kFrontFlip), FitnessMode::kPriority)
+                   .setup()
+                   .multibody_stance2);
   auto rigid = std::make_shared<PlannerConfig>(*test::config());
-  rigid->sagittal_multibody_stance = false;
+  rigid->back_flip_multibody_stance = false;
   JumpProblem back(test::robot(), rigid, defaultTask(JumpFamily::kBackFlip), FitnessMode::kPriority);
   EXPECT_FALSE(back.setup().multibody_stance2);
   for (const auto& x : test::randomDesigns(back, 20, 5)) {

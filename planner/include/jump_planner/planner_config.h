@@ -73,11 +73,12 @@ struct PlannerConfig {
   // stance: roll inertia of the frontal stance phases. true: the effective inertia with the stance feet planted
   // (docs/formulation.md, "stance rotation"); false: the Table I rigid body's
   bool frontal_effective_stance_inertia = true;
-  // stance.sagittal_pitch_inertia of the sagittal flips' phase 2 (one pair planted, the trunk pivots freely
-  // about its feet). true (multibody): the trunk turns as the multibody robot under the planned joint motion
-  // (angular momentum about the whole-robot CoM, docs/formulation.md "stance rotation"); false
-  // (rigid_body): Table I's rigid body about B
-  bool sagittal_multibody_stance = true;
+  // stance.sagittal_pitch_inertia.{back_flip, front_flip}: the flip's phase 2 (one pair planted, the trunk
+  // pivots freely about its feet). true (multibody): the trunk turns as the multibody robot under the planned
+  // joint motion (effective inertia with the planted pair, GRF moment about the whole-robot CoM;
+  // docs/formulation.md "stance rotation"); false (rigid_body): Table I's rigid body about B
+  bool back_flip_multibody_stance = true;
+  bool front_flip_multibody_stance = false;
 
   // swing
   double tuck_ramp = 0.09, untuck_lead = 0.15, untuck_ramp = 0.09;
