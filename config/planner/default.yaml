@@ -81,7 +81,8 @@ obstacle_swing:
   landing_hip_forward: 0.45               # rad, replaces swing.landing_hip_forward for obstacle jumps (not flips):
                                           # the feet land further ahead, the touchdown is aimed shorter by the lead
   # Jumps OVER obstacles (a ground obstacle beyond the leading toes at the start and short of the trailing
-  # feet standing at the target, e.g. the window's wall; not a desk, not flips): the whole robot passes it. The full-tuck hip angle is used as it is (the tuck depth folds only the
+  # feet standing at the target, e.g. the window's wall; front jumps only, not a desk, not flips): the whole
+  # robot passes it. The full-tuck hip angle is used as it is (the tuck depth folds only the
   # knee: a pair can swing forward with the knee straight or folded), the untuck ramps over its whole lead
   # (a slow unfold of the knees within the joint speed limit), and the landing posture and bounds below.
   over:

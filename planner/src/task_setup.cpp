@@ -92,7 +92,9 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   // trailing feet standing at the target (the window). Obstacles the trailing feet land short of keep the
   // obstacle tasks' swing.
   over_obstacle = false;
-  if (obstacle_task && cfg.over_enabled && !flip && t.landing_height <= 0) {
+  // Front jumps only: the tuck-hip bounds are set for the front pair leading (a rear jump would need them mirrored;
+  // not done, rear jumps keep the obstacle swing).
+  if (obstacle_task && cfg.over_enabled && !flip && t.landing_height <= 0 && sigma > 0) {
     double lead_foot = -kInf, trail_foot = kInf;  // canonical (sigma) x of the stand feet
     for (int leg = 0; leg < kNumLegs; ++leg) {
       lead_foot = std::max(lead_foot, sigma * foot_W[leg].x());
