@@ -142,6 +142,22 @@ TEST_F(SimPlannedJumps, LeftFlipOverTheWallClearsItAndLands) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
+TEST_F(SimPlannedJumps, WindowShowcasePassesWallAndLintelWithoutTouchingThem) {
+  // The 30 cm window (wall x 0.28-0.33 m, lintel 0.75 m up, target 0.80 m; planner of session 3, seed 2, 57 J):
+  // in closed loop no part of the robot touches the wall or the lintel and it ends upright beyond the wall.
+  // Known gap (docs/planner.md, "Window (session 3)"): the take-off is steeper than planned, the touchdown at
+  // -2.4 m/s puts the rear thighs on the ground and the stand check fails, so `success` is not asserted here.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
+  const jump::JumpTask task = *jump::showcaseTask("window_30cm");
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.jumped);
+  for (const std::string& g : m.non_foot_contact_geoms)
+    EXPECT_EQ(g.find("obstacle"), std::string::npos) << g << ": " << jump::sim::metricsJson(m);
+  EXPECT_GT(m.final_pos_W.x(), task.obstacles[0].end + 0.4) << "all four legs beyond the wall";
+  EXPECT_LT(m.landing_position_error_m, 0.10) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.landing_orientation_error_rad, 0.17) << jump::sim::metricsJson(m);
+}
+
 TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
   // The showcase back flip: rotation as planned (-6.31 at touchdown for -6.27 planned with the controller of
   // 12:50 UTC), upright, standing, no non-foot contact; on target (session 1: ~0.15 m forward drift).
