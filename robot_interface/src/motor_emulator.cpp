@@ -229,6 +229,9 @@ void MotorEmulator::spinOnce(std::chrono::nanoseconds timeout) {
   std::vector<int> fds;
   for (const CanSocket& s : buses_) fds.push_back(s.fd());
   const std::vector<bool> readable = waitAnyReadable(fds, timeout);
+  // Real time: bring the plant up to now under the commands it had before handling what just arrived, so a
+  // frame handled late (this thread starved on a loaded machine) never acts on plant instants before it.
+  advanceRealTimePlant();
   for (int b = 0; b < kNumLegs; ++b) {
     if (!readable[b]) continue;
     struct can_frame f;
@@ -238,17 +241,19 @@ void MotorEmulator::spinOnce(std::chrono::nanoseconds timeout) {
     send(pending_.front().bus, pending_.front().frame);
     pending_.pop_front();
   }
+  advanceRealTimePlant();
+}
 
+void MotorEmulator::advanceRealTimePlant() {
+  if (options_.lockstep) return;
+  // The plant follows the wall clock in control periods.
   const double period = config_.timing.control_period_s;
-  if (!options_.lockstep) {
-    // Real time: the plant follows the wall clock in control periods.
-    const double t = now();
-    while (realtime_plant_clock_ + period <= t) {
-      publishImu();
-      stepPlant(period, realtime_plant_clock_);  // the firmware law as of this step's own instant
-      realtime_plant_clock_ += period;
-      ++stats_.ticks;
-    }
+  const double t = now();
+  while (realtime_plant_clock_ + period <= t) {
+    publishImu();
+    stepPlant(period, realtime_plant_clock_);  // the firmware law as of this step's own instant
+    realtime_plant_clock_ += period;
+    ++stats_.ticks;
   }
 }
 

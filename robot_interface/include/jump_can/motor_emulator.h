@@ -117,6 +117,7 @@ class MotorEmulator {
   bool send(int bus, const struct can_frame& frame);
   bool send(int bus, uint32_t id, const uint8_t* data, int length);
   void stepPlant(double dt, double firmware_time);
+  void advanceRealTimePlant();  // real time only: steps the plant up to the wall clock
   void completeTick();
   void publishImu();
   void injectGarbage();
