@@ -1,4 +1,4 @@
-# The solver study of docs/solver-comparison.md: every motion family plus the showcase obstacle tasks,
+# The solver study of docs/solver-comparison.md: every motion family plus the paper's showcase obstacle tasks,
 # every solver at one budget over 25 seeds, and the fitness ablation (priority hierarchy vs flat penalty
 # vs Deb's feasibility rules) on the same DE. Regenerate with scripts/solver_study.sh.
 # Positions in m along the family's axis (x sagittal, y frontal), rotations in rad (signs: common/jump_task.h).
@@ -7,8 +7,9 @@ description: every motion family and the showcase obstacle tasks
 defaults:
   solvers: [all]
   modes: [priority]
-  arms: ["de:flat_penalty", "de:feasibility_rules", "lshade:flat_penalty", "lshade:feasibility_rules",
-         "de:priority@paper", "lshade:priority@paper"]
+  # The fitness ablation runs on the planner's own solver (lshade, config/planner/default.yaml); "de" is
+  # compared in the planner's priority mode with every other solver.
+  arms: ["lshade:flat_penalty", "lshade:feasibility_rules", "lshade:priority@paper"]
   seeds: 25
   first_seed: 1
   budget: 60000
@@ -27,16 +28,8 @@ tasks:
   - {name: back_flip, family: back_flip}
   - {name: left_flip_0.3, family: left_flip, distance: 0.3}
   - {name: right_flip_0.3, family: right_flip, distance: -0.3}
-  # Showcase obstacle tasks (paper Fig. 1 / Sec. V): the planner's presets (jump_planner/presets.h: geometry
-  # placed against the robot's footprint) and two plain obstacle jumps placed the same way.
+  # The paper's showcase obstacle tasks (Fig. 1 / Sec. V): the planner's presets (jump_planner/presets.h:
+  # geometry placed against the robot's footprint).
   - {preset: window_30cm}
   - {preset: desk_27cm}
   - {preset: left_flip_over_27cm}
-  - name: front_jump_over_box_15cm      # the window without its lintel, a lower wall
-    family: front_jump
-    distance: 0.75
-    obstacles: [{kind: ground, start: 0.28, end: 0.33, height: 0.15}]
-  - name: left_jump_over_box_10cm       # the left flip's wall, lower, without the flip
-    family: left_jump
-    distance: 0.50
-    obstacles: [{kind: ground, start: 0.20, end: 0.25, height: 0.10}]
