@@ -40,6 +40,16 @@ tuck_front_q: [0.0, -1.2, 2.6]   # rad, front legs (ab/ad as for a left leg)
 tuck_rear_q: [0.0, 0.4, 2.6]     # rad, rear legs
 untuck_lead_time: 0.15           # s before the planned touchdown
 untuck_duration: 0.08            # s, tuck -> landing posture
+# Front and rear jumps over ground obstacles (no desk, flip or side jump), back ends that measure B's height:
+# the flight reference runs on a clock that reaches the planned touchdown when the measured ballistic fall
+# reaches the planned touchdown height (window_30cm in MuJoCo: the take-off is steeper than planned and the
+# flight 45-70 ms longer; on the planned clock the legs unfold that much early). docs/controller.md.
+flight_clock_from_measured_fall_for_obstacle_tasks: true
+# The same tasks: the plan's swing all the way to the planned touchdown (the planner checked its untuck against
+# the obstacle), then its touchdown joints held until contact, instead of the untuck above into the landing
+# posture re-placed by attitude and speed (that swept the window's rear thighs through the wall or, placed ahead
+# for the speed, put them on the ground).
+untuck_from_plan_for_obstacle_tasks: true
 # Landing posture: feet ahead of the hips in the direction of travel, knees straighter than the stand, the
 # whole posture re-expressed through the measured attitude so the legs reach along gravity.
 landing_front_hip_offset: 0.3    # rad added to the stand hip angle of the front legs (+: foot forward)

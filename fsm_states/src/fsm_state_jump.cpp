@@ -142,6 +142,15 @@ void FSM_State_Jump::onEnter() {
     ground_obstacle = ground_obstacle || task.obstacles[i].kind == Obstacle::Kind::kGround;
   if (c.landing_posture_from_plan_for_obstacle_tasks && (task.landing_height > 0 || ground_obstacle))
     use_plan_landing_ = true;
+  // Front and rear jumps over a ground obstacle onto the ground (not flips, not side jumps, not a desk).
+  const bool sagittal_jump = task.family == JumpFamily::kFrontJump || task.family == JumpFamily::kRearJump;
+  const bool obstacle_jump = sagittal_jump && ground_obstacle && task.landing_height <= 0;
+  flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump &&
+                          data_->stateEstimator->hasBodyPosition();
+  planned_touchdown_z_ = ref_.body_pos_W.z();
+  untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump;
+  if (untuck_from_plan_) untuck_start_ = touchdown_;
+  flight_clock_ = 0;
   ref_ = traj_->frames.front();
 
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -215,6 +224,11 @@ void FSM_State_Jump::runFlight(double tau) {
 
 void FSM_State_Jump::runUntuck(double tau) {
   const ControllerConfig& c = config();
+  if (untuck_from_plan_) {
+    // The plan's swing has ended in its touchdown posture: hold it until contact.
+    writeJointTargets(plan_landing_q_, zeros_, zeros_, c.flight_gains);
+    return;
+  }
   // Landing posture from the measured attitude and the velocity (measured, else the plan's).
   const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
   landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_);
@@ -302,6 +316,32 @@ void FSM_State_Jump::bodyLandingTargets(double since, JointVector* q_target) {
   *q_target = land_q_prev_;
 }
 
+void FSM_State_Jump::advanceFlightClock(double tau) {
+  // Planned clock unless the flight clock follows the measured fall: the time the ballistic CoM still needs to
+  // fall to the planned touchdown height, z + vz T - g T^2 / 2 = z_td, against the plan's remaining flight time;
+  // the clock runs at their ratio (bounded), so it reaches the planned touchdown when the body does.
+  const double dt = data_->dt;
+  if (!flight_clock_measured_) {
+    flight_clock_ = tau;
+    return;
+  }
+  const double remaining_plan = touchdown_ - flight_clock_;
+  double rate = 1.0;
+  if (remaining_plan > 0) {
+    const StateEstimate& e = estimate();
+    const double g = data_->model->gravity, vz = e.vWorld.z(), drop = e.position.z() - planned_touchdown_z_;
+    const double disc = vz * vz + 2 * g * drop;
+    if (disc > 0) {
+      const double remaining = (vz + std::sqrt(disc)) / g;
+      if (remaining > dt) rate = remaining_plan / remaining;
+    } else {
+      rate = 0.5;  // the fall never reaches the planned height: slowest clock (the late timeout still lands)
+    }
+  }
+  rate = std::max(0.5, std::min(2.0, rate));
+  flight_clock_ += rate * dt;
+}
+
 void FSM_State_Jump::detectTouchdown(double tau, double tj) {
   const ControllerConfig& c = config();
   if (tau < takeoff_ + c.touchdown_min_flight_time) return;
@@ -315,7 +355,7 @@ void FSM_State_Jump::detectTouchdown(double tau, double tj) {
   // Armed (latched) when the untuck ramp is over and the legs have caught up with it (every joint slower than
   // touchdown_arm_joint_speed), or at the latest touchdown_arm_timeout after the ramp.
   if (!armed_) {
-    const double since = tau - (untuck_start_ + c.untuck_duration);
+    const double since = tau - (untuck_start_ + (untuck_from_plan_ ? 0.0 : c.untuck_duration));
     double fastest = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) fastest = std::max(fastest, legs().datas[leg].qd.cwiseAbs().maxCoeff());
     armed_ = since >= 0 && (fastest < c.touchdown_arm_joint_speed || since >= c.touchdown_arm_timeout);
@@ -387,23 +427,28 @@ void FSM_State_Jump::run() {
   if (stage_ == JumpStage::kStance && tau >= takeoff_) {
     stage_ = JumpStage::kFlight;
     q_phase_start_ = q_cmd_;
+    flight_clock_ = takeoff_;
   }
-  if (stage_ == JumpStage::kFlight && tau >= untuck_start_) {
+  // Flight reference clock (trajectory time): the planned clock, or one that follows the measured fall.
+  const bool flying = stage_ == JumpStage::kFlight || stage_ == JumpStage::kUntuck;
+  if (flying) advanceFlightClock(tau);
+  const double tf = flying ? flight_clock_ : tau;
+  if (stage_ == JumpStage::kFlight && tf >= untuck_start_) {
     stage_ = JumpStage::kUntuck;
     q_phase_start_ = q_cmd_;
   }
   // Reference at the control rate: frames linearly interpolated (held at the planned touchdown).
-  if (tau >= 0) traj_->sample(t_first_ + std::min(tau, touchdown_), &ref_);
-  if (stage_ == JumpStage::kFlight || stage_ == JumpStage::kUntuck) {
+  if (tau >= 0) traj_->sample(t_first_ + std::min(tf, touchdown_), &ref_);
+  if (flying) {
     data_->report.stage = stage_;
-    detectTouchdown(tau, tj);
-    if (stage_ != JumpStage::kLanding && tau >= touchdown_ + c.touchdown_late_timeout) startLanding(tj, false);
+    detectTouchdown(tf, tj);
+    if (stage_ != JumpStage::kLanding && tf >= touchdown_ + c.touchdown_late_timeout) startLanding(tj, false);
   }
   switch (stage_) {
     case JumpStage::kBlend: runBlend(tj); break;
     case JumpStage::kStance: runStance(tau); break;
-    case JumpStage::kFlight: runFlight(tau); break;
-    case JumpStage::kUntuck: runUntuck(tau); break;
+    case JumpStage::kFlight: runFlight(tf); break;
+    case JumpStage::kUntuck: runUntuck(tf); break;
     case JumpStage::kLanding:
     case JumpStage::kSettle: runLanding(tj); break;
     case JumpStage::kIdle: break;

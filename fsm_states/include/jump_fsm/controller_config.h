@@ -48,6 +48,17 @@ struct ControllerConfig {
   Vec3 tuck_rear_q = Vec3(0.0, 0.4, 2.6);
   double untuck_lead_time = 0.15;          // s before the planned touchdown
   double untuck_duration = 0.08;           // s, tuck -> landing posture
+  // Front and rear jumps over ground obstacles (no desk, flip or side jump), back ends that measure B's height:
+  // the flight reference (swing, untuck, touchdown arming and fallback) runs on a clock that reaches the
+  // planned touchdown when the measured ballistic fall reaches the planned touchdown height, instead of the
+  // planned flight time (a steeper take-off than planned flies longer; the legs unfold where the plan unfolds
+  // them, relative to the obstacle).
+  bool flight_clock_from_measured_fall_for_obstacle_tasks = false;
+  // The same tasks: the plan's swing all the way to the planned touchdown (its untuck was checked against the
+  // obstacle), then its touchdown joints held as they are until contact, instead of the untuck into the landing
+  // posture re-placed by attitude and velocity untuck_lead_time before touchdown (that one swept the rear thighs
+  // through the window's wall or, placed ahead for the speed, put them on the ground).
+  bool untuck_from_plan_for_obstacle_tasks = false;
   // Landing posture: hips relative to the stand, knee angle, foot placement from measured velocity.
   double landing_front_hip_offset = 0.3;   // rad added to the stand hip (positive: foot forward)
   double landing_rear_hip_offset = -0.2;   // rad

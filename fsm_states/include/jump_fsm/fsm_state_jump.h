@@ -8,6 +8,9 @@
 //   Flight  after the planned take-off: the plan's swing, or a ramp into the configured tuck (flips)
 //   Untuck  untuck_lead_time before the planned touchdown: into the landing posture, placed every tick from
 //           the measured attitude and velocity (feet ahead of the hips along the travel, knees straighter)
+//   (front/rear jumps over ground obstacles: the flight clock follows the measured fall, the plan's swing runs
+//    to the planned touchdown and its touchdown joints are held until contact; see the config keys
+//    flight_clock_from_measured_fall_for_obstacle_tasks, untuck_from_plan_for_obstacle_tasks)
 //   Landing first detected foot contact (measured leg state; the planned time only as a late fallback):
 //           landing gains, Eq. 16 low-pass from the measured joints toward the landing posture decaying to
 //           the stand
@@ -39,6 +42,7 @@ class FSM_State_Jump : public FSM_State {
   void runUntuck(double tau);
   void runLanding(double tj);
   void detectTouchdown(double tau, double tj);
+  void advanceFlightClock(double tau);
   void startLanding(double tj, bool detected);
   void startBodyLanding(const JointVector& q_meas);
   void bodyLandingTargets(double since, JointVector* q_target);
@@ -58,6 +62,10 @@ class FSM_State_Jump : public FSM_State {
   double takeoff_ = 0;             // s, planned take-off, trajectory clock
   double touchdown_ = 0;           // s, planned touchdown, trajectory clock
   double untuck_start_ = 0;        // s, trajectory clock
+  bool flight_clock_measured_ = false;  // flight clock from the measured fall (obstacle tasks, B height known)
+  bool untuck_from_plan_ = false;  // plan's swing to touchdown, then its touchdown joints held (obstacle tasks)
+  double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
+  double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
   double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown
   double cue_since_ = -1;          // s, jump clock since a touchdown cue holds
   bool armed_ = false;             // touchdown cues count (legs hold the landing posture)

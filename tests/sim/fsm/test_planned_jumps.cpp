@@ -142,20 +142,35 @@ TEST_F(SimPlannedJumps, LeftFlipOverTheWallClearsItAndLands) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
-TEST_F(SimPlannedJumps, WindowShowcasePassesWallAndLintelWithoutTouchingThem) {
-  // The 30 cm window (wall x 0.28-0.33 m, lintel 0.75 m up, target 0.80 m; planner of session 3, seed 2, 57 J):
-  // in closed loop no part of the robot touches the wall or the lintel and it ends upright beyond the wall.
-  // Known gap (docs/planner.md, "Window (session 3)"): the take-off is steeper than planned, the touchdown at
-  // -2.4 m/s puts the rear thighs on the ground and the stand check fails, so `success` is not asserted here.
+TEST_F(SimPlannedJumps, WindowShowcasePassesWallAndLintelAndLands) {
+  // The 30 cm window (wall x 0.28-0.33 m, lintel 0.75 m up, target 0.80 m; `jump_planner plan --preset
+  // window_30cm --seed 2 --threads 1`, 56.7 J): no part of the robot touches wall, lintel or ground, it lands on
+  // target and stands. The take-off is steeper than planned (the trunk pitches behind the plan while the rear
+  // pair is planted), so the flight is ~45-70 ms longer: the flight reference runs on the measured fall and the
+  // plan's own untuck is followed to touchdown (docs/controller.md "Jumps over obstacles").
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
   const jump::JumpTask task = *jump::showcaseTask("window_30cm");
   const jump::sim::JumpMetrics m = run(task, traj);
   EXPECT_TRUE(m.jumped);
-  for (const std::string& g : m.non_foot_contact_geoms)
-    EXPECT_EQ(g.find("obstacle"), std::string::npos) << g << ": " << jump::sim::metricsJson(m);
+  EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
   EXPECT_GT(m.final_pos_W.x(), task.obstacles[0].end + 0.4) << "all four legs beyond the wall";
-  EXPECT_LT(m.landing_position_error_m, 0.10) << jump::sim::metricsJson(m);
-  EXPECT_LT(m.landing_orientation_error_rad, 0.17) << jump::sim::metricsJson(m);
+  EXPECT_GT(m.touchdown_time, m.planned_touchdown_time + 0.02) << "the known take-off error is still there";
+  EXPECT_TRUE(m.stood_after) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.landing_position_error_m, 0.07) << jump::sim::metricsJson(m);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, WindowOnThePlannedFlightClockSweepsTheRearThighsThroughTheWall) {
+  // The same plan with the flight reference on the planned clock: the plan's untuck runs ~55 ms ahead of the
+  // longer real flight and the rear thighs swing down through the wall.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
+  const jump::JumpTask task = *jump::showcaseTask("window_30cm");
+  auto planned_clock = [](jump::fsm::ControllerConfig* c) { c->flight_clock_from_measured_fall_for_obstacle_tasks = false; };
+  const jump::sim::JumpMetrics m = run(task, traj, planned_clock);
+  EXPECT_FALSE(m.success);
+  bool wall = false;
+  for (const std::string& g : m.non_foot_contact_geoms) wall = wall || g.find("thigh/obstacle") != std::string::npos;
+  EXPECT_TRUE(wall) << jump::sim::metricsJson(m);
 }
 
 TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
