@@ -45,6 +45,9 @@ untuck_duration: 0.08            # s, tuck -> landing posture
 # reaches the planned touchdown height (window_30cm in MuJoCo: the take-off is steeper than planned and the
 # flight 45-70 ms longer; on the planned clock the legs unfold that much early). docs/controller.md.
 flight_clock_from_measured_fall_for_obstacle_tasks: true
+# Height and vertical speed for that clock: the back end's body position if it has one, else leg odometry
+# (B's height and velocity from the planted legs at take-off, propagated ballistically); true: odometry always.
+flight_clock_from_leg_odometry_only: false
 # The same tasks: the plan's swing all the way to the planned touchdown (the planner checked its untuck against
 # the obstacle), then its touchdown joints held until contact, instead of the untuck above into the landing
 # posture re-placed by attitude and speed (that swept the window's rear thighs through the wall or, placed ahead

@@ -92,6 +92,7 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.untuck_duration = r.scalar(root, "untuck_duration", 0.001, 1);
   c.flight_clock_from_measured_fall_for_obstacle_tasks = r.flag(root, "flight_clock_from_measured_fall_for_obstacle_tasks");
   c.untuck_from_plan_for_obstacle_tasks = r.flag(root, "untuck_from_plan_for_obstacle_tasks");
+  c.flight_clock_from_leg_odometry_only = r.flag(root, "flight_clock_from_leg_odometry_only");
   c.landing_front_hip_offset = r.scalar(root, "landing_front_hip_offset", -1.5, 1.5);
   c.landing_rear_hip_offset = r.scalar(root, "landing_rear_hip_offset", -1.5, 1.5);
   c.landing_knee = r.scalar(root, "landing_knee", 0, 3);

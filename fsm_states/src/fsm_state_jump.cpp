@@ -145,8 +145,9 @@ void FSM_State_Jump::onEnter() {
   // Front and rear jumps over a ground obstacle onto the ground (not flips, not side jumps, not a desk).
   const bool sagittal_jump = task.family == JumpFamily::kFrontJump || task.family == JumpFamily::kRearJump;
   const bool obstacle_jump = sagittal_jump && ground_obstacle && task.landing_height <= 0;
-  flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump &&
-                          data_->stateEstimator->hasBodyPosition();
+  flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump;
+  flight_clock_odometry_ = c.flight_clock_from_leg_odometry_only || !data_->stateEstimator->hasBodyPosition();
+  odo_valid_ = false;
   planned_touchdown_z_ = ref_.body_pos_W.z();
   untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump;
   if (untuck_from_plan_) untuck_start_ = touchdown_;
@@ -316,12 +317,34 @@ void FSM_State_Jump::bodyLandingTargets(double since, JointVector* q_target) {
   *q_target = land_q_prev_;
 }
 
+void FSM_State_Jump::updateLegOdometry(double tau) {
+  // B's height and velocity (W) from the legs the plan has on the ground: a planted foot at p (B, from B) moving
+  // at v_rel relative to the body gives v_B = -R (v_rel + omega x p), z_B = -(R p).z + foot radius.
+  const StateEstimate& e = estimate();
+  const Mat3 R = e.orientation.toRotationMatrix();
+  double z = 0, vz = 0;
+  int n = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!ref_.contact[leg]) continue;
+    const LegControllerData& d = legs().datas[leg];
+    const Vec3 p_B = data_->model->hipOffset(leg) + d.p;
+    z += -(R * p_B).z() + data_->model->foot_radius;
+    vz += -(R * (d.v + e.omegaBody.cross(p_B))).z();
+    ++n;
+  }
+  if (n == 0) return;
+  odo_z_ = z / n;  // above the ground the feet stand on (obstacle jumps take off from the ground)
+  odo_vz_ = vz / n;
+  odo_tau_ = tau;
+  odo_valid_ = true;
+}
+
 void FSM_State_Jump::advanceFlightClock(double tau) {
   // Planned clock unless the flight clock follows the measured fall: the time the ballistic CoM still needs to
   // fall to the planned touchdown height, z + vz T - g T^2 / 2 = z_td, against the plan's remaining flight time;
   // the clock runs at their ratio (bounded), so it reaches the planned touchdown when the body does.
   const double dt = data_->dt;
-  if (!flight_clock_measured_) {
+  if (!flight_clock_measured_ || (flight_clock_odometry_ && !odo_valid_)) {
     flight_clock_ = tau;
     return;
   }
@@ -329,7 +352,15 @@ void FSM_State_Jump::advanceFlightClock(double tau) {
   double rate = 1.0;
   if (remaining_plan > 0) {
     const StateEstimate& e = estimate();
-    const double g = data_->model->gravity, vz = e.vWorld.z(), drop = e.position.z() - planned_touchdown_z_;
+    const double g = data_->model->gravity;
+    double z = e.position.z(), vz = e.vWorld.z();
+    if (flight_clock_odometry_) {
+      // Ballistic from the last stance sample of the planted legs.
+      const double t = tau - odo_tau_;
+      z = odo_z_ + odo_vz_ * t - 0.5 * g * t * t;
+      vz = odo_vz_ - g * t;
+    }
+    const double drop = z - planned_touchdown_z_;
     const double disc = vz * vz + 2 * g * drop;
     if (disc > 0) {
       const double remaining = (vz + std::sqrt(disc)) / g;
@@ -446,7 +477,10 @@ void FSM_State_Jump::run() {
   }
   switch (stage_) {
     case JumpStage::kBlend: runBlend(tj); break;
-    case JumpStage::kStance: runStance(tau); break;
+    case JumpStage::kStance:
+      runStance(tau);
+      if (flight_clock_measured_ && flight_clock_odometry_) updateLegOdometry(tau);
+      break;
     case JumpStage::kFlight: runFlight(tf); break;
     case JumpStage::kUntuck: runUntuck(tf); break;
     case JumpStage::kLanding:

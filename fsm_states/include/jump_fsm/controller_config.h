@@ -54,6 +54,10 @@ struct ControllerConfig {
   // planned flight time (a steeper take-off than planned flies longer; the legs unfold where the plan unfolds
   // them, relative to the obstacle).
   bool flight_clock_from_measured_fall_for_obstacle_tasks = false;
+  // Height and vertical speed for that clock: the back end's body position when it has one, else (or always,
+  // with this flag) leg odometry: B's height and velocity from the planted legs (joint angles and speeds, IMU
+  // attitude and rate) at the take-off, propagated ballistically.
+  bool flight_clock_from_leg_odometry_only = false;
   // The same tasks: the plan's swing all the way to the planned touchdown (its untuck was checked against the
   // obstacle), then its touchdown joints held as they are until contact, instead of the untuck into the landing
   // posture re-placed by attitude and velocity untuck_lead_time before touchdown (that one swept the rear thighs

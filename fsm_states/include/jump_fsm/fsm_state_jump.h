@@ -43,6 +43,7 @@ class FSM_State_Jump : public FSM_State {
   void runLanding(double tj);
   void detectTouchdown(double tau, double tj);
   void advanceFlightClock(double tau);
+  void updateLegOdometry(double tau);
   void startLanding(double tj, bool detected);
   void startBodyLanding(const JointVector& q_meas);
   void bodyLandingTargets(double since, JointVector* q_target);
@@ -66,6 +67,10 @@ class FSM_State_Jump : public FSM_State {
   bool untuck_from_plan_ = false;  // plan's swing to touchdown, then its touchdown joints held (obstacle tasks)
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
+  bool flight_clock_odometry_ = false;  // the clock's fall from leg odometry at take-off (no position source)
+  bool odo_valid_ = false;         // a stance sample with planted legs was taken
+  double odo_z_ = 0, odo_vz_ = 0;  // m, m/s: B's height and vertical speed from the planted legs (W)
+  double odo_tau_ = 0;             // s, trajectory clock of that sample
   double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown
   double cue_since_ = -1;          // s, jump clock since a touchdown cue holds
   bool armed_ = false;             // touchdown cues count (legs hold the landing posture)

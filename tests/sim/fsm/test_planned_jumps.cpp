@@ -160,6 +160,17 @@ TEST_F(SimPlannedJumps, WindowShowcasePassesWallAndLintelAndLands) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
+TEST_F(SimPlannedJumps, WindowLandsWithTheFlightClockFromLegOdometry) {
+  // Without a body position source (the real robot without motion capture) the flight clock takes B's height and
+  // vertical speed from the planted legs at take-off and propagates them ballistically: it lands the same way.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
+  const jump::JumpTask task = *jump::showcaseTask("window_30cm");
+  auto odometry = [](jump::fsm::ControllerConfig* c) { c->flight_clock_from_leg_odometry_only = true; };
+  const jump::sim::JumpMetrics m = run(task, traj, odometry);
+  EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
 TEST_F(SimPlannedJumps, WindowOnThePlannedFlightClockSweepsTheRearThighsThroughTheWall) {
   // The same plan with the flight reference on the planned clock: the plan's untuck runs ~55 ms ahead of the
   // longer real flight and the rear thighs swing down through the wall.
