@@ -97,6 +97,14 @@ obstacle_swing:
     # a lifted foot rises before it travels).
     tuck_hip_ramp_factor: 1.6
     bounds: {jump: jump_over}
+  # Front jumps whose ground obstacle lies between the rear and front stand feet at the target (the front pair
+  # lands beyond it, the rear pair short of it; not a desk, not flips; rear jumps keep landing_hip_forward): the
+  # feet land less far ahead of the hips, so B touches down nearer its stand over the landed feet. MuJoCo, small
+  # library front_jump_ground_001 (11.7 cm): with 0.45 B touched down 15 cm behind that stand, the legs stopped
+  # its forward motion and the front thighs met the obstacle while it settled (docs/planner.md, "Straddled ground
+  # obstacles"). Absent = off.
+  straddle:
+    landing_hip_forward: 0.25
 
 # Obstacle tasks of the frontal families (left/right jumps and flips with ground obstacles; optional section).
 # Their budget is the obstacle tasks' (obstacle_swing.budget_factor), and on the coarse grid their obstacles grow

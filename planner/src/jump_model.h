@@ -67,6 +67,10 @@ struct TaskSetup {
   // Jump over obstacles (config obstacle_swing.over; ground or aerial obstacles, no desk): the full-tuck hip
   // angles are used as they are (the tuck depths fold only the knees) and the untuck ramps over its whole lead.
   bool over_obstacle = false;
+  // Front jump whose ground obstacle lies between the rear and front stand feet at the target (config
+  // obstacle_swing.straddle): it lands with the front pair beyond the obstacle and the rear pair short of it, in
+  // the straddle landing posture (docs/planner.md, "Straddled ground obstacles").
+  bool straddle_obstacle = false;
   int design_dim = 13;
   std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
 

@@ -254,6 +254,11 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
       cfg->over_tuck_hip_rear = over_hips[1];
       cfg->over_tuck_hip_ramp_factor = r.number("obstacle_swing.over.tuck_hip_ramp_factor", 1.0, 5.0);
     }
+    // Straddled ground obstacles (optional block: absent = off, they keep landing_hip_forward above).
+    if (r.node("obstacle_swing.straddle")) {
+      cfg->straddle_enabled = true;
+      cfg->straddle_landing_hip_forward = r.number("obstacle_swing.straddle.landing_hip_forward", -1.0, 1.0);
+    }
   }
 
   // Frontal obstacle tasks (optional section: older config copies without it keep working).

@@ -92,9 +92,10 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   // trailing feet standing at the target (the window). Obstacles the trailing feet land short of keep the
   // obstacle tasks' swing.
   over_obstacle = false;
+  straddle_obstacle = false;
   // Front jumps only: the tuck-hip bounds are set for the front pair leading (a rear jump would need them mirrored;
   // not done, rear jumps keep the obstacle swing).
-  if (obstacle_task && cfg.over_enabled && !flip && t.landing_height <= 0 && sigma > 0) {
+  if (obstacle_task && (cfg.over_enabled || cfg.straddle_enabled) && !flip && t.landing_height <= 0 && sigma > 0) {
     double lead_foot = -kInf, trail_foot = kInf;  // canonical (sigma) x of the stand feet
     for (int leg = 0; leg < kNumLegs; ++leg) {
       lead_foot = std::max(lead_foot, sigma * foot_W[leg].x());
@@ -104,13 +105,19 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
     for (int i = 0; i < t.num_obstacles; ++i) {
       const Obstacle& o = t.obstacles[i];
       const double a = std::min(sigma * o.start, sigma * o.end), b = std::max(sigma * o.start, sigma * o.end);
-      if (o.kind == Obstacle::Kind::kGround && a >= lead_foot && b <= target + trail_foot) over_obstacle = true;
+      if (o.kind == Obstacle::Kind::kGround && a >= lead_foot && b <= target + trail_foot)
+        over_obstacle = cfg.over_enabled;
+      // Straddled: the front pair lands beyond it, the rear pair short of it.
+      if (o.kind == Obstacle::Kind::kGround && a >= target + trail_foot && b <= target + lead_foot)
+        straddle_obstacle = cfg.straddle_enabled;
     }
+    if (over_obstacle) straddle_obstacle = false;
   }
   const double knee = over_obstacle ? cfg.over_landing_knee : cfg.landing_knee;
   const double hip0 = hipUnderFoot(l1, l2, knee);
   // Obstacle jumps land with the feet further ahead (the touchdown is aimed shorter by the larger lead).
   const double hip_forward = over_obstacle                ? cfg.over_landing_hip_forward
+                             : straddle_obstacle        ? cfg.straddle_landing_hip_forward
                              : obstacle_task && !flip ? cfg.obstacle_landing_hip_forward
                                                       : cfg.landing_hip_forward;
   for (int leg = 0; leg < kNumLegs; ++leg) {

@@ -166,3 +166,68 @@ TEST(Constraints, ObstacleCatchesTheTrunkBox) {
 
 }  // namespace
 }  // namespace jump::planner
+
+namespace jump::planner {
+namespace {
+
+JumpTask frontJumpOverGround(double distance, double start, double end, double height) {
+  JumpTask t = defaultTask(JumpFamily::kFrontJump);
+  t.distance = distance;
+  t.num_obstacles = 1;
+  t.obstacles[0].kind = Obstacle::Kind::kGround;
+  t.obstacles[0].start = start;
+  t.obstacles[0].end = end;
+  t.obstacles[0].height = height;
+  return t;
+}
+
+TEST(StraddleLanding, GroundObstacleBetweenTheFeetAtTheTargetLandsWithTheFeetLessFarAhead) {
+  // Small library front_jump_ground_001: 0.318 m, 11.7 cm over [0.244, 0.28]: the front pair lands beyond it,
+  // the rear pair short of it. With obstacle_swing.landing_hip_forward (0.45) B touched down 15 cm behind its
+  // stand and the front thighs met the obstacle in MuJoCo while it settled; the straddle posture (0.25) lands
+  // B nearer the target, every foot still clear of the obstacle.
+  const JumpTask task = frontJumpOverGround(0.318, 0.244, 0.28, 0.117);
+  const auto cfg = test::config();
+  ASSERT_TRUE(cfg->straddle_enabled);
+  const TaskSetup straddle(test::robot(), *cfg, task);
+  EXPECT_TRUE(straddle.straddle_obstacle);
+  EXPECT_FALSE(straddle.over_obstacle);
+  PlannerConfig off = *cfg;
+  off.straddle_enabled = false;
+  const TaskSetup old(test::robot(), off, task);
+  EXPECT_FALSE(old.straddle_obstacle);
+  const double target = task.targetPosition(test::robot()).x();
+  EXPECT_NEAR(straddle.foot_lead, old.foot_lead * 0.25 / 0.45, 0.03);  // hip forward 0.25 instead of 0.45 rad
+  EXPECT_LT(target - straddle.u3, target - old.u3 - 0.05);             // B touches down nearer the target
+  EXPECT_NEAR(straddle.q_land[kFR].y() - old.q_land[kFR].y(), cfg->straddle_landing_hip_forward -
+                                                                  cfg->obstacle_landing_hip_forward, 1e-12);
+  // At touchdown the front feet are beyond the obstacle and the rear feet short of it (landing posture at u3).
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegPoints p;
+    straddle.geom.compute(leg, straddle.q_land[leg], &p);
+    const double foot_x = straddle.u3 + p.foot.x();
+    if (frontSign(leg) > 0) EXPECT_GT(foot_x, 0.28 + cfg->obstacle_margin) << leg;
+    else EXPECT_LT(foot_x, 0.244 - cfg->obstacle_margin) << leg;
+  }
+}
+
+TEST(StraddleLanding, OnlyFrontJumpsWithAStraddledGroundObstacle) {
+  const auto cfg = test::config();
+  // The window's wall lies short of the rear feet at the target: jumped over, not straddled.
+  EXPECT_FALSE(TaskSetup(test::robot(), *cfg, frontJumpOverGround(0.8, 0.28, 0.33, 0.3)).straddle_obstacle);
+  EXPECT_TRUE(TaskSetup(test::robot(), *cfg, frontJumpOverGround(0.8, 0.28, 0.33, 0.3)).over_obstacle);
+  // Beyond the front feet at the target: not straddled.
+  EXPECT_FALSE(TaskSetup(test::robot(), *cfg, frontJumpOverGround(0.3, 0.6, 0.65, 0.1)).straddle_obstacle);
+  // Rear jumps keep the obstacle posture (their leading pair's knees point the other way).
+  JumpTask rear = frontJumpOverGround(-0.318, -0.28, -0.244, 0.117);
+  rear.family = JumpFamily::kRearJump;
+  EXPECT_FALSE(TaskSetup(test::robot(), *cfg, rear).straddle_obstacle);
+  // Flips over ground obstacles keep theirs.
+  JumpTask flip = frontJumpOverGround(0.318, 0.244, 0.28, 0.117);
+  flip.family = JumpFamily::kFrontFlip;
+  flip.rotation = 2 * M_PI;
+  EXPECT_FALSE(TaskSetup(test::robot(), *cfg, flip).straddle_obstacle);
+}
+
+}  // namespace
+}  // namespace jump::planner

@@ -108,6 +108,13 @@ struct PlannerConfig {
   Bound over_tuck_hip_front{-1.6, -0.4}, over_tuck_hip_rear{-1.4, 1.5};  // rad, full-tuck hip bounds
   double over_tuck_hip_ramp_factor = 1.0;  // hip tuck ramp = this x the knee's (knee first when > 1)
   std::map<std::string, std::string> over_bounds;
+  // Front jumps whose ground obstacle lies between the rear and front stand feet at the target, no desk, not
+  // flips (optional block obstacle_swing.straddle; absent = off): the feet land this much ahead of the stand hip
+  // instead of obstacle_landing_hip_forward, so B touches down nearer its stand over the landed feet.
+  // MuJoCo: with 0.45 B touched down 15 cm behind it and the front thighs met the obstacle while the body
+  // settled forward (docs/planner.md, "Straddled ground obstacles").
+  bool straddle_enabled = false;
+  double straddle_landing_hip_forward = 0.45;  // rad
 
   // Obstacle tasks of the frontal families (optional section `frontal_obstacle`; docs/planner.md, "Frontal
   // families"): the optimiser's stance grid (their pushing leg's links and ab/ad torque peak between 10 ms
