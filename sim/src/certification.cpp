@@ -140,9 +140,10 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
       char line[512];
       std::snprintf(line, sizeof(line),
                     "%-40s %s -> %s after %d rollouts (push %+.3f, last pair %+.3f, take-off %+.3f s, landing hip "
-                    "%+.2f rad; pos %.3f -> %.3f m, ori %.3f -> %.3f rad)",
+                    "%+.2f rad, lean %+.3f rad; pos %.3f -> %.3f m, ori %.3f -> %.3f rad)",
                     e.id.c_str(), r.before.success ? "PASS" : "FAIL", r.after.success ? "PASS" : "FAIL", r.rollouts,
                     r.params.push_scale, r.params.last_pair_scale, r.params.takeoff_shift, r.params.landing_hip,
+                    r.params.push_lean,
                     r.before.landing_position_error_m, r.after.landing_position_error_m,
                     r.before.landing_orientation_error_rad, r.after.landing_orientation_error_rad);
       lines[c] = line;

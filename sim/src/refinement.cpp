@@ -37,6 +37,8 @@ Trajectory applyRefinement(const Trajectory& plan, const RefineParams& p) {
     if (f.phase == JumpPhase::kTwoFeet) scale *= 1.0 + p.last_pair_scale;
     if (scale != 1.0)
       for (auto& tau : f.tau_ff) tau *= scale;
+    if (p.push_lean != 0 && (f.phase == JumpPhase::kFourFeet || f.phase == JumpPhase::kTwoFeet))
+      for (int leg = 0; leg < kNumLegs; ++leg) f.q[leg * 3 + kHip] += p.push_lean;
     if (p.landing_hip != 0 && f.phase == JumpPhase::kFlight && flight_end > flight_start) {
       const double s = (f.t - flight_start) / (flight_end - flight_start);
       if (s > 0.6) {
@@ -74,20 +76,24 @@ RefineResult refineTrajectory(const RobotModel& robot, const SimConfig& config, 
   best.fitness_after = best.fitness_before;
   if (best.before.success) return best;
 
-  const double ranges[4] = {o.push_scale_range, o.last_pair_scale_range, o.takeoff_shift_range,
-                            o.landing_hip_range};
+  const JumpFamily fam = task.family;
+  const bool sagittal = fam == JumpFamily::kFrontJump || fam == JumpFamily::kRearJump ||
+                        fam == JumpFamily::kFrontFlip || fam == JumpFamily::kBackFlip;
+  const double ranges[5] = {o.push_scale_range, o.last_pair_scale_range, o.takeoff_shift_range,
+                            o.landing_hip_range, sagittal ? o.push_lean_range : 0.0};
   auto param = [](RefineParams& p, int k) -> double& {
     switch (k) {
       case 0: return p.push_scale;
       case 1: return p.last_pair_scale;
       case 2: return p.takeoff_shift;
-      default: return p.landing_hip;
+      case 3: return p.landing_hip;
+      default: return p.push_lean;
     }
   };
   double step = 0.5;  // fraction of each range
   while (best.rollouts < o.max_rollouts && step > 0.06) {
     bool improved = false;
-    for (int k = 0; k < 4 && best.rollouts < o.max_rollouts; ++k) {
+    for (int k = 0; k < 5 && best.rollouts < o.max_rollouts; ++k) {
       if (ranges[k] <= 0) continue;
       for (double dir : {+1.0, -1.0}) {
         if (best.rollouts >= o.max_rollouts) break;

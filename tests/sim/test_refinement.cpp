@@ -48,6 +48,26 @@ TEST_F(SimRefinement, ParametersDoWhatTheySay) {
   EXPECT_NEAR(late.q[1] - late_plan.q[1], 0.3, 1e-6);  // hip moved for the landing
 }
 
+TEST_F(SimRefinement, PushLeanMovesEveryHipThroughThePushOnly) {
+  const jump::Trajectory plan = jump::sim::makeHopTrajectory(robot, jump::sim::HopSpec{});
+  jump::sim::RefineParams p;
+  p.push_lean = -0.03;
+  const jump::Trajectory r = jump::sim::applyRefinement(plan, p);
+  ASSERT_EQ(r.frames.size(), plan.frames.size());
+  int stance = 0, flight = 0;
+  for (size_t k = 0; k < plan.frames.size(); ++k) {
+    const bool push = plan.frames[k].phase == jump::JumpPhase::kFourFeet || plan.frames[k].phase == jump::JumpPhase::kTwoFeet;
+    (push ? stance : flight)++;
+    for (int leg = 0; leg < jump::kNumLegs; ++leg) {
+      EXPECT_NEAR(r.frames[k].q[leg * 3 + jump::kHip] - plan.frames[k].q[leg * 3 + jump::kHip], push ? -0.03 : 0.0, 1e-12);
+      EXPECT_NEAR(r.frames[k].q[leg * 3 + jump::kKnee], plan.frames[k].q[leg * 3 + jump::kKnee], 1e-9);
+      EXPECT_NEAR(r.frames[k].tau_ff[leg * 3 + jump::kHip], plan.frames[k].tau_ff[leg * 3 + jump::kHip], 1e-9);
+    }
+  }
+  EXPECT_GT(stance, 10);
+  EXPECT_GT(flight, 10);
+}
+
 TEST_F(SimRefinement, RefinementImprovesAPlanThatFallsShort) {
   jump::sim::HopSpec spec;
   spec.distance = 0.15;

@@ -199,3 +199,65 @@ TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
 }
 
 }  // namespace
+
+namespace {
+
+jump::JumpTask straddledGroundObstacleTask() {
+  // Small library front_jump_ground_001: front jump 0.318 m over an 11.7 cm obstacle [0.244, 0.28] m that the
+  // robot straddles at the target (front pair beyond it, rear pair short of it).
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
+  task.distance = 0.318;
+  task.num_obstacles = 1;
+  task.obstacles[0].kind = jump::Obstacle::Kind::kGround;
+  task.obstacles[0].start = 0.244;
+  task.obstacles[0].end = 0.28;
+  task.obstacles[0].height = 0.117;
+  return task;
+}
+
+TEST_F(SimPlannedJumps, StraddledGroundObstacleLandsWithTheThighsClear) {
+  // Planned with the straddle landing posture (obstacle_swing.straddle.landing_hip_forward 0.25; `jump_planner
+  // plan --family front_jump --distance 0.318 --ground-obstacle 0.244,0.28,0.117 --seed 3310951655371883927
+  // --budget 60000 --threads 1`, 16.9 J): B touches down 0.23 m, nearer its stand over the landed feet, and
+  // settles there with the front knees beyond the obstacle's far face.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_ground_straddle.traj");
+  const jump::JumpTask task = straddledGroundObstacleTask();
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, StraddledGroundObstacleWithTheFeetFarAheadPutsTheFrontThighsOnIt) {
+  // The same task and seed planned with the obstacle tasks' posture (landing_hip_forward 0.45, the planner of
+  // main b64a590, 13.1 J): B touches down 15 cm behind its stand, the front legs stop it, and settling to stand
+  // height bends the front knees back onto the obstacle's far face ~150 ms after touchdown.
+  const jump::Trajectory traj =
+      jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_ground_straddle_0p45.traj");
+  const jump::JumpTask task = straddledGroundObstacleTask();
+  const jump::sim::JumpMetrics m = run(task, traj);
+  bool thigh = false;
+  for (const std::string& g : m.non_foot_contact_geoms) thigh = thigh || g.find("thigh/obstacle") != std::string::npos;
+  EXPECT_TRUE(thigh) << jump::sim::metricsJson(m);
+  EXPECT_FALSE(m.success);
+}
+
+TEST_F(SimPlannedJumps, FrontFlipLeaningThePushForwardLandsWhatFellOver) {
+  // Small library front_flip_000 (0.1 m, +2 pi; planner of main 61e4f43..b64a590): the multibody push leaves at
+  // -0.30 m/s instead of the planned -0.18, the flip arrives under-rotated with the rear feet first and pitches
+  // on past upright onto its nose (fault). The refinement's push_lean (every stance hip reference + p) steers the
+  // horizontal take-off speed: -0.03 rad alone lands it (measured 0.047 m, 0.004 rad).
+  const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_flip_0p1.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontFlip);
+  task.distance = 0.1;
+  const jump::sim::JumpMetrics as_planned = run(task, plan);
+  EXPECT_FALSE(as_planned.success);
+  EXPECT_LT(as_planned.takeoff_com_vel_W.x(), -0.25) << jump::sim::metricsJson(as_planned);
+  jump::sim::RefineParams p;
+  p.push_lean = -0.03;
+  const jump::sim::JumpMetrics m = run(task, jump::sim::applyRefinement(plan, p));
+  EXPECT_GT(m.takeoff_com_vel_W.x(), -0.25) << jump::sim::metricsJson(m);
+  EXPECT_GT(m.touchdown_rotation, 2 * M_PI) << "front feet first";
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+}  // namespace
