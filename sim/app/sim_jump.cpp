@@ -221,8 +221,9 @@ int main(int argc, char** argv) {
   app.add_flag("--hop", a.hop, "play the planner-independent analytic hop (smoke test)");
   app.add_flag("--certify", a.certify, "run every feasible entry of --library and write its certification");
   app.add_flag("--refine", a.refine,
-               "tune push, rotation overshoot, take-off timing and landing posture of the uncertified entries of "
-               "--library with MuJoCo rollouts (writes <id>_refined.traj and updates the index)");
+               "tune push, rotation overshoot, take-off timing, landing posture and (sagittal families) push lean "
+               "of the uncertified entries of --library with MuJoCo rollouts (writes <id>_refined.traj and "
+               "updates the index)");
   app.add_option("--rollouts", a.rollouts, "with --refine: rollouts per entry")->check(CLI::Range(1, 1000));
   app.add_option("--only", a.only, "with --certify: only entries whose id contains this text");
   app.add_flag("--no-write", a.no_write, "with --certify: report only, leave the index untouched");

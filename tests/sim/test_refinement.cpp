@@ -56,10 +56,12 @@ TEST_F(SimRefinement, PushLeanMovesEveryHipThroughThePushOnly) {
   ASSERT_EQ(r.frames.size(), plan.frames.size());
   int stance = 0, flight = 0;
   for (size_t k = 0; k < plan.frames.size(); ++k) {
-    const bool push = plan.frames[k].phase == jump::JumpPhase::kFourFeet || plan.frames[k].phase == jump::JumpPhase::kTwoFeet;
+    const jump::JumpPhase phase = plan.frames[k].phase;
+    const bool push = phase == jump::JumpPhase::kFourFeet || phase == jump::JumpPhase::kTwoFeet;
     (push ? stance : flight)++;
     for (int leg = 0; leg < jump::kNumLegs; ++leg) {
-      EXPECT_NEAR(r.frames[k].q[leg * 3 + jump::kHip] - plan.frames[k].q[leg * 3 + jump::kHip], push ? -0.03 : 0.0, 1e-12);
+      const int hip = leg * 3 + jump::kHip;
+      EXPECT_NEAR(r.frames[k].q[hip] - plan.frames[k].q[hip], push ? -0.03 : 0.0, 1e-12);
       EXPECT_NEAR(r.frames[k].q[leg * 3 + jump::kKnee], plan.frames[k].q[leg * 3 + jump::kKnee], 1e-9);
       EXPECT_NEAR(r.frames[k].tau_ff[leg * 3 + jump::kHip], plan.frames[k].tau_ff[leg * 3 + jump::kHip], 1e-9);
     }

@@ -220,7 +220,8 @@ TEST_F(SimPlannedJumps, StraddledGroundObstacleLandsWithTheThighsClear) {
   // plan --family front_jump --distance 0.318 --ground-obstacle 0.244,0.28,0.117 --seed 3310951655371883927
   // --budget 60000 --threads 1`, 16.9 J): B touches down 0.23 m, nearer its stand over the landed feet, and
   // settles there with the front knees beyond the obstacle's far face.
-  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_ground_straddle.traj");
+  const jump::Trajectory traj =
+      jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_ground_straddle.traj");
   const jump::JumpTask task = straddledGroundObstacleTask();
   const jump::sim::JumpMetrics m = run(task, traj);
   EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
