@@ -22,7 +22,8 @@ groups:
   - {name: yaw_spin_ccw, family: yaw_spin, count: 2, rotation: [1.571, 3.142], budget_factor: 1.5}
   - {name: yaw_spin_cw, family: yaw_spin, count: 1, rotation: -3.142, budget_factor: 1.5}
   # Flips: full turn, sampled landing distance.
-  - {name: back_flip, family: back_flip, count: 2, distance: [-0.2, 0.1], budget_factor: 2}
+  # The forward back flip (0.1 m) is infeasible at 2x and 4x for its seed, feasible at 8x (240000; docs/results.md).
+  - {name: back_flip, family: back_flip, count: 2, distance: [-0.2, 0.1], budget_factor: 8}
   - {name: front_flip, family: front_flip, count: 2, distance: [0.1, 0.4], budget_factor: 2}
   - {name: left_flip, family: left_flip, count: 2, distance: [0.2, 0.5], budget_factor: 2}
   - {name: right_flip, family: right_flip, count: 2, distance: [-0.5, -0.2], budget_factor: 2}
