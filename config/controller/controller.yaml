@@ -43,7 +43,7 @@ untuck_duration: 0.08            # s, tuck -> landing posture
 # Front and rear jumps over ground obstacles (no desk, flip or side jump), back ends that measure B's height:
 # the flight reference runs on a clock that reaches the planned touchdown when the measured ballistic fall
 # reaches the planned touchdown height (window_30cm in MuJoCo: the take-off is steeper than planned and the
-# flight 45-70 ms longer; on the planned clock the legs unfold that much early). docs/controller.md.
+# flight 32-44 ms longer; on the planned clock the legs unfold that much early). docs/controller.md.
 flight_clock_from_measured_fall_for_obstacle_tasks: true
 # Height and vertical speed for that clock: the back end's body position if it has one, else leg odometry
 # (B's height and velocity from the planted legs at take-off, propagated ballistically); true: odometry always.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "jump/interpolation.h"
+#include "jump_fsm/flight_clock.h"
 #include "jump_fsm/fsm_state_balance_stand.h"
 
 namespace jump::fsm {
@@ -146,10 +147,10 @@ void FSM_State_Jump::onEnter() {
   const bool sagittal_jump = task.family == JumpFamily::kFrontJump || task.family == JumpFamily::kRearJump;
   const bool obstacle_jump = sagittal_jump && ground_obstacle && task.landing_height <= 0;
   flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump;
-  flight_clock_odometry_ = c.flight_clock_from_leg_odometry_only || !data_->stateEstimator->hasBodyPosition();
   odo_valid_ = false;
   planned_touchdown_z_ = ref_.body_pos_W.z();
-  untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump;
+  // Only when the flight follows the plan's swing: the hold below continues it to touchdown.
+  untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump && use_plan_flight_;
   if (untuck_from_plan_) untuck_start_ = touchdown_;
   flight_clock_ = 0;
   ref_ = traj_->frames.front();
@@ -226,7 +227,8 @@ void FSM_State_Jump::runFlight(double tau) {
 void FSM_State_Jump::runUntuck(double tau) {
   const ControllerConfig& c = config();
   if (untuck_from_plan_) {
-    // The plan's swing has ended in its touchdown posture: hold it until contact.
+    // The plan's swing has ended in its touchdown posture: hold it until contact (and land from it).
+    q_landing_ = plan_landing_q_;
     writeJointTargets(plan_landing_q_, zeros_, zeros_, c.flight_gains);
     return;
   }
@@ -340,37 +342,27 @@ void FSM_State_Jump::updateLegOdometry(double tau) {
 }
 
 void FSM_State_Jump::advanceFlightClock(double tau) {
-  // Planned clock unless the flight clock follows the measured fall: the time the ballistic CoM still needs to
-  // fall to the planned touchdown height, z + vz T - g T^2 / 2 = z_td, against the plan's remaining flight time;
-  // the clock runs at their ratio (bounded), so it reaches the planned touchdown when the body does.
-  const double dt = data_->dt;
-  if (!flight_clock_measured_ || (flight_clock_odometry_ && !odo_valid_)) {
+  // Planned clock unless the flight clock follows the measured fall (flightClockRate, flight_clock.h). The
+  // height source is chosen every tick: the estimator's body position while it has one, else (or when the
+  // config says so) the planted legs' odometry at take-off, propagated ballistically.
+  if (!flight_clock_measured_) {
     flight_clock_ = tau;
     return;
   }
-  const double remaining_plan = touchdown_ - flight_clock_;
-  double rate = 1.0;
-  if (remaining_plan > 0) {
-    const StateEstimate& e = estimate();
-    const double g = data_->model->gravity;
-    double z = e.position.z(), vz = e.vWorld.z();
-    if (flight_clock_odometry_) {
-      // Ballistic from the last stance sample of the planted legs.
-      const double t = tau - odo_tau_;
-      z = odo_z_ + odo_vz_ * t - 0.5 * g * t * t;
-      vz = odo_vz_ - g * t;
-    }
-    const double drop = z - planned_touchdown_z_;
-    const double disc = vz * vz + 2 * g * drop;
-    if (disc > 0) {
-      const double remaining = (vz + std::sqrt(disc)) / g;
-      if (remaining > dt) rate = remaining_plan / remaining;
-    } else {
-      rate = 0.5;  // the fall never reaches the planned height: slowest clock (the late timeout still lands)
-    }
+  const bool odometry = config().flight_clock_from_leg_odometry_only || !data_->stateEstimator->hasBodyPosition();
+  if (odometry && !odo_valid_) {
+    flight_clock_ = tau;
+    return;
   }
-  rate = std::max(0.5, std::min(2.0, rate));
-  flight_clock_ += rate * dt;
+  const double g = data_->model->gravity;
+  const StateEstimate& e = estimate();
+  double z = e.position.z(), vz = e.vWorld.z();
+  if (odometry) {
+    const double t = tau - odo_tau_;
+    z = odo_z_ + odo_vz_ * t - 0.5 * g * t * t;
+    vz = odo_vz_ - g * t;
+  }
+  flight_clock_ += flightClockRate(z, vz, planned_touchdown_z_, touchdown_ - flight_clock_, g, data_->dt) * data_->dt;
 }
 
 void FSM_State_Jump::detectTouchdown(double tau, double tj) {
@@ -479,7 +471,7 @@ void FSM_State_Jump::run() {
     case JumpStage::kBlend: runBlend(tj); break;
     case JumpStage::kStance:
       runStance(tau);
-      if (flight_clock_measured_ && flight_clock_odometry_) updateLegOdometry(tau);
+      if (flight_clock_measured_) updateLegOdometry(tau);  // also with a position source: it may drop out
       break;
     case JumpStage::kFlight: runFlight(tf); break;
     case JumpStage::kUntuck: runUntuck(tf); break;

@@ -5,12 +5,46 @@
 #include <cmath>
 
 #include "fsm_test_support.h"
+#include "jump_fsm/flight_clock.h"
 #include "jump_fsm/fsm_state_jump.h"
 #include "jump_fsm/landing_filter.h"
 
 namespace jump::fsm {
 namespace {
 using namespace jump::fsm::testing;
+
+// --- Flight clock of obstacle jumps -------------------------------------------------------------------------
+TEST(FlightClock, RunsAtThePlannedRateWhenTheBodyFallsAsPlanned) {
+  // At 0.40 m rising at 1 m/s, touchdown planned at 0.30 m: T = (1 + sqrt(1 + 2 g 0.1)) / g, hand-computed.
+  const double g = 9.81, T = (1.0 + std::sqrt(1.0 + 2 * g * 0.1)) / g;
+  EXPECT_NEAR(flightClockRate(0.40, 1.0, 0.30, T, g, 0.002), 1.0, 1e-12);
+  // A longer fall than planned slows the clock (the reference waits for the body), a shorter one speeds it up.
+  EXPECT_NEAR(flightClockRate(0.40, 1.0, 0.30, 0.8 * T, g, 0.002), 0.8, 1e-12);
+  EXPECT_NEAR(flightClockRate(0.40, 1.0, 0.30, 1.5 * T, g, 0.002), 1.5, 1e-12);
+  // Bounded both ways.
+  EXPECT_EQ(flightClockRate(0.40, 1.0, 0.30, 0.1 * T, g, 0.002), kFlightClockMinRate);
+  EXPECT_EQ(flightClockRate(0.40, 1.0, 0.30, 5.0 * T, g, 0.002), kFlightClockMaxRate);
+}
+
+TEST(FlightClock, BelowTheTouchdownHeightTheClockRunsFastestBecauseContactIsNow) {
+  const double g = 9.81;
+  // Falling below the planned touchdown height (an early contact): never reaches it again.
+  EXPECT_EQ(flightClockRate(0.25, -1.0, 0.30, 0.05, g, 0.002), kFlightClockMaxRate);
+  // Below it and rising too slowly to climb back.
+  EXPECT_EQ(flightClockRate(0.25, 0.5, 0.30, 0.05, g, 0.002), kFlightClockMaxRate);
+  // Reaching it within one control period.
+  EXPECT_EQ(flightClockRate(0.3001, -2.0, 0.30, 0.05, g, 0.002), kFlightClockMaxRate);
+}
+
+TEST(FlightClock, ABadEstimateOrAPassedTouchdownKeepsThePlannedClock) {
+  const double g = 9.81, nan = std::nan("");
+  EXPECT_EQ(flightClockRate(nan, -1.0, 0.30, 0.1, g, 0.002), 1.0);
+  EXPECT_EQ(flightClockRate(0.4, nan, 0.30, 0.1, g, 0.002), 1.0);
+  EXPECT_EQ(flightClockRate(0.4, -1.0, nan, 0.1, g, 0.002), 1.0);
+  EXPECT_EQ(flightClockRate(0.4, INFINITY, 0.30, 0.1, g, 0.002), 1.0);
+  EXPECT_EQ(flightClockRate(0.4, -1.0, 0.30, 0.0, g, 0.002), 1.0);
+  EXPECT_EQ(flightClockRate(0.4, -1.0, 0.30, -0.01, g, 0.002), 1.0);
+}
 
 // --- Eq. 15 -------------------------------------------------------------------------------------------
 TEST(Eq15, MotorLawHandComputed) {

@@ -67,7 +67,6 @@ class FSM_State_Jump : public FSM_State {
   bool untuck_from_plan_ = false;  // plan's swing to touchdown, then its touchdown joints held (obstacle tasks)
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
-  bool flight_clock_odometry_ = false;  // the clock's fall from leg odometry at take-off (no position source)
   bool odo_valid_ = false;         // a stance sample with planted legs was taken
   double odo_z_ = 0, odo_vz_ = 0;  // m, m/s: B's height and vertical speed from the planted legs (W)
   double odo_tau_ = 0;             // s, trajectory clock of that sample

@@ -146,8 +146,8 @@ TEST_F(SimPlannedJumps, WindowShowcasePassesWallAndLintelAndLands) {
   // The 30 cm window (wall x 0.28-0.33 m, lintel 0.75 m up, target 0.80 m; `jump_planner plan --preset
   // window_30cm --seed 2 --threads 1`, 56.7 J): no part of the robot touches wall, lintel or ground, it lands on
   // target and stands. The take-off is steeper than planned (the trunk pitches behind the plan while the rear
-  // pair is planted), so the flight is ~45-70 ms longer: the flight reference runs on the measured fall and the
-  // plan's own untuck is followed to touchdown (docs/controller.md "Jumps over obstacles").
+  // pair is planted), so the flight is 32-44 ms longer (seeds 1-5): the flight reference runs on the measured
+  // fall and the plan's own untuck is followed to touchdown (docs/controller.md "Jumps over obstacles").
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
   const jump::JumpTask task = *jump::showcaseTask("window_30cm");
   const jump::sim::JumpMetrics m = run(task, traj);
@@ -172,7 +172,7 @@ TEST_F(SimPlannedJumps, WindowLandsWithTheFlightClockFromLegOdometry) {
 }
 
 TEST_F(SimPlannedJumps, WindowOnThePlannedFlightClockSweepsTheRearThighsThroughTheWall) {
-  // The same plan with the flight reference on the planned clock: the plan's untuck runs ~55 ms ahead of the
+  // The same plan with the flight reference on the planned clock: the plan's untuck runs ~44 ms ahead of the
   // longer real flight and the rear thighs swing down through the wall.
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
   const jump::JumpTask task = *jump::showcaseTask("window_30cm");
