@@ -197,7 +197,9 @@ TEST(StraddleLanding, GroundObstacleBetweenTheFeetAtTheTargetLandsWithTheFeetLes
   const TaskSetup old(test::robot(), off, task);
   EXPECT_FALSE(old.straddle_obstacle);
   const double target = task.targetPosition(test::robot()).x();
-  EXPECT_NEAR(straddle.foot_lead, old.foot_lead * 0.25 / 0.45, 0.03);  // hip forward 0.25 instead of 0.45 rad
+  // Hip forward 0.25 instead of 0.45 rad (the shipped config): the feet lead about in that ratio.
+  EXPECT_NEAR(straddle.foot_lead,
+              old.foot_lead * cfg->straddle_landing_hip_forward / cfg->obstacle_landing_hip_forward, 0.03);
   EXPECT_LT(target - straddle.u3, target - old.u3 - 0.05);             // B touches down nearer the target
   EXPECT_NEAR(straddle.q_land[kFR].y() - old.q_land[kFR].y(), cfg->straddle_landing_hip_forward -
                                                                   cfg->obstacle_landing_hip_forward, 1e-12);

@@ -48,8 +48,8 @@ struct RefineResult {
 Trajectory applyRefinement(const Trajectory& plan, const RefineParams& p);
 // Lower is better; 0 only for a success with zero errors. Failures cost at least 10.
 double refinementFitness(const JumpMetrics& m);
-// Deterministic pattern search over the parameters (push_lean last, sagittal families only), starting from the plan (params 0), stopping at
-// max_rollouts or once a success has been found and a step no longer improves it.
+// Deterministic pattern search over the parameters (push_lean last, sagittal families only), starting from the
+// plan (params 0), stopping at max_rollouts or once a success has been found and a step no longer improves it.
 RefineResult refineTrajectory(const RobotModel& robot, const SimConfig& config, const JumpTask& task,
                               const Trajectory& plan, const ControllerFactory& factory,
                               const RefineOptions& options);

@@ -125,7 +125,9 @@ TEST_F(SimPlannedJumps, DeskShowcaseLandsOnTheDeskInThePlansPosture) {
   const jump::sim::JumpMetrics m = run(task, traj);
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
   EXPECT_NEAR(m.final_pos_W.z(), robot.standHeight() + 0.27, 0.03) << "standing on the desk";
-  auto stand_footprint = [](jump::fsm::ControllerConfig* c) { c->landing_posture_from_plan_for_obstacle_tasks = false; };
+  auto stand_footprint = [](jump::fsm::ControllerConfig* c) {
+    c->landing_posture_from_plan_for_obstacle_tasks = false;
+  };
   const jump::sim::JumpMetrics off = run(task, traj, stand_footprint);
   EXPECT_FALSE(off.success) << "the desk needs the plan's posture: " << jump::sim::metricsJson(off);
 }
@@ -176,7 +178,9 @@ TEST_F(SimPlannedJumps, WindowOnThePlannedFlightClockSweepsTheRearThighsThroughT
   // longer real flight and the rear thighs swing down through the wall.
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
   const jump::JumpTask task = *jump::showcaseTask("window_30cm");
-  auto planned_clock = [](jump::fsm::ControllerConfig* c) { c->flight_clock_from_measured_fall_for_obstacle_tasks = false; };
+  auto planned_clock = [](jump::fsm::ControllerConfig* c) {
+    c->flight_clock_from_measured_fall_for_obstacle_tasks = false;
+  };
   const jump::sim::JumpMetrics m = run(task, traj, planned_clock);
   EXPECT_FALSE(m.success);
   bool wall = false;
