@@ -58,10 +58,15 @@ swing:
   landing_hip_forward: 0.25 # rad added to the stand hip toward the direction of travel (feet ahead of hips)
   landing_knee: 1.25        # rad, straighter than the stand 1.6
   landing_abad_outward: 0.15 # rad, frontal families: feet toward the travel direction
-  # rad/s^2, yaw spin: the touchdown yaw is aimed short of the target by rate^2 / (2 x this), the spin the feet
-  # absorb after touchdown (friction torque ~ mu m g r_foot / Izz = 0.7 x 102 N x 0.25 m / 0.24 ~ 75; MuJoCo
-  # with the landing controller: ~100, docs/planner.md "Yaw spin"); 0 = touch down at the target yaw.
-  spin_stop_deceleration: 100.0
+  # Yaw spin: the touchdown yaw is aimed short of the target by the yaw the robot turns on past the planned
+  # touchdown yaw in MuJoCo with the landing controller, by the plan's touchdown yaw rate: [rate rad/s,
+  # overshoot rad] knots, linear between them (0 at rate 0; past the last knot along the last segment).
+  # Measured on the 80 spins (45-270 deg) of the full library (docs/planner.md "Yaw spin touchdown"): the stop
+  # is not a constant deceleration (rate^2 / (2 x overshoot) falls from ~500 rad/s^2 at 4 rad/s to ~57 at 11).
+  # [] = touch down at the target yaw.
+  spin_overshoot: [[4.0, 0.015], [5.0, 0.05], [6.0, 0.075], [6.5, 0.08], [7.0, 0.11], [7.3, 0.15],
+                   [7.6, 0.22], [8.1, 0.30], [8.5, 0.40], [8.8, 0.51], [9.5, 0.58], [10.0, 0.68],
+                   [10.5, 0.80], [11.0, 0.95], [11.3, 1.05]]
   # Full tuck (tuck depth 1) for flips and jumps: front legs, rear legs (sagittal); frontal uses `side`.
   tuck_front: [0.0, -1.2, 2.6]
   tuck_rear: [0.0, 0.4, 2.6]

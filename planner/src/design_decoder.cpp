@@ -218,10 +218,9 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     P.tuck_depth = x[12];
   } else {
     P.s1 = PlanarState{0.0, setup.stand_z + x[3], sg * x[4], 0.0, x[5], sg * x[6]};
-    // The yaw spin touches down short of the target by the spin its feet absorb after touchdown.
-    const double rate3 = sg * x[8], decel = setup.config->spin_stop_deceleration;
-    const double absorbed = decel > 0 ? rate3 * std::abs(rate3) / (2.0 * decel) : 0.0;
-    P.s3 = PlanarState{0.0, setup.z3, setup.theta3 - absorbed, 0.0, x[7], rate3};
+    // The yaw spin touches down short of the target by the yaw it turns on after touchdown (measured, by rate).
+    const double rate3 = sg * x[8];
+    P.s3 = PlanarState{0.0, setup.z3, setup.theta3 - spinOvershoot(*setup.config, rate3), 0.0, x[7], rate3};
     P.tuck_depth = x[9];
   }
   const PlanarState& s1 = P.s1;

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -217,7 +218,31 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
   cfg->landing_hip_forward = r.number("swing.landing_hip_forward", -1.0, 1.0);
   cfg->landing_knee = r.number("swing.landing_knee", 0.3, 2.7);
   cfg->landing_abad_outward = r.number("swing.landing_abad_outward", -0.8, 0.8);
-  cfg->spin_stop_deceleration = r.number("swing.spin_stop_deceleration", 0.0, 1000.0);
+  {
+    const std::string key = "swing.spin_overshoot";
+    const YAML::Node n = r.node(key);
+    if (!n || !n.IsSequence()) {
+      r.fail(key, "must be a list of [touchdown yaw rate rad/s, overshoot rad] pairs (empty = aim at the target)");
+    } else {
+      for (size_t i = 0; i < n.size(); ++i) {
+        const std::string at = key + "[" + std::to_string(i) + "]";
+        try {
+          if (!n[i].IsSequence() || n[i].size() != 2) throw YAML::Exception(YAML::Mark(), "pair");
+          const std::array<double, 2> k{n[i][0].as<double>(), n[i][1].as<double>()};
+          if (!std::isfinite(k[0]) || !std::isfinite(k[1]) || k[0] <= 0 || k[0] > 100 || k[1] < 0 || k[1] > 10) {
+            r.fail(at, "rate must be in (0, 100] rad/s and overshoot in [0, 10] rad");
+          } else if (!cfg->spin_overshoot.empty() && k[0] <= cfg->spin_overshoot.back()[0]) {
+            r.fail(at, "rates must increase");
+          } else if (!cfg->spin_overshoot.empty() && k[1] < cfg->spin_overshoot.back()[1]) {
+            r.fail(at, "overshoot must not decrease with the rate");
+          }
+          cfg->spin_overshoot.push_back(k);
+        } catch (const YAML::Exception&) {
+          r.fail(at, "must be a [rate, overshoot] pair of numbers");
+        }
+      }
+    }
+  }
   cfg->tuck_front = r.vec3("swing.tuck_front");
   cfg->tuck_rear = r.vec3("swing.tuck_rear");
   cfg->tuck_side = r.vec3("swing.tuck_side");
@@ -366,6 +391,18 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
 
   r.finish();
   return cfg;
+}
+
+double spinOvershoot(const PlannerConfig& config, double rate) {
+  const auto& t = config.spin_overshoot;
+  if (t.empty()) return 0.0;
+  const double w = std::abs(rate);
+  size_t i = 0;  // segment [i, i + 1] of the knots with (0, 0) prepended at index 0
+  const auto knot = [&](size_t k) { return k == 0 ? std::array<double, 2>{0.0, 0.0} : t[k - 1]; };
+  while (i + 1 < t.size() && w > knot(i + 1)[0]) ++i;
+  const std::array<double, 2> a = knot(i), b = knot(i + 1);
+  const double v = a[1] + (b[1] - a[1]) * (w - a[0]) / (b[0] - a[0]);
+  return std::copysign(std::max(0.0, v), rate);
 }
 
 }  // namespace jump::planner

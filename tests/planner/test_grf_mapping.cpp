@@ -53,8 +53,7 @@ TEST_P(GrfMapping, PhasePolynomialsReachTheBoundaryStates) {
     EXPECT_NEAR(s[3].body.z, su.z3, 1e-9);
     EXPECT_NEAR(s[3].body.theta, p.s3.theta, 1e-9);
     // The touchdown rotation is the target's; a yaw spin's is short of it by the spin the feet absorb.
-    const double decel = su.config->spin_stop_deceleration;
-    const double absorbed = su.planar() || decel <= 0 ? 0.0 : p.s3.dtheta * std::abs(p.s3.dtheta) / (2 * decel);
+    const double absorbed = su.planar() ? 0.0 : spinOvershoot(*su.config, p.s3.dtheta);
     EXPECT_NEAR(p.s3.theta, su.theta3 - absorbed, 1e-12);
   }
   EXPECT_GT(decoded, 100) << "most random designs decode";

@@ -83,9 +83,11 @@ struct PlannerConfig {
   // swing
   double tuck_ramp = 0.09, untuck_lead = 0.15, untuck_ramp = 0.09;
   double landing_hip_forward = 0.25, landing_knee = 1.25, landing_abad_outward = 0.15;
-  // rad/s^2: the yaw spin's touchdown yaw is aimed short of the target by the spin the feet absorb after
-  // touchdown, rate^2 / (2 x this) (swing.spin_stop_deceleration; 0 = aim at the target).
-  double spin_stop_deceleration = 0.0;
+  // Yaw spin touchdown aim (swing.spin_overshoot, docs/planner.md "Yaw spin touchdown"): [touchdown yaw rate
+  // rad/s, overshoot rad] knots, rates increasing, overshoot non-decreasing: how far past the planned touchdown
+  // yaw the robot ends in MuJoCo with the landing controller, measured. The touchdown yaw is aimed short of the
+  // target by the overshoot at the plan's touchdown rate (spinOvershoot). Empty = aim at the target.
+  std::vector<std::array<double, 2>> spin_overshoot;
   Vec3 tuck_front = Vec3(0, -1.2, 2.6), tuck_rear = Vec3(0, 0.4, 2.6), tuck_side = Vec3(0, -0.6, 2.6);
 
   // Obstacle tasks (obstacles or a raised landing surface) of the sagittal families: five more design
@@ -146,5 +148,10 @@ struct PlannerConfig {
     return bounds.at(name);
   }
 };
+
+// The yaw a spin turns on past its planned touchdown yaw at touchdown yaw rate `rate` (rad/s, about +z of W):
+// config.spin_overshoot interpolated linearly in |rate| (from 0 at rate 0 to the first knot; past the last knot
+// along the last segment), with the sign of the rate. 0 when the table is empty.
+double spinOvershoot(const PlannerConfig& config, double rate);
 
 }  // namespace jump::planner

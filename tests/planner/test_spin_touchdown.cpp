@@ -1,0 +1,92 @@
+// The yaw spin's touchdown aim (swing.spin_overshoot, docs/planner.md "Yaw spin touchdown"): the touchdown yaw
+// is short of the target by the overshoot measured in MuJoCo at the plan's touchdown yaw rate, with the sign of
+// the spin; the table interpolates linearly, and the config refuses a table that is not increasing.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+
+#include "plan_outputs.h"
+#include "planner_test_support.h"
+
+namespace jump::planner {
+namespace {
+
+TEST(SpinOvershoot, InterpolatesTheKnotsWithTheSignOfTheRate) {
+  PlannerConfig cfg = *test::config();
+  cfg.spin_overshoot = {{2.0, 0.1}, {4.0, 0.5}};
+  EXPECT_DOUBLE_EQ(spinOvershoot(cfg, 0.0), 0.0);
+  EXPECT_NEAR(spinOvershoot(cfg, 1.0), 0.05, 1e-12);  // from (0, 0) to the first knot
+  EXPECT_NEAR(spinOvershoot(cfg, 2.0), 0.1, 1e-12);
+  EXPECT_NEAR(spinOvershoot(cfg, 3.0), 0.3, 1e-12);
+  EXPECT_NEAR(spinOvershoot(cfg, 5.0), 0.7, 1e-12);    // past the last knot along the last segment
+  EXPECT_NEAR(spinOvershoot(cfg, -3.0), -0.3, 1e-12);  // clockwise spin: overshoot clockwise
+  cfg.spin_overshoot.clear();
+  EXPECT_DOUBLE_EQ(spinOvershoot(cfg, 9.0), 0.0);  // empty: aim at the target
+}
+
+TEST(SpinOvershoot, ShippedTableIsNotAConstantDeceleration) {
+  // Measured (full library, 80 spins): the robot turns on past the planned touchdown yaw by ~0.015 rad at
+  // 3.9 rad/s and ~0.72 rad at 10.1 rad/s; a constant 100 rad/s^2 (the session-3 model) gives 0.077 and 0.51.
+  const auto cfg = test::config();
+  ASSERT_GE(cfg->spin_overshoot.size(), 2u);
+  EXPECT_NEAR(spinOvershoot(*cfg, 3.92), 0.015, 0.01);
+  EXPECT_NEAR(spinOvershoot(*cfg, 10.07), 0.72, 0.03);
+  const auto decel = [&](double w) { return w * w / (2 * spinOvershoot(*cfg, w)); };
+  EXPECT_GT(decel(4.0), 3 * decel(11.0)) << "the stop decelerates less the faster the spin";
+  double last = 0;
+  for (double w = 0.0; w <= 14.0; w += 0.05) {
+    const double v = spinOvershoot(*cfg, w);
+    EXPECT_GE(v, last - 1e-12) << "overshoot must not fall with the rate (w " << w << ")";
+    EXPECT_DOUBLE_EQ(spinOvershoot(*cfg, -w), -v);
+    last = v;
+  }
+}
+
+TEST(SpinOvershoot, DecodedSpinsTouchDownShortOfTheTargetInBothDirections) {
+  for (const double rotation : {M_PI, -M_PI, 1.5 * M_PI, -1.5 * M_PI}) {
+    JumpTask task = defaultTask(JumpFamily::kYawSpin);
+    task.rotation = rotation;
+    JumpProblem problem(test::robot(), test::config(), task, FitnessMode::kPriority);
+    int decoded = 0;
+    for (const auto& x : test::randomDesigns(problem, 100, 7)) {
+      DecodedPlan p;
+      decodeDesign(problem.setup(), x.data(), &p);
+      if (!p.ok) continue;
+      ++decoded;
+      // The touchdown rate turns the way of the target and the aim is short of it, on the target's side of 0.
+      ASSERT_GT(p.s3.dtheta * rotation, 0.0) << "rate " << p.s3.dtheta << " for rotation " << rotation;
+      const double short_by = spinOvershoot(*test::config(), p.s3.dtheta);
+      EXPECT_GT(std::abs(short_by), 0.0);
+      EXPECT_NEAR(p.s3.theta, rotation - short_by, 1e-12);
+      EXPECT_LT(std::abs(p.s3.theta), std::abs(rotation));
+    }
+    EXPECT_GT(decoded, 50) << rotation;
+  }
+}
+
+TEST(SpinOvershoot, ConfigRefusesATableThatIsNotIncreasing) {
+  std::ifstream in(defaultPlannerConfigPath());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "spin_overshoot: [";
+  const auto pos = text.find(key);
+  ASSERT_NE(pos, std::string::npos);
+  const auto end = text.find("]]", pos);
+  ASSERT_NE(end, std::string::npos);
+  text.replace(pos, end + 2 - pos, "spin_overshoot: [[4.0, 0.2], [3.0, 0.3], [5.0, 0.1], [6.0]]");
+  const std::string path = testing::TempDir() + "/bad_spin_overshoot.yaml";
+  std::ofstream(path) << text;
+  try {
+    loadPlannerConfig(path);
+    FAIL() << "accepted a non-increasing spin_overshoot table";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("swing.spin_overshoot[1]: rates must increase"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("swing.spin_overshoot[2]: overshoot must not decrease"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("swing.spin_overshoot[3]: must be a [rate, overshoot] pair"), std::string::npos) << msg;
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace jump::planner
