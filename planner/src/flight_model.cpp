@@ -8,27 +8,35 @@
 #include "jump_model.h"
 
 namespace jump::planner {
+namespace {
+
+// Cubic Hermite from (p0, v0) to (p1, 0) over a span h, at s = (t - start) / h in [0, 1]: value and rate.
+template <typename T>
+void hermiteToRest(const T& p0, const T& v0, const T& p1, double h, double s, T* p, T* v) {
+  const double s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2;
+  const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s;
+  *p = h00 * p0 + (h10 * h) * v0 + h01 * p1;
+  *v = (d00 / h) * p0 + d10 * v0 + (d01 / h) * p1;
+}
+
+}  // namespace
 
 SwingSegment Swing::eval(double t, Vec3* q, Vec3* qd) const {
   if (t <= t0) {
     *q = q0;
     *qd = qd0;
   } else if (t < t_tucked) {
-    // Cubic Hermite from (q0, qd0) to (q_tuck, 0).
-    const double h = t_tucked - t0, s = (t - t0) / h, s2 = s * s, s3 = s2 * s;
-    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2;
-    const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s;
-    *q = h00 * q0 + (h10 * h) * qd0 + h01 * q_tuck;
-    *qd = (d00 / h) * q0 + d10 * qd0 + (d01 / h) * q_tuck;
+    const double h = t_tucked - t0;
+    hermiteToRest(q0, qd0, q_tuck, h, (t - t0) / h, q, qd);
     if (t_knee_tucked > t0 && t_knee_tucked < t_tucked) {
       // Knee first: its own Hermite over [t0, t_knee_tucked], then held.
       if (t >= t_knee_tucked) {
         (*q)[2] = q_tuck[2];
         (*qd)[2] = 0.0;
       } else {
-        const double hk = t_knee_tucked - t0, u = (t - t0) / hk, u2 = u * u, u3 = u2 * u;
-        (*q)[2] = (2 * u3 - 3 * u2 + 1) * q0[2] + ((u3 - 2 * u2 + u) * hk) * qd0[2] + (-2 * u3 + 3 * u2) * q_tuck[2];
-        (*qd)[2] = ((6 * u2 - 6 * u) / hk) * q0[2] + (3 * u2 - 4 * u + 1) * qd0[2] + ((-6 * u2 + 6 * u) / hk) * q_tuck[2];
+        const double hk = t_knee_tucked - t0;
+        hermiteToRest(q0[2], qd0[2], q_tuck[2], hk, (t - t0) / hk, &(*q)[2], &(*qd)[2]);
       }
     }
   } else if (t < t_untuck) {

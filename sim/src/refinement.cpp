@@ -77,8 +77,7 @@ RefineResult refineTrajectory(const RobotModel& robot, const SimConfig& config, 
   if (best.before.success) return best;
 
   const JumpFamily fam = task.family;
-  const bool sagittal = fam == JumpFamily::kFrontJump || fam == JumpFamily::kRearJump ||
-                        fam == JumpFamily::kFrontFlip || fam == JumpFamily::kBackFlip;
+  const bool sagittal = !isFrontal(fam) && fam != JumpFamily::kYawSpin;  // front/rear jumps, front/back flips
   const double ranges[5] = {o.push_scale_range, o.last_pair_scale_range, o.takeoff_shift_range,
                             o.landing_hip_range, sagittal ? o.push_lean_range : 0.0};
   auto param = [](RefineParams& p, int k) -> double& {
