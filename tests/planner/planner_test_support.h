@@ -2,6 +2,7 @@
 // Shared fixtures of the planner tests: the shipped robot and planner configs, random designs.
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "jump/robot_model.h"
@@ -14,5 +15,11 @@ const RobotModel& robot();
 std::shared_ptr<const PlannerConfig> config();
 // Uniform random designs within the problem's bounds.
 std::vector<std::vector<double>> randomDesigns(const Problem& p, int n, uint64_t seed);
+// The shipped planner config's text (config/planner/default.yaml), to edit into an invalid one.
+std::string shippedPlannerConfigText();
+// Writes `text` to `file_name` in the test's temp dir, then requires loadPlannerConfig to refuse it with a
+// ConfigError naming every one of `expected` (gtest failures otherwise); the file is removed.
+void expectPlannerConfigRefused(const std::string& file_name, const std::string& text,
+                                const std::vector<std::string>& expected);
 
 }  // namespace jump::planner::test

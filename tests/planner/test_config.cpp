@@ -1,9 +1,6 @@
 // The planner config loads, and an invalid one is refused with every problem listed.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
-
 #include "planner_test_support.h"
 
 namespace jump::planner {
@@ -21,8 +18,7 @@ TEST(PlannerConfig, ShippedDefaultLoadsWithThePaperOrder) {
 }
 
 TEST(PlannerConfig, InvalidFileListsEveryProblem) {
-  std::ifstream in(defaultPlannerConfigPath());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = test::shippedPlannerConfigText();
   auto replace = [&](const std::string& a, const std::string& b) {
     const auto pos = text.find(a);
     ASSERT_NE(pos, std::string::npos) << a;
@@ -31,18 +27,7 @@ TEST(PlannerConfig, InvalidFileListsEveryProblem) {
   replace("mu_plan: 0.5", "mu_plan: -3");
   replace("beta: 1000.0", "beta: lots");
   replace("friction_cone, contact_force, validity]", "friction_cone, contact_force, obstacle]");
-  const std::string path = testing::TempDir() + "/bad_planner.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadPlannerConfig(path);
-    FAIL() << "accepted an invalid config";
-  } catch (const ConfigError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("margins.mu_plan"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("fitness.beta"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("listed twice"), std::string::npos) << msg;
-  }
-  std::remove(path.c_str());
+  test::expectPlannerConfigRefused("bad_planner.yaml", text, {"margins.mu_plan", "fitness.beta", "listed twice"});
 }
 
 TEST(PlannerConfig, FitnessModeNamesRoundTrip) {

@@ -26,12 +26,13 @@ PlanResult planPreset(const std::string& name, uint64_t seed) {
   return planJump(test::robot(), test::config(), *task, o);
 }
 
-// Touchdown velocities inside the bounds the landing controller was tuned for (docs/formulation.md).
-void expectSoftTouchdown(const Trajectory& t) {
+// Touchdown velocities (W) inside the bounds the landing controller was tuned for (docs/formulation.md):
+// forward up to max_forward m/s, down at most max_down m/s.
+void expectSoftTouchdown(const Trajectory& t, double max_forward = 1.2, double max_down = 1.5) {
   const TrajectoryFrame& td = t.frames.back();
   EXPECT_GE(td.body_vel_W.x(), 0.0);
-  EXPECT_LE(td.body_vel_W.x(), 1.2 + 1e-9);
-  EXPECT_GE(td.body_vel_W.z(), -1.5 - 1e-9);
+  EXPECT_LE(td.body_vel_W.x(), max_forward + 1e-9);
+  EXPECT_GE(td.body_vel_W.z(), -max_down - 1e-9);
   EXPECT_LT(td.body_vel_W.z(), 0.0);
   EXPECT_LE(std::abs(td.body_omega_W.y()), 3.0 + 1e-9);
 }
@@ -95,13 +96,8 @@ TEST(ShowcasePlans, WindowIsFeasibleAndEveryLegPassesBetweenWallAndLintel) {
   EXPECT_EQ(r.design.size(), 23u);
   const Trajectory& t = r.trajectory;
   ASSERT_GT(t.frames.size(), 50u);
-  // Touchdown inside the bounds of jumps over obstacles (bounds class jump_over).
+  expectSoftTouchdown(t, 1.6, 2.0);  // the bounds of jumps over obstacles (bounds class jump_over)
   const TrajectoryFrame& td = t.frames.back();
-  EXPECT_GE(td.body_vel_W.x(), 0.0);
-  EXPECT_LE(td.body_vel_W.x(), 1.6 + 1e-9);
-  EXPECT_GE(td.body_vel_W.z(), -2.0 - 1e-9);
-  EXPECT_LT(td.body_vel_W.z(), 0.0);
-  EXPECT_LE(std::abs(td.body_omega_W.y()), 3.0 + 1e-9);
   // Every point along every link of all four legs (FR and FL, RR and RL mirror each other in the plane) and
   // the trunk's corners keep the safety margin from the wall and the lintel whenever the foot is off the
   // ground; feet stand before the wall at the start and beyond it at touchdown.

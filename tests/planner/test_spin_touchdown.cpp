@@ -2,8 +2,6 @@
 // is short of the target by the overshoot measured in MuJoCo at the plan's touchdown yaw rate, with the sign of
 // the spin; the table interpolates linearly, and the config refuses a table that is not increasing.
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <gtest/gtest.h>
 
 #include "plan_outputs.h"
@@ -66,26 +64,17 @@ TEST(SpinOvershoot, DecodedSpinsTouchDownShortOfTheTargetInBothDirections) {
 }
 
 TEST(SpinOvershoot, ConfigRefusesATableThatIsNotIncreasing) {
-  std::ifstream in(defaultPlannerConfigPath());
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = test::shippedPlannerConfigText();
   const std::string key = "spin_overshoot: [";
   const auto pos = text.find(key);
   ASSERT_NE(pos, std::string::npos);
   const auto end = text.find("]]", pos);
   ASSERT_NE(end, std::string::npos);
   text.replace(pos, end + 2 - pos, "spin_overshoot: [[4.0, 0.2], [3.0, 0.3], [5.0, 0.1], [6.0]]");
-  const std::string path = testing::TempDir() + "/bad_spin_overshoot.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadPlannerConfig(path);
-    FAIL() << "accepted a non-increasing spin_overshoot table";
-  } catch (const ConfigError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("swing.spin_overshoot[1]: rates must increase"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("swing.spin_overshoot[2]: overshoot must not decrease"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("swing.spin_overshoot[3]: must be a [rate, overshoot] pair"), std::string::npos) << msg;
-  }
-  std::remove(path.c_str());
+  test::expectPlannerConfigRefused("bad_spin_overshoot.yaml", text,
+                                   {"swing.spin_overshoot[1]: rates must increase",
+                                    "swing.spin_overshoot[2]: overshoot must not decrease",
+                                    "swing.spin_overshoot[3]: must be a [rate, overshoot] pair"});
 }
 
 }  // namespace
