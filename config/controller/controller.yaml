@@ -16,7 +16,8 @@ stand_attitude_gain: 0.5         # fraction of the roll/pitch error the feet cor
 
 # Standing check: gate for accepting a jump and for handing a landed jump back to BalanceStand.
 standing_max_joint_error: 0.15   # rad, |q - q_stand|
-standing_max_joint_speed: 1.0    # rad/s
+standing_max_joint_speed: 1.0    # rad/s, of the joint speeds low-passed with the time constant below
+joint_speed_filter_time_constant: 0.02  # s (0: raw); noisy encoder speeds on 12 joints never all pass a raw check
 standing_max_tilt: 0.15          # rad, roll and pitch
 standing_min_time: 0.2           # s in BalanceStand before a jump is accepted
 
@@ -48,6 +49,10 @@ flight_clock_from_measured_fall_for_obstacle_tasks: true
 # Height and vertical speed for that clock: the back end's body position if it has one, else leg odometry
 # (B's height and velocity from the planted legs at take-off, propagated ballistically); true: odometry always.
 flight_clock_from_leg_odometry_only: false
+# s: the odometry's take-off height and vertical speed are the plan's plus a line fitted through the
+# measured-minus-planned residuals over the push's last leg_odometry_fit_window (one raw J(q) qd sample carries
+# the encoders' velocity noise into the whole flight); 0: the last raw sample. At most 127 control periods.
+leg_odometry_fit_window: 0.03
 # The same tasks: the plan's swing all the way to the planned touchdown (the planner checked its untuck against
 # the obstacle), then its touchdown joints held until contact, instead of the untuck above into the landing
 # posture re-placed by attitude and speed (that swept the window's rear thighs through the wall or, placed ahead

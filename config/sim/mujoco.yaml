@@ -22,6 +22,13 @@ robot:
   # tau_max at |qd| = 0 ... to 0 at joint_speed_max from the robot YAML. false = constant clamp.
   torque_speed_limit: false
 
+# Optional: white Gaussian noise on what the controller reads (0 = exact; without the section, exact).
+sensor_noise:
+  joint_position: 0.0       # rad, std of each joint angle
+  joint_velocity: 0.0       # rad/s, std of each joint speed
+  gyro: 0.0                 # rad/s, std of each gyro axis (B)
+  seed: 1
+
 scene:
   obstacle_width: 2.0       # m, extent of a box across the family's axis
   aerial_thickness: 0.3     # m, vertical size of an aerial box above its lower edge

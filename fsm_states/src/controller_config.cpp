@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "jump/yaml_fields.h"
+#include "jump_fsm/takeoff_odometry.h"
 
 namespace jump::fsm {
 namespace {
@@ -45,6 +46,9 @@ std::string validateControllerConfig(const ControllerConfig& c) {
   if (c.settle_timeout <= c.settle_duration) e.push_back("settle_timeout must exceed settle_duration");
   if (c.untuck_duration > c.untuck_lead_time + 1e-12 && c.untuck_lead_time > 0)
     e.push_back("untuck_duration must not exceed untuck_lead_time (the legs must be out before touchdown)");
+  if (c.leg_odometry_fit_window * c.control_rate_hz > TakeoffOdometry::kCapacity - 1)
+    e.push_back("leg_odometry_fit_window * control_rate_hz exceeds the odometry's " +
+                std::to_string(TakeoffOdometry::kCapacity - 1) + " samples");
   const PdGains* all[] = {&c.stand_up_gains, &c.stand_gains, &c.jump_stance_gains, &c.flight_gains, &c.landing_gains};
   const char* names[] = {"stand_up_gains", "stand_gains", "jump_stance_gains", "flight_gains", "landing_gains"};
   for (int i = 0; i < 5; ++i) {
@@ -76,6 +80,7 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.stand_attitude_gain = r.scalar(root, "stand_attitude_gain", 0, 1);
   c.standing_max_joint_error = r.scalar(root, "standing_max_joint_error", 0.001, 2);
   c.standing_max_joint_speed = r.scalar(root, "standing_max_joint_speed", 0.001, 50);
+  c.joint_speed_filter_time_constant = r.scalar(root, "joint_speed_filter_time_constant", 0, 1);
   c.standing_max_tilt = r.scalar(root, "standing_max_tilt", 0.001, 1.5);
   c.standing_min_time = r.scalar(root, "standing_min_time", 0, 10);
   c.blend_duration = r.scalar(root, "blend_duration", 0.001, 10);
@@ -93,6 +98,7 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.flight_clock_from_measured_fall_for_obstacle_tasks = r.flag(root, "flight_clock_from_measured_fall_for_obstacle_tasks");
   c.untuck_from_plan_for_obstacle_tasks = r.flag(root, "untuck_from_plan_for_obstacle_tasks");
   c.flight_clock_from_leg_odometry_only = r.flag(root, "flight_clock_from_leg_odometry_only");
+  c.leg_odometry_fit_window = r.scalar(root, "leg_odometry_fit_window", 0, 0.1);
   c.landing_front_hip_offset = r.scalar(root, "landing_front_hip_offset", -1.5, 1.5);
   c.landing_rear_hip_offset = r.scalar(root, "landing_rear_hip_offset", -1.5, 1.5);
   c.landing_knee = r.scalar(root, "landing_knee", 0, 3);

@@ -39,7 +39,7 @@ bool isStanding(const ControlFSMData& data) {
     const Vec3 qs = L.standQ(leg);
     for (int j = 0; j < kJointsPerLeg; ++j) {
       if (!(std::abs(L.datas[leg].q[j] - qs[j]) <= c.standing_max_joint_error)) return false;
-      if (!(std::abs(L.datas[leg].qd[j]) <= c.standing_max_joint_speed)) return false;
+      if (!(std::abs(L.qdFiltered[leg][j]) <= c.standing_max_joint_speed)) return false;
     }
   }
   const Mat3 R = data.stateEstimator->estimate().orientation.toRotationMatrix();

@@ -147,7 +147,9 @@ void FSM_State_Jump::onEnter() {
   const bool sagittal_jump = task.family == JumpFamily::kFrontJump || task.family == JumpFamily::kRearJump;
   const bool obstacle_jump = sagittal_jump && ground_obstacle && task.landing_height <= 0;
   flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump;
-  odo_valid_ = false;
+  odometry_.configure(c.leg_odometry_fit_window);
+  odometry_.reset();
+  odo_ = TakeoffOdometryEstimate{};
   planned_touchdown_z_ = ref_.body_pos_W.z();
   // Only when the flight follows the plan's swing: the hold below continues it to touchdown.
   untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump && use_plan_flight_;
@@ -321,7 +323,8 @@ void FSM_State_Jump::bodyLandingTargets(double since, JointVector* q_target) {
 
 void FSM_State_Jump::updateLegOdometry(double tau) {
   // B's height and velocity (W) from the legs the plan has on the ground: a planted foot at p (B, from B) moving
-  // at v_rel relative to the body gives v_B = -R (v_rel + omega x p), z_B = -(R p).z + foot radius.
+  // at v_rel relative to the body gives v_B = -R (v_rel + omega x p), z_B = -(R p).z + foot radius. Kept as
+  // residuals against the plan and fitted at take-off (takeoff_odometry.h): one raw sample is too noisy.
   const StateEstimate& e = estimate();
   const Mat3 R = e.orientation.toRotationMatrix();
   double z = 0, vz = 0;
@@ -335,10 +338,8 @@ void FSM_State_Jump::updateLegOdometry(double tau) {
     ++n;
   }
   if (n == 0) return;
-  odo_z_ = z / n;  // above the ground the feet stand on (obstacle jumps take off from the ground)
-  odo_vz_ = vz / n;
-  odo_tau_ = tau;
-  odo_valid_ = true;
+  // Above the ground the feet stand on (obstacle jumps take off from the ground); the plan's CoM is B.
+  odometry_.addSample(tau, z / n, vz / n, ref_.body_pos_W.z(), ref_.body_vel_W.z());
 }
 
 void FSM_State_Jump::advanceFlightClock(double tau) {
@@ -350,7 +351,7 @@ void FSM_State_Jump::advanceFlightClock(double tau) {
     return;
   }
   const bool odometry = config().flight_clock_from_leg_odometry_only || !data_->stateEstimator->hasBodyPosition();
-  if (odometry && !odo_valid_) {
+  if (odometry && !odo_.valid) {
     flight_clock_ = tau;
     return;
   }
@@ -358,9 +359,9 @@ void FSM_State_Jump::advanceFlightClock(double tau) {
   const StateEstimate& e = estimate();
   double z = e.position.z(), vz = e.vWorld.z();
   if (odometry) {
-    const double t = tau - odo_tau_;
-    z = odo_z_ + odo_vz_ * t - 0.5 * g * t * t;
-    vz = odo_vz_ - g * t;
+    const double t = tau - odo_.t;
+    z = odo_.z + odo_.vz * t - 0.5 * g * t * t;
+    vz = odo_.vz - g * t;
   }
   flight_clock_ += flightClockRate(z, vz, planned_touchdown_z_, touchdown_ - flight_clock_, g, data_->dt) * data_->dt;
 }
@@ -451,6 +452,7 @@ void FSM_State_Jump::run() {
     stage_ = JumpStage::kFlight;
     q_phase_start_ = q_cmd_;
     flight_clock_ = takeoff_;
+    if (flight_clock_measured_) odo_ = odometry_.estimate();
   }
   // Flight reference clock (trajectory time): the planned clock, or one that follows the measured fall.
   const bool flying = stage_ == JumpStage::kFlight || stage_ == JumpStage::kUntuck;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace jump::fsm {
 namespace {
@@ -12,15 +13,23 @@ double clampTo(double v, double lo, double hi) { return std::min(hi, std::max(lo
 LegController::LegController(const RobotModel& model, const ControllerConfig& config)
     : model_(model), config_(config), kin_(model) {
   zeroCommand();
+  // Not finite: the first reading seeds the low-pass (Eigen leaves a default Vec3 uninitialised).
+  for (Vec3& v : qdFiltered) v.setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
 void LegController::updateData(const RobotSensors& s) {
+  // Low-pass of the joint speeds for "is it still" checks: encoder-differenced speeds are noisy, and an
+  // instantaneous threshold on 12 noisy joints refuses forever (MuJoCo, 0.6 rad/s noise: never standing).
+  const double dt = 1.0 / config_.control_rate_hz, tc = config_.joint_speed_filter_time_constant;
+  const double alpha = dt / (tc + dt);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegControllerData& d = datas[leg];
     for (int j = 0; j < kJointsPerLeg; ++j) {
       d.q[j] = s.q[leg * 3 + j];
       d.qd[j] = s.qd[leg * 3 + j];
       d.tauEstimate[j] = s.tau_est[leg * 3 + j];
+      double& f = qdFiltered[leg][j];
+      f = std::isfinite(f) ? f + alpha * (d.qd[j] - f) : d.qd[j];  // a NaN reading passes once, then restarts
     }
     d.J = kin_.jacobian(leg, d.q);
     d.p = kin_.footInHipFrame(leg, d.q);

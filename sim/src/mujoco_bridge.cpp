@@ -1,13 +1,15 @@
 #include "jump_sim/mujoco_bridge.h"
 
 #include <cmath>
+#include <random>
 
 namespace jump::sim {
 namespace {
 
 class MujocoBridge final : public RobotBridge {
  public:
-  explicit MujocoBridge(std::shared_ptr<MujocoPlant> plant) : plant_(std::move(plant)) {
+  explicit MujocoBridge(std::shared_ptr<MujocoPlant> plant)
+      : plant_(std::move(plant)), noise_rng_(plant_->config().noise_seed) {
     // Until the controller writes, the motors hold zero torque (kp = kd = 0), as drivers out of motor mode.
   }
   std::string name() const override { return "mujoco"; }
@@ -25,6 +27,7 @@ class MujocoBridge final : public RobotBridge {
     s->pos_W = state_.base_pos_W;
     s->vel_W = state_.base_vel_W;
     s->motors_ok = !plant_->failed();
+    addNoise(s);
     return !plant_->failed();
   }
 
@@ -43,7 +46,19 @@ class MujocoBridge final : public RobotBridge {
   }
 
  private:
+  void addNoise(RobotSensors* s) {
+    const SimConfig& c = plant_->config();
+    if (c.joint_position_noise > 0)
+      for (double& q : s->q) q += c.joint_position_noise * unit_normal_(noise_rng_);
+    if (c.joint_velocity_noise > 0)
+      for (double& qd : s->qd) qd += c.joint_velocity_noise * unit_normal_(noise_rng_);
+    if (c.gyro_noise > 0)
+      for (int i = 0; i < 3; ++i) s->gyro_B[i] += c.gyro_noise * unit_normal_(noise_rng_);
+  }
+
   std::shared_ptr<MujocoPlant> plant_;
+  std::mt19937 noise_rng_;
+  std::normal_distribution<double> unit_normal_{0.0, 1.0};
   JointCommands commands_{};
   PlantState state_;
   double target_time_ = 0;

@@ -25,6 +25,13 @@ SimConfig loadSimConfig(const std::string& path) {
   c.thigh_radius = r.scalar(robot, "thigh_radius", 0.001, 0.05);
   c.shank_radius = r.scalar(robot, "shank_radius", 0.001, 0.05);
   c.torque_speed_limit = r.flag(robot, "torque_speed_limit");
+  if (root["sensor_noise"]) {  // optional: exact sensors without it
+    const YAML::Node noise = r.section(root, "sensor_noise");
+    c.joint_position_noise = r.scalar(noise, "joint_position", 0.0, 0.1);
+    c.joint_velocity_noise = r.scalar(noise, "joint_velocity", 0.0, 10.0);
+    c.gyro_noise = r.scalar(noise, "gyro", 0.0, 1.0);
+    c.noise_seed = static_cast<unsigned>(r.scalar(noise, "seed", 0, 4294967295.0));
+  }
   const YAML::Node scene = r.section(root, "scene");
   c.obstacle_width = r.scalar(scene, "obstacle_width", 0.1, 20.0);
   c.aerial_thickness = r.scalar(scene, "aerial_thickness", 0.01, 5.0);

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "fsm_test_support.h"
 #include "jump_fsm/flight_clock.h"
 #include "jump_fsm/fsm_state_jump.h"
 #include "jump_fsm/landing_filter.h"
+#include "jump_fsm/fsm_state_balance_stand.h"
 
 namespace jump::fsm {
 namespace {
@@ -159,6 +161,38 @@ TEST(Interpolation, FramesLinearlyInterpolatedAtTheControlRateAndEq15) {
   EXPECT_NEAR(ctrl.data().tauCommandEstimate[i], expected, 1e-9);
   // Other joints hold the plan's stand.
   EXPECT_NEAR(cmd.q_des[kRL * 3 + kKnee], robot().stand_q.z(), 1e-9);
+}
+
+// --- Joint speed low-pass of the standing check -------------------------------------------------------------
+TEST(JointSpeedFilter, NoiseOfOneRadPerSecondReadsStillButARealMotionPassesThrough) {
+  ControllerConfig cfg = defaultConfig();
+  ASSERT_NEAR(cfg.joint_speed_filter_time_constant, 0.02, 1e-12);
+  ASSERT_NEAR(cfg.standing_max_joint_speed, 1.0, 1e-12);
+  LegController legs(robot(), cfg);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  RobotSensors s;
+  s.q = robot().standJointVector();
+  double raw_max = 0, filtered_max = 0;
+  for (int k = 0; k < 1000; ++k) {  // 1 s at 1 kHz, white noise of 1 rad/s on every joint speed
+    for (double& v : s.qd) v = noise(rng);
+    legs.updateData(s);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      raw_max = std::max(raw_max, legs.datas[leg].qd.cwiseAbs().maxCoeff());
+      if (k >= 100) filtered_max = std::max(filtered_max, legs.qdFiltered[leg].cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_GT(raw_max, 3.0);          // a raw check would never pass
+  EXPECT_LT(filtered_max, 0.8);     // std sqrt(dt / (2 tc)) = 0.16 of the noise: under the 1 rad/s check
+  for (double& v : s.qd) v = 3.0;   // a real 3 rad/s motion: above the threshold within 2 time constants
+  for (int k = 0; k < 40; ++k) legs.updateData(s);
+  EXPECT_GT(legs.qdFiltered[kRL][kKnee], 2.5);
+  s.qd[0] = std::nan("");           // a NaN reading passes once (the FSM faults on it), then the filter restarts
+  legs.updateData(s);
+  EXPECT_TRUE(std::isnan(legs.qdFiltered[kFR][0]));
+  s.qd[0] = 0.5;
+  legs.updateData(s);
+  EXPECT_DOUBLE_EQ(legs.qdFiltered[kFR][0], 0.5);
 }
 
 // --- Landing posture signs --------------------------------------------------------------------------------

@@ -167,7 +167,7 @@ TEST_F(SimModel, BadSimConfigNamesEveryProblem) {
   const std::string path = ::testing::TempDir() + "/bad_sim.yaml";
   FILE* f = std::fopen(path.c_str(), "w");
   ASSERT_TRUE(f);
-  std::fputs("timestep: -1\nintegrator: magic\ncontact: {cone: round}\n", f);
+  std::fputs("timestep: -1\nintegrator: magic\ncontact: {cone: round}\nsensor_noise: {joint_velocity: -0.5}\n", f);
   std::fclose(f);
   try {
     jump::sim::loadSimConfig(path);
@@ -179,7 +179,16 @@ TEST_F(SimModel, BadSimConfigNamesEveryProblem) {
     EXPECT_NE(msg.find("cone"), std::string::npos) << msg;
     EXPECT_NE(msg.find("impratio"), std::string::npos) << msg;
     EXPECT_NE(msg.find("robot"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("joint_velocity"), std::string::npos) << msg;  // a noise std must be >= 0
+    EXPECT_NE(msg.find("gyro"), std::string::npos) << msg;            // a given section is complete
   }
+}
+
+TEST_F(SimModel, ShippedSimConfigHasExactSensors) {
+  // The judge of every trajectory reads exact sensors unless a study asks for noise.
+  EXPECT_EQ(config.joint_position_noise, 0.0);
+  EXPECT_EQ(config.joint_velocity_noise, 0.0);
+  EXPECT_EQ(config.gyro_noise, 0.0);
 }
 
 }  // namespace

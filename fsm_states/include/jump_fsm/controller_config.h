@@ -30,7 +30,8 @@ struct ControllerConfig {
 
   // Standing check (gate for a jump and for leaving the jump state).
   double standing_max_joint_error = 0.15;  // rad, |q - q_stand| per joint
-  double standing_max_joint_speed = 1.0;   // rad/s
+  double standing_max_joint_speed = 1.0;   // rad/s, of the low-passed joint speed
+  double joint_speed_filter_time_constant = 0.02;  // s, low-pass of the joint speeds the standing check reads
   double standing_max_tilt = 0.15;         // rad, roll and pitch
   double standing_min_time = 0.2;          // s quiet in BalanceStand before a jump is accepted
 
@@ -58,6 +59,9 @@ struct ControllerConfig {
   // with this flag) leg odometry: B's height and velocity from the planted legs (joint angles and speeds, IMU
   // attitude and rate) at the take-off, propagated ballistically.
   bool flight_clock_from_leg_odometry_only = false;
+  // s: the odometry's take-off estimate is the plan plus a line fitted through the measured-minus-planned
+  // residuals of the push's last leg_odometry_fit_window (takeoff_odometry.h); 0: the last raw sample.
+  double leg_odometry_fit_window = 0.03;
   // The same tasks: the plan's swing all the way to the planned touchdown (its untuck was checked against the
   // obstacle), then its touchdown joints held as they are until contact, instead of the untuck into the landing
   // posture re-placed by attitude and velocity untuck_lead_time before touchdown (that one swept the rear thighs

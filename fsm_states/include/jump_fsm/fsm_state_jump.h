@@ -20,6 +20,7 @@
 #include "jump/trajectory.h"
 #include "jump_fsm/fsm_state.h"
 #include "jump_fsm/landing_filter.h"
+#include "jump_fsm/takeoff_odometry.h"
 
 namespace jump::fsm {
 
@@ -67,9 +68,8 @@ class FSM_State_Jump : public FSM_State {
   bool untuck_from_plan_ = false;  // plan's swing to touchdown, then its touchdown joints held (obstacle tasks)
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
-  bool odo_valid_ = false;         // a stance sample with planted legs was taken
-  double odo_z_ = 0, odo_vz_ = 0;  // m, m/s: B's height and vertical speed from the planted legs (W)
-  double odo_tau_ = 0;             // s, trajectory clock of that sample
+  TakeoffOdometry odometry_;       // stance samples of B's height and vertical speed from the planted legs
+  TakeoffOdometryEstimate odo_;    // its fit at take-off (W), latched when the flight starts
   double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown
   double cue_since_ = -1;          // s, jump clock since a touchdown cue holds
   bool armed_ = false;             // touchdown cues count (legs hold the landing posture)

@@ -35,6 +35,9 @@ class LegController {
 
   std::array<LegControllerCommand, kNumLegs> commands;
   std::array<LegControllerData, kNumLegs> datas;
+  // rad/s, each leg's qd through a first-order low-pass (joint_speed_filter_time_constant): for "is it still"
+  // checks, not for control. Not finite until the first updateData().
+  std::array<Vec3, kNumLegs> qdFiltered;
 
  private:
   const RobotModel& model_;

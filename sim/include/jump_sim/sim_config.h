@@ -21,6 +21,12 @@ struct SimConfig {
   double thigh_radius = 0.015;       // m
   double shank_radius = 0.010;       // m
   bool torque_speed_limit = false;
+  // Sensor noise the bridge adds to what the controller reads (white, Gaussian, one seeded stream per bridge;
+  // 0 = exact). Encoder-differenced joint speeds are the noisy reading on a real Mini Cheetah.
+  double joint_position_noise = 0.0;  // rad, standard deviation of each q
+  double joint_velocity_noise = 0.0;  // rad/s, standard deviation of each qd
+  double gyro_noise = 0.0;            // rad/s, standard deviation of each gyro axis (B)
+  unsigned noise_seed = 1;
   // Scene.
   double obstacle_width = 2.0;       // m
   double aerial_thickness = 0.3;     // m

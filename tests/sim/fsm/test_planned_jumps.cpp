@@ -173,6 +173,36 @@ TEST_F(SimPlannedJumps, WindowLandsWithTheFlightClockFromLegOdometry) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
+// Joint speeds with white noise of 1.5 rad/s (seeded): the odometry's take-off speed is fitted over the push's last
+// 30 ms against the plan (takeoff_odometry.h). Seeds 1-10 measured: fit 9/10 land, one raw sample 5/10 (the
+// others put the rear thighs on the ground); at 1.0 rad/s 9/10 against 7/10. Seed 2 is one the raw sample fails.
+jump::sim::JumpMetrics windowOnNoisyLegOdometry(SimPlannedJumps& fixture, double fit_window) {
+  fixture.config.joint_velocity_noise = 1.5;
+  fixture.config.noise_seed = 2;
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/window_30cm.traj");
+  auto odometry = [fit_window](jump::fsm::ControllerConfig* c) {
+    c->flight_clock_from_leg_odometry_only = true;
+    c->leg_odometry_fit_window = fit_window;
+  };
+  return fixture.run(*jump::showcaseTask("window_30cm"), traj, odometry);
+}
+
+TEST_F(SimPlannedJumps, WindowLandsOnLegOdometryUnderJointSpeedNoise) {
+  const double shipped = jump::fsm::loadControllerConfig(jump::fsm::defaultControllerConfigPath()).leg_odometry_fit_window;
+  ASSERT_GT(shipped, 0.0);
+  const jump::sim::JumpMetrics m = windowOnNoisyLegOdometry(*this, shipped);
+  EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, WindowOnOneRawOdometrySampleUnderTheSameNoisePutsTheRearThighsDown) {
+  const jump::sim::JumpMetrics m = windowOnNoisyLegOdometry(*this, 0.0);
+  EXPECT_FALSE(m.success);
+  bool thigh = false;
+  for (const std::string& g : m.non_foot_contact_geoms) thigh = thigh || g.find("_thigh/") != std::string::npos;
+  EXPECT_TRUE(thigh) << jump::sim::metricsJson(m);
+}
+
 TEST_F(SimPlannedJumps, WindowOnThePlannedFlightClockSweepsTheRearThighsThroughTheWall) {
   // The same plan with the flight reference on the planned clock: the plan's untuck runs ~44 ms ahead of the
   // longer real flight and the rear thighs swing down through the wall.
