@@ -7,7 +7,7 @@
 #   compare options override the suite's defaults, e.g. a reduced study:
 #     scripts/solver_study.sh --seeds 5 --budget 20000
 #   an interrupted study continues with --resume; a job array runs --shard K/N parts (docs/solver-comparison.md)
-#   --publish copies summary.md, runs.csv and the plots into docs/solver-study/ (what the doc shows).
+#   --publish copies summary.md, paired.md, runs.csv and the plots into docs/solver-study/ (what the doc shows).
 # env: JUMP_BUILD_DIR (default build/), STUDY_OUT (default $JUMP_BUILD_DIR/study/full), STUDY_THREADS (default
 #      nproc), STUDY_NICE (default 10).
 set -euo pipefail
@@ -30,11 +30,13 @@ nice -n "${STUDY_NICE:-10}" "$build_dir/bin/jump_planner" compare \
 
 /usr/bin/python3 "$root/scripts/plot_convergence.py" "$out" --mode priority --out "$out/convergence.png" \
   --feasible-share "$out/feasible-share.png"
+# Seed-paired comparisons: the fitness ablation and the leading solvers against L-SHADE (sign tests).
+/usr/bin/python3 "$root/scripts/study_paired.py" "$out" > "$out/paired.md"
 
 if [[ $publish == 1 ]]; then
   dest="$root/docs/solver-study"
   mkdir -p "$dest" "$root/docs/img"
-  cp "$out/summary.md" "$out/runs.csv" "$dest/"
+  cp "$out/summary.md" "$out/paired.md" "$out/runs.csv" "$dest/"
   cp "$out/convergence.png" "$root/docs/img/solver-convergence.png"
   cp "$out/feasible-share.png" "$root/docs/img/solver-feasible-share.png"
   echo "solver_study: published to $dest and docs/img/"

@@ -36,4 +36,12 @@ grep -q "^| nlopt_ags | priority | n/a" "$summary" || { echo "nlopt_ags n/a row 
 # Every other run used evaluations within the budget (1500) and at least one.
 bad=$(awk -F, 'NR > 1 && $3 != "nlopt_ags" && ($10 < 1 || $10 > 1500)' "$runs")
 [[ -z "$bad" ]] || { echo "runs outside the budget: $bad"; fail=1; }
+# The paired comparison script reads the study: every ablation arm against the baseline, and its pooled line.
+paired="$work/out/paired.md"
+/usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/../../scripts/study_paired.py" "$work/out" > "$paired" ||
+  { echo "study_paired.py failed"; fail=1; }
+for m in flat_penalty feasibility_rules priority@paper; do
+  grep -q "^### lshade:$m against lshade:priority" "$paired" || { echo "no paired table for lshade:$m"; fail=1; }
+done
+[[ $(grep -c '^| \*\*all tasks\*\* |' "$paired") -ge 3 ]] || { echo "paired.md lacks the pooled lines"; fail=1; }
 exit $fail
