@@ -197,6 +197,37 @@ TEST_F(CanGuest, RealTimeFirmwareGoesLimpAfter25msWithoutFrames) {
   EXPECT_GT(emu.emulator().stats().timeouts, 0u);
 }
 
+TEST_F(CanGuest, RealTimeEmulatorLetsALateFrameActOnlyFromItsHandling) {
+  // The emulator's thread starved (a loaded machine): a 2 Nm command on FR ab/ad waits 20 ms in the socket before
+  // spinOnce handles it. The plant runs those 20 ms under the command it had (limp, 0 Nm) and the 2 Nm only from
+  // the handling on; acting on the instants before would already spin the joint up to 2 Nm x 20 ms / 0.02 kg m^2
+  // = 2 rad/s at the handling. No emulator thread: this test is the one calling spinOnce.
+  RigidJointPlant plant(stand_);
+  EmulatorOptions options;
+  options.lockstep = false;
+  MotorEmulator emu(config_, &plant, options);
+  const MotorSlot& motor = config_.motors[0];
+  CanSocket bus(config_.bus_interfaces[motor.bus]);
+  auto send = [&](const CommandPayload& p) { ASSERT_TRUE(bus.send(motor.motor_id, p.data(), kCommandLength)); };
+  auto spinFor = [&](std::chrono::milliseconds span) {
+    const auto end = Clock::now() + span;
+    while (Clock::now() < end) emu.spinOnce(std::chrono::milliseconds(1));
+  };
+  MotorCommand push;
+  push.t_ff = 2.0;
+  send(specialFramePayload(SpecialFrame::kEnterMotorMode));
+  send(encodeCommand(MotorCommand{}, motor.ranges));
+  spinFor(std::chrono::milliseconds(5));
+  ASSERT_TRUE(emu.firmware(0).motorMode());
+  ASSERT_LT(std::abs(plant.qd()[0]), 0.05);  // limp: only the 12-bit torque code's offset from 0 Nm acts
+  send(encodeCommand(push, motor.ranges));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  emu.spinOnce(std::chrono::nanoseconds(0));  // steps to now under 0 Nm, then handles the 2 Nm frame
+  EXPECT_LT(std::abs(plant.qd()[0]), 0.3) << "the late frame drove plant instants before it was handled";
+  spinFor(std::chrono::milliseconds(10));     // about 1 rad/s after 10 ms of 2 Nm
+  EXPECT_GT(std::abs(plant.qd()[0]), 0.3) << "the frame never drove the motor";
+}
+
 TEST_F(CanGuest, SetZeroMakesTheMotorReadZeroHere) {
   EmulatorThread emu(config_, stand_);
   BusManager bus(config_, model_);
