@@ -27,8 +27,9 @@ blend_duration: 0.3              # s, stand -> first trajectory frame
 jump_stance_gains: {kp: [100, 100, 100], kd: [2.5, 2.5, 2.5]}
 flight_gains: {kp: [60, 60, 60], kd: [1.5, 1.5, 1.5]}
 # Paper IV-C landing gains kp diag(25,45,45), kd diag(1.5,2.5,2.5). DESIGN.md section 12 needed three times
-# these for the back flip in MuJoCo; landing_gains_scale multiplies both.
-landing_gains: {kp: [25, 45, 45], kd: [1.5, 2.5, 2.5]}
+# these for the back flip in MuJoCo; landing_gains_scale multiplies both. Hip kd 1.65, not 2.5: x3 = 4.95 is
+# within the hip motor's KD_MAX 5 (7.5 ran in MuJoCo, the robot's firmware would have clamped it to 5).
+landing_gains: {kp: [25, 45, 45], kd: [1.5, 1.65, 2.5]}
 landing_gains_scale: 3.0
 # Flight reference: the plan's swing (the planner plans the tuck and untuck with the posture's composite
 # inertia), or the configured tuck below (DESIGN.md section 12, for plans without a tuck). MuJoCo, 12:55 UTC:
@@ -128,5 +129,10 @@ max_rotation_error_landing: 1.2  # rad, attitude error vs the plan's final attit
 max_attitude_error_stance: 0.5   # rad, attitude error vs the plan during blend and push
 joint_limit_margin: 0.0          # rad, q_des clamped to [q_min + m, q_max - m]
 max_joint_speed_factor: 1.5      # |qd| above factor * joint_speed_max -> Damping
-max_kp: 500.0                    # Nm/rad, command clamp (motor protocol range)
-max_kd: 10.0                     # Nm s/rad
+# Joint-frame gain limits per joint [ab/ad, hip, knee]: the command clamp, and every gain above must lie within
+# them. They are what the motors apply: the firmware's KP_MAX 500 / KD_MAX 5 (config/robot_interface/can.yaml,
+# motor frame) times ratio^2 at the joint (knee belt 1.555: 1209 / 12.09). The firmware clamps anything above
+# silently, so a larger gain would run in the simulator and not on the robot; jump_ctrl --backend can refuses
+# limits its motor models cannot apply.
+max_kp: [500.0, 500.0, 1209.0]   # Nm/rad
+max_kd: [5.0, 5.0, 12.0]         # Nm s/rad

@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "controller_process.h"
 #include "jump_fsm/synthetic_jump.h"
@@ -17,6 +19,7 @@
 #endif
 #ifdef JUMP_CTRL_HAVE_CAN
 #include "jump_can/can_bridge.h"
+#include "jump_can/can_config.h"
 #endif
 
 namespace {
@@ -71,7 +74,8 @@ bool parse(int argc, char** argv, Args* a, std::string* err) {
   return true;
 }
 
-std::unique_ptr<jump::RobotBridge> makeBridge(const Args& a, const jump::RobotModel& model) {
+std::unique_ptr<jump::RobotBridge> makeBridge(const Args& a, const jump::RobotModel& model,
+                                              const jump::fsm::ControllerConfig& cfg) {
   if (a.backend == "test") return std::make_unique<jump::fsm::TestRobotBridge>(model);
   if (a.backend == "sim") {
 #ifdef JUMP_CTRL_HAVE_SIM
@@ -81,7 +85,17 @@ std::unique_ptr<jump::RobotBridge> makeBridge(const Args& a, const jump::RobotMo
 #endif
   }
 #ifdef JUMP_CTRL_HAVE_CAN
-  return jump::can::makeCanBridge(model, a.can_config.empty() ? jump::can::defaultCanConfigPath() : a.can_config);
+  const std::string can_path = a.can_config.empty() ? jump::can::defaultCanConfigPath() : a.can_config;
+  // Gains the firmware would clamp silently must not pass: the controller was tuned (and certified) with them.
+  const std::vector<std::string> gain_problems =
+      jump::can::gainLimitProblems(jump::can::loadCanConfig(can_path), cfg.max_kp, cfg.max_kd);
+  if (!gain_problems.empty()) {
+    std::string list;
+    for (const std::string& p : gain_problems) list += "\n  - " + p;
+    throw std::runtime_error("controller gain limits (max_kp / max_kd) beyond what the motors of " + can_path +
+                             " apply:" + list);
+  }
+  return jump::can::makeCanBridge(model, can_path);
 #else
   throw std::runtime_error("this jump_ctrl was built without the CAN back end (robot_interface/)");
 #endif
@@ -122,7 +136,7 @@ int main(int argc, char** argv) {
 
     lcm::LCM lcm(pc.lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM (" + (pc.lcm_url.empty() ? std::string("default URL") : pc.lcm_url) + ")");
-    std::unique_ptr<jump::RobotBridge> bridge = makeBridge(a, model);
+    std::unique_ptr<jump::RobotBridge> bridge = makeBridge(a, model, cfg);
     jump::fsm::JumpController controller(model, cfg, library.get());
     jump::fsm::ControllerProcess process(lcm, *bridge, controller, pc);
     if (a.stand_up) {

@@ -39,8 +39,10 @@ std::string validateControllerConfig(const ControllerConfig& c) {
   positive(c.landing_filter_time_constant, "landing_filter_time_constant");
   positive(c.landing_stand_blend_duration, "landing_stand_blend_duration");
   positive(c.touchdown_force_threshold, "touchdown_force_threshold");
-  positive(c.max_kp, "max_kp");
-  positive(c.max_kd, "max_kd");
+  for (int j = 0; j < 3; ++j) {
+    positive(c.max_kp[j], "max_kp");
+    positive(c.max_kd[j], "max_kd");
+  }
   if (c.control_rate_hz < 100 || c.control_rate_hz > 10000) e.push_back("control_rate_hz must be in [100, 10000]");
   if (c.untuck_lead_time < 0) e.push_back("untuck_lead_time must be >= 0");
   if (c.settle_timeout <= c.settle_duration) e.push_back("settle_timeout must exceed settle_duration");
@@ -51,16 +53,24 @@ std::string validateControllerConfig(const ControllerConfig& c) {
                 std::to_string(TakeoffOdometry::kCapacity - 1) + " samples");
   const PdGains* all[] = {&c.stand_up_gains, &c.stand_gains, &c.jump_stance_gains, &c.flight_gains, &c.landing_gains};
   const char* names[] = {"stand_up_gains", "stand_gains", "jump_stance_gains", "flight_gains", "landing_gains"};
+  const char* joints[] = {"ab/ad", "hip", "knee"};
+  auto within = [&](double v, double max, const std::string& what, int j, const char* limit) {
+    if (!(v >= 0) || v > max) {
+      e.push_back(what + " " + joints[j] + " " + std::to_string(v) + " outside [0, " + limit + " " +
+                  std::to_string(max) + "]");
+    }
+  };
   for (int i = 0; i < 5; ++i) {
     for (int j = 0; j < 3; ++j) {
-      if (!(all[i]->kp[j] >= 0) || all[i]->kp[j] > c.max_kp) e.push_back(std::string(names[i]) + ".kp outside [0, max_kp]");
-      if (!(all[i]->kd[j] >= 0) || all[i]->kd[j] > c.max_kd) e.push_back(std::string(names[i]) + ".kd outside [0, max_kd]");
+      within(all[i]->kp[j], c.max_kp[j], std::string(names[i]) + ".kp", j, "max_kp");
+      within(all[i]->kd[j], c.max_kd[j], std::string(names[i]) + ".kd", j, "max_kd");
     }
   }
   for (int j = 0; j < 3; ++j) {
-    if (c.landing_gains.kp[j] * c.landing_gains_scale > c.max_kp) e.push_back("landing_gains.kp * scale exceeds max_kp");
-    if (c.landing_gains.kd[j] * c.landing_gains_scale > c.max_kd) e.push_back("landing_gains.kd * scale exceeds max_kd");
+    within(c.landing_gains.kp[j] * c.landing_gains_scale, c.max_kp[j], "landing_gains.kp * scale", j, "max_kp");
+    within(c.landing_gains.kd[j] * c.landing_gains_scale, c.max_kd[j], "landing_gains.kd * scale", j, "max_kd");
   }
+  if (!(c.damping_kd >= 0) || c.damping_kd > c.max_kd.minCoeff()) e.push_back("damping_kd outside [0, min(max_kd)]");
   std::string out;
   for (const auto& s : e) out += (out.empty() ? "" : "; ") + s;
   return out;
@@ -141,8 +151,8 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.max_attitude_error_stance = r.scalar(root, "max_attitude_error_stance", 0.01, M_PI);
   c.joint_limit_margin = r.scalar(root, "joint_limit_margin", 0, 0.5);
   c.max_joint_speed_factor = r.scalar(root, "max_joint_speed_factor", 1, 10);
-  c.max_kp = r.scalar(root, "max_kp", 1, 10000);
-  c.max_kd = r.scalar(root, "max_kd", 0.01, 1000);
+  c.max_kp = r.vec3(root, "max_kp", 1, 10000);
+  c.max_kd = r.vec3(root, "max_kd", 0.01, 1000);
   r.rejectUnknownKeys(root);
   if (r.ok()) {
     const std::string v = validateControllerConfig(c);

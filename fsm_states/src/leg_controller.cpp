@@ -61,8 +61,8 @@ bool LegController::updateCommand(JointCommands* out) const {
       const int i = leg * 3 + j;
       out->q_des[i] = clampTo(c.qDes[j], model_.q_min[j] + m, model_.q_max[j] - m);
       out->qd_des[i] = clampTo(c.qdDes[j], -model_.qd_max[j], model_.qd_max[j]);
-      out->kp[i] = clampTo(c.kpJoint(j, j), 0.0, config_.max_kp);
-      out->kd[i] = clampTo(c.kdJoint(j, j), 0.0, config_.max_kd);
+      out->kp[i] = clampTo(c.kpJoint(j, j), 0.0, config_.max_kp[j]);
+      out->kd[i] = clampTo(c.kdJoint(j, j), 0.0, config_.max_kd[j]);
       out->tau_ff[i] = clampTo(tau[j], -model_.tau_max[j], model_.tau_max[j]);
     }
   }

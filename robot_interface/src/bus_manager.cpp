@@ -43,6 +43,33 @@ BusManager::BusManager(const CanConfig& config, const RobotModel& model) : confi
   }
 }
 
+void BusManager::socketFailed(int b, const std::exception& e) {
+  BusStatus& st = buses_[b].status;
+  ++st.counters.socket_errors;
+  st.socket_failed = true;
+  st.last_error = e.what();
+}
+
+bool BusManager::sendOn(int b, uint32_t can_id, const uint8_t* data) {
+  Bus& bus = buses_[b];
+  try {
+    if (bus.socket.send(can_id, data, kCommandLength)) return true;
+    bus.status.counters.tx_queue_full = bus.socket.txQueueFull();
+  } catch (const CanError& e) {
+    socketFailed(b, e);
+  }
+  return false;
+}
+
+bool BusManager::receiveOn(int b, struct can_frame* frame) {
+  try {
+    return buses_[b].socket.receive(frame);
+  } catch (const CanError& e) {
+    socketFailed(b, e);
+    return false;
+  }
+}
+
 int BusManager::motorIndex(int bus, int motor_id) const {
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const int m = bus * kJointsPerLeg + j;
@@ -103,17 +130,18 @@ int BusManager::handleFrame(int b, const struct can_frame& f, bool in_tick) {
 
 void BusManager::collect(std::vector<bool>* waiting, Clock::time_point deadline, Clock::time_point* last_reply,
                          bool in_tick) {
-  std::vector<int> fds;
-  for (const Bus& b : buses_) fds.push_back(b.socket.fd());
   auto anyWaiting = [&] { return std::any_of(waiting->begin(), waiting->end(), [](bool w) { return w; }); };
   while (anyWaiting()) {
     const auto now = Clock::now();
     if (now >= deadline) break;
+    // A failed socket stays readable (POLLERR) and would spin this loop: ppoll ignores negative fds.
+    std::vector<int> fds;
+    for (const Bus& b : buses_) fds.push_back(b.status.socket_failed ? -1 : b.socket.fd());
     const std::vector<bool> readable = waitAnyReadable(fds, deadline - now);
     for (int b = 0; b < kNumLegs; ++b) {
       if (!readable[b]) continue;
       struct can_frame f;
-      while (buses_[b].socket.receive(&f)) {
+      while (receiveOn(b, &f)) {
         const int m = handleFrame(b, f, in_tick);
         if (m >= 0 && (*waiting)[m]) {
           (*waiting)[m] = false;
@@ -128,7 +156,7 @@ void BusManager::collect(std::vector<bool>* waiting, Clock::time_point deadline,
 void BusManager::poll() {
   for (int b = 0; b < kNumLegs; ++b) {
     struct can_frame f;
-    while (buses_[b].socket.receive(&f)) handleFrame(b, f, /*in_tick=*/false);
+    while (receiveOn(b, &f)) handleFrame(b, f, /*in_tick=*/false);
     buses_[b].status.counters.malformed = buses_[b].socket.malformedReceived();
   }
 }
@@ -136,7 +164,7 @@ void BusManager::poll() {
 std::vector<int> BusManager::sendSpecialToAll(SpecialFrame which) {
   poll();
   if (which == SpecialFrame::kEnterMotorMode) {
-    for (Bus& b : buses_) b.status.bus_off = false;  // a fresh start of the motors
+    for (Bus& b : buses_) b.status.bus_off = b.status.socket_failed = false;  // a fresh start of the motors
   }
   const CommandPayload payload = specialFramePayload(which);
   std::vector<bool> waiting(kNumJoints, true);
@@ -144,10 +172,7 @@ std::vector<int> BusManager::sendSpecialToAll(SpecialFrame which) {
     replied_this_tick_.fill(false);
     for (int m = 0; m < kNumJoints; ++m) {
       if (!waiting[m]) continue;
-      Bus& bus = buses_[config_.motors[m].bus];
-      if (!bus.socket.send(config_.motors[m].motor_id, payload.data(), kCommandLength)) {
-        bus.status.counters.tx_queue_full = bus.socket.txQueueFull();
-      }
+      sendOn(config_.motors[m].bus, config_.motors[m].motor_id, payload.data());  // one failing bus stops no other
     }
     const auto deadline =
         Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -182,11 +207,8 @@ TickReport BusManager::exchange(const std::array<MotorCommand, kNumJoints>& comm
       const int m = b * kJointsPerLeg + j;
       int clamped = 0;
       const CommandPayload p = encodeCommand(commands[m], config_.motors[m].ranges, &clamped);
-      Bus& bus = buses_[b];
-      bus.status.counters.commands_clamped += static_cast<uint64_t>(clamped > 0);
-      if (!bus.socket.send(config_.motors[m].motor_id, p.data(), kCommandLength)) {
-        bus.status.counters.tx_queue_full = bus.socket.txQueueFull();
-      }
+      buses_[b].status.counters.commands_clamped += static_cast<uint64_t>(clamped > 0);
+      sendOn(b, config_.motors[m].motor_id, p.data());
     }
   }
   std::vector<bool> waiting(kNumJoints, true);
@@ -213,7 +235,7 @@ TickReport BusManager::exchange(const std::array<MotorCommand, kNumJoints>& comm
 
 bool BusManager::motorsOk() const {
   for (const Bus& b : buses_) {
-    if (b.status.bus_off) return false;
+    if (b.status.bus_off || b.status.socket_failed) return false;
   }
   return std::all_of(links_.begin(), links_.end(), [](const MotorLink& l) { return l.link_ok; });
 }
@@ -222,6 +244,7 @@ std::vector<std::string> BusManager::problems() const {
   std::vector<std::string> p;
   for (const Bus& b : buses_) {
     if (b.status.bus_off) p.push_back(b.status.interface + ": bus-off (" + b.status.last_error + ")");
+    if (b.status.socket_failed) p.push_back(b.status.interface + ": socket error (" + b.status.last_error + ")");
   }
   for (int m = 0; m < kNumJoints; ++m) {
     const MotorLink& l = links_[m];
@@ -239,7 +262,7 @@ std::vector<std::string> BusManager::problems() const {
                   std::to_string(c.unknown_motor) + ", implausible " + std::to_string(c.implausible) + ", late " +
                   std::to_string(c.late_replies) + ", duplicate " + std::to_string(c.duplicate_replies) +
                   ", error_frames " + std::to_string(c.error_frames) + ", tx_queue_full " +
-                  std::to_string(c.tx_queue_full));
+                  std::to_string(c.tx_queue_full) + ", socket_errors " + std::to_string(c.socket_errors));
     }
   }
   return p;

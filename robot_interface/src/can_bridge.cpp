@@ -29,6 +29,9 @@ class CanBridge : public RobotBridge {
     if (config.imu.enabled) {
       CanSocketOptions o;
       o.filters = {CanFilter{config.imu.base_id, CAN_SFF_MASK & ~0x7u}};  // base..base+7
+      // Data frames only: an error frame (e.g. CAN_ERR_RESTARTED = 0x100, eight zero bytes) masked to its
+      // standard id would look like the quaternion frame.
+      o.receive_error_frames = false;
       imu_socket_ = std::make_unique<CanSocket>(config.imu.interface, o);
     }
     // Enable: every motor must answer enter-motor-mode, else nothing moves.
@@ -143,7 +146,7 @@ class CanBridge : public RobotBridge {
     bool fresh = false;
     struct can_frame f;
     while (imu_socket_->receive(&f)) {
-      imu_assembler_.add(f.can_id & CAN_SFF_MASK, f.data, f.can_dlc);
+      imu_assembler_.add(f.can_id, f.data, f.can_dlc);  // flags included: extended/remote frames are refused
       if (imu_assembler_.complete()) {
         imu_ = imu_assembler_.sample();
         imu_assembler_.reset();
@@ -160,7 +163,10 @@ class CanBridge : public RobotBridge {
     reported_ = true;
     std::cerr << "CAN bridge: fault at t = " << time_ << " s, the controller must damp:";
     for (const std::string& p : bus_.problems()) std::cerr << "\n  - " << p;
-    if (!imu_ok) std::cerr << "\n  - IMU channel " << config_.imu.interface << ": no fresh sample";
+    if (!imu_ok) {
+      std::cerr << "\n  - IMU channel " << config_.imu.interface << ": no fresh sample ("
+                << imu_assembler_.refusedQuaternions() << " non-unit quaternion frame(s) refused)";
+    }
     std::cerr << "\n";
   }
 

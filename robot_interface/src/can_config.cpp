@@ -214,5 +214,25 @@ void renameInterfaces(CanConfig* config, const std::string& from, const std::str
   rename(&config->imu.interface);
 }
 
+std::vector<std::string> gainLimitProblems(const CanConfig& config, const Vec3& max_kp_joint, const Vec3& max_kd_joint) {
+  static const char* kJointNames[] = {"abad", "hip", "knee"};
+  std::vector<std::string> problems;
+  for (const MotorSlot& m : config.motors) {
+    const double kp = m.map.motorStiffness(max_kp_joint[m.joint]);
+    const double kd = m.map.motorStiffness(max_kd_joint[m.joint]);  // kd maps like kp: / ratio^2
+    const std::string where = std::string(legName(m.leg)) + " " + kJointNames[m.joint] + " (" + m.model + ", ratio " +
+                              std::to_string(m.map.ratio) + "): ";
+    if (kp > m.ranges.kp.max + 1e-9) {
+      problems.push_back(where + "max_kp " + std::to_string(max_kp_joint[m.joint]) + " Nm/rad is " + std::to_string(kp) +
+                         " at the motor, above its KP_MAX " + std::to_string(m.ranges.kp.max));
+    }
+    if (kd > m.ranges.kd.max + 1e-9) {
+      problems.push_back(where + "max_kd " + std::to_string(max_kd_joint[m.joint]) + " Nm s/rad is " +
+                         std::to_string(kd) + " at the motor, above its KD_MAX " + std::to_string(m.ranges.kd.max));
+    }
+  }
+  return problems;
+}
+
 }  // namespace can
 }  // namespace jump

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <linux/can.h>
+
 namespace jump {
 namespace can {
 namespace {
@@ -20,6 +22,7 @@ double getInt16(const uint8_t* in, double scale) {
 uint16_t getUint16(const uint8_t* in) { return static_cast<uint16_t>((in[0] << 8) | in[1]); }
 
 constexpr double kQuatScale = 1.0 / 32767.0;
+constexpr double kQuatNormTolerance = 0.01;  // refuses zeros and garbage, never a quantised unit quaternion
 constexpr double kGyroScale = 1e-3;
 constexpr double kAccelScale = 1.0 / 500.0;
 constexpr double kPosScale = 1e-4;
@@ -52,13 +55,22 @@ std::array<ImuFrame, kImuFrameCount> encodeImu(const ImuSample& s, uint32_t base
 }
 
 bool ImuAssembler::add(uint32_t can_id, const uint8_t* d, int length) {
+  if (can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG)) return false;
   if (can_id < base_id_ || can_id >= base_id_ + kImuFrameCount || length != 8) return false;
   switch (can_id - base_id_) {
-    case 0:
-      sample_.orientation = Quat(getInt16(d, kQuatScale), getInt16(d + 2, kQuatScale), getInt16(d + 4, kQuatScale),
-                                 getInt16(d + 6, kQuatScale));
+    case 0: {
+      const Quat q(getInt16(d, kQuatScale), getInt16(d + 2, kQuatScale), getInt16(d + 4, kQuatScale),
+                   getInt16(d + 6, kQuatScale));
+      // int16 components at 1/32767 keep a unit quaternion's norm within 1e-4 of one.
+      if (!(std::abs(q.norm() - 1.0) < kQuatNormTolerance)) {
+        ++refused_quaternions_;
+        have_quat_ = false;
+        return false;
+      }
+      sample_.orientation = q;
       have_quat_ = true;
       break;
+    }
     case 1:
       sample_.gyro_B = getVec(d, kGyroScale);
       gyro_seq_ = getUint16(d + 6);
@@ -72,10 +84,12 @@ bool ImuAssembler::add(uint32_t can_id, const uint8_t* d, int length) {
       break;
     case 3:
       sample_.pos_W = getVec(d, kPosScale);
+      pos_seq_ = getUint16(d + 6);
       have_pos_ = true;
       break;
     case 4:
       sample_.vel_W = getVec(d, kVelScale);
+      vel_seq_ = getUint16(d + 6);
       have_vel_ = true;
       break;
   }
@@ -86,7 +100,8 @@ ImuSample ImuAssembler::sample() const {
   ImuSample s = sample_;
   if (s.orientation.norm() > 0.5) s.orientation.normalize();
   else s.orientation = Quat::Identity();
-  s.has_body_position = have_pos_ && have_vel_;
+  const uint16_t body_age = static_cast<uint16_t>(gyro_seq_ - pos_seq_);  // wraps like the sequence numbers
+  s.has_body_position = have_pos_ && have_vel_ && pos_seq_ == vel_seq_ && body_age <= 1;
   return s;
 }
 

@@ -8,8 +8,9 @@ namespace can {
 
 uint32_t floatToUint(double x, const Range& range, int bits) {
   const double max_code = static_cast<double>((1u << bits) - 1u);
-  // NaN maps to the bottom of the range (zero gain for kp/kd: the safe end) instead of an undefined code.
-  const double clamped = std::isnan(x) ? range.min : std::clamp(x, range.min, range.max);
+  // NaN maps to zero clamped into the range instead of an undefined code: no gain, no torque, and a position
+  // or speed target of zero, never an end of the range (-12.5 rad, -24 Nm).
+  const double clamped = std::clamp(std::isnan(x) ? 0.0 : x, range.min, range.max);
   const double code = std::round((clamped - range.min) * max_code / range.span());
   return static_cast<uint32_t>(std::clamp(code, 0.0, max_code));
 }

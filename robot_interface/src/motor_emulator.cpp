@@ -72,7 +72,12 @@ bool MotorEmulator::allExited() const {
 }
 
 bool MotorEmulator::send(int bus, const struct can_frame& frame) {
-  const bool ok = buses_[bus].send(frame);
+  bool ok = false;
+  try {
+    ok = buses_[bus].send(frame);
+  } catch (const CanError&) {
+    ++stats_.socket_errors;  // e.g. the interface is down: the motors on it are unreachable, the rest serve on
+  }
   stats_.send_failures += !ok;
   return ok;
 }
@@ -235,7 +240,11 @@ void MotorEmulator::spinOnce(std::chrono::nanoseconds timeout) {
   for (int b = 0; b < kNumLegs; ++b) {
     if (!readable[b]) continue;
     struct can_frame f;
-    while (buses_[b].receive(&f)) handle(b, f);
+    try {
+      while (buses_[b].receive(&f)) handle(b, f);
+    } catch (const CanError&) {
+      ++stats_.socket_errors;
+    }
   }
   while (!pending_.empty() && pending_.front().due <= Clock::now()) {
     send(pending_.front().bus, pending_.front().frame);

@@ -3,6 +3,11 @@
 # with vcan (or runs natively when this kernel has CAN) and fails loudly when it cannot.
 add_executable(test_can_host test_can_host.cpp)
 target_link_libraries(test_can_host PRIVATE jump::robot_interface GTest::gtest_main)
+if(TARGET jump::fsm)
+  # The shipped controller's gain limits against the shipped motor models.
+  target_link_libraries(test_can_host PRIVATE jump::fsm)
+  target_compile_definitions(test_can_host PRIVATE JUMP_HAVE_FSM=1)
+endif()
 gtest_discover_tests(test_can_host DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_guest.cpp)

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <thread>
@@ -77,6 +78,21 @@ class CanGuest : public ::testing::Test {
   RobotModel model_;
   CanConfig config_;
   JointVector stand_{};
+};
+
+// Takes a CAN interface down (as an adapter reset does: the kernel fails its sockets' reads and writes with
+// ENETDOWN) and brings it back up when destroyed, so later tests find it up.
+class InterfaceDown {
+ public:
+  explicit InterfaceDown(const std::string& name) : name_(name) {
+    ok_ = std::system(("ip link set " + name_ + " down").c_str()) == 0;
+  }
+  ~InterfaceDown() { (void)std::system(("ip link set " + name_ + " up").c_str()); }
+  bool ok() const { return ok_; }
+
+ private:
+  std::string name_;
+  bool ok_ = false;
 };
 
 can_frame frame(uint32_t id, std::initializer_list<uint8_t> bytes) {
@@ -220,10 +236,18 @@ TEST_F(CanGuest, RealTimeEmulatorLetsALateFrameActOnlyFromItsHandling) {
   spinFor(std::chrono::milliseconds(5));
   ASSERT_TRUE(emu.firmware(0).motorMode());
   ASSERT_LT(std::abs(plant.qd()[0]), 0.05);  // limp: only the 12-bit torque code's offset from 0 Nm acts
+  const double plant_at_send = plant.time();  // spinFor stepped the plant to within a control period of now
   send(encodeCommand(push, motor.ranges));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   emu.spinOnce(std::chrono::nanoseconds(0));  // steps to now under 0 Nm, then handles the 2 Nm frame
-  EXPECT_LT(std::abs(plant.qd()[0]), 0.3) << "the late frame drove plant instants before it was handled";
+  // The 2 Nm may act from its handling on, at least 20 ms after the send, less one control period of plant
+  // lag: 100 rad/s^2 for at most (plant time now - plant_at_send - 0.019) s. A guest starved inside spinOnce
+  // (TCG on a loaded host) stretches that span and the bound with it; acting from the send adds 1.9 rad/s.
+  const double accel = 2.0 / 0.02;
+  const double after_handling = std::max(0.0, plant.time() - plant_at_send - 0.019);
+  EXPECT_LT(std::abs(plant.qd()[0]), accel * after_handling + 0.3)
+      << "the late frame drove plant instants before it was handled (plant ran " << plant.time() - plant_at_send
+      << " s since the send)";
   spinFor(std::chrono::milliseconds(10));     // about 1 rad/s after 10 ms of 2 Nm
   EXPECT_GT(std::abs(plant.qd()[0]), 0.3) << "the frame never drove the motor";
 }
@@ -372,6 +396,39 @@ TEST_F(CanGuest, BusOffErrorFrameIsReported) {
   EXPECT_NE(problems[0].find("vcan0: bus-off"), std::string::npos) << problems[0];
 }
 
+TEST_F(CanGuest, ADownedBusIsLatchedAsASocketFaultWhileTheOtherBusesGoOn) {
+  EmulatorThread emu(config_, stand_);
+  BusManager bus(config_, model_);
+  ASSERT_TRUE(bus.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  for (int t = 0; t < 5; ++t) bus.exchange(holdCommands(stand_));
+  ASSERT_TRUE(bus.motorsOk());
+  {
+    InterfaceDown down(config_.bus_interfaces[kRR]);
+    ASSERT_TRUE(down.ok()) << "ip link set " << config_.bus_interfaces[kRR] << " down failed";
+    TickReport r;
+    ASSERT_NO_THROW(r = bus.exchange(holdCommands(stand_)));
+    EXPECT_TRUE(bus.bus(kRR).socket_failed);
+    EXPECT_GT(bus.bus(kRR).counters.socket_errors, 0u);
+    EXPECT_FALSE(bus.motorsOk());
+    const auto problems = bus.problems();
+    ASSERT_FALSE(problems.empty());
+    EXPECT_NE(problems[0].find(config_.bus_interfaces[kRR] + ": socket error"), std::string::npos) << problems[0];
+    // The other nine motors were commanded and answered; only the downed bus's three are missing.
+    EXPECT_EQ(r.replies, 9);
+    for (int m : r.missing) EXPECT_EQ(m / kJointsPerLeg, kRR) << m;
+    // The shutdown reaches every motor of the other buses.
+    std::vector<int> unanswered;
+    ASSERT_NO_THROW(unanswered = bus.sendSpecialToAll(SpecialFrame::kExitMotorMode));
+    EXPECT_EQ(unanswered.size(), 3u);
+    for (int m : unanswered) EXPECT_EQ(m / kJointsPerLeg, kRR) << m;
+  }
+  emu.stop();
+  for (int m = 0; m < kNumJoints; ++m) {
+    EXPECT_EQ(emu.emulator().firmware(m).motorMode(), m / kJointsPerLeg == kRR) << m;
+  }
+  EXPECT_GT(emu.emulator().stats().socket_errors, 0u);  // the emulator's side of vcan2 failed too, and served on
+}
+
 TEST_F(CanGuest, IsolatedDroppedRepliesAreMissedWithoutLosingTheLink) {
   FaultPlan faults;
   faults.drop_probability = 0.03;
@@ -500,30 +557,67 @@ TEST_F(CanGuest, BridgeReadsJointsAndImuAndFailsOnASilentMotor) {
 }
 
 #ifdef JUMP_HAVE_FSM
+// The controller is in Damping with a fault named and damping commands: no stiffness, some damping, every joint.
+void expectDampingOnEveryJoint(const fsm::JumpController& ctrl) {
+  const fsm::JumpStatus st = ctrl.status();
+  EXPECT_EQ(st.state, fsm::FsmStateName::kDamping);
+  EXPECT_FALSE(st.fault.empty());
+  const JointCommands& jc = ctrl.data().jointCommands;
+  for (int m = 0; m < kNumJoints; ++m) {
+    EXPECT_DOUBLE_EQ(jc.kp[m], 0.0) << m;
+    EXPECT_GT(jc.kd[m], 0.0) << m;
+  }
+}
+
+// The shipped controller over the CAN bridge (enabled on construction, disabled on destruction).
+struct ControllerOverCan {
+  explicit ControllerOverCan(const RobotModel& model)
+      : config(fsm::loadControllerConfig(fsm::defaultControllerConfigPath())),
+        ctrl(model, config, nullptr),
+        bridge(makeCanBridge(model, kVcanConfig)) {}
+  // StandUp for 150 ticks; the robot must not be damping after it.
+  void standUp() {
+    std::string why;
+    ASSERT_TRUE(ctrl.requestControlMode(fsm::ControlMode::kStandUp, &why)) << why;
+    fsm::runControlLoop(*bridge, ctrl, ctrl.dt(), 150);
+    ASSERT_NE(ctrl.status().state, fsm::FsmStateName::kDamping) << ctrl.status().fault;
+  }
+  fsm::ControllerConfig config;
+  fsm::JumpController ctrl;
+  std::unique_ptr<RobotBridge> bridge;
+};
+
 TEST_F(CanGuest, ControllerOverCanGoesToDampingWhenAMotorFallsSilent) {
   FaultPlan faults;
   faults.silent_motor = kFR * 3 + kAbad;
   faults.silent_after_ticks = 200;
   EmulatorThread emu(config_, model_.standJointVector(), faults);
-  const fsm::ControllerConfig cc = fsm::loadControllerConfig(fsm::defaultControllerConfigPath());
-  fsm::JumpController ctrl(model_, cc, nullptr);
-  std::string why;
   {
-    auto bridge = makeCanBridge(model_, kVcanConfig);
-    ASSERT_TRUE(ctrl.requestControlMode(fsm::ControlMode::kStandUp, &why)) << why;
-    fsm::runControlLoop(*bridge, ctrl, ctrl.dt(), 150);
-    EXPECT_NE(ctrl.status().state, fsm::FsmStateName::kDamping) << ctrl.status().fault;
-    fsm::runControlLoop(*bridge, ctrl, ctrl.dt(), 100);
-    const fsm::JumpStatus st = ctrl.status();
-    EXPECT_EQ(st.state, fsm::FsmStateName::kDamping);
-    EXPECT_FALSE(st.fault.empty());
-    // Damping commands: no stiffness, some damping, no feed-forward, on every joint.
-    const JointCommands& jc = ctrl.data().jointCommands;
-    for (int m = 0; m < kNumJoints; ++m) {
-      EXPECT_DOUBLE_EQ(jc.kp[m], 0.0) << m;
-      EXPECT_GT(jc.kd[m], 0.0) << m;
-    }
+    ControllerOverCan c(model_);
+    c.standUp();
+    fsm::runControlLoop(*c.bridge, c.ctrl, c.ctrl.dt(), 100);
+    expectDampingOnEveryJoint(c.ctrl);
   }
   emu.stop();
+}
+
+TEST_F(CanGuest, ControllerOverCanDampsAndDisablesTheOtherBusesWhenABusGoesDown) {
+  EmulatorThread emu(config_, model_.standJointVector());
+  ControllerOverCan c(model_);
+  c.standUp();
+  {
+    InterfaceDown down(config_.bus_interfaces[kRR]);
+    ASSERT_TRUE(down.ok());
+    // Before the bus manager latched socket errors, the ENETDOWN of the first write left the loop as an
+    // exception: no damping, and the destructor's exit-motor-mode stopped at the first failing motor.
+    ASSERT_NO_THROW(fsm::runControlLoop(*c.bridge, c.ctrl, c.ctrl.dt(), 20));
+    expectDampingOnEveryJoint(c.ctrl);
+    c.bridge.reset();  // exit-motor-mode while the bus is still down
+  }
+  emu.stop();
+  for (int m = 0; m < kNumJoints; ++m) {
+    if (m / kJointsPerLeg == kRR) continue;  // unreachable: on the robot their firmware timeout makes them limp
+    EXPECT_FALSE(emu.emulator().firmware(m).motorMode()) << m;
+  }
 }
 #endif

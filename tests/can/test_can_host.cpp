@@ -3,6 +3,7 @@
 // and 25 ms timeout, IMU frames, and that a socket on a machine without the interface fails with a clear error.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -17,6 +18,10 @@
 #include "jump_can/joint_mapping.h"
 #include "jump_can/motor_codec.h"
 #include "jump_can/motor_firmware.h"
+
+#ifdef JUMP_HAVE_FSM
+#include "jump_fsm/controller_config.h"
+#endif
 
 using namespace jump;
 using namespace jump::can;
@@ -76,10 +81,12 @@ TEST(MotorCodec, OutOfRangeCommandsAreClampedAndCounted) {
   EXPECT_DOUBLE_EQ(d.kp, 500.0);
   EXPECT_DOUBLE_EQ(d.kd, 0.0);
   EXPECT_DOUBLE_EQ(d.t_ff, 18.0);
-  // NaN must not produce an undefined code: it maps to the bottom of the range (a zero gain).
-  MotorCommand n{std::nan(""), 0, 0, 0, 0};
+  // NaN must not produce an undefined code, nor an end of the range: it maps to zero (within one step).
+  MotorCommand n{std::nan(""), std::nan(""), 0, 0, std::nan("")};
   const MotorCommand dn = decodeCommand(encodeCommand(n, kDefault), kDefault);
-  EXPECT_DOUBLE_EQ(dn.p_des, -12.5);
+  EXPECT_NEAR(dn.p_des, 0.0, 25.0 / 65535);
+  EXPECT_NEAR(dn.v_des, 0.0, 130.0 / 4095);
+  EXPECT_NEAR(dn.t_ff, 0.0, 36.0 / 4095);
   MotorCommand nan_gain{0, 0, std::nan(""), std::nan(""), 0};
   int nan_clamped = 0;
   const MotorCommand dg = decodeCommand(encodeCommand(nan_gain, kDefault, &nan_clamped), kDefault);
@@ -232,6 +239,37 @@ TEST(CanConfig, EveryProblemIsListedOnce) {
   EXPECT_THROW(loadCanConfig(::testing::TempDir() + "/does_not_exist.yaml"), ConfigError);
 }
 
+TEST(CanConfig, GainLimitsBeyondAMotorModelAreListedPerMotor) {
+  const CanConfig c = loadCanConfig(configPath("can.yaml"));
+  EXPECT_TRUE(gainLimitProblems(c, Vec3(500, 500, 1209), Vec3(5, 5, 12)).empty());
+  // The controller's old scalar max_kd 10: ab/ad and hip motors (ratio 1) clamp at KD_MAX 5; the knee's 10 is
+  // 10 / 1.555^2 = 4.1 at its motor.
+  const auto kd = gainLimitProblems(c, Vec3(500, 500, 1209), Vec3(10, 10, 10));
+  ASSERT_EQ(kd.size(), 8u);
+  int hips = 0;
+  for (const std::string& p : kd) {
+    EXPECT_EQ(p.find("knee"), std::string::npos) << p;
+    EXPECT_NE(p.find("KD_MAX 5"), std::string::npos) << p;
+    hips += p.find("FR hip") != std::string::npos || p.find("FL hip") != std::string::npos ||
+            p.find("RR hip") != std::string::npos || p.find("RL hip") != std::string::npos;
+  }
+  EXPECT_EQ(hips, 4);
+  const auto kp = gainLimitProblems(c, Vec3(500, 500, 1300), Vec3(5, 5, 12));  // 537 Nm/rad at the knee motor
+  ASSERT_EQ(kp.size(), 4u);
+  EXPECT_NE(kp[0].find("knee"), std::string::npos) << kp[0];
+  EXPECT_NE(kp[0].find("KP_MAX"), std::string::npos) << kp[0];
+}
+
+#ifdef JUMP_HAVE_FSM
+TEST(CanConfig, ShippedControllerGainLimitsAreWhatTheShippedMotorsApply) {
+  const fsm::ControllerConfig cc = fsm::loadControllerConfig(fsm::defaultControllerConfigPath());
+  for (const std::string& path : {configPath("can.yaml"), configPath("can_vcan.yaml")}) {
+    const auto problems = gainLimitProblems(loadCanConfig(path), cc.max_kp, cc.max_kd);
+    EXPECT_TRUE(problems.empty()) << path << ": " << (problems.empty() ? "" : problems[0]);
+  }
+}
+#endif
+
 TEST(MotorFirmware, SpecialFramesImpedanceLawClampAndTimeout) {
   MotorFirmware fw(2, kDefault, 0.025);
   const CommandPayload enter = specialFramePayload(SpecialFrame::kEnterMotorMode);
@@ -305,6 +343,77 @@ TEST(ImuFrames, RoundTripAndSequenceChecks) {
   b.add(frames[1].can_id, frames[1].data.data(), 8);
   b.add(next[2].can_id, next[2].data.data(), 8);
   EXPECT_FALSE(b.complete());
+}
+
+TEST(ImuFrames, AZeroOrGarbageQuaternionNeverCompletesASample) {
+  ImuSample s;
+  s.sequence = 7;
+  const auto frames = encodeImu(s, 0x100);
+  const std::array<uint8_t, 8> zeros{};
+  const std::array<uint8_t, 8> garbage{0x7F, 0x7F, 0x7F, 0x7F, 0x7F, 0x7F, 0x7F, 0x7F};  // every component ~1: norm 2
+  for (const std::array<uint8_t, 8>* bad : {&zeros, &garbage}) {
+    ImuAssembler a(0x100);
+    EXPECT_FALSE(a.add(0x100, bad->data(), 8));
+    a.add(frames[1].can_id, frames[1].data.data(), 8);
+    a.add(frames[2].can_id, frames[2].data.data(), 8);
+    EXPECT_FALSE(a.complete()) << "an implausible quaternion must not pass as level";
+    EXPECT_EQ(a.refusedQuaternions(), 1u);
+    // A good quaternion after a bad one (of a valid sample) completes it.
+    EXPECT_TRUE(a.add(frames[0].can_id, frames[0].data.data(), 8));
+    EXPECT_TRUE(a.complete());
+  }
+  // A bad quaternion also withdraws a good one received before it in the same sample.
+  ImuAssembler b(0x100);
+  for (int i = 0; i < 3; ++i) b.add(frames[i].can_id, frames[i].data.data(), 8);
+  ASSERT_TRUE(b.complete());
+  b.add(0x100, zeros.data(), 8);
+  EXPECT_FALSE(b.complete());
+}
+
+TEST(ImuFrames, ExtendedRemoteAndErrorFramesAreNotImuFrames) {
+  const auto frames = encodeImu(ImuSample{}, 0x100);
+  ImuAssembler a(0x100);
+  // CAN_ERR_RESTARTED is error class 0x100: masked to a standard id it would be the quaternion frame.
+  for (uint32_t flag : {CAN_EFF_FLAG, CAN_RTR_FLAG, CAN_ERR_FLAG}) {
+    for (int i = 0; i < 3; ++i) EXPECT_FALSE(a.add(frames[i].can_id | flag, frames[i].data.data(), 8)) << flag;
+  }
+  EXPECT_FALSE(a.complete());
+}
+
+TEST(ImuFrames, BodyPositionExpiresWhenItsFramesStop) {
+  ImuSample s;
+  s.pos_W = Vec3(0.1, 0.2, 0.3);
+  s.has_body_position = true;
+  ImuAssembler a(0x100);
+  // The bridge's order: a sample is taken when frames 0-2 are in; frames 3-4 of it follow.
+  auto tick = [&](uint16_t seq, bool body) {
+    s.sequence = seq;
+    const auto f = encodeImu(s, 0x100);
+    for (int i = 0; i < 3; ++i) a.add(f[i].can_id, f[i].data.data(), 8);
+    EXPECT_TRUE(a.complete());
+    const ImuSample taken = a.sample();
+    a.reset();
+    if (body) {
+      for (int i = 3; i < 5; ++i) a.add(f[i].can_id, f[i].data.data(), 8);
+    }
+    return taken.has_body_position;
+  };
+  EXPECT_FALSE(tick(1, true));  // no body frame yet
+  EXPECT_TRUE(tick(2, true));   // the body frames of sample 1: one sample old
+  EXPECT_TRUE(tick(3, false));  // those of sample 2 (the last that came)
+  EXPECT_FALSE(tick(4, false)) << "motion capture stopped two samples ago: its position is stale";
+  EXPECT_FALSE(tick(5, true));
+  EXPECT_TRUE(tick(6, true));
+  // Position and velocity of different samples are not one body state.
+  ImuAssembler b(0x100);
+  s.sequence = 9;
+  const auto f9 = encodeImu(s, 0x100);
+  s.sequence = 10;
+  const auto f10 = encodeImu(s, 0x100);
+  for (int i = 0; i < 3; ++i) b.add(f10[i].can_id, f10[i].data.data(), 8);
+  b.add(f9[3].can_id, f9[3].data.data(), 8);
+  b.add(f10[4].can_id, f10[4].data.data(), 8);
+  EXPECT_FALSE(b.sample().has_body_position);
 }
 
 TEST(CanSocket, MissingInterfaceOrAddressFamilyFailsWithTheReason) {

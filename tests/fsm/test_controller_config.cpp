@@ -6,15 +6,19 @@
 #include <fstream>
 
 #include "fsm_test_support.h"
+#include "jump_fsm/leg_controller.h"
 
 namespace jump::fsm {
 namespace {
 
-TEST(ControllerConfig, ShippedFileLoadsWithPaperLandingGains) {
+TEST(ControllerConfig, ShippedFileLoadsWithPaperLandingGainsWithinTheMotorLimits) {
   const ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
   EXPECT_EQ(c.control_rate_hz, 1000.0);
   EXPECT_EQ(c.landing_gains.kp, Vec3(25, 45, 45));
-  EXPECT_EQ(c.landing_gains.kd, Vec3(1.5, 2.5, 2.5));
+  // The paper's kd diag(1.5, 2.5, 2.5) except the hip: 2.5 x scale would exceed the hip motor's KD_MAX 5.
+  EXPECT_EQ(c.landing_gains.kd, Vec3(1.5, 1.65, 2.5));
+  EXPECT_EQ(c.max_kd, Vec3(5.0, 5.0, 12.0)) << "KD_MAX 5 at the motor, x 1.555^2 at the knee";
+  EXPECT_EQ(c.max_kp, Vec3(500.0, 500.0, 1209.0)) << "KP_MAX 500 at the motor, x 1.555^2 at the knee";
   EXPECT_GT(c.landing_gains_scale, 1.0) << "DESIGN.md section 12: stronger landing gains in MuJoCo";
   EXPECT_NEAR(c.untuck_lead_time, 0.15, 1e-12);
   EXPECT_LT(c.landing_knee, 1.6) << "knees straighter than the stand";
@@ -58,6 +62,37 @@ TEST(ControllerConfig, ControllerRefusesAnInvalidConfigBuiltInCode) {
   const std::string v = validateControllerConfig(c);
   EXPECT_NE(v.find("untuck_duration"), std::string::npos) << v;
   EXPECT_NE(v.find("landing_gains.kp"), std::string::npos) << v;
+}
+
+TEST(ControllerConfig, AGainAboveItsJointLimitIsRefusedNamingTheJoint) {
+  ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
+  c.landing_gains.kd = Vec3(1.5, 2.5, 2.5);  // the paper's, x landing_gains_scale 3: hip 7.5 > 5
+  const std::string v = validateControllerConfig(c);
+  EXPECT_NE(v.find("landing_gains.kd * scale hip 7.5"), std::string::npos) << v;
+  EXPECT_EQ(v.find("landing_gains.kd * scale knee"), std::string::npos) << "7.5 is within the knee's 12: " << v;
+  EXPECT_THROW(JumpController(jump::fsm::testing::robot(), c, nullptr), ConfigError);
+}
+
+TEST(ControllerConfig, TheGainClampIsPerJoint) {
+  const ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
+  LegController legs(jump::fsm::testing::robot(), c);
+  RobotSensors s;
+  s.q = jump::fsm::testing::robot().standJointVector();
+  legs.updateData(s);
+  for (auto& cmd : legs.commands) {
+    cmd.qDes = Vec3(0.0, -0.8, 1.6);
+    cmd.kpJoint = Mat3::Identity() * 2000.0;
+    cmd.kdJoint = Mat3::Identity() * 7.5;
+  }
+  JointCommands out;
+  ASSERT_TRUE(legs.updateCommand(&out));
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_DOUBLE_EQ(out.kd[leg * 3 + kAbad], 5.0);
+    EXPECT_DOUBLE_EQ(out.kd[leg * 3 + kHip], 5.0) << "the hip motor's KD_MAX";
+    EXPECT_DOUBLE_EQ(out.kd[leg * 3 + kKnee], 7.5) << "within the knee's 12 (belt 1.555)";
+    EXPECT_DOUBLE_EQ(out.kp[leg * 3 + kHip], 500.0);
+    EXPECT_DOUBLE_EQ(out.kp[leg * 3 + kKnee], 1209.0);
+  }
 }
 
 }  // namespace

@@ -130,8 +130,11 @@ struct ControllerConfig {
   double max_attitude_error_stance = 0.5;  // rad, attitude error vs the plan during blend and push
   double joint_limit_margin = 0.0;         // rad, q_des clamped to [q_min + m, q_max - m]
   double max_joint_speed_factor = 1.5;     // measured |qd| > factor * qd_max -> Damping
-  double max_kp = 500.0;                   // Nm/rad, command clamp
-  double max_kd = 10.0;                    // Nm s/rad
+  // Joint-frame gain limits per joint type [ab/ad, hip, knee]: the command clamp, and every configured gain
+  // must lie within them. They are what the motors apply (jump_ctrl --backend can checks them against the
+  // motor models of config/robot_interface/can.yaml), so the simulator never sees a gain the robot cannot.
+  Vec3 max_kp = Vec3(500.0, 500.0, 1209.0);  // Nm/rad
+  Vec3 max_kd = Vec3(5.0, 5.0, 12.0);        // Nm s/rad
 };
 
 // Reads and validates; throws jump::ConfigError listing every problem.

@@ -42,11 +42,15 @@ struct BusCounters {
   uint64_t bus_off_events = 0;
   uint64_t tx_queue_full = 0;
   uint64_t commands_clamped = 0;  // command fields outside the motor model's range (clamped)
+  uint64_t socket_errors = 0;   // send/receive calls the kernel failed (interface down, adapter gone)
 };
 struct BusStatus {
   std::string interface;
   bool bus_off = false;       // latched until the bus manager is re-enabled
-  std::string last_error;     // description of the last error frame
+  // The socket failed (e.g. ENETDOWN: the adapter reset or the interface went down). Latched like bus_off;
+  // the other buses go on, so their motors still get damping and exit-motor-mode.
+  bool socket_failed = false;
+  std::string last_error;     // description of the last error frame or socket error
   BusCounters counters;
 };
 
@@ -86,6 +90,10 @@ class BusManager {
     CanSocket socket;
     BusStatus status;
   };
+  // Socket calls on bus `b` that latch a CanError as a socket fault instead of throwing it.
+  bool sendOn(int b, uint32_t can_id, const uint8_t* data);
+  bool receiveOn(int b, struct can_frame* frame);
+  void socketFailed(int b, const std::exception& e);
   // Handles one received frame of bus `b`; returns the motor index it answered, or -1.
   int handleFrame(int b, const struct can_frame& frame, bool in_tick);
   bool plausible(int motor, const MotorReply& reply) const;

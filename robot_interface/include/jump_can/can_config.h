@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "jump/types.h"
 #include "jump_can/joint_mapping.h"
@@ -64,6 +65,10 @@ struct CanConfig {
 
 // Throws ConfigError listing every problem.
 CanConfig loadCanConfig(const std::string& path);
+// Joint-frame gain limits a controller commands up to, per joint type [ab/ad, hip, knee] (the controller's
+// max_kp / max_kd): one line per motor whose model cannot apply them (the firmware clamps kp and kd to its range
+// without telling anyone). Empty: every gain within the limits reaches the motors as sent.
+std::vector<std::string> gainLimitProblems(const CanConfig& config, const Vec3& max_kp_joint, const Vec3& max_kd_joint);
 // Interfaces renamed by a prefix, e.g. "vcan" turns can0..can4 into vcan0..vcan4 (tests, emulators).
 void renameInterfaces(CanConfig* config, const std::string& from_prefix, const std::string& to_prefix);
 

@@ -35,22 +35,30 @@ struct ImuFrame {
 
 std::array<ImuFrame, kImuFrameCount> encodeImu(const ImuSample& sample, uint32_t base_id);
 
-// Accumulates frames of one sample; complete() once quaternion, gyro and accel of one sequence number arrived.
+// Accumulates frames of one sample; complete() once a plausible quaternion, gyro and accel of one sequence
+// number arrived. A quaternion frame that is not a unit quaternion (e.g. all zero from an IMU whose filter has
+// not converged) is refused, so no sample completes and the bridge's IMU timeout faults: never "level".
 class ImuAssembler {
  public:
   explicit ImuAssembler(uint32_t base_id) : base_id_(base_id) {}
-  // False when the frame is not an IMU frame of this channel or has the wrong length.
+  // `can_id` as received, flags included. False when the frame is not a data frame of this channel (extended,
+  // remote or error frames are not), has the wrong length, or is an implausible quaternion.
   bool add(uint32_t can_id, const uint8_t* data, int length);
   bool complete() const { return have_quat_ && have_gyro_ && have_accel_ && gyro_seq_ == accel_seq_; }
-  // The sample assembled so far (orientation normalised).
+  // The sample assembled so far (orientation normalised). has_body_position only when position and velocity
+  // of one sequence number are this sample's or the one before (the bridge takes a sample when its IMU frames
+  // are in, before that sample's body frames arrive): a motion-capture dropout clears it within two samples.
   ImuSample sample() const;
+  // Starts the next sample; the body frames are kept for it (their sequence number bounds their age).
   void reset() { have_quat_ = have_gyro_ = have_accel_ = false; }
+  uint64_t refusedQuaternions() const { return refused_quaternions_; }
 
  private:
   uint32_t base_id_;
   ImuSample sample_;
   bool have_quat_ = false, have_gyro_ = false, have_accel_ = false, have_pos_ = false, have_vel_ = false;
-  uint16_t gyro_seq_ = 0, accel_seq_ = 0;
+  uint16_t gyro_seq_ = 0, accel_seq_ = 0, pos_seq_ = 0, vel_seq_ = 0;
+  uint64_t refused_quaternions_ = 0;
 };
 
 }  // namespace can

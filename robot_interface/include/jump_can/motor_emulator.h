@@ -86,7 +86,8 @@ struct EmulatorStats {
   uint64_t timeouts = 0;           // motors found timed out at a step
   uint64_t exits = 0;              // exit-motor-mode frames received
   uint64_t garbage_sent = 0;       // injected frames of each kind (short, unknown id, out of range), all buses
-  uint64_t send_failures = 0;      // frames the kernel refused (transmit queue full)
+  uint64_t send_failures = 0;      // frames the kernel refused (transmit queue full, socket error)
+  uint64_t socket_errors = 0;      // send/receive calls that failed (e.g. ENETDOWN: an interface went down)
 };
 
 class MotorEmulator {
