@@ -97,7 +97,9 @@ bool JumpController::requestControlMode(ControlMode mode, std::string* why) {
     if (why) *why = reason;
     return false;
   }
-  if (mode != ControlMode::kBalanceStand) m.data.jump.pending = false;
+  // Any other mode cancels an accepted jump that has not started (a pending flag left behind would refuse
+  // every later jump as "already pending").
+  m.data.jump.pending = false;
   m.data.desiredMode = mode;
   return true;
 }

@@ -109,6 +109,21 @@ TEST_F(JumpCommands, RequestInFlightIsRefusedAndChangesNothing) {
   EXPECT_EQ(ctrl.status().accepted_sequence, 1u);
 }
 
+TEST_F(JumpCommands, BalanceStandRequestCancelsAnAcceptedJumpAndTheNextOneIsAccepted) {
+  // A jump and a (retried) balance_stand handled in one LCM poll: the stand wins, the jump is cancelled, and
+  // it leaves nothing behind (a pending flag left set used to refuse every later jump as "already pending").
+  std::string why;
+  ASSERT_TRUE(ctrl.requestJump(frontJump(0.2), 1, &why)) << why;
+  ASSERT_TRUE(ctrl.requestControlMode(ControlMode::kBalanceStand, &why)) << why;
+  runFor(bridge, ctrl, 0.5);
+  EXPECT_EQ(ctrl.status().state, FsmStateName::kBalanceStand);
+  EXPECT_EQ(ctrl.status().jumps_completed, 0u);
+  ASSERT_TRUE(ctrl.requestJump(frontJump(0.2), 2, &why)) << why;
+  runFor(bridge, ctrl, 2.0);
+  EXPECT_EQ(ctrl.status().jumps_completed, 1u);
+  EXPECT_EQ(ctrl.status().accepted_sequence, 2u);
+}
+
 TEST_F(JumpCommands, FloodOfMessagesInFlightIsBoundedAndHarmless) {
   std::string why;
   ASSERT_TRUE(ctrl.requestJump(frontJump(0.2), 1, &why)) << why;
