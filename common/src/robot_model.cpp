@@ -55,6 +55,10 @@ RobotModel loadRobotModel(const std::string& path) {
 
   for (int j = 0; j < 3; ++j)
     r.require(m.q_min[j] < m.q_max[j], "joint_position_min[" + std::to_string(j) + "] must be below max");
+  // The limits are a left leg's. Only the CAN reply checks mirror ab/ad for the right legs; the controller, the
+  // planner and the MuJoCo model apply q_min / q_max to every leg, which agrees only for symmetric ab/ad limits.
+  r.require(std::abs(m.q_min[0] + m.q_max[0]) < 1e-12,
+            "ab/ad limits must be symmetric (joint_position_min[0] = -joint_position_max[0])");
   for (int j = 0; j < 3; ++j)
     r.require(m.stand_q[j] >= m.q_min[j] && m.stand_q[j] <= m.q_max[j],
               "stand_joint_angles[" + std::to_string(j) + "] outside the joint limits");

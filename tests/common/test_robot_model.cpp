@@ -33,6 +33,7 @@ TEST(RobotModel, BrokenConfigNamesEveryProblem) {
       if (line.rfind("mass:", 0) == 0) continue;                        // missing field
       if (line.rfind("gear_ratio:", 0) == 0) line = "gear_ratio: [6, 6]";  // wrong shape
       if (line.rfind("friction_coefficient:", 0) == 0) line = "friction_coefficient: -1";
+      if (line.rfind("joint_position_min:", 0) == 0) line = "joint_position_min: [-0.6, -2.0, 0.3]";
       out << line << "\n";
     }
   }
@@ -44,6 +45,7 @@ TEST(RobotModel, BrokenConfigNamesEveryProblem) {
     EXPECT_NE(msg.find("missing field 'mass'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("gear_ratio must be a list of 3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("friction_coefficient"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("ab/ad limits must be symmetric"), std::string::npos) << msg;
   }
 }
 
