@@ -119,6 +119,12 @@ std::vector<ArmSummary> summarizeStudy(const std::vector<StudyRun>& runs) {
     a.median_evaluations = median(evaluations);
     a.median_cpu_us_per_evaluation = 1e6 * median(cpu_per_eval);
   }
+  // Grouped by task (in order of each task's first run), arms within a task as they came: runs finish out of
+  // order on parallel workers and a resumed study appends them, and the per-task tables need a task's arms together.
+  std::map<std::string, size_t> task_rank;
+  for (const auto& a : arms) task_rank.emplace(a.task, task_rank.size());
+  std::stable_sort(arms.begin(), arms.end(),
+                   [&](const ArmSummary& x, const ArmSummary& y) { return task_rank.at(x.task) < task_rank.at(y.task); });
   return arms;
 }
 

@@ -209,6 +209,27 @@ TEST(StudyReport, StatisticsFollowTheDocumentedDefinitions) {
   EXPECT_NE(md.find("| s | priority | 1/4 | 30.00 | 30.00 | never |"), std::string::npos) << md;
 }
 
+TEST(StudyReport, ATaskHasOneTableWhateverOrderItsRunsFinishedIn) {
+  // Parallel workers and resumed studies append runs out of order: task b's first arm lands between a's arms.
+  auto run = [](const std::string& task, const std::string& solver, uint64_t seed) {
+    StudyRun r = fakeRun(seed, true, 10, 100);
+    r.task = task;
+    r.solver = solver;
+    return r;
+  };
+  const std::vector<StudyRun> runs = {run("a", "s1", 1), run("b", "s1", 1), run("a", "s2", 1),
+                                      run("b", "s2", 1), run("a", "s1", 2), run("b", "s1", 2)};
+  const auto arms = summarizeStudy(runs);
+  ASSERT_EQ(arms.size(), 4u);
+  EXPECT_EQ(arms[0].task + arms[0].solver + arms[1].task + arms[1].solver, "as1as2");
+  EXPECT_EQ(arms[2].task + arms[2].solver + arms[3].task + arms[3].solver, "bs1bs2");
+  EXPECT_EQ(arms[0].runs, 2);
+  const std::string md = studyMarkdown(arms, StudyReportHeader{"t", "cmd", "m", 1000, 2, 1, 1});
+  size_t headers_a = 0;
+  for (size_t p = md.find("\n## a ("); p != std::string::npos; p = md.find("\n## a (", p + 1)) ++headers_a;
+  EXPECT_EQ(headers_a, 1u) << md;
+}
+
 TEST(StudyReport, CsvHasOneQuotedLinePerRun) {
   const std::vector<StudyRun> runs = {fakeRun(1, true, 12.5, 40), fakeRun(2, false, 0, -1)};
   const std::string csv = runsCsv(runs);
