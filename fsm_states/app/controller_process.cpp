@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -27,12 +28,16 @@ ControllerProcess::~ControllerProcess() {
 void ControllerProcess::onFsmCommand(const lcm::ReceiveBuffer*, const std::string&, const fsm_command_lcmt* msg) {
   ++process_.commands_received;
   std::string why;
-  if (msg->sequence <= process_.fsm_command_sequence) {
+  ControlMode mode;
+  const bool known = controlModeFromInt(msg->control_mode, &mode);
+  // Damping and passive stop the robot: the replay filter never holds them back (a client that restarted its
+  // counter, sends 0, or follows a sequence of INT32_MAX must still be able to stop it).
+  const bool stop = known && (mode == ControlMode::kDamping || mode == ControlMode::kPassive);
+  if (msg->sequence <= process_.fsm_command_sequence && !stop) {
     why = "stale or repeated fsm command sequence " + std::to_string(msg->sequence);
   } else {
-    process_.fsm_command_sequence = msg->sequence;
-    ControlMode mode;
-    if (!controlModeFromInt(msg->control_mode, &mode)) why = "unknown control mode " + std::to_string(msg->control_mode);
+    process_.fsm_command_sequence = std::max(process_.fsm_command_sequence, msg->sequence);
+    if (!known) why = "unknown control mode " + std::to_string(msg->control_mode);
     else if (!ctrl_.requestControlMode(mode, &why) && why.empty()) why = "refused";
   }
   process_.fsm_command_response = why;

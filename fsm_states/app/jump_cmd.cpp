@@ -7,9 +7,11 @@
 //     wait [--state NAME] [--standing] [--jumps N]
 // Exit status: 0 accepted / condition met, 2 refused (the reason is printed), 1 no answer or bad usage.
 // Without --seq a command uses the controller's last sequence number + 1 (read from its status).
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -150,11 +152,22 @@ int main(int argc, char** argv) {
       return met ? 0 : 1;
     }
 
-    // Commands: learn the sequence numbers and the message count from the controller's status first.
-    if (!status.waitFor(timeout, anyStatus)) return std::cerr << "jump_cmd: no status from jump_ctrl\n", 1;
-    const int received_before = status.latest().commands_received;
-    const int accepted_before = status.latest().requests_accepted;
+    // Commands: learn the sequence numbers and the message count from the controller's status first. A stop
+    // (mode damping or passive) goes out even without a status: the controller takes it whatever its sequence.
+    const bool stop_mode = cmd == "mode" && i < args.size() &&
+                           (args[i] == "damping" || args[i] == "passive" || args[i] == "99" || args[i] == "0");
+    const bool have_status = status.waitFor(stop_mode ? std::min(timeout, 0.2) : timeout, anyStatus);
+    if (!have_status && !stop_mode) return std::cerr << "jump_cmd: no status from jump_ctrl\n", 1;
+    const int received_before = have_status ? status.latest().commands_received : 0;
+    const int accepted_before = have_status ? status.latest().requests_accepted : 0;
     long seq = -1;
+    // Sequence numbers are int32 on the wire: the next one after INT32_MAX does not exist.
+    auto nextSequence = [&](long last) -> long {
+      if (last < std::numeric_limits<int32_t>::max()) return last + 1;
+      if (stop_mode) return 0;  // stops are never stale
+      std::cerr << "jump_cmd: the controller has seen sequence " << last << " (INT32_MAX); restart jump_ctrl\n";
+      return -1;
+    };
     if (cmd == "mode") {
       if (i >= args.size()) return usage("mode needs a name");
       const std::string name = args[i++];
@@ -168,16 +181,21 @@ int main(int argc, char** argv) {
         if (args[i] == "--seq" && i + 1 < args.size()) seq = std::atol(args[++i].c_str());
         else return usage("bad mode option " + args[i]);
       }
-      if (seq < 0) seq = status.latest().fsm_command_sequence + 1;
+      if (seq < 0) seq = have_status ? nextSequence(status.latest().fsm_command_sequence) : 0;
+      if (seq < 0) return 2;
       fsm_command_lcmt m;
       m.timestamp_us = wallMicros();
       m.sequence = static_cast<int32_t>(seq);
       m.control_mode = mode;
       lcm.publish(pc.channels.fsm_command, &m);
+      if (!have_status) {
+        std::cerr << "jump_cmd: sent mode " << name << " without a status from jump_ctrl: not confirmed\n";
+        return 1;
+      }
       if (!status.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
         return std::cerr << "jump_cmd: no answer from jump_ctrl\n", 1;
       const jump_status_lcmt& s = status.latest();
-      if (s.fsm_command_sequence == seq && s.fsm_command_response.empty()) {
+      if ((s.fsm_command_sequence == seq || stop_mode) && s.fsm_command_response.empty()) {
         std::cout << "accepted: mode " << name << " (sequence " << seq << ")\n";
         return 0;
       }
@@ -205,7 +223,8 @@ int main(int argc, char** argv) {
           if (!parseObstacle(v, &o) || !task.addObstacle(o)) return usage("bad obstacle " + v);
         } else return usage("unknown jump option " + k);
       }
-      if (seq < 0) seq = status.latest().last_sequence_seen + 1;
+      if (seq < 0) seq = nextSequence(status.latest().last_sequence_seen);
+      if (seq < 0) return 2;
       jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(seq), wallMicros());
       m.family = family_number;
       lcm.publish(pc.channels.jump_command, &m);

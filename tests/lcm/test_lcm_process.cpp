@@ -112,6 +112,23 @@ TEST_F(LcmProcess, RefusedModeAndStaleModeSequenceReported) {
   EXPECT_EQ(ctrl.status().state, FsmStateName::kPassive);
 }
 
+TEST_F(LcmProcess, DampingIsAcceptedWhateverItsSequenceNumber) {
+  sendMode(1, std::numeric_limits<int32_t>::max());  // stand up; no later sequence number can exceed it
+  steps(200);
+  ASSERT_EQ(ctrl.status().state, FsmStateName::kStandUp);
+  sendMode(3, 5);  // an ordinary stale command stays refused
+  steps(1);
+  EXPECT_NE(process.processStatus().fsm_command_response.find("stale"), std::string::npos);
+  sendMode(99, 0);  // a client that restarted its counter sends the e-stop
+  steps(1);
+  EXPECT_EQ(process.processStatus().fsm_command_response, "");
+  EXPECT_EQ(ctrl.status().state, FsmStateName::kDamping);
+  EXPECT_EQ(process.processStatus().fsm_command_sequence, std::numeric_limits<int32_t>::max());
+  sendMode(0, 0);  // passive, the way out of damping: also never stale
+  steps(1);
+  EXPECT_EQ(ctrl.status().state, FsmStateName::kPassive);
+}
+
 TEST_F(LcmProcess, FloodIsHandledBoundedPerTick) {
   // 10 000 jump commands at once: the process handles at most max_messages_per_tick between two ticks, so
   // the loop keeps its rate; every one is refused (passive). (memq:// keeps every message; over UDP LCM also

@@ -78,6 +78,11 @@ expect 0 "${pycmd[@]}" status
 kill -TERM "$ctrl"
 wait "$ctrl" || fail "jump_ctrl must exit cleanly on SIGTERM"
 cat "$work/jump_ctrl.out"
+# No controller, so no status: jump_cmd still sends a stop (and says it is unconfirmed); nothing else goes out.
+expect 1 "$bin/jump_cmd" mode damping
+echo "$out" | grep -q "sent mode damping without a status from jump_ctrl: not confirmed" || fail "the e-stop must go out"
+expect 1 "$bin/jump_cmd" mode stand_up
+echo "$out" | grep -q "no status from jump_ctrl" || fail "only stops go out without a status"
 sleep 0.3
 cleanup
 wait 2>/dev/null || true
