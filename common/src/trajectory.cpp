@@ -1,5 +1,6 @@
 #include "jump/trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -129,6 +130,8 @@ void Trajectory::sample(double t, TrajectoryFrame* out) const {
   }
   const TrajectoryFrame& a = frames[i];
   const TrajectoryFrame& b = frames[i + 1];
+  // The last interval (to the touchdown T3, off the grid) is shorter than 1/rate: its fraction from its own times.
+  if (i == n - 2) s = b.t > a.t ? std::clamp((t - a.t) / (b.t - a.t), 0.0, 1.0) : 1.0;
   *out = s < 1.0 ? a : b;  // discrete fields: the frame at or before t
   out->t = lerp(a.t, b.t, s);
   out->body_pos_W = a.body_pos_W + (b.body_pos_W - a.body_pos_W) * s;
@@ -228,6 +231,23 @@ Trajectory decodeTrajectory(const std::vector<uint8_t>& bytes, const std::string
     if (i > 0 && !(traj.frames[i].t > traj.frames[i - 1].t))
       r.fail("frame " + std::to_string(i) + ": time does not increase");
   }
+  // Trajectory::sample finds a frame as t0 + i / rate: every frame but the last (the touchdown instant T3,
+  // which may fall between two grid points) must sit on that grid.
+  const double dt = 1.0 / traj.info.frame_rate_hz, t0 = traj.frames.front().t, t_last = traj.frames.back().t;
+  constexpr double kTimeTolerance = 1e-6;  // s
+  for (uint32_t i = 1; i + 1 < frame_count; ++i) {
+    if (std::abs(traj.frames[i].t - (t0 + i * dt)) > kTimeTolerance)
+      r.fail("frame " + std::to_string(i) + " at t = " + std::to_string(traj.frames[i].t) + " s is off the " +
+             std::to_string(traj.info.frame_rate_hz) + " Hz grid the header promises");
+  }
+  if (frame_count > 1 && traj.frames.back().t - traj.frames[frame_count - 2].t > dt + kTimeTolerance)
+    r.fail("the last frame is more than one frame period after the one before it");
+  const TrajectoryInfo& h = traj.info;
+  if (!(std::isfinite(h.takeoff_time) && std::isfinite(h.touchdown_time) && t0 <= h.takeoff_time &&
+        h.takeoff_time < h.touchdown_time && h.touchdown_time <= t_last + kTimeTolerance))
+    r.fail("take-off " + std::to_string(h.takeoff_time) + " s and touchdown " + std::to_string(h.touchdown_time) +
+           " s must satisfy first frame <= take-off < touchdown <= last frame (" + std::to_string(t0) + " .. " +
+           std::to_string(t_last) + " s)");
   return traj;
 }
 

@@ -111,6 +111,40 @@ TEST(TrajectoryFile, NanValueIsRefusedNamingFrameAndColumn) {
   expectRefused(encodeTrajectory(t), "frame 7 column 'q_FL_hip' is not finite");
 }
 
+TEST(TrajectoryFile, HeaderTimesOutsideTheFramesAreRefused) {
+  // A take-off after the last frame would keep the jump state in its stance stage for ever.
+  Trajectory t = makeTrajectory();
+  t.info.takeoff_time = 99;
+  expectRefused(encodeTrajectory(t), "must satisfy first frame <= take-off < touchdown <= last frame");
+  t = makeTrajectory();
+  t.info.touchdown_time = 0.05;  // before the take-off
+  expectRefused(encodeTrajectory(t), "take-off");
+  t = makeTrajectory();
+  t.info.touchdown_time = std::nan("");
+  expectRefused(encodeTrajectory(t), "take-off");
+}
+
+TEST(TrajectoryFile, FramesOffTheHeaderGridAreRefused) {
+  // 200 Hz frames under a 400 Hz header would play twice as fast: sample() indexes frames as t0 + i / rate.
+  Trajectory t = makeTrajectory();
+  t.info.frame_rate_hz = 400;
+  expectRefused(encodeTrajectory(t), "off the 400.000000 Hz grid");
+  t = makeTrajectory();
+  t.frames.back().t += 0.01;  // the last frame may be off the grid, but within one period of the one before
+  expectRefused(encodeTrajectory(t), "more than one frame period");
+}
+
+TEST(TrajectoryFile, SampleReachesAnOffGridLastFrame) {
+  // The planner's last frame is the touchdown T3, between two grid points: sample(T3) must be that frame.
+  Trajectory t = makeTrajectory();
+  t.frames.back().t = 48.4 / 200.0;  // 0.4 of a period after frame 48
+  t.info.touchdown_time = t.frames.back().t;
+  const Trajectory r = decodeTrajectory(encodeTrajectory(t), "off-grid.traj");
+  EXPECT_EQ(r.sample(r.frames.back().t).q, r.frames.back().q);
+  const TrajectoryFrame mid = r.sample(48.2 / 200.0);  // half-way through the short last interval
+  EXPECT_NEAR(mid.q[5], 0.5 * (r.frames[48].q[5] + r.frames[49].q[5]), 1e-12);
+}
+
 TEST(TrajectoryFile, MissingFileIsAClearError) {
   EXPECT_THROW(readTrajectory("/nonexistent/x.traj"), TrajectoryFileError);
 }
