@@ -11,6 +11,7 @@ if(TARGET jump::planner)
     test_showcase_plans.cpp
     test_frontal_showcase.cpp
     test_spin_touchdown.cpp
+    test_trajectory_signs.cpp
   )
   target_include_directories(test_planner PRIVATE ${CMAKE_SOURCE_DIR}/planner/src)
   target_link_libraries(test_planner PRIVATE jump::planner GTest::gtest_main)
