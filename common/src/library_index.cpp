@@ -88,7 +88,15 @@ LibraryEntry parseEntry(const YAML::Node& n, const std::string& library_dir) {
   e.optimal_energy_cost = requireFinite(n, "optimal_energy_cost");
   const YAML::Node d = n["optimal_design"];
   if (!d || !d.IsSequence()) throw std::runtime_error("missing field 'optimal_design'");
-  for (const auto& x : d) e.optimal_design.push_back(x.as<double>());
+  // Design vectors are 10-23 long; a cap refuses an anchored huge list aliased into every entry before copying.
+  constexpr size_t kMaxDesignSize = 64;
+  if (d.size() > kMaxDesignSize)
+    throw std::runtime_error("optimal_design has " + std::to_string(d.size()) + " values (at most " +
+                             std::to_string(kMaxDesignSize) + ")");
+  for (const auto& x : d) {
+    e.optimal_design.push_back(x.as<double>());
+    if (!std::isfinite(e.optimal_design.back())) throw std::runtime_error("optimal_design holds a non-finite value");
+  }
   e.optimal_3phase_time = readVec3(n, "optimal_3phase_time");
   if (n["solver"]) e.solver = n["solver"].as<std::string>();
   if (n["seed"]) e.seed = n["seed"].as<uint64_t>();
@@ -190,12 +198,16 @@ LibraryIndex decodeLibraryIndex(const std::string& yaml_text, IndexLoadReport* r
   } catch (const YAML::Exception& ex) {
     throw ConfigError(std::string("library index is not valid YAML: ") + ex.what());
   }
-  if (!root.IsMap() || !root["format"] || root["format"].as<std::string>() != "jump_library_index")
-    throw ConfigError("not a library index (format: jump_library_index missing)");
   LibraryIndex index;
-  index.version = root["version"] ? root["version"].as<int>() : 0;
+  try {  // a scalar of the wrong type (format: [x], version: abc) is a ConfigError like any other
+    if (!root.IsMap() || !root["format"] || root["format"].as<std::string>() != "jump_library_index")
+      throw ConfigError("not a library index (format: jump_library_index missing)");
+    index.version = root["version"] ? root["version"].as<int>() : 0;
+    if (root["robot"]) index.robot = root["robot"].as<std::string>();
+  } catch (const YAML::Exception& ex) {
+    throw ConfigError(std::string("library index header: ") + ex.what());
+  }
   if (index.version != 1) throw ConfigError("unsupported library index version " + std::to_string(index.version));
-  if (root["robot"]) index.robot = root["robot"].as<std::string>();
   const YAML::Node entries = root["entries"];
   if (!entries || !entries.IsSequence()) throw ConfigError("library index has no 'entries' list");
   std::set<std::string> ids;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace jump {
@@ -61,9 +62,14 @@ TrajectoryLibrary TrajectoryLibrary::load(const std::string& dir, IndexLoadRepor
   std::vector<Trajectory> trajectories;
   entries.reserve(index.entries.size());
   trajectories.reserve(index.entries.size());
+  std::map<std::string, std::string> file_owner;  // file -> the entry that plays it
   for (LibraryEntry& e : index.entries) {
     if (!e.feasible) continue;  // a record of a failed task, not a trajectory
     try {
+      // One trajectory per entry: a hand-edited or swapped index naming one file twice would play one entry's
+      // motion for another's task.
+      const auto owner = file_owner.emplace(e.file, e.id);
+      if (!owner.second) throw std::runtime_error("file '" + e.file + "' is already entry '" + owner.first->second + "''s");
       Trajectory t = readTrajectory(dir + "/" + e.file);  // verifies the CRC, header and layout
       entries.push_back(std::move(e));
       trajectories.push_back(std::move(t));

@@ -1,6 +1,7 @@
 // Library index: round trip, sort order, and bad entries refused one by one while the rest stay usable.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "jump/library_index.h"
@@ -107,6 +108,26 @@ TEST(LibraryIndex, NotAnIndexThrows) {
   EXPECT_THROW(decodeLibraryIndex("just: text", &report), ConfigError);
   EXPECT_THROW(decodeLibraryIndex("{{{", &report), ConfigError);
   EXPECT_THROW(readLibraryIndex("/nonexistent/index.yaml", &report), ConfigError);
+  // A header scalar of the wrong type is a ConfigError too (it was a bare yaml-cpp conversion error).
+  EXPECT_THROW(decodeLibraryIndex("format: jump_library_index\nversion: abc\nentries: []\n", &report), ConfigError);
+  EXPECT_THROW(decodeLibraryIndex("format: [x]\nversion: 1\nentries: []\n", &report), ConfigError);
+}
+
+TEST(LibraryIndex, AnOversizedOrNonFiniteDesignIsRefusedPerEntry) {
+  LibraryIndex idx;
+  idx.entries = {makeEntry("good", JumpFamily::kBackFlip, 1), makeEntry("huge", JumpFamily::kBackFlip, 2),
+                 makeEntry("nan", JumpFamily::kBackFlip, 3)};
+  idx.entries[1].optimal_design.assign(100000, 0.5);  // anchored and aliased into every entry, a bomb
+  idx.entries[2].optimal_design = {0.1, std::nan(""), 0.3};
+  IndexLoadReport report;
+  const LibraryIndex r = decodeLibraryIndex(encodeLibraryIndex(idx), &report);
+  ASSERT_EQ(r.entries.size(), 1u);
+  EXPECT_EQ(r.entries[0].id, "good");
+  ASSERT_EQ(report.errors.size(), 2u);
+  EXPECT_NE(report.errors[0].find("'huge': optimal_design has 100000 values (at most 64)"), std::string::npos)
+      << report.errors[0];
+  EXPECT_NE(report.errors[1].find("'nan': optimal_design holds a non-finite value"), std::string::npos)
+      << report.errors[1];
 }
 
 }  // namespace

@@ -75,6 +75,24 @@ TEST(LibraryLoad, BadEntriesAreReportedAndTheRestUsable) {
   EXPECT_EQ(s.entry->id, "good_b");
 }
 
+TEST(LibraryLoad, TwoEntriesNamingOneFileKeepOnlyTheFirst) {
+  // A hand-edited index pointing a back flip entry at a front jump's file would play the front jump.
+  const std::string dir = freshDir("load_shared");
+  LibraryIndex idx;
+  idx.robot = "mini_cheetah";
+  LibraryEntry a = testing_lib::syntheticEntry("front_a", front(0.3), 10.0);
+  LibraryEntry b = testing_lib::syntheticEntry("other_b", front(0.5), 11.0);
+  writeTrajectory(dir + "/" + a.file, testing_lib::syntheticTrajectory(0));
+  b.file = a.file;
+  idx.entries = {a, b};
+  std::ofstream(dir + "/index.yaml") << encodeLibraryIndex(idx);
+  IndexLoadReport report;
+  const TrajectoryLibrary lib = TrajectoryLibrary::load(dir, &report);
+  ASSERT_EQ(lib.size(), 1u);
+  EXPECT_EQ(lib.entries()[0].id, "front_a");
+  EXPECT_TRUE(mentions(report, "other_b", "is already entry 'front_a''s")) << ::testing::PrintToString(report.errors);
+}
+
 TEST(LibraryLoad, UnreadableIndexThrows) {
   const std::string dir = freshDir("load_none");
   IndexLoadReport report;
