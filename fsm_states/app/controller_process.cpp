@@ -33,12 +33,17 @@ void ControllerProcess::onFsmCommand(const lcm::ReceiveBuffer*, const std::strin
   // Damping and passive stop the robot: the replay filter never holds them back (a client that restarted its
   // counter, sends 0, or follows a sequence of INT32_MAX must still be able to stop it).
   const bool stop = known && (mode == ControlMode::kDamping || mode == ControlMode::kPassive);
-  if (msg->sequence <= process_.fsm_command_sequence && !stop) {
-    why = "stale or repeated fsm command sequence " + std::to_string(msg->sequence);
-  } else {
-    process_.fsm_command_sequence = std::max(process_.fsm_command_sequence, msg->sequence);
-    if (!known) why = "unknown control mode " + std::to_string(msg->control_mode);
-    else if (!ctrl_.requestControlMode(mode, &why) && why.empty()) why = "refused";
+  // Nothing may unwind through liblcm's C dispatch: an exception here is answered, not thrown.
+  try {
+    if (msg->sequence <= process_.fsm_command_sequence && !stop) {
+      why = "stale or repeated fsm command sequence " + std::to_string(msg->sequence);
+    } else {
+      process_.fsm_command_sequence = std::max(process_.fsm_command_sequence, msg->sequence);
+      if (!known) why = "unknown control mode " + std::to_string(msg->control_mode);
+      else if (!ctrl_.requestControlMode(mode, &why) && why.empty()) why = "refused";
+    }
+  } catch (const std::exception& e) {
+    why = std::string("internal error: ") + e.what();
   }
   process_.fsm_command_response = why;
   publishStatus();
@@ -49,8 +54,12 @@ void ControllerProcess::onJumpCommand(const lcm::ReceiveBuffer*, const std::stri
   const uint32_t seq = msg->sequence > 0 ? static_cast<uint32_t>(msg->sequence) : 0u;
   JumpTask task;
   std::string why;
-  if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
-  else ctrl_.requestJump(task, seq, &why);
+  try {
+    if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
+    else ctrl_.requestJump(task, seq, &why);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jump_ctrl: jump command %u: internal error: %s\n", seq, e.what());
+  }
   publishStatus();
 }
 
