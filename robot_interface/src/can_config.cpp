@@ -122,8 +122,9 @@ CanConfig loadCanConfig(const std::string& path) {
     get(m, "id", where, &id, &problems);
     get(m, "model", where, &model, &problems);
     get(m, "ratio", where, &ratio, &problems);
-    if (id == 0 || id == c.master_id || id > 0x7FFu) {
-      problems.add(where + "id: must be an 11-bit id other than 0 and master_id");
+    // The reply names its motor in one byte (docs/can-wiring.md): an id above 0xFF could never be matched.
+    if (id == 0 || id == c.master_id || id > 0xFFu) {
+      problems.add(where + "id: must be 1..255 (the reply's byte 0) and not master_id");
     }
     if (!ids.insert(id).second) problems.add(where + "id: " + std::to_string(id) + " used twice on a bus");
     if (!(ratio > 0)) problems.add(where + "ratio: must be positive");

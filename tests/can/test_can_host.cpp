@@ -222,6 +222,7 @@ TEST(CanConfig, EveryProblemIsListedOnce) {
     replace("knee: {id: 3, model: mini_cheetah,", "knee: {id: 3, model: mini_cheetha,");  // unknown model
     replace("RL: [ 1,  1,  1]", "RL: [ 1,  0.5,  1]");        // not a sign
     replace("torque: [-18.0, 18.0]", "torque: [18.0, -18.0]");  // min above max
+    replace("hip:  {id: 2,", "hip:  {id: 300,");                // the reply's byte 0 cannot name it
     std::ofstream out(path);
     out << text;
   }
@@ -234,7 +235,8 @@ TEST(CanConfig, EveryProblemIsListedOnce) {
     EXPECT_NE(what.find("unknown motor model 'mini_cheetha'"), std::string::npos) << what;
     EXPECT_NE(what.find("joint_sign.RL"), std::string::npos) << what;
     EXPECT_NE(what.find("motor_models.mini_cheetah.torque"), std::string::npos) << what;
-    EXPECT_NE(what.find("4 problem(s)"), std::string::npos) << what;
+    EXPECT_NE(what.find("id: must be 1..255"), std::string::npos) << what;
+    EXPECT_NE(what.find("5 problem(s)"), std::string::npos) << what;
   }
   EXPECT_THROW(loadCanConfig(::testing::TempDir() + "/does_not_exist.yaml"), ConfigError);
 }
