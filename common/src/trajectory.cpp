@@ -242,12 +242,14 @@ Trajectory decodeTrajectory(const std::vector<uint8_t>& bytes, const std::string
   }
   if (frame_count > 1 && traj.frames.back().t - traj.frames[frame_count - 2].t > dt + kTimeTolerance)
     r.fail("the last frame is more than one frame period after the one before it");
+  // The touchdown may lie up to one period after the last frame: sim_jump --refine resamples a plan onto the
+  // grid alone, without the planner's extra frame at T3 (its files in existing libraries must keep loading).
   const TrajectoryInfo& h = traj.info;
   if (!(std::isfinite(h.takeoff_time) && std::isfinite(h.touchdown_time) && t0 <= h.takeoff_time &&
-        h.takeoff_time < h.touchdown_time && h.touchdown_time <= t_last + kTimeTolerance))
+        h.takeoff_time < h.touchdown_time && h.touchdown_time <= t_last + dt + kTimeTolerance))
     r.fail("take-off " + std::to_string(h.takeoff_time) + " s and touchdown " + std::to_string(h.touchdown_time) +
-           " s must satisfy first frame <= take-off < touchdown <= last frame (" + std::to_string(t0) + " .. " +
-           std::to_string(t_last) + " s)");
+           " s must satisfy first frame <= take-off < touchdown <= last frame + one period (" + std::to_string(t0) +
+           " .. " + std::to_string(t_last) + " s)");
   return traj;
 }
 

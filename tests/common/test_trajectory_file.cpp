@@ -115,7 +115,13 @@ TEST(TrajectoryFile, HeaderTimesOutsideTheFramesAreRefused) {
   // A take-off after the last frame would keep the jump state in its stance stage for ever.
   Trajectory t = makeTrajectory();
   t.info.takeoff_time = 99;
-  expectRefused(encodeTrajectory(t), "must satisfy first frame <= take-off < touchdown <= last frame");
+  expectRefused(encodeTrajectory(t), "must satisfy first frame <= take-off < touchdown <= last frame + one period");
+  // A refined trajectory (sim_jump --refine) ends on the grid, its touchdown up to one period after its last frame.
+  t = makeTrajectory(40);  // last frame 0.195 s
+  t.info.touchdown_time = 0.195 + 0.7 / 200.0;
+  EXPECT_NO_THROW(decodeTrajectory(encodeTrajectory(t), "refined.traj"));
+  t.info.touchdown_time = 0.195 + 1.5 / 200.0;
+  expectRefused(encodeTrajectory(t), "take-off");
   t = makeTrajectory();
   t.info.touchdown_time = 0.05;  // before the take-off
   expectRefused(encodeTrajectory(t), "take-off");

@@ -8,6 +8,7 @@ foreach(test_source ${JUMP_SIM_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(sim_${test_name} ${test_source})
   target_link_libraries(sim_${test_name} PRIVATE jump::sim GTest::gtest_main)
+  target_compile_definitions(sim_${test_name} PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(sim_${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
 

@@ -1,6 +1,7 @@
 // Closed-loop refinement: zero parameters reproduce the plan; tuning improves a plan that misses.
 #include <gtest/gtest.h>
 
+#include "jump/trajectory.h"
 #include "jump_sim/hop_trajectory.h"
 #include "jump_sim/playback_controller.h"
 #include "jump_sim/refinement.h"
@@ -26,6 +27,22 @@ TEST_F(SimRefinement, ZeroParametersReproduceThePlan) {
     for (int i = 0; i < jump::kNumJoints; ++i) {
       EXPECT_NEAR(same.frames[k].q[i], plan.frames[k].q[i], 1e-9);
       EXPECT_NEAR(same.frames[k].tau_ff[i], plan.frames[k].tau_ff[i], 1e-9);
+    }
+  }
+}
+
+TEST_F(SimRefinement, RefinedPlannerTrajectoriesStayLoadable) {
+  // A planner trajectory ends with an extra frame at T3 off the grid; refinement resamples onto the grid alone,
+  // so the refined touchdown falls after the last frame (by less than a period). The file reader must take it:
+  // libraries store refined trajectories.
+  for (const char* name : {"window_30cm.traj", "back_flip.traj", "yaw_spin_90deg.traj", "left_flip_over_27cm.traj"}) {
+    const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/" + name);
+    for (double shift : {-0.013, 0.0, 0.007}) {
+      jump::sim::RefineParams p;
+      p.takeoff_shift = shift;
+      p.push_scale = 0.05;
+      const jump::Trajectory r = jump::sim::applyRefinement(plan, p);
+      EXPECT_NO_THROW(jump::decodeTrajectory(jump::encodeTrajectory(r), name)) << name << " shift " << shift;
     }
   }
 }
