@@ -29,6 +29,11 @@ sensor_noise:
   gyro: 0.0                 # rad/s, std of each gyro axis (B)
   seed: 1
 
+# What the controller is told beyond joints and IMU: B's position and velocity in W, as motion capture would
+# (true), or nothing, as on the CAN robot without it (false: the obstacle jumps' flight clock falls back to leg
+# odometry, the landing starts from the planned touchdown velocity, the stand has no height correction).
+body_state_to_controller: true
+
 scene:
   obstacle_width: 2.0       # m, extent of a box across the family's axis
   aerial_thickness: 0.3     # m, vertical size of an aerial box above its lower edge

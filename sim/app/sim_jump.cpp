@@ -260,6 +260,9 @@ int main(int argc, char** argv) {
     }
     if (a.certify) {
       if (a.library.empty()) throw ConfigError("--certify needs --library DIR");
+      // The robot trusts a certificate: it must come from the robot's own controller, not the sim's tracker.
+      if (a.controller != "fsm" && !a.no_write)
+        throw ConfigError("--certify writes certificates only with --controller fsm (add --no-write to try another)");
       return runCertify(a, robot, cfg);
     }
     return runOne(a, robot, cfg);

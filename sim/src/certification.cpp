@@ -40,6 +40,7 @@ CertifySummary certifyLibrary(const std::string& dir, const RobotModel& robot, c
         r.skipped_reason = "infeasible plan";
         continue;
       }
+      r.attempted = true;
       Trajectory traj;
       try {
         traj = readTrajectory(dir + "/" + e.file);
@@ -68,10 +69,14 @@ CertifySummary certifyLibrary(const std::string& dir, const RobotModel& robot, c
 
   for (size_t i = 0; i < index.entries.size(); ++i) {
     const CertifyResult& r = summary.results[i];
-    if (!r.ran) continue;
+    LibraryEntry& e = index.entries[i];
+    if (!r.ran) {
+      // Its file no longer reads or its run threw: an old certificate must not outlive that.
+      if (r.attempted) e.has_certification = false;
+      continue;
+    }
     ++summary.ran;
     if (r.metrics.success) ++summary.passed;
-    LibraryEntry& e = index.entries[i];
     e.has_certification = true;
     e.certification.certified = r.metrics.success;
     e.certification.landing_position_error_m = r.metrics.landing_position_error_m;

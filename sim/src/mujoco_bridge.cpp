@@ -23,9 +23,10 @@ class MujocoBridge final : public RobotBridge {
     s->orientation = state_.base_quat;
     s->gyro_B = state_.omega_B;
     s->accel_B = state_.accel_B;
-    s->has_body_position = true;
-    s->pos_W = state_.base_pos_W;
-    s->vel_W = state_.base_vel_W;
+    // Motion capture stand-in, unless the config plays the robot without it.
+    s->has_body_position = plant_->config().body_state_to_controller;
+    s->pos_W = s->has_body_position ? state_.base_pos_W : Vec3::Zero();
+    s->vel_W = s->has_body_position ? state_.base_vel_W : Vec3::Zero();
     s->motors_ok = !plant_->failed();
     addNoise(s);
     return !plant_->failed();

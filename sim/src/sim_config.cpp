@@ -32,6 +32,7 @@ SimConfig loadSimConfig(const std::string& path) {
     c.gyro_noise = r.scalar(noise, "gyro", 0.0, 1.0);
     c.noise_seed = static_cast<unsigned>(r.scalar(noise, "seed", 0, 4294967295.0));
   }
+  if (root["body_state_to_controller"]) c.body_state_to_controller = r.flag(root, "body_state_to_controller");
   const YAML::Node scene = r.section(root, "scene");
   c.obstacle_width = r.scalar(scene, "obstacle_width", 0.1, 20.0);
   c.aerial_thickness = r.scalar(scene, "aerial_thickness", 0.01, 5.0);

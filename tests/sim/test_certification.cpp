@@ -88,6 +88,29 @@ TEST_F(SimCertification, PassingAndFailingEntriesAreRecordedInTheIndex) {
   }
 }
 
+TEST_F(SimCertification, ACertificateDoesNotOutliveAFileThatNoLongerReads) {
+  jump::sim::HopSpec spec;
+  spec.distance = 0.12;
+  jump::LibraryIndex index;
+  index.robot = robot.name;
+  index.entries.push_back(entry("hop_ok", jump::sim::hopTask(spec), true));
+  index.entries.push_back(entry("stale", jump::sim::hopTask(spec), true));
+  index.entries[1].has_certification = true;  // certified once, then its file was damaged
+  index.entries[1].certification.certified = true;
+  jump::writeTrajectory(dir + "/hop_ok.traj", jump::sim::makeHopTrajectory(robot, spec));
+  std::ofstream(dir + "/stale.traj") << "not a trajectory any more";
+  jump::writeLibraryIndex(dir + "/index.yaml", index);
+  const jump::sim::CertifySummary s =
+      jump::sim::certifyLibrary(dir, robot, config, playback(), jump::sim::CertifyOptions{});
+  EXPECT_EQ(s.ran, 1);
+  ASSERT_TRUE(s.index_written);
+  jump::IndexLoadReport report;
+  const jump::LibraryIndex back = jump::readLibraryIndex(dir + "/index.yaml", &report, dir);
+  ASSERT_EQ(back.entries.size(), 2u);
+  EXPECT_TRUE(back.entries[0].has_certification && back.entries[0].certification.certified);
+  EXPECT_FALSE(back.entries[1].has_certification) << "the old certificate survived an unreadable file";
+}
+
 TEST_F(SimCertification, AnIndexWithRefusedEntriesIsNotRewritten) {
   jump::sim::HopSpec spec;
   const jump::Trajectory hop = jump::sim::makeHopTrajectory(robot, spec);

@@ -106,4 +106,21 @@ TEST_F(SimPlant, BridgeReportsNonFiniteCommandsAsZeroTorqueAndStaysAlive) {
   EXPECT_EQ(s.tau_est[0], 0.0);
 }
 
+TEST_F(SimPlant, WithoutMotionCaptureTheBridgeHandsNoBodyState) {
+  // The shipped judge tells the controller B's state (motion capture); the robot on CAN without it is told none.
+  EXPECT_TRUE(config.body_state_to_controller);
+  for (bool body : {true, false}) {
+    jump::sim::SimConfig c = config;
+    c.body_state_to_controller = body;
+    auto plant = std::make_shared<jump::sim::MujocoPlant>(robot, c);
+    auto bridge = jump::sim::makeMujocoBridge(plant);
+    bridge->write(standCommands(100, 2));
+    bridge->advance(0.01);
+    jump::RobotSensors s;
+    ASSERT_TRUE(bridge->read(&s));
+    EXPECT_EQ(s.has_body_position, body);
+    EXPECT_EQ(s.pos_W.z() > 0.1, body) << "height " << s.pos_W.z();
+  }
+}
+
 }  // namespace

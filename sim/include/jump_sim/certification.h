@@ -32,6 +32,7 @@ struct CertifyResult {
   std::string id;
   std::string family;
   bool ran = false;             // false: infeasible or its file could not be read
+  bool attempted = false;       // selected and feasible: a run was due (a due run that did not happen uncertifies)
   std::string skipped_reason;
   JumpMetrics metrics;
 };

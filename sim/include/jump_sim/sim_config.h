@@ -27,6 +27,9 @@ struct SimConfig {
   double joint_velocity_noise = 0.0;  // rad/s, standard deviation of each qd
   double gyro_noise = 0.0;            // rad/s, standard deviation of each gyro axis (B)
   unsigned noise_seed = 1;
+  // B's position and velocity in W handed to the controller (motion capture), or not (false: the robot on CAN
+  // without motion capture; the controller falls back to leg odometry and the plan).
+  bool body_state_to_controller = true;
   // Scene.
   double obstacle_width = 2.0;       // m
   double aerial_thickness = 0.3;     // m
