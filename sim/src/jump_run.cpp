@@ -67,11 +67,12 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
     const Vec3 omega_W = st.base_quat * st.omega_B;
     rotation += omega_W[axis] * dt;
     for (int i = 0; i < kNumJoints; ++i) m.peak_torque_nm = std::max(m.peak_torque_nm, std::abs(st.tau[i]));
-    // Non-foot contacts: count onsets of (robot geom, world geom) pairs.
-    if (st.non_foot_contact_count > 0 || !touching.empty()) {
+    // Forbidden contacts: onsets of (robot geom, world geom) pairs of a non-foot geom with anything, or of a foot
+    // with an obstacle (the plan keeps its feet 3 cm clear of every obstacle; the ground and the desk are fine).
+    if (st.non_foot_contact_count > 0 || !touching.empty() || task.num_obstacles > 0) {
       std::set<std::string> now;
       for (const auto& c : plant.contacts())
-        if (!c.is_foot) now.insert(c.robot_geom + "/" + c.world_geom);
+        if (!c.is_foot || c.world_geom.rfind("obstacle", 0) == 0) now.insert(c.robot_geom + "/" + c.world_geom);
       for (const auto& p : now)
         if (!touching.count(p)) {
           ++m.non_foot_contacts;

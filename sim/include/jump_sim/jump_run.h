@@ -48,7 +48,7 @@ struct JumpMetrics {
   bool success = false;
   double landing_position_error_m = 0;
   double landing_orientation_error_rad = 0;
-  int non_foot_contacts = 0;      // contact onsets of non-foot robot geoms with the world
+  int non_foot_contacts = 0;      // contact onsets of non-foot robot geoms with the world, or of a foot with an obstacle
   std::vector<std::string> non_foot_contact_geoms;  // "RR_shank/ground", ...
   bool stood_after = false;
   double peak_torque_nm = 0;      // max |applied joint torque|
