@@ -18,9 +18,11 @@ robot:
   ground_clearance: 0.0005  # m, feet start this far above the ground
   thigh_radius: 0.015       # m, capsule radius of a thigh collision geom
   shank_radius: 0.010       # m, capsule radius of a shank collision geom (the foot sphere is separate)
-  # Motor torque-speed limit (Cheetah-Software ActuatorModel shape): torque available falls linearly from
-  # tau_max at |qd| = 0 ... to 0 at joint_speed_max from the robot YAML. false = constant clamp.
-  torque_speed_limit: false
+  # Motor voltage limit (Cheetah-Software ActuatorModel): joint torque within gear 1.5 kt (+-V - 2 kt gear qd) / R
+  # and +-joint_torque_max (robot YAML gear ratios): the hip keeps 24 Nm to 24 rad/s along the motion, the knee
+  # (9.33) to 19 rad/s; braking gets more. false = constant +-joint_torque_max at any speed.
+  torque_speed_limit: true
+  actuator: {battery_voltage: 24.0, motor_kt: 0.05, motor_resistance: 0.173}   # Cheetah-Software MiniCheetah
 
 # Optional: white Gaussian noise on what the controller reads (0 = exact; without the section, exact).
 sensor_noise:

@@ -118,26 +118,29 @@ void MujocoPlant::setState(const Vec3& p, const Quat& quat, const JointVector& q
   checkAfterStep();
 }
 
-JointVector MujocoPlant::torqueLimit() const {
-  JointVector lim{};
+void MujocoPlant::torqueRange(JointVector* lo, JointVector* hi) const {
   for (int i = 0; i < kNumJoints; ++i) {
     const int j = i % 3;
-    double l = robot_.tau_max[j];
-    if (config_.torque_speed_limit) {
-      // Full torque below half the speed limit, falling linearly to zero at the limit.
-      const double qd = std::abs(data_->qvel[dof_adr_[i]]), qd_max = robot_.qd_max[j];
-      l *= std::clamp((qd_max - qd) / (0.5 * qd_max), 0.0, 1.0);
-    }
-    lim[i] = l;
+    const double tau_max = robot_.tau_max[j];
+    (*lo)[i] = -tau_max;
+    (*hi)[i] = tau_max;
+    if (!config_.torque_speed_limit) continue;
+    // Cheetah-Software ActuatorModel: back-EMF 2 kt (gear qd) eats into the battery voltage.
+    const double gear = robot_.gear_ratio[j], kt = config_.motor_kt, R = config_.motor_resistance;
+    const double V = config_.battery_voltage;
+    const double bemf = 2.0 * kt * gear * data_->qvel[dof_adr_[i]];
+    const double per_volt = gear * 1.5 * kt / R;  // joint Nm per volt across the winding
+    (*lo)[i] = std::clamp(per_volt * (-V - bemf), -tau_max, tau_max);
+    (*hi)[i] = std::clamp(per_volt * (V - bemf), -tau_max, tau_max);
   }
-  return lim;
 }
 
 bool MujocoPlant::step(const JointVector& tau) {
   if (failed_) return false;
-  const JointVector lim = torqueLimit();
+  JointVector lo, hi;
+  torqueRange(&lo, &hi);
   for (int i = 0; i < kNumJoints; ++i) {
-    const double t = std::isfinite(tau[i]) ? std::clamp(tau[i], -lim[i], lim[i]) : 0.0;
+    const double t = std::isfinite(tau[i]) ? std::clamp(tau[i], lo[i], hi[i]) : 0.0;
     last_tau_[i] = t;
     data_->ctrl[i] = t;
   }
@@ -147,12 +150,13 @@ bool MujocoPlant::step(const JointVector& tau) {
 }
 
 JointVector MujocoPlant::pdTorque(const JointCommands& c) const {
-  const JointVector lim = torqueLimit();
+  JointVector lo, hi;
+  torqueRange(&lo, &hi);
   JointVector tau{};
   for (int i = 0; i < kNumJoints; ++i) {
     const double q = data_->qpos[qpos_adr_[i]], qd = data_->qvel[dof_adr_[i]];
     const double t = c.tau_ff[i] + c.kp[i] * (c.q_des[i] - q) + c.kd[i] * (c.qd_des[i] - qd);
-    tau[i] = std::isfinite(t) ? std::clamp(t, -lim[i], lim[i]) : 0.0;
+    tau[i] = std::isfinite(t) ? std::clamp(t, lo[i], hi[i]) : 0.0;
   }
   return tau;
 }

@@ -25,6 +25,12 @@ SimConfig loadSimConfig(const std::string& path) {
   c.thigh_radius = r.scalar(robot, "thigh_radius", 0.001, 0.05);
   c.shank_radius = r.scalar(robot, "shank_radius", 0.001, 0.05);
   c.torque_speed_limit = r.flag(robot, "torque_speed_limit");
+  if (robot.IsDefined() && robot.IsMap() && robot["actuator"]) {  // optional: Cheetah-Software's Mini Cheetah values without it
+    const YAML::Node a = r.section(robot, "actuator");
+    c.battery_voltage = r.scalar(a, "battery_voltage", 1.0, 100.0);
+    c.motor_kt = r.scalar(a, "motor_kt", 1e-3, 1.0);
+    c.motor_resistance = r.scalar(a, "motor_resistance", 1e-3, 10.0);
+  }
   if (root["sensor_noise"]) {  // optional: exact sensors without it
     const YAML::Node noise = r.section(root, "sensor_noise");
     c.joint_position_noise = r.scalar(noise, "joint_position", 0.0, 0.1);

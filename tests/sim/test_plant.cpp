@@ -106,6 +106,33 @@ TEST_F(SimPlant, BridgeReportsNonFiniteCommandsAsZeroTorqueAndStaysAlive) {
   EXPECT_EQ(s.tau_est[0], 0.0);
 }
 
+TEST_F(SimPlant, TheMotorVoltageLimitCostsTorqueAlongTheMotionOnly) {
+  // Cheetah-Software ActuatorModel, 24 V, kt 0.05, R 0.173: a hip (gear 6) at 30 rad/s can push on with
+  // 6 * 1.5 * 0.05 * (24 - 2 * 0.05 * 6 * 30) / 0.173 = 15.6 Nm, and brakes with the full 24; a knee (9.33) at
+  // 19 rad/s still has its 24 Nm; without the limit every joint has +-24 at any speed.
+  jump::JointVector qd{};
+  qd[jump::kFR * 3 + jump::kHip] = 30.0;
+  qd[jump::kFL * 3 + jump::kKnee] = 19.0;
+  qd[jump::kRR * 3 + jump::kKnee] = -25.0;
+  for (bool limited : {false, true}) {
+    jump::sim::SimConfig c = config;
+    c.torque_speed_limit = limited;
+    jump::sim::MujocoPlant plant(robot, c);
+    plant.setState(Vec3(0, 0, 0.5), jump::Quat::Identity(), robot.standJointVector(), Vec3::Zero(), Vec3::Zero(), qd);
+    jump::JointVector lo, hi;
+    plant.torqueRange(&lo, &hi);
+    const int hip = jump::kFR * 3 + jump::kHip, knee = jump::kFL * 3 + jump::kKnee, fast = jump::kRR * 3 + jump::kKnee;
+    EXPECT_NEAR(hi[hip], limited ? 6 * 1.5 * 0.05 * (24 - 2 * 0.05 * 6 * 30) / 0.173 : 24.0, 1e-9);
+    EXPECT_DOUBLE_EQ(lo[hip], -24.0);
+    EXPECT_DOUBLE_EQ(hi[knee], 24.0);
+    EXPECT_NEAR(lo[fast], limited ? -9.33 * 1.5 * 0.05 * (24 - 2 * 0.05 * 9.33 * 25) / 0.173 : -24.0, 1e-9);
+    EXPECT_DOUBLE_EQ(hi[fast], 24.0);
+    jump::JointCommands push;
+    push.tau_ff.fill(100.0);
+    EXPECT_NEAR(plant.pdTorque(push)[hip], hi[hip], 1e-12);  // the PD law is clamped to the same range
+  }
+}
+
 TEST_F(SimPlant, WithoutMotionCaptureTheBridgeHandsNoBodyState) {
   // The shipped judge tells the controller B's state (motion capture); the robot on CAN without it is told none.
   EXPECT_TRUE(config.body_state_to_controller);

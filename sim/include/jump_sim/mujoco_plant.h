@@ -70,8 +70,9 @@ class MujocoPlant {
   bool stepPd(const JointCommands& commands);
   // The clamped PD torque for the current state.
   JointVector pdTorque(const JointCommands& commands) const;
-  // Torque limit of each joint at its current speed (constant or torque-speed curve, sim config).
-  JointVector torqueLimit() const;
+  // Torque range [lo, hi] of each joint at its current speed: +-tau_max, or the motor's voltage limit
+  // (torque_speed_limit in the sim config), which is asymmetric: less torque along the motion than against it.
+  void torqueRange(JointVector* lo, JointVector* hi) const;
 
   PlantState state() const;
   void state(PlantState* out) const;  // no allocation

@@ -20,7 +20,13 @@ struct SimConfig {
   double ground_clearance = 0.0005;  // m
   double thigh_radius = 0.015;       // m
   double shank_radius = 0.010;       // m
+  // Motor voltage limit (Cheetah-Software ActuatorModel): the joint torque the drive can make at a joint speed
+  // qd is gear * 1.5 kt (v - 2 kt gear qd) / R for a winding voltage |v| <= battery_voltage, within +-tau_max.
+  // It costs torque when the joint turns with the torque (motoring) and gives more when it brakes.
   bool torque_speed_limit = false;
+  double battery_voltage = 24.0;   // V
+  double motor_kt = 0.05;          // Nm/A
+  double motor_resistance = 0.173; // ohm
   // Sensor noise the bridge adds to what the controller reads (white, Gaussian, one seeded stream per bridge;
   // 0 = exact). Encoder-differenced joint speeds are the noisy reading on a real Mini Cheetah.
   double joint_position_noise = 0.0;  // rad, standard deviation of each q
