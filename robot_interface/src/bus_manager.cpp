@@ -130,13 +130,13 @@ int BusManager::handleFrame(int b, const struct can_frame& f, bool in_tick) {
 
 void BusManager::collect(std::vector<bool>* waiting, Clock::time_point deadline, Clock::time_point* last_reply,
                          bool in_tick) {
+  // A failed socket stays readable (POLLERR) and would spin this loop: ppoll ignores negative fds.
+  std::vector<int> fds;
+  for (const Bus& b : buses_) fds.push_back(b.status.socket_failed ? -1 : b.socket.fd());
   auto anyWaiting = [&] { return std::any_of(waiting->begin(), waiting->end(), [](bool w) { return w; }); };
   while (anyWaiting()) {
     const auto now = Clock::now();
     if (now >= deadline) break;
-    // A failed socket stays readable (POLLERR) and would spin this loop: ppoll ignores negative fds.
-    std::vector<int> fds;
-    for (const Bus& b : buses_) fds.push_back(b.status.socket_failed ? -1 : b.socket.fd());
     const std::vector<bool> readable = waitAnyReadable(fds, deadline - now);
     for (int b = 0; b < kNumLegs; ++b) {
       if (!readable[b]) continue;
@@ -148,6 +148,7 @@ void BusManager::collect(std::vector<bool>* waiting, Clock::time_point deadline,
           if (last_reply) *last_reply = Clock::now();
         }
       }
+      if (buses_[b].status.socket_failed) fds[b] = -1;
     }
   }
   for (int b = 0; b < kNumLegs; ++b) buses_[b].status.counters.malformed = buses_[b].socket.malformedReceived();
