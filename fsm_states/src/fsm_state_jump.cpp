@@ -393,7 +393,11 @@ void FSM_State_Jump::detectTouchdown(double tau, double tj) {
   bool cue = false;
   for (int leg = 0; leg < kNumLegs && impact; ++leg) {
     if (f[leg].z() > c.touchdown_force_threshold) cue = true;
-    if (legs().datas[leg].q[kKnee] - q_cmd_[leg * 3 + kKnee] > c.touchdown_knee_deflection) cue = true;
+    // The knee pushed past its command by a foot on the ground is being bent (qd > 0); a knee still catching up
+    // with a fast untuck lags by as much but is extending (left_flip_ground_000 without motion capture: 0.26 rad
+    // at -11 rad/s while the flip's rotation kept the IMU at 5 m/s^2, 70 ms before touchdown).
+    const LegControllerData& d = legs().datas[leg];
+    if (d.q[kKnee] - q_cmd_[leg * 3 + kKnee] > c.touchdown_knee_deflection && d.qd[kKnee] > 0) cue = true;
   }
   if (!cue) {
     cue_since_ = -1;

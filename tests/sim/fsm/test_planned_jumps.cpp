@@ -173,6 +173,28 @@ TEST_F(SimPlannedJumps, WindowLandsWithTheFlightClockFromLegOdometry) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
+TEST_F(SimPlannedJumps, LeftFlipOverAGroundObstacleLandsWithoutMotionCapture) {
+  // Small library left_flip_ground_000 (left flip 0.6 m, -2 pi, over a 16.7 cm obstacle at y 0.30-0.35 m) with
+  // the controller given no body position or velocity, as on CAN without motion capture. Its untuck towards the
+  // plan's touchdown velocity is fast enough that the knees lag their command by 0.26 rad while extending, and the
+  // flip's rotation keeps the IMU above the impact threshold: read as a touchdown, that started the landing 70 ms
+  // early in the air and it landed 1.24 rad short. The knee cue now needs the knee being bent (fsm_state_jump.cpp).
+  config.body_state_to_controller = false;
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/left_flip_ground.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kLeftFlip);
+  task.distance = 0.6;
+  task.rotation = -2 * M_PI;
+  task.num_obstacles = 1;
+  task.obstacles[0].kind = jump::Obstacle::Kind::kGround;
+  task.obstacles[0].start = 0.30;
+  task.obstacles[0].end = 0.35;
+  task.obstacles[0].height = 0.167;
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_GT(m.touchdown_time, 0.0) << "faulted in the air before any foot touched down";
+  EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
 // Joint speeds with white noise of 1.5 rad/s (seeded): the odometry's take-off speed is fitted over the push's last
 // 30 ms against the plan (takeoff_odometry.h). Seeds 1-10 measured: fit 9/10 land, one raw sample 5/10 (the
 // others put the rear thighs on the ground); at 1.0 rad/s 9/10 against 7/10. Seed 2 is one the raw sample fails.
