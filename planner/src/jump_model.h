@@ -169,7 +169,9 @@ struct Sample {
   std::array<uint8_t, kNumLegs> contact{};
   std::array<Vec3, kNumLegs> force_W{};      // GRF on each physical foot, world
   std::array<Vec3, kNumLegs> q{}, qd{}, tau{};
-  std::array<LegPoints, kNumLegs> pts{};     // body frame
+  // Body frame. Planar models fill the legs of TaskSetup::checkedLeg (FR, RL) only: their partners mirror them
+  // and keep whatever an earlier sample left there (computing them would cost every evaluation for nothing).
+  std::array<LegPoints, kNumLegs> pts{};
   double reach_excess = 0;                   // > 0: a stance foot out of reach (m)
   double min_leg_drop = 1.0;                 // m, shortest stance leg below its hip (ab/ad singularity at 0)
   double force_rate = 0;                     // N/s, largest |dF/dt| of a pushing pair (planar)
