@@ -18,6 +18,9 @@ robot:
   ground_clearance: 0.0005  # m, feet start this far above the ground
   thigh_radius: 0.015       # m, capsule radius of a thigh collision geom
   shank_radius: 0.010       # m, capsule radius of a shank collision geom (the foot sphere is separate)
+  # Robot geoms collide with each other too (each thigh with the trunk excepted: it starts inside the box); a
+  # self contact fails a run like any non-foot contact.
+  self_collision: false
   # Motor voltage limit (Cheetah-Software ActuatorModel): joint torque within gear 1.5 kt (+-V - 2 kt gear qd) / R
   # and +-joint_torque_max (robot YAML gear ratios): the hip keeps 24 Nm to 24 rad/s along the motion, the knee
   # (9.33) to 19 rad/s; braking gets more. false = constant +-joint_torque_max at any speed.

@@ -107,7 +107,10 @@ std::string buildMjcf(const RobotModel& r, const SimConfig& c, const JumpTask* t
         " width=\"64\" height=\"64\"/>\n"
         "  </asset>\n";
   os << "  <default>\n"
-        "    <geom contype=\"1\" conaffinity=\"0\" condim=\"" << c.condim << "\" friction=\"" << num(c.friction)
+        // World geoms are contype 0 / conaffinity 1; robot geoms contype 1 (touch the world) and, with self
+        // collisions, also bit 2 in both (touch each other).
+        "    <geom contype=\"" << (c.self_collision ? 3 : 1) << "\" conaffinity=\"" << (c.self_collision ? 2 : 0)
+     << "\" condim=\"" << c.condim << "\" friction=\"" << num(c.friction)
      << " 0.005 0.0001\" solref=\"" << num(c.solref[0]) << " " << num(c.solref[1]) << "\" solimp=\""
      << num(c.solimp[0]) << " " << num(c.solimp[1]) << " " << num(c.solimp[2]) << "\"/>\n"
         "  </default>\n";
@@ -184,6 +187,13 @@ std::string buildMjcf(const RobotModel& r, const SimConfig& c, const JumpTask* t
     os << "          </body>\n        </body>\n      </body>\n";
   }
   os << "    </body>\n  </worldbody>\n";
+  if (c.self_collision) {
+    // A thigh capsule starts inside the trunk box (grandparent body: not filtered by MuJoCo).
+    os << "  <contact>\n";
+    for (int leg = 0; leg < kNumLegs; ++leg)
+      os << "    <exclude body1=\"" << kTrunkBody << "\" body2=\"" << legName(leg) << "_thigh\"/>\n";
+    os << "  </contact>\n";
+  }
   os << "  <actuator>\n";
   for (int leg = 0; leg < kNumLegs; ++leg)
     for (int j = 0; j < kJointsPerLeg; ++j)

@@ -234,7 +234,11 @@ void MujocoPlant::state(PlantState* s) const {
     const int b1 = model_->body_rootid[model_->geom_bodyid[con.geom1]];
     const int b2 = model_->body_rootid[model_->geom_bodyid[con.geom2]];
     const bool r1 = b1 == trunk_body_, r2 = b2 == trunk_body_;
-    if (r1 == r2) continue;  // robot-robot or world-world
+    if (!r1 && !r2) continue;  // world-world
+    if (r1 && r2) {           // self contact (SimConfig::self_collision)
+      ++s->non_foot_contact_count;
+      continue;
+    }
     const int robot_geom = r1 ? con.geom1 : con.geom2;
     int leg = -1;
     for (int l = 0; l < kNumLegs; ++l)
@@ -264,7 +268,9 @@ std::vector<ContactPoint> MujocoPlant::contacts() const {
     const int b1 = model_->body_rootid[model_->geom_bodyid[con.geom1]];
     const int b2 = model_->body_rootid[model_->geom_bodyid[con.geom2]];
     const bool r1 = b1 == trunk_body_, r2 = b2 == trunk_body_;
-    if (r1 == r2) continue;
+    if (!r1 && !r2) continue;
+    // A self contact lists the other robot geom as its "world" geom and is never a foot contact.
+    const bool self = r1 && r2;
     const int rg = r1 ? con.geom1 : con.geom2, wg = r1 ? con.geom2 : con.geom1;
     ContactPoint p;
     const char* rn = mj_id2name(model_, mjOBJ_GEOM, rg);
@@ -272,7 +278,7 @@ std::vector<ContactPoint> MujocoPlant::contacts() const {
     p.robot_geom = rn ? rn : "?";
     p.world_geom = wn ? wn : "?";
     for (int l = 0; l < kNumLegs; ++l) {
-      if (foot_geom_[l] == rg) p.is_foot = true;
+      if (foot_geom_[l] == rg && !self) p.is_foot = true;
       if (p.robot_geom.rfind(legName(l), 0) == 0) p.leg = l;
     }
     p.position_W = Vec3(con.pos[0], con.pos[1], con.pos[2]);
@@ -282,7 +288,7 @@ std::vector<ContactPoint> MujocoPlant::contacts() const {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) frame(r, c) = con.frame[3 * r + c];
     Vec3 f_W = frame.transpose() * Vec3(f6[0], f6[1], f6[2]);
-    if (!r2) f_W = -f_W;
+    if (!r2 || self) f_W = -f_W;  // on the robot geom (geom1 of a self contact)
     p.force_W = f_W;
     out.push_back(p);
   }

@@ -133,6 +133,34 @@ TEST_F(SimPlant, TheMotorVoltageLimitCostsTorqueAlongTheMotionOnly) {
   }
 }
 
+TEST_F(SimPlant, WithSelfCollisionsLegsThatCrossAreANonFootContactAndTheStandIsNot) {
+  // Both front legs swung 0.6 rad inward under the trunk, in the air: their feet and shanks meet. Standing, nothing
+  // touches but the feet (each thigh starts inside the trunk box: that pair is excluded).
+  jump::JointVector crossed = robot.standJointVector();
+  for (int leg : {jump::kFR, jump::kFL}) crossed[leg * 3 + jump::kAbad] = -jump::sideSign(leg) * 0.6;
+  for (bool self : {false, true}) {
+    jump::sim::SimConfig c = config;
+    c.self_collision = self;
+    jump::sim::MujocoPlant standing(robot, c);
+    const jump::JointCommands cmd = standCommands(100, 2);
+    for (int i = 0; i < 1000; ++i) ASSERT_TRUE(standing.stepPd(cmd)) << standing.error();
+    EXPECT_EQ(standing.state().non_foot_contact_count, 0) << "self_collision " << self;
+
+    jump::sim::MujocoPlant plant(robot, c);
+    plant.setState(Vec3(0, 0, 1.0), jump::Quat::Identity(), crossed, Vec3::Zero(), Vec3::Zero(), jump::JointVector{});
+    ASSERT_TRUE(plant.step(jump::JointVector{})) << plant.error();
+    bool front_legs_touch = false;
+    for (const auto& p : plant.contacts()) {
+      EXPECT_FALSE(p.is_foot) << p.robot_geom << "/" << p.world_geom;
+      const bool fr = p.robot_geom.rfind("FR_", 0) == 0 || p.world_geom.rfind("FR_", 0) == 0;
+      const bool fl = p.robot_geom.rfind("FL_", 0) == 0 || p.world_geom.rfind("FL_", 0) == 0;
+      front_legs_touch = front_legs_touch || (fr && fl);
+    }
+    EXPECT_EQ(front_legs_touch, self);
+    EXPECT_EQ(plant.state().non_foot_contact_count > 0, self);
+  }
+}
+
 TEST_F(SimPlant, WithoutMotionCaptureTheBridgeHandsNoBodyState) {
   // The shipped judge tells the controller B's state (motion capture); the robot on CAN without it is told none.
   EXPECT_TRUE(config.body_state_to_controller);

@@ -23,7 +23,7 @@ struct ContactPoint {
   int leg = -1;            // leg of the robot geom, -1 for the trunk
   bool is_foot = false;    // the robot geom is a foot sphere
   std::string robot_geom;  // e.g. "FR_foot", "RL_shank", "trunk"
-  std::string world_geom;  // e.g. "ground", "obstacle0", "desk"
+  std::string world_geom;  // e.g. "ground", "obstacle0", "desk"; the other robot geom of a self contact
   Vec3 position_W = Vec3::Zero();
   Vec3 force_W = Vec3::Zero();  // N, force of the world on the robot
 };
@@ -45,7 +45,7 @@ struct PlantState {
   // m/s, horizontal speed of the foot's material point at its lowest point (the contact point when down):
   // zero while a foot rolls without slipping, the slip speed while it slides.
   std::array<double, kNumLegs> foot_slip_speed{};
-  int non_foot_contact_count = 0;  // robot geoms other than feet touching the world now
+  int non_foot_contact_count = 0;  // robot geoms other than feet touching the world now, and self contacts
 };
 
 class MujocoPlant {

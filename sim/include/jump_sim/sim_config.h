@@ -20,6 +20,10 @@ struct SimConfig {
   double ground_clearance = 0.0005;  // m
   double thigh_radius = 0.015;       // m
   double shank_radius = 0.010;       // m
+  // Robot geoms collide with each other (legs with legs, shanks with the trunk), except each thigh with the trunk
+  // it hangs under (overlapping at the hip by construction) and the parent-child pairs MuJoCo filters itself. A
+  // self contact is a non-foot contact: it fails a run.
+  bool self_collision = false;
   // Motor voltage limit (Cheetah-Software ActuatorModel): the joint torque the drive can make at a joint speed
   // qd is gear * 1.5 kt (v - 2 kt gear qd) / R for a winding voltage |v| <= battery_voltage, within +-tau_max.
   // It costs torque when the joint turns with the torque (motoring) and gives more when it brakes.
