@@ -114,7 +114,10 @@ class CanBridge : public RobotBridge {
         std::this_thread::sleep_until(next_tick_);
       } else if (now - next_tick_ > std::chrono::milliseconds(1)) {
         ++overruns_;
-        next_tick_ = now;  // do not try to catch up a burst of ticks
+        // The robot did not wait for the late tick: the controller's clock (the trajectory's time) moves on with
+        // the wall clock, and the tick grid restarts from now instead of catching up with a burst of ticks.
+        time_ += std::chrono::duration<double>(now - next_tick_).count();
+        next_tick_ = now;
       }
     }
   }

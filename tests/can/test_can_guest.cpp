@@ -489,31 +489,43 @@ TEST_F(CanGuest, BridgeTurnsANonFiniteJointCommandIntoDamping) {
   EXPECT_GT(std::abs(s.tau_est[kFL * 3 + kKnee]), 20.0);
 }
 
-TEST_F(CanGuest, RealTimeBridgeKeepsTheAbsoluteTick) {
-  // timing.realtime: advance() sleeps to the next absolute tick, so 50 ticks of 4 ms take at least 196 ms.
-  const std::string path = ::testing::TempDir() + "/can_vcan_realtime.yaml";
-  {
-    std::ifstream in(kVcanConfig);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string from = "realtime: false";
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at, from.size(), "realtime: true");
-    std::ofstream(path) << text;
-  }
+namespace {
+// The vcan config with timing.realtime on, written to the test's temp dir; empty if the shipped file changed shape.
+std::string realtimeVcanConfig(const std::string& name) {
+  std::ifstream in(kVcanConfig);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "realtime: false";
+  const auto at = text.find(from);
+  if (at == std::string::npos) return "";
+  text.replace(at, from.size(), "realtime: true");
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST_F(CanGuest, RealTimeBridgeKeepsTheAbsoluteTickAndWallTimeAcrossAnOverrun) {
+  // timing.realtime: advance() sleeps to the next absolute tick, so 50 ticks of 4 ms take at least 196 ms. One
+  // tick overruns by 30 ms (a stalled controller): the robot did not wait, so the clock the controller reads (the
+  // plan's time) moves on by the overrun instead of one period, and never runs ahead of the wall.
+  const std::string path = realtimeVcanConfig("can_vcan_realtime.yaml");
+  ASSERT_FALSE(path.empty());
   EmulatorThread emu(config_, stand_);
+  const auto start = Clock::now();  // before the bridge: its tick grid starts in its constructor
   auto bridge = makeCanBridge(model_, path);
   JointCommands c;
   c.q_des = stand_;
   RobotSensors s;
-  const auto start = Clock::now();
   for (int t = 0; t < 50; ++t) {
     ASSERT_TRUE(bridge->read(&s));
     bridge->write(c);
+    if (t == 25) std::this_thread::sleep_for(std::chrono::milliseconds(30));
     bridge->advance(0.004);
   }
-  EXPECT_GE(Clock::now() - start, std::chrono::milliseconds(196));
-  EXPECT_NEAR(s.time, 49 * 0.004, 1e-9);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_GE(wall, 0.196 + 0.030);
+  EXPECT_GE(s.time, 49 * 0.004 + 0.026) << "the clock counted ticks through the overrun";
+  EXPECT_LE(s.time, wall + 1e-3) << "the clock ran ahead of the wall";
 }
 
 TEST_F(CanGuest, BridgeReadsJointsAndImuAndFailsOnASilentMotor) {
