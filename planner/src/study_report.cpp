@@ -261,8 +261,11 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
   os << "# " << h.title << "\n\n";
   os << "- command: `" << h.command << "`\n";
   os << "- machine: " << h.machine << "\n";
-  os << "- budget: " << h.budget << " evaluations per run, seeds per arm: " << h.seeds << ", parallel runs: " << h.workers
-     << ", wall time: " << num(h.wall_seconds, "%.0f") << " s\n";
+  os << "- budget: " << h.budget << " evaluations per run, seeds per arm: " << h.seeds;
+  if (h.workers > 0)
+    os << ", parallel runs: " << h.workers << ", wall time: " << num(h.wall_seconds, "%.0f") << " s\n";
+  else  // rewritten from a runs file (--summarize): the invocations' parallelism and wall time are not in it
+    os << " (parallel runs and wall time: not in the runs file)\n";
   os << "- feasible: the best design passes the planner's final check on the 1 ms grid (what `jump_planner plan` "
         "reports); evaluations / seconds to 1st feasible: until the run's best-so-far first passed it. \"on opt. "
         "grid\": the optimised Problem's own verdict (coarse grid, limits tightened)\n";
