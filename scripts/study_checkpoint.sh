@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Keeps a long solver study across machines: saves its partial output into git-sized files and restores it
-# for `scripts/solver_study.sh --resume` (docs/solver-study/in-progress/README.md).
+# for `scripts/solver_study.sh --resume` (docs/solver-comparison.md "Commands", across machines).
 #
 # usage: scripts/study_checkpoint.sh save    STUDY_OUT [DEST]   # DEST default docs/solver-study/in-progress
 #        scripts/study_checkpoint.sh restore STUDY_OUT [SRC]
