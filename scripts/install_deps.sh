@@ -9,7 +9,7 @@ PACKAGES=(
   libnlopt-cxx-dev libnlopt-dev
   libmujoco-dev libqhull-dev libgl-dev libglx-dev libopengl-dev libegl-dev libgles-dev
   libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev zlib1g-dev
-  can-utils iproute2 qemu-system-x86 busybox-static cpio kmod
+  can-utils iproute2 qemu-system-x86 busybox-static cpio kmod xz-utils
   python3 python3-matplotlib python3-numpy python3-yaml python3-pip python3-venv
 )
 

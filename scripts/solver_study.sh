@@ -7,7 +7,8 @@
 #   compare options override the suite's defaults, e.g. a reduced study:
 #     scripts/solver_study.sh --seeds 5 --budget 20000
 #   an interrupted study continues with --resume; a job array runs --shard K/N parts (docs/solver-comparison.md)
-#   --publish copies summary.md, paired.md, runs.csv and the plots into docs/solver-study/ (what the doc shows).
+#   --publish copies summary.md, paired.md, runs.csv, convergence.csv (xz) and the plots into docs/solver-study/
+#   and docs/img/ (what the doc shows).
 # env: JUMP_BUILD_DIR (default build/), STUDY_OUT (default $JUMP_BUILD_DIR/study/full), STUDY_THREADS (default
 #      nproc), STUDY_NICE (default 10).
 set -euo pipefail
@@ -37,6 +38,7 @@ if [[ $publish == 1 ]]; then
   dest="$root/docs/solver-study"
   mkdir -p "$dest" "$root/docs/img"
   cp "$out/summary.md" "$out/paired.md" "$out/runs.csv" "$dest/"
+  xz -9 -T1 -c "$out/convergence.csv" > "$dest/convergence.csv.xz"  # the plots' data (~10 MB for the full study)
   cp "$out/convergence.png" "$root/docs/img/solver-convergence.png"
   cp "$out/feasible-share.png" "$root/docs/img/solver-feasible-share.png"
   echo "solver_study: published to $dest and docs/img/"
