@@ -169,8 +169,9 @@ struct Sample {
   std::array<uint8_t, kNumLegs> contact{};
   std::array<Vec3, kNumLegs> force_W{};      // GRF on each physical foot, world
   std::array<Vec3, kNumLegs> q{}, qd{}, tau{};
-  // Body frame. Planar models fill the legs of TaskSetup::checkedLeg (FR, RL) only: their partners mirror them
-  // and keep whatever an earlier sample left there (computing them would cost every evaluation for nothing).
+  // Body frame. Planar models compute the points of TaskSetup::checkedLeg's legs (FR, RL) only: the partner legs'
+  // q, qd, tau are mirrored copies, their points keep whatever an earlier sample left there (nothing reads them;
+  // computing them would cost every evaluation).
   std::array<LegPoints, kNumLegs> pts{};
   double reach_excess = 0;                   // > 0: a stance foot out of reach (m)
   double min_leg_drop = 1.0;                 // m, shortest stance leg below its hip (ab/ad singularity at 0)

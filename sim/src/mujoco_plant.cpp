@@ -49,6 +49,16 @@ int requireId(const mjModel* m, int type, const std::string& name) {
   return id;
 }
 
+// Which sides of a contact belong to the robot (the bodies under the trunk's free joint): world-world contacts
+// are none of ours, robot-robot ones are self contacts (SimConfig::self_collision).
+struct ContactSides {
+  bool robot1, robot2;
+  bool ours() const { return robot1 || robot2; }
+  bool self() const { return robot1 && robot2; }
+};
+ContactSides contactSides(const mjModel* m, const mjContact& con, int trunk_body) {
+  return {m->body_rootid[m->geom_bodyid[con.geom1]] == trunk_body, m->body_rootid[m->geom_bodyid[con.geom2]] == trunk_body};
+}
 }  // namespace
 
 MujocoPlant::MujocoPlant(const RobotModel& robot, const SimConfig& config, const JumpTask* task)
@@ -231,15 +241,14 @@ void MujocoPlant::state(PlantState* s) const {
   }
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& con = data_->contact[i];
-    const int b1 = model_->body_rootid[model_->geom_bodyid[con.geom1]];
-    const int b2 = model_->body_rootid[model_->geom_bodyid[con.geom2]];
-    const bool r1 = b1 == trunk_body_, r2 = b2 == trunk_body_;
-    if (!r1 && !r2) continue;  // world-world
-    if (r1 && r2) {           // self contact (SimConfig::self_collision)
+    const ContactSides sides = contactSides(model_, con, trunk_body_);
+    if (!sides.ours()) continue;
+    if (sides.self()) {
       ++s->non_foot_contact_count;
       continue;
     }
-    const int robot_geom = r1 ? con.geom1 : con.geom2;
+    const bool r2 = sides.robot2;
+    const int robot_geom = sides.robot1 ? con.geom1 : con.geom2;
     int leg = -1;
     for (int l = 0; l < kNumLegs; ++l)
       if (foot_geom_[l] == robot_geom) leg = l;
@@ -265,13 +274,11 @@ std::vector<ContactPoint> MujocoPlant::contacts() const {
   std::vector<ContactPoint> out;
   for (int i = 0; i < data_->ncon; ++i) {
     const mjContact& con = data_->contact[i];
-    const int b1 = model_->body_rootid[model_->geom_bodyid[con.geom1]];
-    const int b2 = model_->body_rootid[model_->geom_bodyid[con.geom2]];
-    const bool r1 = b1 == trunk_body_, r2 = b2 == trunk_body_;
-    if (!r1 && !r2) continue;
+    const ContactSides sides = contactSides(model_, con, trunk_body_);
+    if (!sides.ours()) continue;
     // A self contact lists the other robot geom as its "world" geom and is never a foot contact.
-    const bool self = r1 && r2;
-    const int rg = r1 ? con.geom1 : con.geom2, wg = r1 ? con.geom2 : con.geom1;
+    const bool self = sides.self(), r2 = sides.robot2;
+    const int rg = sides.robot1 ? con.geom1 : con.geom2, wg = sides.robot1 ? con.geom2 : con.geom1;
     ContactPoint p;
     const char* rn = mj_id2name(model_, mjOBJ_GEOM, rg);
     const char* wn = mj_id2name(model_, mjOBJ_GEOM, wg);

@@ -25,8 +25,9 @@ SimConfig loadSimConfig(const std::string& path) {
   c.thigh_radius = r.scalar(robot, "thigh_radius", 0.001, 0.05);
   c.shank_radius = r.scalar(robot, "shank_radius", 0.001, 0.05);
   c.torque_speed_limit = r.flag(robot, "torque_speed_limit");
-  if (robot.IsDefined() && robot.IsMap() && robot["self_collision"]) c.self_collision = r.flag(robot, "self_collision");
-  if (robot.IsDefined() && robot.IsMap() && robot["actuator"]) {  // optional: Cheetah-Software's Mini Cheetah values without it
+  auto present = [&](const char* key) { return robot.IsDefined() && robot.IsMap() && robot[key]; };  // optional keys
+  if (present("self_collision")) c.self_collision = r.flag(robot, "self_collision");
+  if (present("actuator")) {  // Cheetah-Software's Mini Cheetah values without it
     const YAML::Node a = r.section(robot, "actuator");
     c.battery_voltage = r.scalar(a, "battery_voltage", 1.0, 100.0);
     c.motor_kt = r.scalar(a, "motor_kt", 1e-3, 1.0);
