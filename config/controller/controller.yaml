@@ -23,18 +23,16 @@ standing_min_time: 0.2           # s in BalanceStand before a jump is accepted
 
 # Jump state (FSM_State_Jump).
 blend_duration: 0.3              # s, stand -> first trajectory frame
-# DESIGN.md section 12: the planned push tracked in MuJoCo only with stiff stance gains (kp 100, kd 2-3).
+# Stiff stance gains track the planned push (docs/controller.md, "Gains and timings").
 jump_stance_gains: {kp: [100, 100, 100], kd: [2.5, 2.5, 2.5]}
 flight_gains: {kp: [60, 60, 60], kd: [1.5, 1.5, 1.5]}
-# Paper IV-C landing gains kp diag(25,45,45), kd diag(1.5,2.5,2.5). DESIGN.md section 12 needed three times
-# these for the back flip in MuJoCo; landing_gains_scale multiplies both. Hip kd 1.65, not 2.5: x3 = 4.95 is
-# within the hip motor's KD_MAX 5 (7.5 ran in MuJoCo, the robot's firmware would have clamped it to 5).
+# Paper IV-C landing gains kp diag(25,45,45), kd diag(1.5,2.5,2.5); landing_gains_scale multiplies both. Hip kd
+# 1.65, not 2.5: x3 = 4.95 is within the hip motor's KD_MAX 5 (the firmware would clamp 7.5 to 5).
 landing_gains: {kp: [25, 45, 45], kd: [1.5, 1.65, 2.5]}
 landing_gains_scale: 3.0
 # Flight reference: the plan's swing (the planner plans the tuck and untuck with the posture's composite
-# inertia), or the configured tuck below (DESIGN.md section 12, for plans without a tuck). MuJoCo, 12:55 UTC:
-# the planned back flip and front flip land upright following the plan; with the configured tuck the back flip
-# over-rotated by ~0.5 rad and the front flip fell.
+# inertia), or the configured tuck below (for plans without a tuck; it changes the flight inertia the plan's
+# rotation assumes).
 use_plan_flight_for_jumps: true
 use_plan_flight_for_flips: true
 tuck_ramp_duration: 0.08         # s, take-off posture -> tuck
@@ -44,8 +42,8 @@ untuck_lead_time: 0.15           # s before the planned touchdown
 untuck_duration: 0.08            # s, tuck -> landing posture
 # Front and rear jumps over ground obstacles (no desk, flip or side jump), back ends that measure B's height:
 # the flight reference runs on a clock that reaches the planned touchdown when the measured ballistic fall
-# reaches the planned touchdown height (window_30cm in MuJoCo: the take-off is steeper than planned and the
-# flight 32-44 ms longer; on the planned clock the legs unfold that much early). docs/controller.md.
+# reaches the planned touchdown height (a take-off steeper than planned flies longer; on the planned clock the
+# legs would unfold that much early). docs/controller.md.
 flight_clock_from_measured_fall_for_obstacle_tasks: true
 # Height and vertical speed for that clock: the back end's body position if it has one, else leg odometry
 # (B's height and velocity from the planted legs at take-off, propagated ballistically); true: odometry always.
@@ -56,8 +54,8 @@ flight_clock_from_leg_odometry_only: false
 leg_odometry_fit_window: 0.03
 # The same tasks: the plan's swing all the way to the planned touchdown (the planner checked its untuck against
 # the obstacle), then its touchdown joints held until contact, instead of the untuck above into the landing
-# posture re-placed by attitude and speed (that swept the window's rear thighs through the wall or, placed ahead
-# for the speed, put them on the ground).
+# posture re-placed by attitude and speed (which can sweep the window's rear thighs through the wall or, placed
+# ahead for the speed, put them on the ground).
 untuck_from_plan_for_obstacle_tasks: true
 # Landing posture: feet ahead of the hips in the direction of travel, knees straighter than the stand, the
 # whole posture re-expressed through the measured attitude so the legs reach along gravity.
@@ -67,15 +65,14 @@ landing_knee: 1.2                # rad (stand 1.6)
 landing_posture_from_plan_for_jumps: false  # true: the plan's touchdown joints instead of the three above
 landing_posture_from_plan_for_flips: false
 # A desk or a ground obstacle: the plan's touchdown joints (the planner checked them against it: all feet on the
-# desk). MuJoCo, desk 27 cm: the stand footprint put the rear feet before the desk edge and it fell back; the
-# plan's posture lands it 0.017 m from the target.
+# desk; on the 27 cm desk the stand footprint would put the rear feet short of the edge).
 landing_posture_from_plan_for_obstacle_tasks: true
 landing_capture_gain: 1.0        # feet shifted so the footprint reaches the capture point v sqrt(h/g) along the
                                  # travel (x sqrt(h/g); 0 = off): sideways mostly, the stance is narrow
 landing_capture_reach_factor: 1.6 # the footprint's reach (feet around the CoM) counts this much (compliance);
-                                   # MuJoCo: 1.0 made the 0.4 m front jump vault, 1.25 pitched it 0.26 rad
+                                   # in MuJoCo a smaller factor over-shifts the feet: the 0.4 m front jump vaults
 landing_velocity_gain: 0.06       # m extra foot shift per m/s of horizontal velocity (measured, else planned);
-                                 # 0.05 made a 1.5 m/s front-jump landing vault (94 ms airborne again, MuJoCo)
+                                 # less lets a 1.5 m/s front-jump landing vault (MuJoCo)
 landing_max_foot_shift: 0.12     # m
 landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotated for
 # Feet at the stand footprint for the landing (under the hips, landing_foot_extension lower), instead of the
@@ -99,8 +96,8 @@ touchdown_knee_deflection: 0.25  # rad
 touchdown_min_specific_force: 4.0  # m/s^2 (0 = back end without accelerometer)
 touchdown_arm_joint_speed: 4.0   # rad/s: the cues arm after the untuck once every joint is slower than this
 touchdown_arm_timeout: 0.0       # s after the untuck ramp: arm anyway. 0 = arm at the ramp end; the planned flights
-                                 # need no wait, and waiting delays an early contact (hop: 8 -> 18 ms). The configured
-                                 # tuck (use_plan_flight_*: false) swings harder: 0.04 kept its untuck from reading as contact
+                                 # need no wait, and waiting delays an early contact. The configured tuck
+                                 # (use_plan_flight_*: false) swings harder: 0.04 keeps its untuck from reading as contact
 touchdown_min_flight_time: 0.05  # s after take-off
 touchdown_confirm_time: 0.002    # s a cue must persist
 touchdown_late_timeout: 0.25     # s after the planned touchdown without contact: land anyway
