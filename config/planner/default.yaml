@@ -8,15 +8,15 @@ fitness:
   # obstacle group. The paper's order (with ours added) is
   #   [contact_force, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, leg_clearance,
   #    validity];
-  # with it DE satisfied every other group and stalled on friction/contact (0 of 4 front jumps and back flips
-  # feasible at 60k evaluations, docs/formulation.md), so the default reverses it: contact and friction weigh most.
+  # with it DE satisfies every other group and stalls on friction/contact (docs/formulation.md), so the default
+  # reverses it: contact and friction weigh most.
   tiers: [obstacle, leg_clearance, joint_height, joint_torque, joint_speed, joint_angle, friction_cone, contact_force, validity]
   # Weights of the groups in flat_penalty mode (same names as tiers).
   flat_weights: {contact_force: 1, friction_cone: 1, joint_angle: 1, joint_speed: 1, joint_torque: 1,
                  joint_height: 1, obstacle: 1, leg_clearance: 1, validity: 10}
 
 margins:
-  mu_plan: 0.5              # friction planned below the real mu 0.7 (DESIGN.md section 12)
+  mu_plan: 0.5              # friction planned below the real mu 0.7 (docs/simulation.md, "Contact model")
   f_zmin: 1.0               # N, paper III-C
   f_zmin_fade: 0.015        # s before a planned lift-off in which the minimum force fades linearly to 0
   torque_fraction: 0.8      # plan at most this fraction of joint_torque_max (PD headroom)
@@ -50,9 +50,9 @@ sampling:
 # sagittal_pitch_inertia per flip (phase 2: one pair planted, the trunk pivots freely about its feet):
 # multibody = the trunk turns as the multibody robot does under the planned joint motion (effective inertia
 # with the planted pair, 0.20-0.23 on back flips, GRF moment about the whole-robot CoM; docs/formulation.md
-# "stance rotation"); rigid_body = Table I's Iyy about B. Chosen per flip by the MuJoCo landings measured in
-# docs/results.md: with rigid_body the back flip's trunk pitched ~8-14 % ahead of the plan and landed short;
-# front flips landed as planned with rigid_body and pitched ahead with multibody (not explained yet).
+# "stance rotation"); rigid_body = Table I's Iyy about B. Chosen per flip by the MuJoCo landings: with rigid_body
+# the back flip's trunk pitches ahead of the plan and lands short; front flips land as planned with rigid_body
+# and pitch ahead with multibody (unexplained).
 stance:
   frontal_roll_inertia: effective
   sagittal_pitch_inertia: {back_flip: multibody, front_flip: rigid_body}
@@ -85,7 +85,7 @@ obstacle_swing:
   enabled: true
   tuck_hip: [[-1.6, -0.4], [-1.4, 1.5]]   # rad, front pair, rear pair (the tuck knee stays the configured 2.6)
   untuck_lead: [[0.06, 0.35]]             # s before the planned touchdown the untuck starts (ramp <= lead)
-  budget_factor: 2.0                      # default budget x this for obstacle tasks (desk_27cm: 2/5 at 60k, 4/5 at 120k)
+  budget_factor: 2.0                      # default budget x this for obstacle tasks of the planar families
   bounds: {jump: jump_obstacle}           # obstacle tasks of a family with bounds `jump` use `jump_obstacle`
   landing_hip_forward: 0.45               # rad, replaces swing.landing_hip_forward for obstacle jumps (not flips):
                                           # the feet land further ahead, the touchdown is aimed shorter by the lead
@@ -99,7 +99,7 @@ obstacle_swing:
     landing_knee: 1.25
     untuck_lead: [[0.06, 0.35]]
     # Full-tuck hip bounds: front feet fold up behind the front hips, rear legs fold forward under the trunk
-    # (with the obstacle_swing.tuck_hip ranges DE settled on rear legs trailing backwards, which sweep down
+    # (with the obstacle_swing.tuck_hip ranges DE settles on rear legs trailing backwards, which sweep down
     # through the obstacle when they unfold).
     tuck_hip: [[-1.6, -1.0], [0.3, 1.5]]
     # Tuck ramps long enough for the joint speed limits; the hip's this many times the knee's (knee first:
@@ -108,19 +108,18 @@ obstacle_swing:
     bounds: {jump: jump_over}
   # Front jumps whose ground obstacle lies between the rear and front stand feet at the target (the front pair
   # lands beyond it, the rear pair short of it; not a desk, not flips; rear jumps keep landing_hip_forward): the
-  # feet land less far ahead of the hips, so B touches down nearer its stand over the landed feet. MuJoCo, small
-  # library front_jump_ground_001 (11.7 cm): with 0.45 B touched down 15 cm behind that stand, the legs stopped
-  # its forward motion and the front thighs met the obstacle while it settled (docs/planner.md, "Straddled ground
-  # obstacles"). Absent = off.
+  # feet land less far ahead of the hips, so B touches down nearer its stand over the landed feet. With 0.45 B
+  # touches down behind that stand, the legs stop its forward motion and the front thighs meet the obstacle while
+  # it settles (docs/planner.md, "Straddled ground obstacles"). Absent = off.
   straddle:
     landing_hip_forward: 0.25
 
 # Obstacle tasks of the frontal families (left/right jumps and flips with ground obstacles; optional section).
 # Their budget is the obstacle tasks' (obstacle_swing.budget_factor), and on the coarse grid their obstacles grow
-# by 0.1 x sampling.coarse_tightening m as the heights do (docs/planner.md, "Frontal families").
+# by 0.1 x sampling.coarse_tightening m as the heights do (docs/formulation.md, "Grids").
 frontal_obstacle:
-  stance_dt: 0.005          # s, optimiser's stance grid (10 ms let the pushing leg's ab/ad torque and links peak
-                            # between samples: left flip over the wall coarse-feasible in 5/5 seeds, 1 ms check 1/5)
+  stance_dt: 0.005          # s, optimiser's stance grid (at 10 ms the pushing leg's ab/ad torque and links peak
+                            # between samples, and coarse-feasible plans fail the 1 ms check)
 
 # Families: which planar leg pushes last (phase 2) and the design bounds set.
 # Planar legs: 0 = front (sagittal) or right (frontal) pair, 3 = rear or left pair.
