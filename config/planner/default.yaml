@@ -8,8 +8,7 @@ fitness:
   # obstacle group. The paper's order (with ours added) is
   #   [contact_force, friction_cone, joint_angle, joint_speed, joint_torque, joint_height, obstacle, leg_clearance,
   #    validity];
-  # with it DE satisfies every other group and stalls on friction/contact (docs/formulation.md), so the default
-  # reverses it: contact and friction weigh most.
+  # the default reverses it: contact and friction weigh most (docs/solver-comparison.md compares the two).
   tiers: [obstacle, leg_clearance, joint_height, joint_torque, joint_speed, joint_angle, friction_cone, contact_force, validity]
   # Weights of the groups in flat_penalty mode (same names as tiers).
   flat_weights: {contact_force: 1, friction_cone: 1, joint_angle: 1, joint_speed: 1, joint_torque: 1,
