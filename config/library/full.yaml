@@ -12,8 +12,8 @@ budget: 60000                       # evaluations per task, times budget_factor 
 seed: 20220725
 
 groups:
-  # Plain jumps (even grids over the distance) within the reach measured under the touchdown bounds
-  # (docs/library.md "Full library"): front <= 0.55 m, rear <= 0.55 m, sideways <= 0.42 m.
+  # Plain jumps (even grids over the distance) within the reach under the touchdown bounds (docs/library.md,
+  # "Spec"): front <= 0.55 m, rear <= 0.6 m, sideways <= 0.42 m.
   - {name: front_jump, family: front_jump, count: 80, distance: [0.15, 0.55]}
   - {name: rear_jump, family: rear_jump, count: 40, distance: [-0.6, -0.15]}
   - {name: left_jump, family: left_jump, count: 50, distance: [0.15, 0.42]}

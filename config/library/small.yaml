@@ -13,7 +13,7 @@ seed: 20220725                      # a task's seed = splitmix64(seed ^ FNV-1a(i
 
 groups:
   # Plain jumps: one sampled parameter -> an even grid including both ends.
-  # 0.55 m is at the reach limit: infeasible at the plain budget (30000) for its seed, feasible at 2x (docs/results.md).
+  # 0.55 m is at the reach limit: its entry may plan infeasible (docs/results.md lists the infeasible entries).
   - {name: front_jump, family: front_jump, count: 3, distance: [0.3, 0.55], budget_factor: 2}
   - {name: rear_jump, family: rear_jump, count: 2, distance: [-0.4, -0.2]}
   - {name: left_jump, family: left_jump, count: 2, distance: [0.2, 0.38]}

@@ -115,7 +115,7 @@ obstacle_swing:
 
 # Obstacle tasks of the frontal families (left/right jumps and flips with ground obstacles; optional section).
 # Their budget is the obstacle tasks' (obstacle_swing.budget_factor), and on the coarse grid their obstacles grow
-# by 0.1 x sampling.coarse_tightening m as the heights do (docs/formulation.md, "Grids").
+# by 0.1 x sampling.coarse_tightening m as the heights do (docs/formulation.md, "Constraint groups", grids).
 frontal_obstacle:
   stance_dt: 0.005          # s, optimiser's stance grid (at 10 ms the pushing leg's ab/ad torque and links peak
                             # between samples, and coarse-feasible plans fail the 1 ms check)
