@@ -25,3 +25,7 @@ if(NOT TARGET lcm::lcm)
     IMPORTED_LOCATION ${LCM_LIBRARY}
     INTERFACE_SYSTEM_INCLUDE_DIRECTORIES ${LCM_INCLUDE_DIR})
 endif()
+
+# libsodium (libsodium-dev): HMAC-SHA-256 of the LCM commands and the key generator (docs/security.md).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)

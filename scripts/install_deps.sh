@@ -5,7 +5,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev libcli11-dev
-  liblcm-dev liblcm-bin libglib2.0-dev
+  liblcm-dev liblcm-bin libglib2.0-dev libsodium-dev
   libnlopt-cxx-dev libnlopt-dev
   libmujoco-dev libqhull-dev libgl-dev libglx-dev libopengl-dev libegl-dev libgles-dev
   libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev zlib1g-dev

@@ -16,3 +16,7 @@ max_messages_per_tick: 4         # commands handled between two control ticks (a
 subscription_queue_capacity: 16  # LCM keeps at most this many unhandled messages per channel, drops the rest
 overrun_warning_interval: 1.0    # s, at most one overrun warning per interval (with the count)
 realtime: true                   # true: fixed absolute-time rate; false: as fast as possible (simulation)
+command_auth:                    # docs/security.md
+  key_file: ""                   # HMAC key (jump_cmd keygen FILE), relative to this folder; "" = no key: jump_ctrl
+                                 # then accepts only damping from LCM (--key FILE sets one, --insecure accepts all)
+  timestamp_window: 0.5          # s, a command whose timestamp differs more from the controller's clock is refused

@@ -1,8 +1,15 @@
 # jump_ctrl (the controller process) and jump_cmd (shell commands), over LCM. The process code is a small
 # static library so tests/lcm can drive it in-process over memq://.
-add_library(jump_ctrl_process STATIC process_config.cpp lcm_messages.cpp controller_process.cpp)
+# Command authentication (HMAC over the LCM command types, key files) is its own small library: tests link it
+# without the controller.
+add_library(jump_command_auth STATIC command_auth.cpp)
+target_include_directories(jump_command_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(jump_command_auth PUBLIC jump::lcm_types PRIVATE PkgConfig::SODIUM)
+
+add_library(jump_ctrl_process STATIC process_config.cpp lcm_messages.cpp controller_process.cpp arming.cpp)
 target_include_directories(jump_ctrl_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jump_ctrl_process PUBLIC jump::fsm jump::lcm_types lcm::lcm yaml-cpp Threads::Threads)
+target_link_libraries(jump_ctrl_process PUBLIC jump::fsm jump::lcm_types jump_command_auth lcm::lcm yaml-cpp
+                      Threads::Threads)
 
 add_executable(jump_ctrl jump_ctrl.cpp)
 target_link_libraries(jump_ctrl PRIVATE jump_ctrl_process)

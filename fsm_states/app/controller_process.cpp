@@ -9,9 +9,20 @@
 
 namespace jump::fsm {
 
+const char* commandPolicyName(CommandPolicy::Mode m) {
+  switch (m) {
+    case CommandPolicy::Mode::kAuthenticated: return "hmac-sha256";
+    case CommandPolicy::Mode::kInsecure: return "insecure";
+    case CommandPolicy::Mode::kNoKey: return "no key";
+  }
+  return "unknown";
+}
+
 ControllerProcess::ControllerProcess(lcm::LCM& lcm, RobotBridge& bridge, JumpController& controller,
-                                     const ProcessConfig& config)
-    : lcm_(lcm), bridge_(bridge), ctrl_(controller), config_(config) {
+                                     const ProcessConfig& config, const CommandPolicy& policy)
+    : lcm_(lcm), bridge_(bridge), ctrl_(controller), config_(config), policy_(policy.mode) {
+  if (policy_ == CommandPolicy::Mode::kAuthenticated) verifier_.emplace(policy.key, policy.timestamp_window);
+  process_.command_auth = commandPolicyName(policy_);
   fsm_sub_ = lcm_.subscribe(config_.channels.fsm_command, &ControllerProcess::onFsmCommand, this);
   jump_sub_ = lcm_.subscribe(config_.channels.jump_command, &ControllerProcess::onJumpCommand, this);
   // LCM keeps at most this many unhandled messages per channel and drops the rest: memory stays bounded
@@ -25,23 +36,83 @@ ControllerProcess::~ControllerProcess() {
   lcm_.unsubscribe(jump_sub_);
 }
 
+namespace {
+std::string verdictText(auth::Verdict v, const char* what, int32_t sequence, int64_t timestamp_us, int64_t now_us,
+                        double window_s) {
+  std::string t = std::string(what) + " sequence " + std::to_string(sequence) + ": " + auth::verdictName(v);
+  if (v == auth::Verdict::kStaleTimestamp) {
+    // Both are int64 microseconds; the difference as a double cannot overflow.
+    const double off = (static_cast<double>(timestamp_us) - static_cast<double>(now_us)) * 1e-6;
+    char b[96];
+    std::snprintf(b, sizeof b, " (%+.3f s from the controller's clock, window %.3f s)", off, window_s);
+    t += b;
+  }
+  return t;
+}
+}  // namespace
+
+void ControllerProcess::refuseUnauthenticated(const std::string& why) {
+  ++process_.auth_refused;
+  process_.auth_refusal = why;
+}
+
+bool ControllerProcess::admit(const fsm_command_lcmt& m, bool is_stop, std::string* why) {
+  if (policy_ == CommandPolicy::Mode::kInsecure) return true;
+  if (policy_ == CommandPolicy::Mode::kNoKey) {
+    if (m.control_mode == static_cast<int32_t>(ControlMode::kDamping)) return true;
+    *why = "fsm_command: no key: only damping is accepted (jump_ctrl --key FILE, or --insecure)";
+    return false;
+  }
+  const int64_t now = wallMicros();
+  const auth::Verdict v = verifier_->check(m, now, is_stop);
+  if (v == auth::Verdict::kAccepted) return true;
+  *why = verdictText(v, "fsm_command", m.sequence, m.timestamp_us, now, verifier_->timestampWindow());
+  return false;
+}
+
+bool ControllerProcess::admit(const jump_command_lcmt& m, std::string* why) {
+  if (policy_ == CommandPolicy::Mode::kInsecure) return true;
+  if (policy_ == CommandPolicy::Mode::kNoKey) {
+    *why = "jump_command: no key: no jump is accepted (jump_ctrl --key FILE, or --insecure)";
+    return false;
+  }
+  const int64_t now = wallMicros();
+  const auth::Verdict v = verifier_->check(m, now);
+  if (v == auth::Verdict::kAccepted) return true;
+  *why = verdictText(v, "jump_command", m.sequence, m.timestamp_us, now, verifier_->timestampWindow());
+  return false;
+}
+
+std::string ControllerProcess::handleFsmCommand(const fsm_command_lcmt& m, bool known, ControlMode mode, bool stop) {
+  std::string why;
+  if (m.sequence <= process_.fsm_command_sequence && !stop)
+    return "stale or repeated fsm command sequence " + std::to_string(m.sequence);
+  process_.fsm_command_sequence = std::max(process_.fsm_command_sequence, m.sequence);
+  if (m.control_mode == kArmCommand) {
+    arming_.arm(m.arm_duration, ctrl_.status(), &why);
+  } else if (m.control_mode == kDisarmCommand) {
+    arming_.disarm("disarm command");
+  } else if (!known) {
+    why = "unknown control mode " + std::to_string(m.control_mode);
+  } else {
+    if (!ctrl_.requestControlMode(mode, &why) && why.empty()) why = "refused";
+    if (stop) arming_.disarm(std::string("stop command (") + controlModeName(mode) + ")");
+  }
+  return why;
+}
+
 void ControllerProcess::onFsmCommand(const lcm::ReceiveBuffer*, const std::string&, const fsm_command_lcmt* msg) {
   ++process_.commands_received;
-  std::string why;
   ControlMode mode;
   const bool known = controlModeFromInt(msg->control_mode, &mode);
   // Damping and passive stop the robot: the replay filter never holds them back (a client that restarted its
   // counter, sends 0, or follows a sequence of INT32_MAX must still be able to stop it).
   const bool stop = known && (mode == ControlMode::kDamping || mode == ControlMode::kPassive);
   // Nothing may unwind through liblcm's C dispatch: an exception here is answered, not thrown.
+  std::string why;
   try {
-    if (msg->sequence <= process_.fsm_command_sequence && !stop) {
-      why = "stale or repeated fsm command sequence " + std::to_string(msg->sequence);
-    } else {
-      process_.fsm_command_sequence = std::max(process_.fsm_command_sequence, msg->sequence);
-      if (!known) why = "unknown control mode " + std::to_string(msg->control_mode);
-      else if (!ctrl_.requestControlMode(mode, &why) && why.empty()) why = "refused";
-    }
+    if (!admit(*msg, stop, &why)) refuseUnauthenticated(why);
+    else why = handleFsmCommand(*msg, known, mode, stop);
   } catch (const std::exception& e) {
     why = std::string("internal error: ") + e.what();
   }
@@ -55,7 +126,9 @@ void ControllerProcess::onJumpCommand(const lcm::ReceiveBuffer*, const std::stri
   JumpTask task;
   std::string why;
   try {
-    if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
+    if (!admit(*msg, &why)) refuseUnauthenticated(why);
+    else if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
+    else if (!arming_.armed()) ctrl_.rejectJump(seq, "not armed (arm first: fsm_command control_mode 100)", &why);
     else ctrl_.requestJump(task, seq, &why);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_ctrl: jump command %u: internal error: %s\n", seq, e.what());
@@ -73,7 +146,11 @@ void ControllerProcess::pollCommands() {
 }
 
 void ControllerProcess::publishStatus() {
-  const jump_status_lcmt m = statusMessage(ctrl_.status(), process_, wallMicros());
+  const JumpStatus s = ctrl_.status();
+  process_.armed = arming_.armed();
+  process_.arm_remaining = arming_.remaining(s.time);
+  process_.disarm_reason = arming_.disarmReason();
+  const jump_status_lcmt m = statusMessage(s, process_, wallMicros());
   lcm_.publish(config_.channels.jump_status, &m);
 }
 
@@ -118,7 +195,9 @@ void ControllerProcess::step() {
   ctrl_.runOnce(sensors_, &commands_, ok);
   bridge_.write(commands_);
   bridge_.advance(ctrl_.dt());
-  publishStreams(ctrl_.status().time);
+  const JumpStatus s = ctrl_.status();
+  arming_.update(s);
+  publishStreams(s.time);
 }
 
 long ControllerProcess::run(const RunLimits& limits) {

@@ -2,13 +2,16 @@
 // The jump_ctrl process around a JumpController: subscribes to the FSM and jump command channels, handles
 // a bounded number of messages between two ticks, runs read -> runOnce -> write -> advance, publishes jump
 // status, leg control data / command and the state estimate at their rates (robot time), and keeps a
-// fixed absolute-time rate with overrun warnings (or runs as fast as possible for simulation).
+// fixed absolute-time rate with overrun warnings (or runs as fast as possible for simulation). Commands pass
+// the command policy (docs/security.md) before the controller sees them; jumps also need an arm.
 #include <lcm/lcm-cpp.hpp>
 
 #include <atomic>
 #include <optional>
 #include <string>
 
+#include "arming.h"
+#include "command_auth.h"
 #include "jump/robot_bridge.h"
 #include "jump_fsm/jump_controller.h"
 #include "lcm_messages.h"
@@ -22,9 +25,23 @@ struct RunLimits {
   const std::atomic<bool>* stop = nullptr;
 };
 
+// Which LCM commands reach the controller. kAuthenticated: those with a valid MAC, a timestamp inside the
+// window and a fresh sequence. kNoKey: damping only (the safe default when no key is configured). kInsecure:
+// every command, unsigned (tests and the simulator; jump_ctrl --insecure).
+struct CommandPolicy {
+  enum class Mode { kNoKey, kAuthenticated, kInsecure };
+  Mode mode = Mode::kNoKey;
+  auth::Key key{};
+  double timestamp_window = 0.5;  // s
+  static CommandPolicy insecure() { return {Mode::kInsecure, {}, 0.5}; }
+  static CommandPolicy authenticated(const auth::Key& k, double window) { return {Mode::kAuthenticated, k, window}; }
+};
+const char* commandPolicyName(CommandPolicy::Mode m);  // "hmac-sha256", "insecure", "no key"
+
 class ControllerProcess {
  public:
-  ControllerProcess(lcm::LCM& lcm, RobotBridge& bridge, JumpController& controller, const ProcessConfig& config);
+  ControllerProcess(lcm::LCM& lcm, RobotBridge& bridge, JumpController& controller, const ProcessConfig& config,
+                    const CommandPolicy& policy);
   ~ControllerProcess();
   // Runs until a limit is reached; returns the number of ticks.
   long run(const RunLimits& limits);
@@ -35,11 +52,18 @@ class ControllerProcess {
   void scheduleJump(const JumpTask& task) { scheduled_jump_ = task; }
   void publishStatus();
   const ProcessStatus& processStatus() const { return process_; }
+  const Arming& arming() const { return arming_; }
   long overruns() const { return overruns_; }
 
  private:
   void onFsmCommand(const lcm::ReceiveBuffer*, const std::string&, const fsm_command_lcmt* msg);
   void onJumpCommand(const lcm::ReceiveBuffer*, const std::string&, const jump_command_lcmt* msg);
+  // The command policy's gate: false with *why (the refusal is counted) when the message must not reach the
+  // controller. Refused messages leave every sequence number alone: a forger cannot exhaust them.
+  bool admit(const fsm_command_lcmt& m, bool is_stop, std::string* why);
+  bool admit(const jump_command_lcmt& m, std::string* why);
+  void refuseUnauthenticated(const std::string& why);
+  std::string handleFsmCommand(const fsm_command_lcmt& m, bool known, ControlMode mode, bool stop);
   void pollCommands();
   void requestScheduledJump();
   void publishStreams(double robot_time);
@@ -48,6 +72,9 @@ class ControllerProcess {
   RobotBridge& bridge_;
   JumpController& ctrl_;
   ProcessConfig config_;
+  CommandPolicy::Mode policy_;
+  std::optional<auth::CommandVerifier> verifier_;
+  Arming arming_;
   lcm::Subscription* fsm_sub_ = nullptr;
   lcm::Subscription* jump_sub_ = nullptr;
   ProcessStatus process_;

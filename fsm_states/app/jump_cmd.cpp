@@ -1,10 +1,15 @@
 // jump_cmd: talk to jump_ctrl from a shell over LCM (docs/lcm-channels.md).
-//   jump_cmd [--lcm-url URL] [--process-config jump_ctrl.yaml] [--timeout S] COMMAND
+//   jump_cmd [--lcm-url URL] [--process-config jump_ctrl.yaml] [--key FILE] [--timeout S] COMMAND
 //     mode passive|stand_up|balance_stand|damping [--seq N]
+//     arm SECONDS [--seq N]          jumps are accepted for SECONDS (at most 30) of robot time
+//     disarm [--seq N]
 //     jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--surface-start M]
 //                 [--obstacle ground|aerial:START:END:HEIGHT]... [--seq N]
 //     status
 //     wait [--state NAME] [--standing] [--jumps N]
+//     keygen FILE                    a new key file (mode 0600) for jump_ctrl --key and jump_cmd --key
+// Commands are signed with the key of --key, else of command_auth.key_file in the process config, else sent
+// unsigned (accepted only by jump_ctrl --insecure). docs/security.md
 // Exit status: 0 accepted / condition met, 2 refused (the reason is printed), 1 no answer or bad usage.
 // Without --seq a command uses the controller's last sequence number + 1 (read from its status).
 #include <algorithm>
@@ -12,12 +17,14 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "command_auth.h"
 #include "lcm_messages.h"
 #include "process_config.h"
 
@@ -26,12 +33,15 @@ using Clock = std::chrono::steady_clock;
 using namespace jump::fsm;
 
 const char* kUsage =
-    "usage: jump_cmd [--lcm-url URL] [--process-config FILE] [--timeout S] COMMAND\n"
+    "usage: jump_cmd [--lcm-url URL] [--process-config FILE] [--key FILE] [--timeout S] COMMAND\n"
     "  mode passive|stand_up|balance_stand|damping [--seq N]\n"
+    "  arm SECONDS [--seq N]\n"
+    "  disarm [--seq N]\n"
     "  jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--surface-start M]\n"
     "              [--obstacle ground|aerial:START:END:HEIGHT]... [--seq N]\n"
     "  status\n"
-    "  wait [--state NAME] [--standing] [--jumps N]\n";
+    "  wait [--state NAME] [--standing] [--jumps N]\n"
+    "  keygen FILE\n";
 
 class StatusListener {
  public:
@@ -83,7 +93,13 @@ void printStatus(const jump_status_lcmt& s) {
             << "touchdown_time: " << s.touchdown_time << "\n"
             << "planned_touchdown_time: " << s.planned_touchdown_time << "\n"
             << "robot_time: " << s.robot_time << "\n"
-            << "loop_overruns: " << s.loop_overruns << "\n";
+            << "loop_overruns: " << s.loop_overruns << "\n"
+            << "command_auth: " << s.command_auth << "\n"
+            << "auth_refused: " << s.auth_refused << "\n"
+            << "auth_refusal: " << s.auth_refusal << "\n"
+            << "armed: " << (s.armed ? "true" : "false") << "\n"
+            << "arm_remaining: " << s.arm_remaining << "\n"
+            << "disarm_reason: " << s.disarm_reason << "\n";
 }
 
 bool parseObstacle(const std::string& text, jump::Obstacle* o) {
@@ -107,7 +123,7 @@ int usage(const std::string& err) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  std::string url, process_config;
+  std::string url, process_config, key_path;
   double timeout = 3.0;
   size_t i = 0;
   for (; i < args.size() && args[i].rfind("--", 0) == 0; ++i) {
@@ -115,14 +131,24 @@ int main(int argc, char** argv) {
     if (i + 1 >= args.size()) return usage(args[i] + " needs a value");
     if (args[i] == "--lcm-url") url = args[++i];
     else if (args[i] == "--process-config") process_config = args[++i];
+    else if (args[i] == "--key") key_path = args[++i];
     else if (args[i] == "--timeout") timeout = std::atof(args[++i].c_str());
     else return usage("unknown option " + args[i]);
   }
   if (i >= args.size()) return usage("no command");
   const std::string cmd = args[i++];
   try {
+    if (cmd == "keygen") {
+      if (i + 1 != args.size()) return usage("keygen needs exactly one FILE");
+      jump::fsm::auth::writeNewKeyFile(args[i]);
+      std::cout << "wrote a new key to " << args[i] << " (mode 0600)\n";
+      return 0;
+    }
     ProcessConfig pc = loadProcessConfig(process_config.empty() ? defaultProcessConfigPath() : process_config);
     if (!url.empty()) pc.lcm_url = url;
+    if (key_path.empty()) key_path = pc.command_auth.key_file;
+    std::optional<jump::fsm::auth::Key> key;
+    if (!key_path.empty()) key = jump::fsm::auth::loadKeyFile(key_path);
     lcm::LCM lcm(pc.lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM");
     StatusListener status(lcm, pc.channels.jump_status);
@@ -160,6 +186,7 @@ int main(int argc, char** argv) {
     if (!have_status && !stop_mode) return std::cerr << "jump_cmd: no status from jump_ctrl\n", 1;
     const int received_before = have_status ? status.latest().commands_received : 0;
     const int accepted_before = have_status ? status.latest().requests_accepted : 0;
+    const int auth_refused_before = have_status ? status.latest().auth_refused : 0;
     long seq = -1;
     // Sequence numbers are int32 on the wire: the next one after INT32_MAX does not exist.
     auto nextSequence = [&](long last) -> long {
@@ -168,25 +195,37 @@ int main(int argc, char** argv) {
       std::cerr << "jump_cmd: the controller has seen sequence " << last << " (INT32_MAX); restart jump_ctrl\n";
       return -1;
     };
-    if (cmd == "mode") {
-      if (i >= args.size()) return usage("mode needs a name");
-      const std::string name = args[i++];
+    if (cmd == "mode" || cmd == "arm" || cmd == "disarm") {
+      std::string name = cmd;
       int mode = -1;
-      if (name == "passive") mode = 0;
-      else if (name == "stand_up") mode = 1;
-      else if (name == "balance_stand") mode = 3;
-      else if (name == "damping") mode = 99;
-      else mode = std::atoi(name.c_str());
+      double arm_duration = 0;
+      if (cmd == "arm") {
+        if (i >= args.size()) return usage("arm needs a duration in seconds");
+        arm_duration = std::atof(args[i++].c_str());
+        mode = kArmCommand;
+      } else if (cmd == "disarm") {
+        mode = kDisarmCommand;
+      } else {
+        if (i >= args.size()) return usage("mode needs a name");
+        name = args[i++];
+        if (name == "passive") mode = 0;
+        else if (name == "stand_up") mode = 1;
+        else if (name == "balance_stand") mode = 3;
+        else if (name == "damping") mode = 99;
+        else mode = std::atoi(name.c_str());
+      }
       for (; i < args.size(); ++i) {
         if (args[i] == "--seq" && i + 1 < args.size()) seq = std::atol(args[++i].c_str());
         else return usage("bad mode option " + args[i]);
       }
       if (seq < 0) seq = have_status ? nextSequence(status.latest().fsm_command_sequence) : 0;
       if (seq < 0) return 2;
-      fsm_command_lcmt m;
+      fsm_command_lcmt m{};
       m.timestamp_us = wallMicros();
       m.sequence = static_cast<int32_t>(seq);
       m.control_mode = mode;
+      m.arm_duration = arm_duration;
+      if (key) jump::fsm::auth::sign(*key, &m);
       lcm.publish(pc.channels.fsm_command, &m);
       if (!have_status) {
         std::cerr << "jump_cmd: sent mode " << name << " without a status from jump_ctrl: not confirmed\n";
@@ -196,7 +235,8 @@ int main(int argc, char** argv) {
         return std::cerr << "jump_cmd: no answer from jump_ctrl\n", 1;
       const jump_status_lcmt& s = status.latest();
       if ((s.fsm_command_sequence == seq || stop_mode) && s.fsm_command_response.empty()) {
-        std::cout << "accepted: mode " << name << " (sequence " << seq << ")\n";
+        if (cmd == "arm") std::cout << "accepted: armed for " << s.arm_remaining << " s (sequence " << seq << ")\n";
+        else std::cout << "accepted: " << (cmd == "mode" ? "mode " : "") << name << " (sequence " << seq << ")\n";
         return 0;
       }
       std::cout << "refused: " << s.fsm_command_response << "\n";
@@ -227,6 +267,7 @@ int main(int argc, char** argv) {
       if (seq < 0) return 2;
       jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(seq), wallMicros());
       m.family = family_number;
+      if (key) jump::fsm::auth::sign(*key, &m);
       lcm.publish(pc.channels.jump_command, &m);
       if (!status.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
         return std::cerr << "jump_cmd: no answer from jump_ctrl\n", 1;
@@ -235,7 +276,7 @@ int main(int argc, char** argv) {
         std::cout << "accepted: " << family << " (sequence " << seq << ", entry " << s.selected_entry << ")\n";
         return 0;
       }
-      std::cout << "refused: " << s.last_refusal << "\n";
+      std::cout << "refused: " << (s.auth_refused > auth_refused_before ? s.auth_refusal : s.last_refusal) << "\n";
       return 2;
     }
     return usage("unknown command " + cmd);

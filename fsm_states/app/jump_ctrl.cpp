@@ -2,7 +2,7 @@
 //   jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library] [--config controller.yaml]
 //             [--process-config jump_ctrl.yaml] [--lcm-url URL] [--realtime | --fast] [--duration S]
 //             [--exit-after-jumps N] [--can-config can.yaml] [--allow-uncertified] [--stand-up]
-//             [--jump-preset NAME] [--report FILE]
+//             [--jump-preset NAME] [--report FILE] [--key FILE | --insecure]
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +37,10 @@ const char* kUsage =
     "                 [--config controller.yaml] [--process-config jump_ctrl.yaml] [--lcm-url URL]\n"
     "                 [--realtime | --fast] [--duration S] [--exit-after-jumps N] [--can-config can.yaml]\n"
     "                 [--allow-uncertified] [--stand-up] [--jump-preset NAME] [--report FILE]\n"
+    "                 [--key FILE | --insecure]\n"
+    "  --key FILE: the HMAC key LCM commands must be signed with (default: command_auth.key_file of the process\n"
+    "  config); without a key only damping is accepted from LCM. --insecure: accept unsigned commands (tests and\n"
+    "  the simulator only). docs/security.md\n"
     "  --stand-up: request stand_up at the first tick (the simulator starts the robot standing: without it the\n"
     "  robot collapses in PASSIVE until a command arrives, and a stand-up from the collapse leaves the feet ~1 cm\n"
     "  off the nominal stance, enough to spoil a back flip in MuJoCo)\n"
@@ -47,8 +51,8 @@ const char* kUsage =
 
 struct Args {
   std::string backend = "test";
-  std::string library, config, process_config, lcm_url, can_config, jump_preset, report;
-  bool synthetic = false, allow_uncertified = false, stand_up = false;
+  std::string library, config, process_config, lcm_url, can_config, jump_preset, report, key;
+  bool synthetic = false, allow_uncertified = false, stand_up = false, insecure = false;
   int realtime = -1;  // -1: from the process config
   double duration = 0;
   unsigned exit_after_jumps = 0;
@@ -71,6 +75,8 @@ bool parse(int argc, char** argv, Args* a, std::string* err) {
     else if (k == "--can-config") { if (!value(&a->can_config)) return false; }
     else if (k == "--jump-preset") { if (!value(&a->jump_preset)) return false; }
     else if (k == "--report") { if (!value(&a->report)) return false; }
+    else if (k == "--key") { if (!value(&a->key)) return false; }
+    else if (k == "--insecure") a->insecure = true;
     else if (k == "--synthetic-library") a->synthetic = true;
     else if (k == "--allow-uncertified") a->allow_uncertified = true;
     else if (k == "--stand-up") a->stand_up = true;
@@ -83,6 +89,7 @@ bool parse(int argc, char** argv, Args* a, std::string* err) {
   }
   if (a->backend != "test" && a->backend != "sim" && a->backend != "can") return *err = "unknown backend " + a->backend, false;
   if (!a->library.empty() && a->synthetic) return *err = "--library and --synthetic-library exclude each other", false;
+  if (a->insecure && !a->key.empty()) return *err = "--key and --insecure exclude each other", false;
   if (!a->jump_preset.empty() && !jump::showcaseTask(a->jump_preset)) return *err = "unknown --jump-preset " + a->jump_preset, false;
   return true;
 }
@@ -141,6 +148,21 @@ void writeReport(const std::string& path, const jump::fsm::JumpStatus& s, long t
   (void)sim;
 #endif
 }
+// --insecure, else the key of --key or of the process config, else no key (damping only).
+jump::fsm::CommandPolicy commandPolicy(const Args& a, const jump::fsm::ProcessConfig& pc) {
+  using jump::fsm::CommandPolicy;
+  const std::string path = a.key.empty() ? pc.command_auth.key_file : a.key;
+  if (a.insecure) {
+    if (!path.empty()) throw std::runtime_error("--insecure with command_auth.key_file " + path + " set: choose one");
+    std::cerr << "jump_ctrl: --insecure: unsigned LCM commands are accepted\n";
+    return CommandPolicy::insecure();
+  }
+  if (path.empty()) {
+    std::cerr << "jump_ctrl: no key (--key FILE): only damping is accepted from LCM\n";
+    return CommandPolicy{};
+  }
+  return CommandPolicy::authenticated(jump::fsm::auth::loadKeyFile(path), pc.command_auth.timestamp_window);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,6 +183,8 @@ int main(int argc, char** argv) {
         jump::fsm::loadProcessConfig(a.process_config.empty() ? jump::fsm::defaultProcessConfigPath() : a.process_config);
     if (!a.lcm_url.empty()) pc.lcm_url = a.lcm_url;
     if (a.realtime >= 0) pc.realtime = a.realtime == 1;
+    // Before anything else is loaded: a key file others can read stops the start.
+    const jump::fsm::CommandPolicy policy = commandPolicy(a, pc);
 
     // The library is loaded (and checksum-verified) once, before the loop.
     std::unique_ptr<jump::TrajectoryLibrary> library;
@@ -180,7 +204,7 @@ int main(int argc, char** argv) {
     SimPlant sim;
     std::unique_ptr<jump::RobotBridge> bridge = makeBridge(a, model, cfg, &sim);
     jump::fsm::JumpController controller(model, cfg, library.get());
-    jump::fsm::ControllerProcess process(lcm, *bridge, controller, pc);
+    jump::fsm::ControllerProcess process(lcm, *bridge, controller, pc, policy);
     if (!a.jump_preset.empty()) process.scheduleJump(*jump::showcaseTask(a.jump_preset));
     if (a.stand_up) {
       std::string why;

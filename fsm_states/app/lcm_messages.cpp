@@ -57,7 +57,7 @@ bool taskFromCommand(const jump_command_lcmt& m, JumpTask* t, std::string* why) 
 }
 
 jump_command_lcmt commandFromTask(const JumpTask& t, int32_t sequence, int64_t timestamp_us) {
-  jump_command_lcmt m{};
+  jump_command_lcmt m{};  // mac all zero: unsigned until auth::sign
   m.timestamp_us = timestamp_us;
   m.sequence = sequence;
   m.family = static_cast<int32_t>(t.family);
@@ -113,6 +113,12 @@ jump_status_lcmt statusMessage(const JumpStatus& s, const ProcessStatus& p, int6
   m.commands_received = p.commands_received;
   m.standing = s.standing;
   m.loop_overruns = p.loop_overruns;
+  m.command_auth = p.command_auth;
+  m.auth_refused = p.auth_refused;
+  m.auth_refusal = p.auth_refusal;
+  m.armed = p.armed;
+  m.arm_remaining = p.arm_remaining;
+  m.disarm_reason = p.disarm_reason;
   return m;
 }
 

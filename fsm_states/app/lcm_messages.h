@@ -25,11 +25,21 @@ struct ProcessStatus {
   std::string fsm_command_response;
   int32_t commands_received = 0;
   int32_t loop_overruns = 0;
+  std::string command_auth;         // "hmac-sha256", "insecure" or "no key"
+  int32_t auth_refused = 0;         // commands refused before the controller saw them
+  std::string auth_refusal;         // why the last of them was
+  bool armed = false;
+  double arm_remaining = 0;         // s
+  std::string disarm_reason;
 };
 jump_status_lcmt statusMessage(const JumpStatus& s, const ProcessStatus& p, int64_t timestamp_us);
 leg_control_data_lcmt legDataMessage(const ControllerData& d);
 leg_control_command_lcmt legCommandMessage(const ControllerData& d);
 state_estimator_lcmt stateEstimateMessage(const ControllerData& d);
+
+// fsm_command_lcmt control_mode values that are not FSM modes: they arm and disarm jumps.
+constexpr int32_t kArmCommand = 100;
+constexpr int32_t kDisarmCommand = 101;
 
 // "front_jump" etc. -> family number; -1 when unknown.
 int familyNumber(const std::string& name);

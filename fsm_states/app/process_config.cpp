@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "jump/types.h"
@@ -20,6 +21,16 @@ ProcessConfig loadProcessConfig(const std::string& path) {
   }
   std::vector<std::string> errors;
   ProcessConfig c;
+  // A misspelt key would otherwise leave its setting at the default without a word.
+  auto only = [&](const YAML::Node& n, const std::string& where, const std::set<std::string>& keys) {
+    if (!n || !n.IsMap()) return;
+    for (const auto& kv : n) {
+      const std::string k = kv.first.as<std::string>();
+      if (!keys.count(k)) errors.push_back("unknown key " + where + k);
+    }
+  };
+  only(root, "", {"lcm_url", "channels", "publish_rates_hz", "max_messages_per_tick", "subscription_queue_capacity",
+                  "overrun_warning_interval", "realtime", "command_auth"});
   auto text = [&](const YAML::Node& n, const std::string& key, std::string* out, bool allow_empty) {
     if (!n[key]) return errors.push_back("missing " + key);
     try {
@@ -50,6 +61,8 @@ ProcessConfig loadProcessConfig(const std::string& path) {
     text(ch, "leg_control_data", &c.channels.leg_control_data, false);
     text(ch, "leg_control_command", &c.channels.leg_control_command, false);
     text(ch, "state_estimator", &c.channels.state_estimator, false);
+    only(ch, "channels.", {"fsm_command", "jump_command", "jump_status", "leg_control_data", "leg_control_command",
+                           "state_estimator"});
   }
   const YAML::Node r = root["publish_rates_hz"];
   if (!r || !r.IsMap()) {
@@ -59,6 +72,7 @@ ProcessConfig loadProcessConfig(const std::string& path) {
     number(r, "leg_control_data", 0, 1000, &c.rates.leg_control_data);
     number(r, "leg_control_command", 0, 1000, &c.rates.leg_control_command);
     number(r, "state_estimator", 0, 1000, &c.rates.state_estimator);
+    only(r, "publish_rates_hz.", {"jump_status", "leg_control_data", "leg_control_command", "state_estimator"});
   }
   double v = 0;
   number(root, "max_messages_per_tick", 1, 1000, &v);
@@ -72,6 +86,19 @@ ProcessConfig loadProcessConfig(const std::string& path) {
       c.realtime = root["realtime"].as<bool>();
     } catch (const YAML::Exception&) {
       errors.push_back("realtime must be true or false");
+    }
+  }
+  const YAML::Node a = root["command_auth"];
+  if (!a || !a.IsMap()) {
+    errors.push_back("missing command_auth");
+  } else {
+    text(a, "key_file", &c.command_auth.key_file, true);
+    number(a, "timestamp_window", 0.001, 60, &c.command_auth.timestamp_window);
+    only(a, "command_auth.", {"key_file", "timestamp_window"});
+    const std::string& k = c.command_auth.key_file;
+    if (!k.empty() && k.front() != '/') {
+      const size_t slash = path.find_last_of('/');
+      c.command_auth.key_file = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" + k;
     }
   }
   if (!errors.empty()) {

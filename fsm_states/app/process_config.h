@@ -1,6 +1,7 @@
 #pragma once
 // jump_ctrl process settings (config/controller/jump_ctrl.yaml): LCM URL, channel names, publish rates,
-// command bounds, real-time loop. Read once, validated (every problem listed, one ConfigError).
+// command bounds, real-time loop, command authentication. Read once, validated (every problem listed, unknown
+// keys included, one ConfigError).
 #include <string>
 
 namespace jump::fsm {
@@ -21,6 +22,12 @@ struct PublishRates {
   double state_estimator = 100;
 };
 
+// docs/security.md. The key file is a path relative to the config file's folder unless absolute.
+struct CommandAuthConfig {
+  std::string key_file;              // empty = no key: only damping is accepted from LCM (or --insecure)
+  double timestamp_window = 0.5;     // s, |controller wall clock - command timestamp| accepted
+};
+
 struct ProcessConfig {
   std::string lcm_url;               // empty = LCM default
   ChannelNames channels;
@@ -29,6 +36,7 @@ struct ProcessConfig {
   int subscription_queue_capacity = 16;
   double overrun_warning_interval = 1.0;  // s
   bool realtime = true;
+  CommandAuthConfig command_auth;
 };
 
 ProcessConfig loadProcessConfig(const std::string& path);

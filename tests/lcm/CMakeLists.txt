@@ -18,3 +18,9 @@ add_test(NAME lcm_two_process_session
           $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_LCM_VENV}/bin/python ${JUMP_LCM_PYTHON_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/two_process_session)
 set_tests_properties(lcm_two_process_session PROPERTIES FIXTURES_REQUIRED lcm_python TIMEOUT 180)
+
+# Command authentication and arming (docs/security.md): the MAC, the window, the replay filter, key files,
+# and the process under each command policy.
+add_executable(test_command_auth test_command_auth.cpp)
+target_link_libraries(test_command_auth PRIVATE jump_ctrl_process GTest::gtest_main)
+gtest_discover_tests(test_command_auth DISCOVERY_TIMEOUT 60)

@@ -36,7 +36,7 @@ class LcmProcess : public ::testing::Test {
         bridge(robot()),
         ctrl(robot(), controllerConfig(), &library),
         config(testConfig()),
-        process(lcm, bridge, ctrl, config) {
+        process(lcm, bridge, ctrl, config, CommandPolicy::insecure()) {
     lcm.subscribe(config.channels.jump_status, &StatusSink::on, &sink);
   }
   static ControllerConfig controllerConfig() {
@@ -53,10 +53,17 @@ class LcmProcess : public ::testing::Test {
     for (int i = 0; i < n; ++i) process.step();
   }
   void sendMode(int mode, int seq) {
-    fsm_command_lcmt m;
+    fsm_command_lcmt m{};
     m.timestamp_us = 0;
     m.sequence = seq;
     m.control_mode = mode;
+    lcm.publish(config.channels.fsm_command, &m);
+  }
+  void sendArm(double duration, int seq) {
+    fsm_command_lcmt m{};
+    m.sequence = seq;
+    m.control_mode = kArmCommand;
+    m.arm_duration = duration;
     lcm.publish(config.channels.fsm_command, &m);
   }
   void sendJump(const JumpTask& t, int seq) {
@@ -86,10 +93,18 @@ TEST_F(LcmProcess, StandUpAndJumpThroughMessages) {
   EXPECT_EQ(process.processStatus().fsm_command_response, "");
   steps(1700);
   ASSERT_EQ(ctrl.status().state, FsmStateName::kBalanceStand);
-  sendJump(frontJump(0.2), 1);
+  sendJump(frontJump(0.2), 1);  // not armed
+  steps(1);
+  EXPECT_NE(ctrl.status().last_refusal.find("not armed"), std::string::npos) << ctrl.status().last_refusal;
+  sendArm(10, 2);
+  steps(1);
+  ASSERT_TRUE(process.arming().armed()) << process.processStatus().fsm_command_response;
+  sendJump(frontJump(0.2), 2);
   steps(2000);
   const JumpStatus s = ctrl.status();
   EXPECT_EQ(s.jumps_completed, 1u) << s.fault << s.last_refusal;
+  EXPECT_FALSE(process.arming().armed()) << "each jump ends the arm";
+  EXPECT_EQ(process.arming().disarmReason(), "jump completed");
   // The status stream reached a subscriber on the same LCM (memq delivers in handle()).
   lcm.handleTimeout(0);
   while (lcm.handleTimeout(0) > 0) {
