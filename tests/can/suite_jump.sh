@@ -28,8 +28,9 @@ report="$W/jump_ctrl_emulator.yaml"
   --report "$report" >"$W/jump_ctrl_emulator.log" 2>&1 &
 ep=$!
 wait_for "$W/jump_ctrl_emulator.log" "serving" || sleep 5
+# --insecure: unsigned commands (this suite tests the CAN path; tests/lcm/auth_session.sh the authentication).
 "$B/jump_ctrl" --backend can --can-config "$VCAN_CONFIG" --synthetic-library --allow-uncertified --fast --exit-after-jumps 1 \
-  --duration 15 >"$W/jump_ctrl.log" 2>&1 &
+  --duration 15 --insecure >"$W/jump_ctrl.log" 2>&1 &
 cp=$!
 step_ok=1
 cmd() {  # name args...
@@ -40,6 +41,7 @@ cmd() {  # name args...
 }
 cmd enable_stand mode stand_up
 [ $step_ok -eq 1 ] && cmd stood wait --state BALANCE_STAND --standing
+[ $step_ok -eq 1 ] && cmd armed arm 30  # a jump is accepted only while armed
 # The stand check wants the robot still for a moment after BALANCE_STAND: retry a refused jump (bounded).
 if [ $step_ok -eq 1 ]; then
   tries=0

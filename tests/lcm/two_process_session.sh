@@ -25,7 +25,7 @@ expect() {
 
 lcm-logger -f "$log" > "$work/logger.out" 2>&1 &
 pids+=($!)
-"$bin/jump_ctrl" --backend test --synthetic-library --realtime --duration 60 > "$work/jump_ctrl.out" 2>&1 &
+"$bin/jump_ctrl" --backend test --synthetic-library --realtime --duration 60 --insecure > "$work/jump_ctrl.out" 2>&1 &
 ctrl=$!
 pids+=($ctrl)
 
@@ -33,11 +33,15 @@ expect 0 "$bin/jump_cmd" --timeout 5 wait --state PASSIVE
 # Refused transitions and commands change nothing.
 expect 2 "$bin/jump_cmd" mode balance_stand
 expect 2 "${pycmd[@]}" jump front_jump --distance 0.2
-echo "$out" | grep -q "not standing" || fail "jump while passive must be refused as not standing"
+echo "$out" | grep -q "not armed" || fail "jump while passive (and not armed) must be refused as not armed"
+expect 2 "$bin/jump_cmd" arm 10
+echo "$out" | grep -q "arm refused in PASSIVE" || fail "no arm while passive"
 # Stand up (C++ client), wait for the standing check (Python client).
 expect 0 "$bin/jump_cmd" mode stand_up
 expect 0 "${pycmd[@]}" --timeout 6 wait --state BALANCE_STAND --standing
 sleep 0.3
+# Armed for the rest of the session: the bad jumps below reach the controller's own checks.
+expect 0 "${pycmd[@]}" arm 30
 # Bad jumps: out of range, NaN, unknown family, off-axis target (C++), stale sequence (Python).
 expect 2 "$bin/jump_cmd" jump front_jump --distance 2.0
 echo "$out" | grep -q "distance" || fail "out-of-range refusal must name the distance"
@@ -65,6 +69,7 @@ expect 0 "${pycmd[@]}" jump front_jump --distance 0.2
 expect 2 "$bin/jump_cmd" jump front_jump --distance 0.2
 echo "$out" | grep -q "in progress" || fail "request in flight must be refused"
 expect 0 "$bin/jump_cmd" --timeout 8 wait --jumps 1 --standing --state BALANCE_STAND
+echo "$out" | grep -q "disarm_reason: jump completed" || fail "each jump ends the arm"
 echo "$out" | grep -q "touchdown_detected: true" || fail "touchdown must be detected from the legs"
 echo "$out" | grep -q "selected_entry: synthetic_front_" || fail "selected entry reported"
 # E-stop from the shell, then leave it through passive.
