@@ -51,6 +51,9 @@ std::string verdictText(auth::Verdict v, const char* what, int32_t sequence, int
 }
 }  // namespace
 
+// No status is published for such a command: a flood of forgeries must not turn into a flood of status
+// messages from the control loop's thread (it costs the loop overruns, docs/security.md). The periodic status
+// reports the count and the last reason.
 void ControllerProcess::refuseUnauthenticated(const std::string& why) {
   ++process_.auth_refused;
   process_.auth_refusal = why;
@@ -111,8 +114,12 @@ void ControllerProcess::onFsmCommand(const lcm::ReceiveBuffer*, const std::strin
   // Nothing may unwind through liblcm's C dispatch: an exception here is answered, not thrown.
   std::string why;
   try {
-    if (!admit(*msg, stop, &why)) refuseUnauthenticated(why);
-    else why = handleFsmCommand(*msg, known, mode, stop);
+    if (!admit(*msg, stop, &why)) {
+      refuseUnauthenticated(why);
+      process_.fsm_command_response = why;
+      return;
+    }
+    why = handleFsmCommand(*msg, known, mode, stop);
   } catch (const std::exception& e) {
     why = std::string("internal error: ") + e.what();
   }
@@ -126,8 +133,8 @@ void ControllerProcess::onJumpCommand(const lcm::ReceiveBuffer*, const std::stri
   JumpTask task;
   std::string why;
   try {
-    if (!admit(*msg, &why)) refuseUnauthenticated(why);
-    else if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
+    if (!admit(*msg, &why)) return refuseUnauthenticated(why);
+    if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
     else if (!arming_.armed()) ctrl_.rejectJump(seq, "not armed (arm first: fsm_command control_mode 100)", &why);
     else ctrl_.requestJump(task, seq, &why);
   } catch (const std::exception& e) {

@@ -24,3 +24,12 @@ set_tests_properties(lcm_two_process_session PROPERTIES FIXTURES_REQUIRED lcm_py
 add_executable(test_command_auth test_command_auth.cpp)
 target_link_libraries(test_command_auth PRIVATE jump_ctrl_process GTest::gtest_main)
 gtest_discover_tests(test_command_auth DISCOVERY_TIMEOUT 60)
+
+# The done-when of authenticated commands: in a private network namespace, >= 10 000 forged, replayed and
+# stale commands from another process while the robot stands armed, none accepted; signed jump_cmd and
+# Python commands work; a jump without an arm is refused; key files with a wrong mode or format stop jump_ctrl.
+add_test(NAME lcm_auth_session
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/auth_session.sh
+          $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_LCM_VENV}/bin/python ${JUMP_LCM_PYTHON_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/auth_session)
+set_tests_properties(lcm_auth_session PROPERTIES FIXTURES_REQUIRED lcm_python TIMEOUT 120)

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -255,6 +256,35 @@ TEST_F(KeyFile, WrongSizeFormatOrTypeIsRefused) {
   EXPECT_NE(problem(dir).find("not a regular file"), std::string::npos);
 }
 
+TEST_F(KeyFile, ProcessConfigResolvesTheKeyPathAndRefusesUnknownKeys) {
+  std::ifstream in(defaultProcessConfigPath());
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(loadProcessConfig(defaultProcessConfigPath()).command_auth.key_file, "") << "shipped without a key";
+  auto withAuth = [&](const std::string& block) {
+    const size_t at = shipped.find("command_auth:");
+    return write("jump_ctrl.yaml", shipped.substr(0, at) + block, 0600);
+  };
+  const ProcessConfig c = loadProcessConfig(withAuth("command_auth:\n  key_file: keys/robot.key\n  timestamp_window: 0.25\n"));
+  EXPECT_EQ(c.command_auth.key_file, dir + "/keys/robot.key") << "relative to the config's folder";
+  EXPECT_EQ(c.command_auth.timestamp_window, 0.25);
+  EXPECT_EQ(loadProcessConfig(withAuth("command_auth:\n  key_file: /etc/k\n  timestamp_window: 0.5\n")).command_auth.key_file,
+            "/etc/k");
+  auto refusal = [&](const std::string& block) {
+    try {
+      loadProcessConfig(withAuth(block));
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("command_auth:\n  key_file: \"\"\n  timestamp_window: 0.5\n  keyfile: x\n").find("unknown key command_auth.keyfile"),
+            std::string::npos);
+  EXPECT_NE(refusal("command_auth:\n  key_file: \"\"\n  timestamp_window: 0\n").find("timestamp_window"), std::string::npos);
+  EXPECT_NE(refusal("command_auth:\n  key_file: \"\"\n  timestamp_window: 0.5\nrealtim: true\n").find("unknown key realtim"),
+            std::string::npos);
+  EXPECT_NE(refusal("").find("missing command_auth"), std::string::npos);
+}
+
 // --- the controller process under each policy --------------------------------------------------------------
 
 const RobotModel& robot() {
@@ -262,9 +292,9 @@ const RobotModel& robot() {
   return m;
 }
 
-class Policy : public ::testing::Test {
+class CommandPolicyProcess : public ::testing::Test {
  protected:
-  Policy() : lcm("memq://"), library(makeSyntheticLibrary(robot())), bridge(robot()), ctrl(robot(), cfg(), &library) {
+  CommandPolicyProcess() : lcm("memq://"), library(makeSyntheticLibrary(robot())), bridge(robot()), ctrl(robot(), cfg(), &library) {
     config = loadProcessConfig(defaultProcessConfigPath());
     config.realtime = false;
   }
@@ -307,7 +337,7 @@ class Policy : public ::testing::Test {
   std::optional<ControllerProcess> process;
 };
 
-TEST_F(Policy, WithoutAKeyOnlyDampingIsAccepted) {
+TEST_F(CommandPolicyProcess, WithoutAKeyOnlyDampingIsAccepted) {
   start(CommandPolicy{});
   EXPECT_EQ(process->processStatus().command_auth, "no key");
   EXPECT_NE(mode(1, 1, false).find("no key"), std::string::npos);
@@ -321,7 +351,7 @@ TEST_F(Policy, WithoutAKeyOnlyDampingIsAccepted) {
   EXPECT_EQ(ctrl.status().state, FsmStateName::kDamping);
 }
 
-TEST_F(Policy, KeyedProcessRefusesForgeriesWithTheirReasonAndKeepsSequencesIntact) {
+TEST_F(CommandPolicyProcess, KeyedProcessRefusesForgeriesWithTheirReasonAndKeepsSequencesIntact) {
   start(CommandPolicy::authenticated(testKey(), kWindow));
   EXPECT_NE(mode(1, std::numeric_limits<int32_t>::max(), false).find("missing MAC"), std::string::npos);
   fsm_command_lcmt forged = fsmCommand(std::numeric_limits<int32_t>::max(), 1, wallMicros());
@@ -338,7 +368,7 @@ TEST_F(Policy, KeyedProcessRefusesForgeriesWithTheirReasonAndKeepsSequencesIntac
       << process->processStatus().auth_refusal;
 }
 
-TEST_F(Policy, SignedArmThenJumpAndEveryWayTheArmEnds) {
+TEST_F(CommandPolicyProcess, SignedArmThenJumpAndEveryWayTheArmEnds) {
   start(CommandPolicy::authenticated(testKey(), kWindow));
   EXPECT_NE(mode(kArmCommand, 1, true, 5).find("arm refused in PASSIVE"), std::string::npos);
   ASSERT_EQ(mode(1, 2), "");
@@ -378,7 +408,7 @@ TEST_F(Policy, SignedArmThenJumpAndEveryWayTheArmEnds) {
   EXPECT_EQ(process->processStatus().auth_refused, 0);
 }
 
-TEST_F(Policy, AFaultDisarms) {
+TEST_F(CommandPolicyProcess, AFaultDisarms) {
   start(CommandPolicy::insecure());
   EXPECT_EQ(process->processStatus().command_auth, "insecure");
   ASSERT_EQ(mode(1, 1, false), "");
