@@ -17,8 +17,8 @@ namespace {
 static_assert(crypto_auth_hmacsha256_BYTES == kMacBytes, "HMAC-SHA-256 tag size");
 static_assert(crypto_auth_hmacsha256_KEYBYTES == kKeyBytes, "HMAC-SHA-256 key size");
 
-// libsodium must be initialised once before its CSPRNG is used; the HMAC itself does not need it, but a
-// call is cheap after the first.
+// libsodium asks for sodium_init() before any other call; it is idempotent, thread-safe and cheap after the
+// first.
 void initSodium() {
   if (sodium_init() < 0) throw std::runtime_error("libsodium cannot be initialised");
 }
@@ -115,11 +115,13 @@ Mac computeMac(const Key& key, const Canonical& c) {
 }
 
 void sign(const Key& key, fsm_command_lcmt* m) {
+  initSodium();
   const Mac mac = computeMac(key, canonicalBytes(*m));
   std::memcpy(m->mac, mac.data(), kMacBytes);
 }
 
 void sign(const Key& key, jump_command_lcmt* m) {
+  initSodium();
   const Mac mac = computeMac(key, canonicalBytes(*m));
   std::memcpy(m->mac, mac.data(), kMacBytes);
 }
@@ -138,6 +140,7 @@ const char* verdictName(Verdict v) {
 CommandVerifier::CommandVerifier(const Key& key, double timestamp_window_s)
     : key_(key), window_us_(static_cast<int64_t>(timestamp_window_s * 1e6)) {
   if (!(timestamp_window_s > 0)) throw std::invalid_argument("timestamp window must be positive");
+  initSodium();
 }
 
 Verdict CommandVerifier::authentic(const Canonical& c, const uint8_t* mac, int64_t timestamp_us,
