@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace jump::fsm {
 
 bool Arming::arm(double duration, const JumpStatus& s, std::string* why) {
   if (!std::isfinite(duration) || duration <= 0 || duration > kMaxArmDuration) {
-    *why = "arm duration " + std::to_string(duration) + " s outside (0, " + std::to_string(kMaxArmDuration) + "] s";
+    char b[96];
+    std::snprintf(b, sizeof b, "arm duration %g s outside (0, %g] s", duration, kMaxArmDuration);
+    *why = b;
     return false;
   }
   if (s.state != FsmStateName::kStandUp && s.state != FsmStateName::kBalanceStand) {

@@ -108,8 +108,9 @@ void ControllerProcess::onFsmCommand(const lcm::ReceiveBuffer*, const std::strin
   ++process_.commands_received;
   ControlMode mode;
   const bool known = controlModeFromInt(msg->control_mode, &mode);
-  // Damping and passive stop the robot: the replay filter never holds them back (a client that restarted its
-  // counter, sends 0, or follows a sequence of INT32_MAX must still be able to stop it).
+  // Damping and passive stop the robot: the sequence filter never holds them back (a client that restarted its
+  // counter, sends 0, or follows a sequence of INT32_MAX must still be able to stop it). With a key, a stop
+  // must still be signed, fresh, and later than the last accepted stop (auth::CommandVerifier).
   const bool stop = known && (mode == ControlMode::kDamping || mode == ControlMode::kPassive);
   // Nothing may unwind through liblcm's C dispatch: an exception here is answered, not thrown.
   std::string why;
