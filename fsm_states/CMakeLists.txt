@@ -1,16 +1,19 @@
 # fsm_states: the jump controller (Cheetah-Software-style ControlFSM with FSM_State_Jump), its LCM process
-# jump_ctrl and the command tool jump_cmd. Library depends on jump::common only; the apps add LCM and the
-# optional back ends (jump::sim, jump::robot_interface) when those targets exist.
+# jump_ctrl and the command tool jump_cmd.
+# The library depends on jump::common only; the apps add LCM and the back ends the options
+# enable (JUMP_BUILD_SIM, JUMP_BUILD_CAN).
 file(GLOB JUMP_FSM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NOT JUMP_FSM_SOURCES)
-  message(STATUS "fsm_states: no sources yet, skipping")
-  return()
-endif()
 add_library(jump_fsm ${JUMP_FSM_SOURCES})
 add_library(jump::fsm ALIAS jump_fsm)
-target_include_directories(jump_fsm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(jump_fsm PROPERTIES EXPORT_NAME fsm)
+target_compile_features(jump_fsm PUBLIC cxx_std_17)
+target_include_directories(jump_fsm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(jump_fsm PUBLIC jump::common)
+# Transitional: JUMP_CONFIG_DIR used to be a compile-time path into the source tree. Sources that still name
+# it get the run-time jump::configDir() (jump/config_dir.h); new code calls jump::configDir() directly.
+target_compile_definitions(jump_fsm PRIVATE "JUMP_CONFIG_DIR=::jump::configDir()")
+target_compile_options(jump_fsm PRIVATE -include ${PROJECT_SOURCE_DIR}/common/include/jump/config_dir.h)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
-endif()
+add_subdirectory(app)

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "jump/robot_model.h"
+#include "jump/config_dir.h"
 #include "jump_can/bus_budget.h"
 #include "jump_can/bus_manager.h"
 #include "jump_can/can_config.h"
@@ -44,7 +45,7 @@ BENCHMARK(BM_DecodeReply);
 // 12 commands out, 12 replies in, through the kernel's vcan, against emulated firmware in another thread.
 void BM_TickRoundTrip(benchmark::State& state) {
   const RobotModel model = loadRobotModel(defaultRobotConfigPath());
-  CanConfig config = loadCanConfig(std::string(JUMP_CONFIG_DIR) + "/robot_interface/can_vcan.yaml");
+  CanConfig config = loadCanConfig(::jump::configDir() + "/robot_interface/can_vcan.yaml");
   RigidJointPlant plant(model.standJointVector());
   EmulatorOptions options;
   std::unique_ptr<MotorEmulator> emulator_ptr;

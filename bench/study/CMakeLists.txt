@@ -1,6 +1,3 @@
 # Solver study: per-evaluation costs (jump problem per suite task, NLopt adapter overhead).
-if(NOT TARGET jump::planner)
-  return()
-endif()
 add_executable(bench_study bench_study.cpp)
 target_link_libraries(bench_study PRIVATE jump::planner benchmark::benchmark_main)

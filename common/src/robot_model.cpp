@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "jump/config_dir.h"
 #include "jump/composite_inertia.h"
 #include "jump/leg_kinematics.h"
 #include "jump/yaml_fields.h"
@@ -42,7 +43,7 @@ double RobotModel::standHeight() const {
   return -kin.footInBody(kFR, standJointAngles(kFR)).z() + foot_radius;
 }
 
-std::string defaultRobotConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/robot/mini_cheetah.yaml"; }
+std::string defaultRobotConfigPath() { return ::jump::configDir() + "/robot/mini_cheetah.yaml"; }
 
 namespace {
 

@@ -1,7 +1,7 @@
 # jump_ctrl (the controller process) and jump_cmd (shell commands), over LCM. The process code is a small
 # static library so tests/lcm can drive it in-process over memq://.
 # Command authentication (HMAC over the LCM command types, key files) is its own small library: tests link it
-# without the controller.
+# without the controller. Both libraries are internal to the programs (not installed).
 add_library(jump_command_auth STATIC command_auth.cpp)
 target_include_directories(jump_command_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jump_command_auth PUBLIC jump::lcm_types PRIVATE PkgConfig::SODIUM)
@@ -13,15 +13,16 @@ target_link_libraries(jump_ctrl_process PUBLIC jump::fsm jump::lcm_types jump_co
 
 add_executable(jump_ctrl jump_ctrl.cpp)
 target_link_libraries(jump_ctrl PRIVATE jump_ctrl_process)
-# Optional back ends: linked only when their folders provide them.
-if(TARGET jump::sim)
+# The back ends the options build.
+if(JUMP_BUILD_SIM)
   target_link_libraries(jump_ctrl PRIVATE jump::sim)
   target_compile_definitions(jump_ctrl PRIVATE JUMP_CTRL_HAVE_SIM=1)
 endif()
-if(TARGET jump::robot_interface)
+if(JUMP_BUILD_CAN)
   target_link_libraries(jump_ctrl PRIVATE jump::robot_interface)
   target_compile_definitions(jump_ctrl PRIVATE JUMP_CTRL_HAVE_CAN=1)
 endif()
 
 add_executable(jump_cmd jump_cmd.cpp)
 target_link_libraries(jump_cmd PRIVATE jump_ctrl_process)
+install(TARGETS jump_ctrl jump_cmd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -130,6 +130,7 @@ std::unique_ptr<jump::RobotBridge> makeBridge(const Args& a, const jump::RobotMo
   }
   return jump::can::makeCanBridge(model, can_path);
 #else
+  (void)cfg;
   throw std::runtime_error("this jump_ctrl was built without the CAN back end (robot_interface/)");
 #endif
 }

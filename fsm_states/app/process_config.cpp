@@ -6,11 +6,12 @@
 #include <set>
 #include <vector>
 
+#include "jump/config_dir.h"
 #include "jump/types.h"
 
 namespace jump::fsm {
 
-std::string defaultProcessConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/controller/jump_ctrl.yaml"; }
+std::string defaultProcessConfigPath() { return ::jump::configDir() + "/controller/jump_ctrl.yaml"; }
 
 ProcessConfig loadProcessConfig(const std::string& path) {
   YAML::Node root;

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include "jump/config_dir.h"
 #include "jump/types.h"
 #include "jump_planner/presets.h"
 
@@ -75,7 +76,7 @@ bool validId(const std::string& id) {
 
 std::string resolveConfigPath(const std::string& p) {
   if (p.empty() || p.front() == '/') return p;
-  return std::string(JUMP_CONFIG_DIR) + "/" + p;
+  return ::jump::configDir() + "/" + p;
 }
 
 // Sampled values are rounded (1 mm, 1 mrad) so ids, records and logs read cleanly.

@@ -1,6 +1,7 @@
 // Reads and validates config/planner/default.yaml: every problem is collected, then one ConfigError lists
 // them all.
 #include "jump_planner/planner_config.h"
+#include "jump/config_dir.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -131,7 +132,7 @@ FitnessMode fitnessModeFromName(const std::string& name) {
   throw std::invalid_argument("unknown fitness mode '" + name + "' (known: priority, flat_penalty, feasibility_rules)");
 }
 
-std::string defaultPlannerConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/planner/default.yaml"; }
+std::string defaultPlannerConfigPath() { return ::jump::configDir() + "/planner/default.yaml"; }
 
 std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) {
   YAML::Node root;

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "jump/config_dir.h"
 #include "jump/types.h"
 #include "jump_planner/presets.h"
 
@@ -201,6 +202,6 @@ PlannerConfig configForMode(const PlannerConfig& base, const StudySuite& suite, 
   return cfg;
 }
 
-std::string studySuitePath(const std::string& name) { return std::string(JUMP_CONFIG_DIR) + "/study/" + name + ".yaml"; }
+std::string studySuitePath(const std::string& name) { return ::jump::configDir() + "/study/" + name + ".yaml"; }
 
 }  // namespace jump::planner

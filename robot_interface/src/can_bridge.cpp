@@ -6,6 +6,7 @@
 #include <iostream>
 #include <thread>
 
+#include "jump/config_dir.h"
 #include "jump_can/bus_manager.h"
 #include "jump_can/can_config.h"
 #include "jump_can/imu_frames.h"
@@ -195,7 +196,7 @@ std::unique_ptr<RobotBridge> makeCanBridge(const RobotModel& model, const std::s
   return std::make_unique<CanBridge>(model, loadCanConfig(config_path));
 }
 
-std::string defaultCanConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/robot_interface/can.yaml"; }
+std::string defaultCanConfigPath() { return ::jump::configDir() + "/robot_interface/can.yaml"; }
 
 }  // namespace can
 }  // namespace jump

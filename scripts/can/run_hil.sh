@@ -215,7 +215,8 @@ build_initramfs() {
   copy_with_libs "$ir" "$(command -v cansend)"
   copy_with_libs "$ir" "$(command -v candump)"
   for b in $needs; do copy_with_libs "$ir" "$bin_dir/$b"; done
-  # Sources the suites read, at their absolute paths (JUMP_CONFIG_DIR is compiled in).
+  # Sources the suites read, at their absolute paths (the source tree's config/ is the build's default of
+  # jump::configDir(), common/include/jump/config_dir.h).
   mkdir -p "$ir$root/tests/can" "$ir$root/scripts/can"
   cp -r "$root/config" "$ir$root/config"
   cp "$root"/tests/can/*.sh "$ir$root/tests/can/"

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "jump/json_text.h"
+#include "jump/config_dir.h"
 #include "jump_sim/cheetah_reference.h"
 #include "jump_sim/run_log_io.h"
 #include "jump_sim/sim_config.h"
@@ -62,7 +63,7 @@ void printHuman(const std::string& plan_name, const CheetahPlan& plan, const Che
 
 int main(int argc, char** argv) {
   CLI::App app{"Play a Cheetah-Software plan with its own law in MuJoCo and judge the landing"};
-  std::string plan_name, file, robot_path = std::string(JUMP_CONFIG_DIR) + "/robot/mini_cheetah_cheetah_software.yaml";
+  std::string plan_name, file, robot_path = ::jump::configDir() + "/robot/mini_cheetah_cheetah_software.yaml";
   std::string sim_path = defaultSimConfigPath(), log_path;
   bool json = false;
   app.add_option("--plan", plan_name, "back_flip (mc_flip.dat) or front_jump (front_jump_pitchup_v2.dat)")

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "jump/config_dir.h"
 #include "jump/yaml_fields.h"
 
 namespace jump::sim {
@@ -121,6 +122,6 @@ std::string encodeSimConfig(const SimConfig& c) {
   return out;
 }
 
-std::string defaultSimConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/sim/mujoco.yaml"; }
+std::string defaultSimConfigPath() { return ::jump::configDir() + "/sim/mujoco.yaml"; }
 
 }  // namespace jump::sim

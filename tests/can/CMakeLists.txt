@@ -3,24 +3,19 @@
 # with vcan (or runs natively when this kernel has CAN) and fails loudly when it cannot.
 add_executable(test_can_host test_can_host.cpp)
 target_link_libraries(test_can_host PRIVATE jump::robot_interface GTest::gtest_main)
-if(TARGET jump::fsm)
-  # The shipped controller's gain limits against the shipped motor models.
-  target_link_libraries(test_can_host PRIVATE jump::fsm)
-  target_compile_definitions(test_can_host PRIVATE JUMP_HAVE_FSM=1)
-endif()
+# The shipped controller's gain limits against the shipped motor models.
+target_link_libraries(test_can_host PRIVATE jump::fsm)
+target_compile_definitions(test_can_host PRIVATE JUMP_HAVE_FSM=1)
 gtest_discover_tests(test_can_host DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_guest.cpp)
   # Needs vcan0..vcan4: only run inside the guest (not discovered on the host).
   add_executable(test_can_guest test_can_guest.cpp)
-  target_link_libraries(test_can_guest PRIVATE jump::robot_interface GTest::gtest_main Threads::Threads)
-  if(TARGET jump::fsm)
-    target_link_libraries(test_can_guest PRIVATE jump::fsm)
-    target_compile_definitions(test_can_guest PRIVATE JUMP_HAVE_FSM=1)
-  endif()
+  target_link_libraries(test_can_guest PRIVATE jump::robot_interface jump::fsm GTest::gtest_main Threads::Threads)
+  target_compile_definitions(test_can_guest PRIVATE JUMP_HAVE_FSM=1)
 endif()
 
-if(TARGET jump::fsm AND TARGET jump::sim AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_jump.cpp)
+if(JUMP_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_jump.cpp)
   # A whole jump over CAN against the MuJoCo plant behind jump_motor_emulator: guest only.
   add_executable(test_can_jump test_can_jump.cpp)
   target_link_libraries(test_can_jump PRIVATE jump::robot_interface jump::fsm yaml-cpp GTest::gtest_main)
@@ -28,20 +23,20 @@ if(TARGET jump::fsm AND TARGET jump::sim AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/
   add_dependencies(test_can_jump jump_motor_emulator)
 endif()
 
-if(EXISTS ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh)
+if(EXISTS ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh)
   add_test(NAME can_hil_drivers
-           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${CMAKE_BINARY_DIR} --suite drivers)
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${PROJECT_BINARY_DIR} --suite drivers)
   set_tests_properties(can_hil_drivers PROPERTIES TIMEOUT 600 LABELS "can;hil")
   if(TARGET test_can_jump)
     add_test(NAME can_hil_jump
-             COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${CMAKE_BINARY_DIR} --suite jump
+             COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${PROJECT_BINARY_DIR} --suite jump
                      --timeout-s 900)
     # Both boot a guest and share the kernel cache: not at the same time.
     set_tests_properties(can_hil_jump PROPERTIES TIMEOUT 1000 LABELS "can;hil" RESOURCE_LOCK can_hil)
     set_tests_properties(can_hil_drivers PROPERTIES RESOURCE_LOCK can_hil)
     # The planned back flip and window jump over CAN against the same jumps on the sim back end.
     add_test(NAME can_hil_flips
-             COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${CMAKE_BINARY_DIR} --suite flips
+             COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${PROJECT_BINARY_DIR} --suite flips
                      --timeout-s 900)
     set_tests_properties(can_hil_flips PROPERTIES TIMEOUT 1000 LABELS "can;hil" RESOURCE_LOCK can_hil)
   endif()

@@ -14,6 +14,7 @@
 #include <linux/can/error.h>
 
 #include "jump/robot_model.h"
+#include "jump/config_dir.h"
 #include "jump_can/bus_manager.h"
 #include "jump_can/can_bridge.h"
 #include "jump_can/can_config.h"
@@ -32,7 +33,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-const std::string kVcanConfig = std::string(JUMP_CONFIG_DIR) + "/robot_interface/can_vcan.yaml";
+const std::string kVcanConfig = ::jump::configDir() + "/robot_interface/can_vcan.yaml";
 
 // A MotorEmulator with a rigid plant, serving in its own thread until destroyed.
 class EmulatorThread {

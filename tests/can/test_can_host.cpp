@@ -10,6 +10,7 @@
 #include <random>
 
 #include "jump/robot_model.h"
+#include "jump/config_dir.h"
 #include "jump_can/bus_budget.h"
 #include "jump_can/can_bridge.h"
 #include "jump_can/can_config.h"
@@ -30,7 +31,7 @@ namespace {
 
 const MotorRanges kDefault{{-12.5, 12.5}, {-65, 65}, {0, 500}, {0, 5}, {-18, 18}};
 
-std::string configPath(const std::string& name) { return std::string(JUMP_CONFIG_DIR) + "/robot_interface/" + name; }
+std::string configPath(const std::string& name) { return ::jump::configDir() + "/robot_interface/" + name; }
 
 int motorIndex(int leg, int joint) { return leg * 3 + joint; }
 

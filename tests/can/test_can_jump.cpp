@@ -19,6 +19,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "jump/robot_model.h"
+#include "jump/config_dir.h"
 #include "jump_can/can_bridge.h"
 #include "jump_fsm/controller_config.h"
 #include "jump_fsm/jump_controller.h"
@@ -30,7 +31,7 @@ using namespace jump;
 
 namespace {
 
-const std::string kVcanConfig = std::string(JUMP_CONFIG_DIR) + "/robot_interface/can_vcan.yaml";
+const std::string kVcanConfig = ::jump::configDir() + "/robot_interface/can_vcan.yaml";
 
 pid_t spawnEmulator(const std::string& report, const std::string& log) {
   std::vector<std::string> args = {JUMP_EMULATOR_PATH, "--config", kVcanConfig, "--plant", "mujoco",

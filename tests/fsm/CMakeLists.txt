@@ -1,7 +1,4 @@
 # Controller tests (fsm_states/): no MuJoCo, no network; the test back end is jump::fsm::TestRobotBridge.
-if(NOT TARGET jump::fsm)
-  return()
-endif()
 add_library(jump_fsm_test_support STATIC fsm_test_support.cpp)
 target_link_libraries(jump_fsm_test_support PUBLIC jump::fsm GTest::gtest)
 
@@ -17,8 +14,8 @@ add_executable(test_run_allocations test_run_allocations.cpp)
 target_link_libraries(test_run_allocations PRIVATE jump_test_allocation_counter jump_fsm_test_support GTest::gtest_main)
 gtest_discover_tests(test_run_allocations DISCOVERY_TIMEOUT 60)
 
-# The controller against MuJoCo, when the sim's library exists (sim/ configures before tests/).
-if(TARGET jump::sim)
+# The controller against MuJoCo (JUMP_BUILD_SIM).
+if(JUMP_BUILD_SIM)
   add_executable(test_mujoco_landing test_mujoco_landing.cpp)
   target_link_libraries(test_mujoco_landing PRIVATE jump::fsm jump::sim GTest::gtest_main)
   gtest_discover_tests(test_mujoco_landing DISCOVERY_TIMEOUT 60)

@@ -1,16 +1,13 @@
 # LCM tests of the controller process: in-process over memq:// (gtest), and a two-process session inside a
 # private network namespace driven by jump_cmd and scripts/jump_cmd.py, recorded by lcm-logger, replayed by
 # lcm-logplayer and decoded by the Python client.
-if(NOT TARGET jump_ctrl_process)
-  return()
-endif()
 add_executable(test_lcm_process test_lcm_process.cpp)
 target_link_libraries(test_lcm_process PRIVATE jump_ctrl_process GTest::gtest_main)
 gtest_discover_tests(test_lcm_process DISCOVERY_TIMEOUT 60)
 
 # The PyPI lcm package in a venv under the build tree (scripts/install_python_lcm.sh; needs PyPI once).
-set(JUMP_LCM_VENV ${CMAKE_BINARY_DIR}/venv-lcm)
-add_test(NAME lcm_python_venv COMMAND ${CMAKE_SOURCE_DIR}/scripts/install_python_lcm.sh ${JUMP_LCM_VENV})
+set(JUMP_LCM_VENV ${PROJECT_BINARY_DIR}/venv-lcm)
+add_test(NAME lcm_python_venv COMMAND ${PROJECT_SOURCE_DIR}/scripts/install_python_lcm.sh ${JUMP_LCM_VENV})
 set_tests_properties(lcm_python_venv PROPERTIES FIXTURES_SETUP lcm_python TIMEOUT 300)
 
 add_test(NAME lcm_two_process_session

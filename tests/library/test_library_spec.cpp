@@ -6,11 +6,12 @@
 #include <set>
 
 #include "jump_planner/library_spec.h"
+#include "jump/config_dir.h"
 
 namespace jump::planner {
 namespace {
 
-const std::string kConfig = JUMP_CONFIG_DIR;
+const std::string kConfig = ::jump::configDir();
 
 TEST(LibrarySpec, SmallSpecCoversEveryFamilyAndTheShowcases) {
   const LibrarySpec spec = loadLibrarySpec(kConfig + "/library/small.yaml");

@@ -1,8 +1,5 @@
 # sim tests: model vs common, standing, free fall, bridge, closed-loop jumps (kept to a few seconds each).
 # Tests with the real controller (jump_sim_fsm: sim + fsm_states) live in tests/sim/fsm/.
-if(NOT TARGET jump_sim)
-  return()
-endif()
 file(GLOB JUMP_SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(test_source ${JUMP_SIM_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)

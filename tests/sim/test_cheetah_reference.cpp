@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "jump_sim/cheetah_reference.h"
+#include "jump/config_dir.h"
 #include "jump_sim/sim_config.h"
 
 namespace {
@@ -136,7 +137,7 @@ TEST(CheetahLaws, FrontJumpFoldsTheFrontLegsThenRampsToItsLandingPosture) {
 }
 
 TEST(CheetahLaws, KneeGainsActAtTheKneeMotorSoTheJointSeesTheBeltRatioSquared) {
-  const RobotModel robot = loadRobotModel(std::string(JUMP_CONFIG_DIR) + "/robot/mini_cheetah_cheetah_software.yaml");
+  const RobotModel robot = loadRobotModel(::jump::configDir() + "/robot/mini_cheetah_cheetah_software.yaml");
   EXPECT_NEAR(kneeGainScale(robot), (9.33 / 6.0) * (9.33 / 6.0), 1e-9);
   SagittalCommand s;
   s.kp = 10;
@@ -180,7 +181,7 @@ std::string planPath(const char* file) {
 }
 
 struct CheetahReferencePlans : ::testing::Test {
-  RobotModel robot = loadRobotModel(std::string(JUMP_CONFIG_DIR) + "/robot/mini_cheetah_cheetah_software.yaml");
+  RobotModel robot = loadRobotModel(::jump::configDir() + "/robot/mini_cheetah_cheetah_software.yaml");
   SimConfig judge = loadSimConfig(defaultSimConfigPath());
 
   CheetahRunResult run(CheetahMotion motion, const char* file) {

@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "jump/config_dir.h"
 #include "jump/types.h"
 
 namespace jump {
@@ -65,7 +66,7 @@ struct RobotModel {
 
 // Reads and validates a robot YAML; throws ConfigError listing every missing or invalid field.
 RobotModel loadRobotModel(const std::string& path);
-// The shipped default: $JUMP_CONFIG_DIR/robot/mini_cheetah.yaml.
+// The shipped default: configDir() + "/robot/mini_cheetah.yaml" (jump/config_dir.h).
 std::string defaultRobotConfigPath();
 
 }  // namespace jump
