@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "jump_fsm/control_fsm.h"
+#include "jump_fsm/jump_request.h"
 
 namespace jump::fsm {
 
@@ -114,25 +115,8 @@ bool JumpController::requestJump(const JumpTask& task, uint32_t sequence, std::s
     return false;
   }
   m.last_sequence_seen = sequence;
-  const int family = static_cast<int>(task.family);
-  if (family < 0 || family >= kNumFamilies) return m.refuse(sequence, "unknown family " + std::to_string(family), why), false;
-  bool finite = std::isfinite(task.distance) && std::isfinite(task.rotation) && std::isfinite(task.landing_height) &&
-                std::isfinite(task.landing_surface_start);
-  for (int i = 0; i < std::min(std::max(task.num_obstacles, 0), kMaxObstacles); ++i) {
-    const Obstacle& o = task.obstacles[i];
-    finite = finite && std::isfinite(o.start) && std::isfinite(o.end) && std::isfinite(o.height);
-  }
-  if (!finite) return m.refuse(sequence, "task values must be finite (NaN or infinity received)", why), false;
-  if (std::abs(task.distance) > c.max_command_distance)
-    return m.refuse(sequence, "distance " + std::to_string(task.distance) + " m outside +-" +
-                                  std::to_string(c.max_command_distance) + " m", why), false;
-  if (std::abs(task.rotation) > c.max_command_rotation)
-    return m.refuse(sequence, "rotation " + std::to_string(task.rotation) + " rad outside +-" +
-                                  std::to_string(c.max_command_rotation) + " rad", why), false;
-  if (task.landing_height < 0 || task.landing_height > c.max_landing_height)
-    return m.refuse(sequence, "landing height outside [0, " + std::to_string(c.max_landing_height) + "] m", why), false;
-  const std::string invalid = validateTask(task);
-  if (!invalid.empty()) return m.refuse(sequence, "invalid task: " + invalid, why), false;
+  const std::string invalid = checkJumpTask(c, task);
+  if (!invalid.empty()) return m.refuse(sequence, invalid, why), false;
   if (m.data.jump.pending || m.data.jump.active || m.fsm.currentStateName() == FsmStateName::kJump)
     return m.refuse(sequence, "jump already pending or in progress", why), false;
   if (m.fsm.currentStateName() != FsmStateName::kBalanceStand || m.fsm.operatingMode() != OperatingMode::kNormal)
@@ -140,24 +124,9 @@ bool JumpController::requestJump(const JumpTask& task, uint32_t sequence, std::s
   const double since = m.data.report.standing_since;
   if (!m.data.report.standing || since < 0 || m.time - since < c.standing_min_time)
     return m.refuse(sequence, "not standing still yet (balance_stand check)", why), false;
-  if (m.library == nullptr || m.library->size() == 0) return m.refuse(sequence, "no trajectory library loaded", why), false;
-  SelectorOptions opt;
-  opt.tolerance = c.selector_tolerance;
-  opt.accuracy_distance_m = c.selector_accuracy_distance;
-  opt.accuracy_rotation_rad = c.selector_accuracy_rotation;
-  opt.accuracy_height_m = c.selector_accuracy_height;
-  opt.accuracy_position_m = c.selector_accuracy_position;
-  opt.require_certified = !c.allow_uncertified;
-  opt.min_success_rate = c.min_success_rate;
-  const Selection sel = m.library->select(task, opt);
-  if (!sel.ok || sel.trajectory == nullptr || sel.entry == nullptr)
-    return m.refuse(sequence, std::string("no library entry fits: ") + (sel.reason ? sel.reason : "") +
-                                  " (nearest distance " + std::to_string(sel.distance) + ")", why), false;
-  if (!c.allow_uncertified && !(sel.entry->has_certification && sel.entry->certification.certified))
-    return m.refuse(sequence, "entry " + sel.entry->id + " is not certified and allow_uncertified is false", why), false;
-  if (!c.allow_uncertified && sel.entry->certification.success_rate < c.min_success_rate)
-    return m.refuse(sequence, "entry " + sel.entry->id + " lands in fewer than min_success_rate of its rollouts", why),
-           false;
+  Selection sel;
+  const std::string no_entry = selectJumpEntry(c, m.library, task, &sel);
+  if (!no_entry.empty()) return m.refuse(sequence, no_entry, why), false;
   m.data.jump.pending = true;
   m.data.jump.active = false;
   m.data.jump.task = task;
