@@ -1,6 +1,6 @@
 # fsm_states: the jump controller (Cheetah-Software-style ControlFSM with FSM_State_Jump), its LCM process
-# jump_ctrl and the command tool jump_cmd.
-# The library depends on jump::common only; the apps add LCM and the back ends the options
+# jump_ctrl and the command tool jump_cmd, and the Cheetah-Software adapter (cheetah_software_adapter/,
+# docs/plugin.md). The library depends on jump::common only; the apps add LCM and the back ends the options
 # enable (JUMP_BUILD_SIM, JUMP_BUILD_CAN).
 file(GLOB JUMP_FSM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(jump_fsm ${JUMP_FSM_SOURCES})
@@ -17,3 +17,4 @@ target_compile_options(jump_fsm PRIVATE -include ${PROJECT_SOURCE_DIR}/common/in
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_subdirectory(app)
+add_subdirectory(cheetah_software_adapter)
