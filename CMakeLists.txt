@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.20...3.28)
 project(quadruped_jumping VERSION 0.1.0 LANGUAGES C CXX)
 
 # Optimal jumping for a Mini Cheetah (Song, Yue et al., arXiv 2207.12002):
@@ -29,7 +29,8 @@ if(JUMP_IS_TOP_LEVEL)
   endif()
 endif()
 # C++17 is a per-target requirement (target_compile_features(... cxx_std_17), PUBLIC on every library) so
-# that a parent project keeps its own CMAKE_CXX_STANDARD; no GNU extensions in our targets.
+# that a parent project keeps its own CMAKE_CXX_STANDARD; no GNU extensions in our targets (with the policies
+# of CMake >= 3.22, CMP0128, this passes -std=c++17 even where the compiler's default is gnu++17).
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)

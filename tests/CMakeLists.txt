@@ -4,6 +4,7 @@ include(GoogleTest)
 
 # Shared by the "must not allocate" tests: a counting global operator new (tests/support/).
 add_library(jump_test_allocation_counter OBJECT support/allocation_counter.cpp)
+target_compile_features(jump_test_allocation_counter PUBLIC cxx_std_17)
 target_include_directories(jump_test_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 set(_optional_areas planner library study sim can)

@@ -3,6 +3,7 @@
 # Command authentication (HMAC over the LCM command types, key files) is its own small library: tests link it
 # without the controller. Both libraries are internal to the programs (not installed).
 add_library(jump_command_auth STATIC command_auth.cpp)
+target_compile_features(jump_command_auth PUBLIC cxx_std_17)
 target_include_directories(jump_command_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jump_command_auth PUBLIC jump::lcm_types PRIVATE PkgConfig::SODIUM)
 

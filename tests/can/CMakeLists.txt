@@ -15,7 +15,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_guest.cpp)
   target_compile_definitions(test_can_guest PRIVATE JUMP_HAVE_FSM=1)
 endif()
 
+set(JUMP_CAN_JUMP_TEST OFF)
 if(JUMP_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_can_jump.cpp)
+  set(JUMP_CAN_JUMP_TEST ON)
   # A whole jump over CAN against the MuJoCo plant behind jump_motor_emulator: guest only.
   add_executable(test_can_jump test_can_jump.cpp)
   target_link_libraries(test_can_jump PRIVATE jump::robot_interface jump::fsm yaml-cpp GTest::gtest_main)
@@ -27,7 +29,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh)
   add_test(NAME can_hil_drivers
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${PROJECT_BINARY_DIR} --suite drivers)
   set_tests_properties(can_hil_drivers PROPERTIES TIMEOUT 600 LABELS "can;hil")
-  if(TARGET test_can_jump)
+  if(JUMP_CAN_JUMP_TEST)
     add_test(NAME can_hil_jump
              COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${PROJECT_BINARY_DIR} --suite jump
                      --timeout-s 900)

@@ -31,7 +31,7 @@ namespace {
 
 const MotorRanges kDefault{{-12.5, 12.5}, {-65, 65}, {0, 500}, {0, 5}, {-18, 18}};
 
-std::string configPath(const std::string& name) { return ::jump::configDir() + "/robot_interface/" + name; }
+std::string canConfigPath(const std::string& name) { return ::jump::configDir() + "/robot_interface/" + name; }
 
 int motorIndex(int leg, int joint) { return leg * 3 + joint; }
 
@@ -144,7 +144,7 @@ TEST(MotorCodec, SpecialFrames) {
 }
 
 TEST(JointMapping, ShippedSignsOffsetsAndKneeRatio) {
-  const CanConfig c = loadCanConfig(configPath("can.yaml"));
+  const CanConfig c = loadCanConfig(canConfigPath("can.yaml"));
   // Hip: a positive (forward) hip swing turns the right-leg motors negative and the left-leg motors positive.
   EXPECT_DOUBLE_EQ(c.motors[motorIndex(kFR, kHip)].map.motorPosition(0.5), -0.5);
   EXPECT_DOUBLE_EQ(c.motors[motorIndex(kFL, kHip)].map.motorPosition(0.5), 0.5);
@@ -174,7 +174,7 @@ TEST(JointMapping, ShippedSignsOffsetsAndKneeRatio) {
 }
 
 TEST(JointMapping, RoundTripOfCommandsAndStatesForEveryJoint) {
-  const CanConfig c = loadCanConfig(configPath("can.yaml"));
+  const CanConfig c = loadCanConfig(canConfigPath("can.yaml"));
   for (int m = 0; m < kNumJoints; ++m) {
     const JointMap& map = c.motors[m].map;
     const JointCommand j{0.7, -3.0, 40.0, 1.2, -5.0};
@@ -194,8 +194,8 @@ TEST(JointMapping, RoundTripOfCommandsAndStatesForEveryJoint) {
 }
 
 TEST(CanConfig, VcanConfigMatchesTheRobotExceptInterfacesAndTiming) {
-  const CanConfig robot = loadCanConfig(configPath("can.yaml"));
-  const CanConfig vcan = loadCanConfig(configPath("can_vcan.yaml"));
+  const CanConfig robot = loadCanConfig(canConfigPath("can.yaml"));
+  const CanConfig vcan = loadCanConfig(canConfigPath("can_vcan.yaml"));
   EXPECT_EQ(robot.master_id, vcan.master_id);
   EXPECT_EQ(robot.imu.base_id, vcan.imu.base_id);
   for (int m = 0; m < kNumJoints; ++m) {
@@ -212,7 +212,7 @@ TEST(CanConfig, VcanConfigMatchesTheRobotExceptInterfacesAndTiming) {
 TEST(CanConfig, EveryProblemIsListedOnce) {
   const std::string path = ::testing::TempDir() + "/bad_can.yaml";
   {
-    std::ifstream in(configPath("can.yaml"));
+    std::ifstream in(canConfigPath("can.yaml"));
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     auto replace = [&text](const std::string& from, const std::string& to) {
       const auto at = text.find(from);
@@ -243,7 +243,7 @@ TEST(CanConfig, EveryProblemIsListedOnce) {
 }
 
 TEST(CanConfig, GainLimitsBeyondAMotorModelAreListedPerMotor) {
-  const CanConfig c = loadCanConfig(configPath("can.yaml"));
+  const CanConfig c = loadCanConfig(canConfigPath("can.yaml"));
   EXPECT_TRUE(gainLimitProblems(c, Vec3(500, 500, 1209), Vec3(5, 5, 12)).empty());
   // The controller's old scalar max_kd 10: ab/ad and hip motors (ratio 1) clamp at KD_MAX 5; the knee's 10 is
   // 10 / 1.555^2 = 4.1 at its motor.
@@ -266,7 +266,7 @@ TEST(CanConfig, GainLimitsBeyondAMotorModelAreListedPerMotor) {
 #ifdef JUMP_HAVE_FSM
 TEST(CanConfig, ShippedControllerGainLimitsAreWhatTheShippedMotorsApply) {
   const fsm::ControllerConfig cc = fsm::loadControllerConfig(fsm::defaultControllerConfigPath());
-  for (const std::string& path : {configPath("can.yaml"), configPath("can_vcan.yaml")}) {
+  for (const std::string& path : {canConfigPath("can.yaml"), canConfigPath("can_vcan.yaml")}) {
     const auto problems = gainLimitProblems(loadCanConfig(path), cc.max_kp, cc.max_kd);
     EXPECT_TRUE(problems.empty()) << path << ": " << (problems.empty() ? "" : problems[0]);
   }
@@ -431,7 +431,7 @@ TEST(CanSocket, MissingInterfaceOrAddressFamilyFailsWithTheReason) {
   }
   EXPECT_THROW(CanSocket("an_interface_name_too_long"), CanError);
   const RobotModel model = loadRobotModel(defaultRobotConfigPath());
-  EXPECT_THROW(makeCanBridge(model, configPath("can.yaml")), CanError);
+  EXPECT_THROW(makeCanBridge(model, canConfigPath("can.yaml")), CanError);
 }
 
 TEST(BusBudget, ThreeMotorsPerBusAt1kHzAnd1Mbit) {

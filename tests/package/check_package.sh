@@ -8,7 +8,7 @@ build_dir=$1 consumer=$2 work=$3 cmake=$4 cxx=$5
 prefix=$work/prefix
 rm -rf "$work"
 mkdir -p "$work"
-start=$(date +%s.%N)
+start=$(date +%s%N)
 "$cmake" --install "$build_dir" --prefix "$prefix" > "$work/install.log"
 echo "installed into $prefix: $(find "$prefix" -type f | wc -l) files"
 test -f "$prefix/lib/cmake/quadruped_jump/quadruped_jumpConfig.cmake"
@@ -41,5 +41,5 @@ if [ -x "$prefix/bin/jump_ctrl" ]; then
   grep -q control_rate_hz "$work/jump_ctrl_moved.log" || { cat "$work/jump_ctrl_moved.log"; exit 1; }
   echo "relocated jump_ctrl read its own prefix: $(grep -m1 control_rate_hz "$work/jump_ctrl_moved.log")"
 fi
-end=$(date +%s.%N)
-echo "package test: $(echo "$end - $start" | bc) s"
+end=$(date +%s%N)
+echo "package test: $(( (end - start) / 1000000 )) ms"
