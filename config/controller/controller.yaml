@@ -25,6 +25,11 @@ standing_min_time: 0.2           # s in BalanceStand before a jump is accepted
 blend_duration: 0.3              # s, stand -> first trajectory frame
 # Stiff stance gains track the planned push (docs/controller.md, "Gains and timings").
 jump_stance_gains: {kp: [100, 100, 100], kd: [2.5, 2.5, 2.5]}
+# Planted legs' joints from the IK of the planned body pose to the feet measured at the jump's start (a robot
+# set down off the plan's footprint pushes off with the planned body path); the correction fades with this
+# time constant after each foot's planned lift-off.
+stance_from_measured_feet: true
+stance_offset_release_time: 0.05  # s
 flight_gains: {kp: [60, 60, 60], kd: [1.5, 1.5, 1.5]}
 # Paper IV-C landing gains kp diag(25,45,45), kd diag(1.5,2.5,2.5); landing_gains_scale multiplies both. Hip kd
 # 1.65, not 2.5: x3 = 4.95 is within the hip motor's KD_MAX 5 (the firmware would clamp 7.5 to 5).

@@ -100,6 +100,8 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.standing_min_time = r.scalar(root, "standing_min_time", 0, 10);
   c.blend_duration = r.scalar(root, "blend_duration", 0.001, 10);
   c.jump_stance_gains = readGains(r, root, "jump_stance_gains", kBig, kBig);
+  c.stance_from_measured_feet = r.flag(root, "stance_from_measured_feet");
+  c.stance_offset_release_time = r.scalar(root, "stance_offset_release_time", 0.001, 1);
   c.flight_gains = readGains(r, root, "flight_gains", kBig, kBig);
   c.landing_gains = readGains(r, root, "landing_gains", kBig, kBig);
   c.landing_gains_scale = r.scalar(root, "landing_gains_scale", 0.01, 100);

@@ -165,6 +165,15 @@ void FSM_State_Jump::onEnter() {
   }
   gravityFeedForward(*data_, &tau_entry_);
   q_cmd_ = q_entry_;
+  first_ = traj_->frames.front();
+  retarget_stance_ = c.stance_from_measured_feet;
+  if (retarget_stance_) {
+    const Vec3 rpy = rpyFromRotation(estimate().orientation.toRotationMatrix());
+    retarget_.configure(c.stance_offset_release_time);
+    retarget_.capture(legs().kinematics(), q_entry_, rotationFromRpy(Vec3(rpy.x(), rpy.y(), first_.body_rpy.z())),
+                      first_, data_->model->standJointVector());
+    retarget_.apply(legs().kinematics(), first_.t, &first_);
+  }
   filter_.configure(c.landing_filter_time_constant, data_->dt);
   stage_ = JumpStage::kBlend;
   r.stage = stage_;
@@ -193,7 +202,7 @@ void FSM_State_Jump::runBlend(double tj) {
   const double T = config().blend_duration;
   const double s = smootherstep(tj / T);
   const double ds = smootherstepDerivative(tj / T) / T;
-  const TrajectoryFrame& f0 = traj_->frames.front();
+  const TrajectoryFrame& f0 = first_;
   JointVector q{}, qd{}, tau{};
   for (int i = 0; i < kNumJoints; ++i) {
     q[i] = lerp(q_entry_[i], f0.q[i], s);
@@ -467,7 +476,12 @@ void FSM_State_Jump::run() {
     q_phase_start_ = q_cmd_;
   }
   // Reference at the control rate: frames linearly interpolated (held at the planned touchdown).
-  if (tau >= 0) traj_->sample(t_first_ + std::min(tf, touchdown_), &ref_);
+  if (tau >= 0) {
+    const double t_ref = t_first_ + std::min(tf, touchdown_);
+    traj_->sample(t_ref, &ref_);
+    if (retarget_stance_ && (stage_ == JumpStage::kStance || stage_ == JumpStage::kFlight))
+      retarget_.apply(legs().kinematics(), t_ref, &ref_);
+  }
   if (flying) {
     data_->report.stage = stage_;
     detectTouchdown(tf, tj);

@@ -3,6 +3,7 @@
 // docs/simulation.md lists the flags and the metrics.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include "jump_sim/certification.h"
 #include "jump_sim/hop_trajectory.h"
 #include "jump_sim/jump_run.h"
+#include "jump_sim/perturbation.h"
 #include "jump_sim/playback_controller.h"
 #include "jump_sim/refinement.h"
 #include "jump_sim/renderer.h"
@@ -45,6 +47,8 @@ struct Args {
   double impratio = 0;
   int jobs = 1;
   int robust = -1;      // randomized rollouts per entry (-1: not given)
+  bool failures = false;  // print every failed rollout with its perturbation
+  int rollout = -1;       // with --trajectory: replay this randomized rollout of the entry (-1: nominal)
   uint64_t seed = 1;    // perturbation seed
 };
 
@@ -143,6 +147,28 @@ void printHuman(const std::string& name, const JumpMetrics& m) {
               m.touchdown_time, m.planned_touchdown_time);
 }
 
+// Each failed rollout of `r`: why, what it measured against the plan, and the perturbation that made it.
+void printFailedRollouts(const CertifyResult& r, const SimConfig& cfg, uint64_t seed) {
+  for (size_t k = 0; k < r.rollouts.size(); ++k) {
+    const JumpMetrics& m = r.rollouts[k];
+    if (m.success) continue;
+    const Perturbation p = samplePerturbation(cfg.randomization, seed, r.id, static_cast<int>(k));
+    double kt_min = 10, kt_max = 0, offset = 0;
+    for (double t : p.torque_scale) kt_min = std::min(kt_min, t), kt_max = std::max(kt_max, t);
+    for (const Vec3& o : p.stance_offset_B) offset = std::max(offset, o.norm());
+    std::printf("%-40s   rollout %zu: %s\n", "", k, m.failure.c_str());
+    std::printf("%-40s     touchdown rotation %+.3f of %+.3f rad, take-off rate %.2f of %.2f rad/s, CoM speed "
+                "(%.2f, %.2f, %.2f) of (%.2f, %.2f, %.2f) m/s, flight %.3f of %.3f s\n", "", m.touchdown_rotation,
+                m.planned_touchdown_rotation, m.takeoff_rate, m.planned_takeoff_rate, m.takeoff_com_vel_W.x(),
+                m.takeoff_com_vel_W.y(), m.takeoff_com_vel_W.z(), m.planned_takeoff_vel_W.x(),
+                m.planned_takeoff_vel_W.y(), m.planned_takeoff_vel_W.z(), m.touchdown_time - m.takeoff_time,
+                m.planned_touchdown_time - m.planned_takeoff_time);
+    std::printf("%-40s     mu %.2f, trunk mass x%.3f, kt x[%.3f, %.3f], latency %.4f s, landing %+.4f m, "
+                "stance offset <= %.4f m\n", "", p.friction, p.trunk_mass_scale, kt_min, kt_max, p.command_latency,
+                p.landing_height, offset);
+  }
+}
+
 int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   CertifyOptions opt;
   opt.jobs = a.jobs;
@@ -181,6 +207,7 @@ int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
                     rateText(r.record.success_rate, r.record.rollouts).c_str(),
                     rateText(r.record.success_rate_tight, r.record.rollouts).c_str(),
                     r.record.worst_landing_position_error_m, r.record.worst_landing_orientation_error_rad);
+      if (a.failures) printFailedRollouts(r, cfg, a.seed);
     }
     int tight = 0;
     for (const auto& r : s.results) tight += r.ran && r.metrics.success_tight ? 1 : 0;
@@ -257,7 +284,12 @@ int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
 #endif
   if (!controller) controller = makeFactory(a, robot)(task, traj);
 
-  MujocoPlant plant(robot, cfg, &task);
+  // Rollout k of the randomized certification: the same perturbation as --certify --robust draws for this
+  // entry id (--name or the index's id) and --seed.
+  const Perturbation perturbation =
+      a.rollout < 0 ? nominalPerturbation(cfg) : samplePerturbation(cfg.randomization, a.seed, name, a.rollout);
+  MujocoPlant plant(robot, a.rollout < 0 ? cfg : perturbedConfig(cfg, perturbation), &task);
+  if (a.rollout >= 0) applyPerturbation(perturbation, &plant);
   RunOptions opt;
   opt.plan = &traj;
   const bool pictures = !a.render_dir.empty() || !a.log_csv.empty();
@@ -298,6 +330,9 @@ int main(int argc, char** argv) {
   app.add_option("--rollouts", a.rollouts, "with --refine: rollouts per entry")->check(CLI::Range(1, 1000));
   app.add_option("--only", a.only, "with --certify: only entries whose id contains this text");
   app.add_flag("--no-write", a.no_write, "with --certify: report only, leave the index untouched");
+  app.add_option("--rollout", a.rollout, "with --trajectory: run rollout K of --certify --robust for this entry (its id, --seed)")
+      ->check(CLI::Range(0, 9999));
+  app.add_flag("--failures", a.failures, "with --certify --robust: list every failed rollout and its perturbation");
   app.add_option("--jobs", a.jobs, "with --certify: runs in parallel")->check(CLI::Range(1, 16));
   app.add_option("--robust", a.robust,
                  "with --certify: randomized rollouts per entry besides the nominal run (friction, trunk mass and "

@@ -38,6 +38,10 @@ struct ControllerConfig {
   // Jump state.
   double blend_duration = 0.3;             // s, stand -> first frame
   PdGains jump_stance_gains;               // during the planned push (Eq. 15)
+  // Planted legs' references from the feet measured at the jump's start instead of the plan's footprint
+  // (StanceRetarget); after a foot's planned lift-off the correction fades with this time constant.
+  bool stance_from_measured_feet = true;
+  double stance_offset_release_time = 0.05;  // s
   PdGains flight_gains;                    // tuck and untuck
   PdGains landing_gains;                   // after touchdown (paper IV-C: kp diag(25,45,45), kd diag(1.5,2.5,2.5))
   double landing_gains_scale = 1.0;        // multiplies landing_gains (DESIGN.md section 12 needed 3)

@@ -20,6 +20,7 @@
 #include "jump/trajectory.h"
 #include "jump_fsm/fsm_state.h"
 #include "jump_fsm/landing_filter.h"
+#include "jump_fsm/stance_retarget.h"
 #include "jump_fsm/takeoff_odometry.h"
 
 namespace jump::fsm {
@@ -76,6 +77,9 @@ class FSM_State_Jump : public FSM_State {
   Mat3 R_final_ = Mat3::Identity();  // planned final attitude (body -> world)
   Vec3 planned_touchdown_vel_W_ = Vec3::Zero();
   TrajectoryFrame ref_;            // sampled reference (member: no allocation in run)
+  TrajectoryFrame first_;          // first frame, retargeted to the measured feet: the blend's target
+  bool retarget_stance_ = false;   // stance references from the measured feet (StanceRetarget)
+  StanceRetarget retarget_;
   JointVector q_entry_{}, tau_entry_{};
   JointVector q_phase_start_{};    // command at the start of the flight / untuck ramp
   JointVector q_landing_{};        // landing posture (latched at touchdown)

@@ -2,6 +2,8 @@
 // project's controller. Each run is a few seconds of simulation.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "jump/showcase_tasks.h"
 #include "jump_sim/fsm_loop_controller.h"
 #include "jump_sim/jump_run.h"
@@ -18,9 +20,11 @@ struct SimPlannedJumps : ::testing::Test {
   jump::sim::SimConfig config = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
 
   jump::sim::JumpMetrics run(const jump::JumpTask& task, const jump::Trajectory& traj,
-                             const jump::sim::ControllerConfigEdit& edit = {}) {
+                             const jump::sim::ControllerConfigEdit& edit = {},
+                             const std::array<jump::Vec3, jump::kNumLegs>* stance_offsets_B = nullptr) {
     auto ctrl = jump::sim::makeFsmControllerForTrajectory(robot, "", task, traj, edit);
     jump::sim::MujocoPlant plant(robot, config, &task);
+    if (stance_offsets_B != nullptr) plant.setStanceOffsets(*stance_offsets_B);
     jump::sim::RunOptions opt;
     opt.plan = &traj;
     return jump::sim::runClosedLoop(plant, *ctrl, task, opt);
@@ -229,6 +233,21 @@ TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
   EXPECT_LT(m.landing_orientation_error_rad, 0.17);
   EXPECT_EQ(m.non_foot_contacts, 0);
   EXPECT_TRUE(m.stood_after);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, BackFlipSetDownOffTheFootprintPushesOffAsPlanned) {
+  // The robot set down with each foot 1 cm off the plan's footprint (the randomized certification's
+  // stance_offset): the planted legs follow the planned body path to the measured feet, and the flip lands.
+  const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/back_flip.traj");
+  const jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kBackFlip);
+  // The footprint twisted: right feet 1 cm forward, left feet 1 cm back (played with the plan's joints, the
+  // legs fight over the trunk's yaw, the flip under-rotates 0.44 rad and lands 0.43 m off).
+  const std::array<jump::Vec3, jump::kNumLegs> offsets{jump::Vec3(0.01, 0, 0), jump::Vec3(-0.01, 0, 0),
+                                                       jump::Vec3(0.01, 0, 0), jump::Vec3(-0.01, 0, 0)};
+  const jump::sim::JumpMetrics m = run(task, plan, {}, &offsets);
+  EXPECT_NEAR(m.touchdown_rotation, -2 * M_PI, 0.3) << jump::sim::metricsJson(m);
+  EXPECT_EQ(m.non_foot_contacts, 0);
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
