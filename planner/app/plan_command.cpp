@@ -72,6 +72,12 @@ int runPlanCommand(int argc, char** argv) {
   app.add_option("--robot", robot_path, "robot config YAML");
   app.add_flag("--json", json, "print one JSON summary on stdout");
   app.add_flag("--quiet", quiet, "no progress on stderr");
+  std::string warm_start_dir;
+  int warm_start_count = 8;
+  app.add_option("--warm-start", warm_start_dir,
+                 "library directory: seed the population with the designs of its entries nearest the task");
+  app.add_option("--warm-start-count", warm_start_count, "how many of the nearest entries seed it (default 8)")
+      ->check(CLI::Range(1, 1000));
   bool write_infeasible = false;
   app.add_flag("--write-infeasible", write_infeasible,
                "also write the best design's trajectory when it is infeasible (its index record says feasible: false)");
@@ -92,6 +98,16 @@ int runPlanCommand(int argc, char** argv) {
     opt.solver = solver.empty() ? cfg->default_solver : solver;
     (void)makeOptimizer(opt.solver);  // refuses an unknown name with the list
     opt.fitness_mode = fitness_mode.empty() ? cfg->mode : fitnessModeFromName(fitness_mode);
+    if (!warm_start_dir.empty()) {
+      IndexLoadReport report;
+      const LibraryIndex index = readLibraryIndex(warm_start_dir + "/index.yaml", &report);
+      for (const auto& e : report.errors) std::fprintf(stderr, "jump_planner plan: warm start: %s\n", e.c_str());
+      const int dim = makeJumpProblem(robot, cfg, task, opt.fitness_mode)->dimension();
+      opt.initial_designs = warmStartDesigns(index, task, dim, warm_start_count);
+      if (!quiet)
+        std::fprintf(stderr, "[plan] warm start: %zu designs from %s\n", opt.initial_designs.size(),
+                     warm_start_dir.c_str());
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_planner plan: %s\n", e.what());
     return 2;

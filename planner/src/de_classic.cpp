@@ -17,7 +17,7 @@ class ClassicDe : public Optimizer {
     RunTracker tr(p, s);
     ParallelEvaluator ev(p, s.threads);
     Population pop;
-    initPopulation(p, NP, s.seed, ev, tr, &pop);
+    initPopulation(p, NP, s.seed, ev, tr, &pop, s.initial_designs);
     std::vector<double> trials(pop.x.size());
     std::vector<Evaluation> te;
     for (uint64_t g = 1; !tr.shouldStop(); ++g) {

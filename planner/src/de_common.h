@@ -30,9 +30,12 @@ struct Population {
   }
 };
 
-// Uniform random population, individual i from its own stream (seed, 0, i); evaluated and recorded.
+constexpr double kWarmStartSpread = 0.05;  // fraction of each bound range (initPopulation)
+
+// Uniform random population, individual i from its own stream (seed, 0, i), the first ones replaced by the
+// warm-start designs (OptimizerSettings::initial_designs); evaluated and recorded.
 inline void initPopulation(const Problem& p, int NP, uint64_t seed, ParallelEvaluator& ev, RunTracker& tr,
-                           Population* pop) {
+                           Population* pop, const std::vector<std::vector<double>>& initial_designs = {}) {
   pop->D = p.dimension();
   pop->x.assign(static_cast<size_t>(NP) * pop->D, 0.0);
   const auto& lo = p.lowerBounds();
@@ -40,6 +43,22 @@ inline void initPopulation(const Problem& p, int NP, uint64_t seed, ParallelEval
   for (int i = 0; i < NP; ++i) {
     Rng rng(seed, 0, static_cast<uint64_t>(i));
     for (int j = 0; j < pop->D; ++j) pop->row(i)[j] = rng.uniform(lo[j], hi[j]);
+  }
+  // Warm start: the designs themselves, then the rest of the first half of the population scattered around
+  // them in turn (uniform within +-kWarmStartSpread of each bound range): a neighbouring task's optimum is
+  // rarely feasible for this one, its neighbourhood often is.
+  std::vector<const std::vector<double>*> designs;
+  for (const auto& d : initial_designs)
+    if (d.size() == static_cast<size_t>(pop->D)) designs.push_back(&d);
+  const int seeded = designs.empty() ? 0 : NP / 2;
+  for (int i = 0; i < seeded; ++i) {
+    const std::vector<double>& d = *designs[i % designs.size()];
+    const bool exact = i < static_cast<int>(designs.size());
+    Rng rng(seed, 1, static_cast<uint64_t>(i));
+    for (int j = 0; j < pop->D; ++j) {
+      const double spread = exact ? 0.0 : kWarmStartSpread * (hi[j] - lo[j]);
+      pop->row(i)[j] = std::clamp(d[j] + rng.uniform(-spread, spread), lo[j], hi[j]);
+    }
   }
   const int n = static_cast<int>(std::min<long>(NP, std::max<long>(tr.remaining(), 1)));
   ev.evaluate(pop->x, n, &pop->f);

@@ -41,7 +41,7 @@ class Shade : public Optimizer {
     RunTracker tr(p, s);
     ParallelEvaluator ev(p, s.threads);
     Population pop;
-    initPopulation(p, NP0, s.seed, ev, tr, &pop);
+    initPopulation(p, NP0, s.seed, ev, tr, &pop, s.initial_designs);
     std::vector<double> MF(H, jso ? 0.3 : 0.5), MCR(H, jso ? 0.8 : 0.5);
     if (jso) MF[H - 1] = MCR[H - 1] = 0.9;
     int mem_k = 0;

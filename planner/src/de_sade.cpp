@@ -32,7 +32,7 @@ class Sade : public Optimizer {
     RunTracker tr(p, s);
     ParallelEvaluator ev(p, s.threads);
     Population pop;
-    initPopulation(p, NP, s.seed, ev, tr, &pop);
+    initPopulation(p, NP, s.seed, ev, tr, &pop, s.initial_designs);
     std::vector<double> trials(pop.x.size());
     std::vector<Evaluation> te;
     std::array<double, kStrategies> prob{}, crm{};

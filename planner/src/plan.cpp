@@ -37,6 +37,7 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   settings.threads = options.threads;
   settings.stagnation_evaluations = config->stagnation;
   settings.progress = options.progress;
+  settings.initial_designs = options.initial_designs;
 
   PlanResult r;
   r.solver = optimizer->name();

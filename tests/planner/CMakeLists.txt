@@ -13,6 +13,7 @@ if(TARGET jump::planner)
     test_frontal_showcase.cpp
     test_spin_touchdown.cpp
     test_trajectory_signs.cpp
+    test_warm_start.cpp
   )
   target_include_directories(test_planner PRIVATE ${CMAKE_SOURCE_DIR}/planner/src)
   target_link_libraries(test_planner PRIVATE jump::planner GTest::gtest_main)

@@ -25,6 +25,10 @@ struct OptimizerSettings {
   uint64_t seed = 1;
   int threads = 0;                     // 0 = all hardware threads
   std::function<void(const ConvergencePoint&)> progress;  // optional, called once per generation
+  // Warm start (DE variants): these designs replace the first individuals of the initial population (clamped
+  // into the bounds, at most half the population; designs of another dimension are ignored). NLopt's solvers
+  // ignore them.
+  std::vector<std::vector<double>> initial_designs;
 };
 
 struct OptimizerResult {

@@ -33,6 +33,7 @@ struct PlanOptions {
   FitnessMode fitness_mode = FitnessMode::kPriority;
   std::function<void(const ConvergencePoint&)> progress;
   bool keep_infeasible_trajectory = false;  // build the best design's trajectory even when infeasible
+  std::vector<std::vector<double>> initial_designs;  // warm start (OptimizerSettings::initial_designs)
 };
 
 struct PlanResult {
@@ -77,6 +78,12 @@ std::unique_ptr<Problem> makeJumpProblem(const RobotModel& robot, std::shared_pt
 // The evaluation budget planJump uses when PlanOptions::budget is 0: the config's, times
 // obstacle_swing.budget_factor for sagittal tasks with obstacles or a raised landing surface.
 long defaultBudget(const PlannerConfig& config, const JumpTask& task);
+
+// Warm start from a library: the optimal designs of the `count` feasible entries nearest the task (same family
+// and obstacle layout; normalised task features with the selector's scales, docs/library.md), nearest first,
+// ties by id. Entries whose design is not of `dimension` (another problem layout) are skipped.
+std::vector<std::vector<double>> warmStartDesigns(const LibraryIndex& index, const JumpTask& task, int dimension,
+                                                  int count);
 
 // Plans one jump. Throws std::invalid_argument for an invalid task or option.
 PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,

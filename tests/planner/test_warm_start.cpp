@@ -1,0 +1,72 @@
+// Warm start from a library: which designs seed the population, and that seeding carries a known design in.
+#include <gtest/gtest.h>
+
+#include "jump_planner/plan.h"
+#include "planner_test_support.h"
+
+namespace jump::planner {
+namespace {
+
+LibraryEntry entry(const std::string& id, JumpFamily family, double distance, std::vector<double> design,
+                   bool feasible = true) {
+  LibraryEntry e;
+  e.id = id;
+  e.task = defaultTask(family);
+  e.task.distance = distance;
+  e.feasible = feasible;
+  e.optimal_design = std::move(design);
+  return e;
+}
+
+TEST(WarmStart, NearestEntriesOfTheFamilyAndLayoutFirstTheirInterpolationAhead) {
+  LibraryIndex index;
+  index.entries = {entry("far", JumpFamily::kFrontJump, 0.6, {6, 6}), entry("a", JumpFamily::kFrontJump, 0.3, {3, 3}),
+                   entry("b", JumpFamily::kFrontJump, 0.4, {4, 5}), entry("rear", JumpFamily::kRearJump, -0.35, {9, 9}),
+                   entry("bad", JumpFamily::kFrontJump, 0.35, {1, 1}, false),
+                   entry("other_dim", JumpFamily::kFrontJump, 0.35, {1, 1, 1})};
+  JumpTask task = defaultTask(JumpFamily::kFrontJump);
+  task.distance = 0.325;  // a quarter of the way from a to b
+  const auto d = warmStartDesigns(index, task, 2, 3);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_NEAR(d[0][0], 3.25, 1e-12);  // interpolated by distance: 0.75 a + 0.25 b
+  EXPECT_NEAR(d[0][1], 3.5, 1e-12);
+  EXPECT_EQ(d[1], (std::vector<double>{3, 3}));
+  EXPECT_EQ(d[2], (std::vector<double>{4, 5}));
+  // A task the library holds: its own design first, no interpolation.
+  task.distance = 0.3;
+  EXPECT_EQ(warmStartDesigns(index, task, 2, 1).front(), (std::vector<double>{3, 3}));
+  // Another family or layout: nothing.
+  task.num_obstacles = 1;
+  task.obstacles[0] = Obstacle{Obstacle::Kind::kGround, 0.1, 0.15, 0.05};
+  EXPECT_TRUE(warmStartDesigns(index, task, 2, 3).empty());
+}
+
+TEST(WarmStart, AFeasibleDesignSeededIsFeasibleInTheFirstGeneration) {
+  // Plan a front jump cold, then the same task warm-started from its own design: feasible from the initial
+  // population on (a cold start needs thousands of evaluations), whatever the thread count.
+  PlanOptions o;
+  o.solver = "lshade";
+  o.budget = 30000;
+  o.seed = 3;
+  o.threads = 2;
+  o.fitness_mode = test::config()->mode;
+  const JumpTask task = defaultTask(JumpFamily::kFrontJump);
+  const PlanResult cold = planJump(test::robot(), test::config(), task, o);
+  ASSERT_TRUE(cold.feasible);
+  ASSERT_GT(cold.optimizer.evaluations_to_first_feasible, 500);
+  LibraryIndex index;
+  index.entries = {cold.toLibraryEntry(task, "front", "front.traj")};
+  PlanOptions w = o;
+  w.budget = 2000;
+  w.initial_designs = warmStartDesigns(index, task, static_cast<int>(cold.design.size()), 8);
+  const PlanResult warm = planJump(test::robot(), test::config(), task, w);
+  EXPECT_GE(warm.optimizer.evaluations_to_first_feasible, 1);
+  EXPECT_LE(warm.optimizer.evaluations_to_first_feasible, 500);
+  EXPECT_LE(warm.energy_j, cold.energy_j + 1e-9);
+  w.threads = 1;
+  const PlanResult one = planJump(test::robot(), test::config(), task, w);
+  EXPECT_EQ(one.design, warm.design);
+}
+
+}  // namespace
+}  // namespace jump::planner
