@@ -5,7 +5,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 venv="${1:-${JUMP_BUILD_DIR:-$root/build}/venv-lcm}"
-LCM_VERSION="1.5.3"   # wheels decode lcm 1.3.1 messages (DESIGN.md section 10)
+LCM_VERSION="1.5.3"   # wheels decode lcm 1.3.1 messages (docs/lcm-channels.md)
 if [ -x "$venv/bin/python" ] && "$venv/bin/python" -c "import lcm" 2>/dev/null; then
   echo "$venv/bin/python"
   exit 0

@@ -5,7 +5,7 @@ Runs `sim_jump --trajectory PLAN.traj --json` for every PLAN.traj in the given d
 PLAN.yaml or index.yaml next to it) and prints one markdown row per plan: success, landing position / orientation
 error, stood after, non-foot contacts, touchdown and final B, drift after touchdown, touchdown speed.
 
-    /usr/bin/python3 bench/sim/landing_table.py --sim build-sim/bin/sim_jump /work/notes/traj [DIR ...]
+    /usr/bin/python3 bench/sim/landing_table.py --sim build/bin/sim_jump PLAN_DIR [DIR ...]
         [--controller-config FILE] [--json-out results.json] [--jobs 2]
 """
 import argparse

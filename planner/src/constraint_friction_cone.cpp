@@ -1,5 +1,5 @@
 // Group friction_cone (paper III-C): |f_t| <= mu_plan f_z on every stance foot, in the linear form so that
-// a force ramping to zero stays well defined; mu_plan sits below the real mu (DESIGN.md section 12).
+// a force ramping to zero stays well defined; mu_plan sits below the real mu (docs/simulation.md, contact model).
 #include <algorithm>
 
 #include "constraints.h"

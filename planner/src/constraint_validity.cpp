@@ -1,4 +1,4 @@
-// Group validity (ours, top tier; DESIGN.md section 11): without it DE games the fitness with impossible
+// Group validity (ours, top tier; docs/formulation.md): without it DE games the fitness with impossible
 // states. j = 0: the GRF solve's residual (the plan does not reach its own boundary states); j = 1: leg
 // reach (a stance foot out of the leg's workspace, or a stance leg along the body: ab/ad singular) and absurd
 // postures (a joint more than kAbsurdAngle beyond its limit, the CoM inside the ground: DE otherwise found

@@ -1,7 +1,7 @@
 // L-SHADE (Tanabe, Fukunaga 2014) and jSO (Brest, Maucec, Boskovic 2017): success-history memories of F
 // and CR, current-to-pbest/1 with an archive, linear population size reduction.
 // With a priority (lexicographic) fitness a success's raw improvement spans tens of orders of magnitude,
-// so the memory weights use the log-ratio of parent and trial fitness instead (DESIGN.md section 6).
+// so the memory weights use the log-ratio of parent and trial fitness instead (docs/planner.md, "Solvers").
 #include <cmath>
 
 #include "de_common.h"

@@ -5,7 +5,7 @@
 //          force (continuity at T1);
 //  phase 2 [T1, T2], the pushing pair: force quartic in t, continuous at T1, zero at take-off T2, reaching
 //          s(T2); the translational conditions leave one shape per axis whose amplitudes the two angular
-//          conditions fix through a 2x2 linear system (the bilinear terms cancel, DESIGN.md section 4);
+//          conditions fix through a 2x2 linear system (the bilinear terms cancel, docs/formulation.md);
 //  flight [T2, T3]: ballistic CoM; rotation by the composite-inertia model (flight_model.cpp); s(T2)
 //          follows from s(T3) by a short fixed-point iteration (the lift-off posture depends on s(T2)).
 #include <Eigen/Dense>

@@ -15,7 +15,7 @@ namespace jump::planner {
 
 long defaultBudget(const PlannerConfig& config, const JumpTask& task) {
   const bool obstacle_task = task.num_obstacles > 0 || task.landing_height > 0;
-  // Obstacle tasks of every planar family (sagittal since session 2, frontal since session 3).
+  // Obstacle tasks of every planar family (sagittal and frontal), not the yaw spin.
   if (!(config.obstacle_swing && obstacle_task && task.family != JumpFamily::kYawSpin))
     return config.budget;
   return std::max(1L, std::lround(static_cast<double>(config.budget) * config.obstacle_budget_factor));

@@ -1,4 +1,4 @@
-// Validation of a plan (paper III-B invariant, DESIGN.md section 4): integrate the rigid-body equations
+// Validation of a plan (paper III-B invariant, docs/formulation.md): integrate the rigid-body equations
 // forward from the stand with the planned GRFs and compare with the planned touchdown pose.
 #include <cmath>
 

@@ -82,7 +82,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   }
 
   // Landing posture: knees straighter than the stand, feet ahead of the hips in the direction of travel
-  // (flips: spread front/rear or right/left), DESIGN.md section 12.
+  // (flips: spread front/rear or right/left), docs/formulation.md.
   const double l1 = r.thigh_link_length, l2 = r.shank_link_length;
   const bool flip = isFlip(t.family);
   const bool obstacle_task = cfg.obstacle_swing && kind == ModelKind::kSagittal && (t.num_obstacles > 0 || t.landing_height > 0);

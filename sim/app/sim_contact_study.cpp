@@ -1,5 +1,5 @@
 // sim_contact_study: how far feet slip under a hard take-off push, for MuJoCo's pyramidal and elliptic
-// friction cones (DESIGN.md section 12). The push is the analytic hop (hop_trajectory.h) with its forward
+// friction cones (docs/simulation.md, contact model). The push is the analytic hop (hop_trajectory.h) with its forward
 // acceleration chosen so that every foot pushes at |f_x / f_z| = ratio (mu = 0.7), played by the playback
 // controller (PD + feed-forward). Reports stance slip and take-off velocity against the plan.
 // Usage: sim_contact_study [--ratios 0.3,0.5,0.6,0.65,0.69] [--impratio 10] [--json]

@@ -80,7 +80,7 @@ TEST_F(KinematicsTest, PositiveAbadRollsTheFootTowardPlusYOnEverySide) {
 }
 
 TEST_F(KinematicsTest, PositiveHipSwingsTheFootForward) {
-  // Cheetah-Software convention (hip and knee turn about -y of B): DESIGN.md's landing posture "front hips
+  // Cheetah-Software convention (hip and knee turn about -y of B): the landing posture's "front hips
   // stand + 0.3" puts the front feet ahead of the hips.
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 q = model.standJointAngles(leg);

@@ -20,7 +20,7 @@ TEST(ControllerConfig, ShippedFileLoadsWithPaperLandingGainsWithinTheMotorLimits
   EXPECT_EQ(c.landing_gains.kd, Vec3(1.5, 1.65, 2.5));
   EXPECT_EQ(c.max_kd, Vec3(5.0, 5.0, 12.0)) << "KD_MAX 5 at the motor, x 1.555^2 at the knee";
   EXPECT_EQ(c.max_kp, Vec3(500.0, 500.0, 1209.0)) << "KP_MAX 500 at the motor, x 1.555^2 at the knee";
-  EXPECT_GT(c.landing_gains_scale, 1.0) << "DESIGN.md section 12: stronger landing gains in MuJoCo";
+  EXPECT_GT(c.landing_gains_scale, 1.0) << "stronger landing gains than the paper's (docs/controller.md)";
   EXPECT_NEAR(c.untuck_lead_time, 0.15, 1e-12);
   EXPECT_LT(c.landing_knee, 1.6) << "knees straighter than the stand";
   EXPECT_FALSE(c.allow_uncertified) << "a robot plays only simulator-certified entries unless told otherwise";

@@ -3,8 +3,8 @@
 // its flight told 1.5 x longer than the physics flies it (the window's take-off error, exaggerated), the legs
 // swinging from take-off to the stand over the whole planned flight. The flight reference must reach the plan's
 // touchdown posture when the body really lands (measured fall; also from leg odometry alone); on the planned
-// clock it is still mid-swing there, and touchdown detection waits for the planned touchdown. Measured (main,
-// session 5): contact at 0.684 s (planned 0.822 s), command 0.001 rad from the touchdown joints, detected 4 ms
+// clock it is still mid-swing there, and touchdown detection waits for the planned touchdown. Measured on the
+// window plan: contact at 0.684 s (planned 0.822 s), command 0.001 rad from the touchdown joints, detected 4 ms
 // later; odometry alone the same; planned clock: 0.232 rad off at contact, detected 162 ms late.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The pre-motion library's YAML index (paper III-E, DESIGN.md section 7; docs/file-formats.md).
+// The pre-motion library's YAML index (paper III-E; docs/file-formats.md).
 // Field names follow the authors' controller fork where it had them (pos_d, rpy_d, optimal_energy_cost,
 // optimal_3phase_time, ...).
 #include <cstdint>

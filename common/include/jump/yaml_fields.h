@@ -1,6 +1,6 @@
 #pragma once
 // Typed, range-checked reads of YAML config fields that collect every problem, so that a bad file fails once
-// with the whole list (STYLE.md: parameters read once, validated, every problem reported). Shared by the
+// with the whole list (parameters read once, validated, every problem reported). Shared by the
 // robot (common), sim and controller configs.
 //
 //   const YAML::Node root = loadYamlFile("sim config", path);

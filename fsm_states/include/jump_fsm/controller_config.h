@@ -44,9 +44,9 @@ struct ControllerConfig {
   double stance_offset_release_time = 0.05;  // s
   PdGains flight_gains;                    // tuck and untuck
   PdGains landing_gains;                   // after touchdown (paper IV-C: kp diag(25,45,45), kd diag(1.5,2.5,2.5))
-  double landing_gains_scale = 1.0;        // multiplies landing_gains (DESIGN.md section 12 needed 3)
+  double landing_gains_scale = 1.0;        // multiplies landing_gains (docs/controller.md)
   bool use_plan_flight_for_jumps = true;   // true: follow the plan's flight joint references
-  bool use_plan_flight_for_flips = false;  // flips: the configured tuck (DESIGN.md section 12)
+  bool use_plan_flight_for_flips = false;  // flips: the plan's swing (true) or the configured tuck
   double tuck_ramp_duration = 0.08;        // s, take-off posture -> tuck
   // Tuck per joint type, front and rear legs (ab/ad as for a left leg), used when !use_plan_flight.
   Vec3 tuck_front_q = Vec3(0.0, -1.2, 2.6);

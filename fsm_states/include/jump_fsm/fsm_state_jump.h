@@ -1,5 +1,5 @@
 #pragma once
-// FSM_State_Jump: plays the selected library trajectory and lands (paper IV-C, DESIGN.md sections 8, 12).
+// FSM_State_Jump: plays the selected library trajectory and lands (paper IV-C, docs/controller.md).
 //
 // Stages (durations in seconds, clock = time since the state was entered):
 //   Blend   stand -> first frame (quintic, blend_duration), stance gains

@@ -32,7 +32,7 @@ struct StudyPlan {
   uint64_t first_seed = 1;
   long budget = 1000;                   // evaluations per run
   int workers = 1;                      // runs in parallel
-  // A cluster job array or a later session splits the matrix: shard k of n (0-based) takes the runs whose
+  // A cluster job array or a later run splits the matrix: shard k of n (0-based) takes the runs whose
   // index in the seed, task, arm order is k mod n; runs that `skip` names (already done: a resumed study)
   // are left out. Neither changes any run's result.
   int shard_index = 0, shard_count = 1;

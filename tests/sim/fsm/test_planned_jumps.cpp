@@ -32,7 +32,7 @@ struct SimPlannedJumps : ::testing::Test {
 };
 
 TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndTheFeetStayWhereTheyLand) {
-  // Planner output of 12:08 UTC (front jump 0.4 m, 52 J). Take-off on time, upright, no non-foot contact,
+  // tests/sim/data/front_jump_0p4.traj (front jump 0.4 m). Take-off on time, upright, no non-foot contact,
   // standing. This plan puts B on the target AT touchdown (1.5 m/s forward); the landing places the feet
   // landing_velocity_gain x v ahead and the body settles over them, so it ends ~0.09 m beyond its touchdown
   // point: the final position is the touchdown footprint's, not a slide (the planner aims short for that).
@@ -52,7 +52,7 @@ TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndTheFeetStayWhereTheyLand) {
 }
 
 TEST_F(SimPlannedJumps, FrontJumpAimedShortLandsOnTarget) {
-  // Planner output of 12:45 UTC (front jump 0.4 m): touches down 0.31 m at 1.2 m/s and lands on the target.
+  // tests/sim/data/front_jump_0p4_short.traj (front jump 0.4 m): touches down 0.31 m at 1.2 m/s and lands on the target.
   const jump::Trajectory traj =
       jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_0p4_short.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
@@ -107,7 +107,7 @@ TEST_F(SimPlannedJumps, YawSpinTurnsNinetyDegreesAndLands) {
 TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
   // The planner models its own tuck (composite inertia): followed, the flip turns 2 pi as planned and the robot
   // stands after. It touches down at 12 rad/s; the landing posture placed for the attitude 30 ms ahead
-  // (landing_attitude_lead_time_flips) and the body landing land it on target (session 1: 0.18 m backward).
+  // (landing_attitude_lead_time_flips) and the body landing land it on target.
   const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_flip_0p2.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontFlip);
   task.distance = 0.2;
@@ -121,7 +121,7 @@ TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
 }
 
 TEST_F(SimPlannedJumps, DeskShowcaseLandsOnTheDeskInThePlansPosture) {
-  // The 27 cm desk (edge 0.30 m, target 0.55 m; planner of 15:00 UTC, seed 4): touchdown B at 0.40 with the plan's
+  // The 27 cm desk (edge 0.30 m, target 0.55 m; tests/sim/data/desk_27cm.traj): touchdown B at 0.40 with the plan's
   // landing posture puts all four feet on the desk. The stand footprint would put the rear feet before the edge
   // (it then fell back off the desk): obstacle tasks land in the plan's posture.
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/desk_27cm.traj");
@@ -137,7 +137,7 @@ TEST_F(SimPlannedJumps, DeskShowcaseLandsOnTheDeskInThePlansPosture) {
 }
 
 TEST_F(SimPlannedJumps, LeftFlipOverTheWallClearsItAndLands) {
-  // The left flip over the 27 cm wall (near face 0.30 m, target 0.60 m; planner of session 3, seed 2, 44 J):
+  // The left flip over the 27 cm wall (near face 0.30 m, target 0.60 m; tests/sim/data/left_flip_over_27cm.traj):
   // no part but the feet touches the wall or the ground, upright within 10 deg and 10 cm of the target,
   // standing (measured 0.038 m, 0.049 rad; touchdown at -6.83 rad for -6.28 planned: the landing absorbs it).
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/left_flip_over_27cm.traj");
@@ -223,8 +223,7 @@ TEST_F(SimPlannedJumps, WindowLandsOnLegOdometryUnderJointSpeedNoise) {
 }
 
 TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
-  // The showcase back flip: rotation as planned (-6.31 at touchdown for -6.27 planned with the controller of
-  // 12:50 UTC), upright, standing, no non-foot contact; on target (session 1: ~0.15 m forward drift).
+  // The showcase back flip: rotation as planned at touchdown, upright, standing, no non-foot contact, on target.
   const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/back_flip.traj");
   const jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kBackFlip);
   auto plan_flight = [](jump::fsm::ControllerConfig* c) { c->use_plan_flight_for_flips = true; };
