@@ -1,7 +1,7 @@
 // L-SHADE (Tanabe, Fukunaga 2014) and jSO (Brest, Maucec, Boskovic 2017): success-history memories of F
 // and CR, current-to-pbest/1 with an archive, linear population size reduction.
 // With a priority (lexicographic) fitness a success's raw improvement spans tens of orders of magnitude,
-// so the memory weights use the log-ratio of parent and trial fitness instead (DESIGN.md section 6).
+// so the memory weights use the log-ratio of parent and trial fitness instead (docs/planner.md, "Solvers").
 #include <cmath>
 
 #include "de_common.h"
@@ -41,7 +41,7 @@ class Shade : public Optimizer {
     RunTracker tr(p, s);
     ParallelEvaluator ev(p, s.threads);
     Population pop;
-    initPopulation(p, NP0, s.seed, ev, tr, &pop);
+    initPopulation(p, NP0, s.seed, ev, tr, &pop, s.initial_designs);
     std::vector<double> MF(H, jso ? 0.3 : 0.5), MCR(H, jso ? 0.8 : 0.5);
     if (jso) MF[H - 1] = MCR[H - 1] = 0.9;
     int mem_k = 0;
