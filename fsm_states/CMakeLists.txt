@@ -10,10 +10,6 @@ target_compile_features(jump_fsm PUBLIC cxx_std_17)
 target_include_directories(jump_fsm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(jump_fsm PUBLIC jump::common)
-# Transitional: JUMP_CONFIG_DIR used to be a compile-time path into the source tree. Sources that still name
-# it get the run-time jump::configDir() (jump/config_dir.h); new code calls jump::configDir() directly.
-target_compile_definitions(jump_fsm PRIVATE "JUMP_CONFIG_DIR=::jump::configDir()")
-target_compile_options(jump_fsm PRIVATE -include ${PROJECT_SOURCE_DIR}/common/include/jump/config_dir.h)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_subdirectory(app)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "jump/config_dir.h"
 #include "jump/yaml_fields.h"
 #include "jump_fsm/takeoff_odometry.h"
 
@@ -24,7 +25,7 @@ PdGains readGains(YamlFieldReader& r, const YAML::Node& root, const char* key, d
 
 }  // namespace
 
-std::string defaultControllerConfigPath() { return std::string(JUMP_CONFIG_DIR) + "/controller/controller.yaml"; }
+std::string defaultControllerConfigPath() { return configPath("controller/controller.yaml"); }
 
 std::string validateControllerConfig(const ControllerConfig& c) {
   std::vector<std::string> e;
