@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -121,6 +122,7 @@ void Trajectory::sample(double t, TrajectoryFrame* out) const {
     *out = TrajectoryFrame();
     return;
   }
+  if (std::isnan(t)) t = frames.front().t;  // a NaN clock plays the start, never NaN references
   int i;
   double s;
   uniformBracket(t, frames.front().t, 1.0 / info.frame_rate_hz, n, &i, &s);
@@ -263,6 +265,19 @@ void writeTrajectory(const std::string& path, const Trajectory& traj) {
 }
 
 Trajectory readTrajectory(const std::string& path) {
+  // A library directory is input too: a FIFO, a device or a huge file named by an index must not hang the
+  // start or exhaust memory. 64 MiB is 100 000+ frames, minutes of motion at 200 Hz.
+  constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw TrajectoryFileError(path + ": not a regular file");
+  if (!ec && std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxFileBytes)
+      throw TrajectoryFileError(path + ": " + std::to_string(size) + " bytes is beyond any trajectory (" +
+                                std::to_string(kMaxFileBytes) + " at most)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TrajectoryFileError(path + ": cannot open");
   std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

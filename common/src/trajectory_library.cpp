@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "jump/trajectory_plausibility.h"
+
 namespace jump {
 namespace {
 
@@ -85,6 +87,15 @@ TaskFeatures taskFeatures(const JumpTask& task) {
 }
 
 TrajectoryLibrary TrajectoryLibrary::load(const std::string& dir, IndexLoadReport* report) {
+  return loadChecked(dir, nullptr, report);
+}
+
+TrajectoryLibrary TrajectoryLibrary::load(const std::string& dir, const RobotModel& model, IndexLoadReport* report) {
+  return loadChecked(dir, &model, report);
+}
+
+TrajectoryLibrary TrajectoryLibrary::loadChecked(const std::string& dir, const RobotModel* model,
+                                                 IndexLoadReport* report) {
   IndexLoadReport local;
   IndexLoadReport* rep = report ? report : &local;
   // The index's own checks (fields, family, duplicate id, invalid task); file checks follow per entry.
@@ -102,6 +113,9 @@ TrajectoryLibrary TrajectoryLibrary::load(const std::string& dir, IndexLoadRepor
       const auto owner = file_owner.emplace(e.file, e.id);
       if (!owner.second) throw std::runtime_error("file '" + e.file + "' is already entry '" + owner.first->second + "''s");
       Trajectory t = readTrajectory(dir + "/" + e.file);  // verifies the CRC, header and layout
+      std::string why;
+      if (model && !checkTrajectoryPlausible(t, *model, &why))
+        throw std::runtime_error(dir + "/" + e.file + ": " + why);
       entries.push_back(std::move(e));
       trajectories.push_back(std::move(t));
     } catch (const std::exception& ex) {

@@ -186,13 +186,13 @@ int main(int argc, char** argv) {
     // Before anything else is loaded: a key file others can read stops the start.
     const jump::fsm::CommandPolicy policy = commandPolicy(a, pc);
 
-    // The library is loaded (and checksum-verified) once, before the loop.
+    // The library is loaded (checksum-verified, and plausible for the robot model) once, before the loop.
     std::unique_ptr<jump::TrajectoryLibrary> library;
     if (a.synthetic) {
       library = std::make_unique<jump::TrajectoryLibrary>(jump::fsm::makeSyntheticLibrary(model));
     } else if (!a.library.empty()) {
       jump::IndexLoadReport report;
-      library = std::make_unique<jump::TrajectoryLibrary>(jump::TrajectoryLibrary::load(a.library, &report));
+      library = std::make_unique<jump::TrajectoryLibrary>(jump::TrajectoryLibrary::load(a.library, model, &report));
       for (const auto& e : report.errors) std::cerr << "jump_ctrl: library: " << e << "\n";
     }
     std::cerr << "jump_ctrl: backend " << a.backend << ", library "

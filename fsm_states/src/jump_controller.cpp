@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "jump/trajectory_plausibility.h"
 #include "jump_fsm/control_fsm.h"
 
 namespace jump::fsm {
@@ -153,6 +154,11 @@ bool JumpController::requestJump(const JumpTask& task, uint32_t sequence, std::s
   if (!sel.ok || sel.trajectory == nullptr || sel.entry == nullptr)
     return m.refuse(sequence, std::string("no library entry fits: ") + (sel.reason ? sel.reason : "") +
                                   " (nearest distance " + std::to_string(sel.distance) + ")", why), false;
+  // A library built in memory (fromEntries) or loaded without a model never met the plausibility check: the
+  // trajectory the robot would play is checked against this controller's model before it is accepted.
+  std::string implausible;
+  if (!checkTrajectoryPlausible(*sel.trajectory, m.model, &implausible))
+    return m.refuse(sequence, "entry " + sel.entry->id + " implausible for this robot: " + implausible, why), false;
   if (!c.allow_uncertified && !(sel.entry->has_certification && sel.entry->certification.certified))
     return m.refuse(sequence, "entry " + sel.entry->id + " is not certified and allow_uncertified is false", why), false;
   if (!c.allow_uncertified && sel.entry->certification.success_rate < c.min_success_rate)

@@ -2,11 +2,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
+#include "jump/interpolation.h"
+#include "jump/robot_model.h"
 #include "jump/trajectory.h"
+#include "jump/trajectory_library.h"
+#include "jump/trajectory_plausibility.h"
 
 namespace jump {
 namespace {
@@ -81,6 +87,20 @@ TEST(TrajectoryFile, SampleInterpolatesLinearlyAndClampsAtTheEnds) {
   EXPECT_EQ(t.sample(19.5 / 200).phase, JumpPhase::kTwoFeet);
 }
 
+// Found by fuzz_trajectory (UBSan: NaN converted to an index in uniformBracket).
+TEST(TrajectoryFile, SampleAtNotANumberIsTheFirstFrame) {
+  const Trajectory t = makeTrajectory();
+  EXPECT_EQ(t.sample(std::nan("")).q, t.frames.front().q);
+  EXPECT_EQ(t.sample(std::nan("")).t, t.frames.front().t);
+  Trajectory two = makeTrajectory(2);
+  EXPECT_EQ(two.sample(std::nan("")).q, two.frames.front().q);
+  int i = -1;
+  double s = -1;
+  uniformBracket(0.0, 0.0, std::nan(""), 10, &i, &s);
+  EXPECT_EQ(i, 0);
+  EXPECT_EQ(s, 0.0);
+}
+
 TEST(TrajectoryFile, TruncatedFileIsRefused) {
   std::vector<uint8_t> b = encodeTrajectory(makeTrajectory());
   b.resize(b.size() - 100);
@@ -151,6 +171,28 @@ TEST(TrajectoryFile, SampleReachesAnOffGridLastFrame) {
   EXPECT_NEAR(mid.q[5], 0.5 * (r.frames[48].q[5] + r.frames[49].q[5]), 1e-12);
 }
 
+TEST(TrajectoryFile, NonRegularAndHugeFilesAreRefusedBeforeReading) {
+  try {
+    readTrajectory("/dev/zero");  // would never end
+    FAIL() << "read /dev/zero";
+  } catch (const TrajectoryFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  const std::string huge = ::testing::TempDir() + "/huge.traj";
+  {
+    std::ofstream out(huge, std::ios::binary);
+    out.seekp((64 << 20) + 1);
+    out.put('x');
+  }
+  try {
+    readTrajectory(huge);
+    FAIL() << "read a 64 MiB file";
+  } catch (const TrajectoryFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond any trajectory"), std::string::npos) << e.what();
+  }
+  std::remove(huge.c_str());
+}
+
 TEST(TrajectoryFile, MissingFileIsAClearError) {
   EXPECT_THROW(readTrajectory("/nonexistent/x.traj"), TrajectoryFileError);
 }
@@ -164,4 +206,126 @@ TEST(TrajectoryFile, WriteIsAtomicAndLeavesNoTemporaryBehind) {
 }
 
 }  // namespace
+}  // namespace jump
+
+// ---- Plausibility at load (checkTrajectoryPlausible, TrajectoryLibrary::load with a model) ----
+namespace jump {
+namespace plausibility {
+
+const RobotModel& model() {
+  static const RobotModel m = loadRobotModel(defaultRobotConfigPath());
+  return m;
+}
+std::string plannedDir() { return std::string(JUMP_CONFIG_DIR) + "/../tests/sim/data"; }
+Trajectory planned(const std::string& name = "front_jump_0p4") {
+  return readTrajectory(plannedDir() + "/" + name + ".traj");
+}
+// `t` refused, the reason naming every needle (frame, column, limit).
+void expectImplausible(const Trajectory& t, const std::vector<std::string>& needles) {
+  std::string why;
+  EXPECT_FALSE(checkTrajectoryPlausible(t, model(), &why));
+  for (const auto& n : needles) EXPECT_NE(why.find(n), std::string::npos) << "'" << n << "' not in: " << why;
+}
+
+TEST(TrajectoryPlausibility, EveryStoredPlannerTrajectoryPasses) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(plannedDir())) {
+    if (e.path().extension() != ".traj") continue;
+    std::string why = "unset";
+    EXPECT_TRUE(checkTrajectoryPlausible(readTrajectory(e.path().string()), model(), &why)) << e.path() << ": " << why;
+    EXPECT_TRUE(why.empty());
+    ++n;
+  }
+  EXPECT_GE(n, 10);
+}
+
+TEST(TrajectoryPlausibility, JointAnglesBeyondTheLimitsAreRefused) {
+  Trajectory t = planned();
+  t.frames[7].q[2] = 2.75 + 0.2;  // FR knee, 0.2 rad past joint_position_max
+  expectImplausible(t, {"frame 7", "'q_FR_knee'", "joint limits"});
+  t = planned();
+  t.frames[3].q[6] = -1.4e34;  // the mutated file
+  expectImplausible(t, {"frame 3", "'q_RR_abad'", "-1.4e+34"});
+  // Ab/ad limits mirror for right legs: +0.85 is inside for a left leg's and outside a right leg's mirrored range.
+  t = planned();
+  t.frames[0].q[3] = 0.85;  // FL abad: 0.8 + margin 0.1 allows it
+  std::string why;
+  EXPECT_TRUE(checkTrajectoryPlausible(t, model(), &why)) << why;
+}
+
+TEST(TrajectoryPlausibility, SpeedsTorquesAndForcesBeyondTheRobotAreRefused) {
+  Trajectory t = planned();
+  t.frames[10].qd[1] = 61.0;  // FR hip, 1.5 x 40 rad/s = 60
+  expectImplausible(t, {"frame 10", "'qd_FR_hip'", "joint_speed_max"});
+  t = planned();
+  t.frames[12].tau_ff[11] = -1.6e211;
+  expectImplausible(t, {"frame 12", "'tau_ff_RL_knee'", "joint_torque_max (36 Nm)"});
+  t = planned();
+  t.frames[12].tau_ff[0] = 36.5;
+  expectImplausible(t, {"'tau_ff_FR_abad'"});
+  t = planned();
+  t.frames[5].foot_force_W[2] = Vec3(0, 0, 1.8e91);
+  expectImplausible(t, {"frame 5", "'f_W_RR_z'", "weight"});
+  t = planned();
+  t.frames[5].foot_force_W[1] = Vec3(0, 0, -20);  // pulling the ground
+  expectImplausible(t, {"'f_W_FL_z'", "cannot pull"});
+  t = planned();
+  const int flight = static_cast<int>(t.frames.size()) - 5;
+  ASSERT_EQ(t.frames[flight].contact[0], 0);
+  t.frames[flight].foot_force_W[0] = Vec3(0, 0, 50);  // force on a foot in the air
+  expectImplausible(t, {"'f_W_FR_z'", "off the ground"});
+}
+
+TEST(TrajectoryPlausibility, ImpossibleBodyStatesAreRefused) {
+  Trajectory t = planned();
+  t.frames[20].body_pos_W.z() = -0.1;
+  expectImplausible(t, {"frame 20", "'pos_W_z'", "height"});
+  t = planned();
+  for (auto& f : t.frames) f.body_pos_W.x() += 6.0;  // consistent with the velocities, but 6 m away
+  expectImplausible(t, {"frame 0", "'pos_W_x'"});
+  t = planned();
+  t.frames[4].body_rpy.y() = 9.0;
+  expectImplausible(t, {"'rpy_y'"});
+  t = planned();
+  t.frames[4].body_vel_W = Vec3(30, 0, 0);
+  expectImplausible(t, {"'vel_W_x'", "speed"});
+  t = planned();
+  t.frames[4].body_omega_W = Vec3(0, -80, 0);
+  expectImplausible(t, {"'omega_W_y'", "angular speed"});
+  t = planned();
+  t.frames[30].body_pos_W.x() += 0.05;  // a 5 cm jump in one frame: 10 m/s against the recorded ~1 m/s
+  expectImplausible(t, {"frame 30", "'pos_W_x'", "velocities average"});
+  t = planned();
+  t.info.frame_rate_hz = 5;
+  expectImplausible(t, {"frame rate"});
+}
+
+// A hostile file with a valid checksum: the reader accepts it, the plausibility check and the library load
+// with a model refuse it, naming the entry, the frame and the column.
+TEST(TrajectoryPlausibility, ChecksumValidHostileFileIsRefusedByTheLibraryLoad) {
+  const std::string dir = ::testing::TempDir() + "/plausibility_library";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(std::string(JUMP_CONFIG_DIR) + "/../tests/can/data/flip_library/index.yaml",
+                             dir + "/index.yaml");
+  std::filesystem::copy_file(plannedDir() + "/window_30cm.traj", dir + "/window_30cm.traj");
+  Trajectory hostile = planned("back_flip");
+  hostile.frames[40].tau_ff[4] = -1.6e211;
+  writeTrajectory(dir + "/back_flip.traj", hostile);
+  EXPECT_NO_THROW(readTrajectory(dir + "/back_flip.traj"));  // the CRC is valid
+
+  IndexLoadReport report;
+  const TrajectoryLibrary lib = TrajectoryLibrary::load(dir, model(), &report);
+  ASSERT_EQ(lib.size(), 1u);
+  EXPECT_EQ(lib.entries()[0].id, "window_30cm");
+  ASSERT_EQ(report.errors.size(), 1u);
+  for (const char* n : {"entry 'back_flip'", "frame 40", "'tau_ff_FL_hip'", "-1.6e+211"})
+    EXPECT_NE(report.errors[0].find(n), std::string::npos) << report.errors[0];
+  // Without a model (tools that only read files) it loads: the reader stays usable without a robot.
+  IndexLoadReport lenient;
+  EXPECT_EQ(TrajectoryLibrary::load(dir, &lenient).size(), 2u);
+  EXPECT_TRUE(lenient.errors.empty());
+}
+
+}  // namespace plausibility
 }  // namespace jump

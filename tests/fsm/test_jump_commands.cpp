@@ -182,5 +182,34 @@ TEST(JumpCommandsState, NoLibraryAndUncertifiedEntries) {
   EXPECT_NE(why.find("no library entry fits"), std::string::npos) << why;
 }
 
+// A library built in memory skips the load's plausibility check: the controller checks the selected entry
+// against its model before accepting it (a CRC-valid but hostile trajectory is never played).
+TEST(JumpCommandsState, ImplausibleSelectedEntryIsRefused) {
+  std::vector<LibraryEntry> entries = syntheticLibrary().entries();
+  std::vector<Trajectory> trajectories;
+  for (const LibraryEntry& e : entries) {
+    SyntheticHopOptions o;
+    o.forward_distance = e.task.distance;
+    trajectories.push_back(makeSyntheticHop(robot(), o));
+  }
+  ASSERT_FALSE(trajectories.empty());
+  for (Trajectory& t : trajectories) t.frames[3].tau_ff[2] = -1.6e211;
+  const TrajectoryLibrary hostile = TrajectoryLibrary::fromEntries(entries, trajectories);
+  TestRobotBridge bridge(robot());
+  JumpController ctrl(robot(), defaultConfig(), &hostile);
+  ASSERT_TRUE(standUp(bridge, ctrl));
+  std::string why;
+  EXPECT_FALSE(ctrl.requestJump(frontJump(0.2), 1, &why));
+  EXPECT_NE(why.find("implausible for this robot"), std::string::npos) << why;
+  EXPECT_NE(why.find("'tau_ff_FR_knee'"), std::string::npos) << why;
+  runFor(bridge, ctrl, 0.05);
+  EXPECT_EQ(ctrl.status().state, FsmStateName::kBalanceStand);
+  // The synthetic hops themselves are plausible: the same library unmodified is accepted.
+  TestRobotBridge bridge2(robot());
+  JumpController ok(robot(), defaultConfig(), &syntheticLibrary());
+  ASSERT_TRUE(standUp(bridge2, ok));
+  EXPECT_TRUE(ok.requestJump(frontJump(0.2), 1, &why)) << why;
+}
+
 }  // namespace
 }  // namespace jump::fsm

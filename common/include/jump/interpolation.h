@@ -29,7 +29,8 @@ inline void uniformBracket(double t, double t0, double dt, int n, int* i, double
     return;
   }
   double x = (t - t0) / dt;
-  if (x <= 0.0) {
+  // Not-a-number (t or dt) counts as before the start: converting it to an index is undefined behaviour.
+  if (!(x > 0.0)) {
     *i = 0;
     *s = 0.0;
   } else if (x >= n - 1) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "jump/library_index.h"
+#include "jump/robot_model.h"
 #include "jump/trajectory.h"
 
 namespace jump {
@@ -70,6 +71,10 @@ class TrajectoryLibrary {
   // are skipped silently (they are a record of the build, not a trajectory). Throws ConfigError when the
   // index itself is unreadable.
   static TrajectoryLibrary load(const std::string& dir, IndexLoadReport* report);
+  // The same, and every trajectory must also be plausible for `model` (checkTrajectoryPlausible: joint
+  // angles, speeds, torques, foot forces and body state within the robot's limits with margins); an
+  // implausible entry is reported and skipped like a corrupt one. The controller and the simulator load so.
+  static TrajectoryLibrary load(const std::string& dir, const RobotModel& model, IndexLoadReport* report);
   // Builds from entries already in memory (tests, benchmarks); trajectories[i] belongs to entries[i].
   // Throws std::invalid_argument when the sizes differ. Infeasible entries are kept but never selected.
   static TrajectoryLibrary fromEntries(std::vector<LibraryEntry> entries, std::vector<Trajectory> trajectories);
@@ -107,6 +112,7 @@ class TrajectoryLibrary {
   std::vector<LayoutBucket> buckets_;
   std::array<int, kNumFamilies + 1> family_begin_{};  // buckets of family f: [family_begin_[f], family_begin_[f+1])
   void buildFeatures();
+  static TrajectoryLibrary loadChecked(const std::string& dir, const RobotModel* model, IndexLoadReport* report);
   struct Candidates;
   Selection choose(const Candidates& c) const;
 };
