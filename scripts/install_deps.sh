@@ -11,7 +11,10 @@ PACKAGES=(
   libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libglfw3-dev zlib1g-dev
   can-utils iproute2 qemu-system-x86 busybox-static cpio kmod xz-utils
   python3 python3-matplotlib python3-numpy python3-yaml python3-pip python3-venv
+  clang libclang-rt-14-dev
 )
+# clang + libclang-rt-14-dev: the libFuzzer harnesses under ASan + UBSan (scripts/fuzz.sh; the libFuzzer runtime
+# libclang_rt.fuzzer is in libclang-rt-14-dev, libfuzzer-14-dev is not needed).
 
 missing=()
 for p in "${PACKAGES[@]}"; do

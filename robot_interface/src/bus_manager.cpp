@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include <linux/can/error.h>
 
@@ -22,6 +23,31 @@ CanSocketOptions motorBusOptions(uint32_t master_id) {
 }  // namespace
 
 BusManager::BusManager(const CanConfig& config, const RobotModel& model) : config_(config) {
+  setLimits(model);
+  buses_.reserve(kNumLegs);
+  for (int b = 0; b < kNumLegs; ++b) {
+    Bus bus{CanSocket(config.bus_interfaces[b], motorBusOptions(config.master_id)), BusStatus{}};
+    bus.status.interface = config.bus_interfaces[b];
+    buses_.push_back(std::move(bus));
+  }
+}
+
+BusManager::BusManager(const CanConfig& config, const RobotModel& model, std::vector<CanSocket> buses)
+    : config_(config) {
+  if (buses.size() != static_cast<size_t>(kNumLegs))
+    throw std::invalid_argument("BusManager: " + std::to_string(buses.size()) + " buses, expected " +
+                                std::to_string(kNumLegs));
+  setLimits(model);
+  buses_.reserve(kNumLegs);
+  for (CanSocket& s : buses) {
+    Bus bus{std::move(s), BusStatus{}};
+    bus.status.interface = bus.socket.interface();
+    buses_.push_back(std::move(bus));
+  }
+}
+
+void BusManager::setLimits(const RobotModel& model) {
+  const CanConfig& config = config_;
   for (int m = 0; m < kNumJoints; ++m) {
     const int j = m % kJointsPerLeg;
     const int leg = m / kJointsPerLeg;
@@ -34,12 +60,6 @@ BusManager::BusManager(const CanConfig& config, const RobotModel& model) : confi
     q_min_[m] = lo - config.reply_checks.position_margin_rad;
     q_max_[m] = hi + config.reply_checks.position_margin_rad;
     qd_max_[m] = model.qd_max[j] * config.reply_checks.velocity_limit_factor;
-  }
-  buses_.reserve(kNumLegs);
-  for (int b = 0; b < kNumLegs; ++b) {
-    Bus bus{CanSocket(config.bus_interfaces[b], motorBusOptions(config.master_id)), BusStatus{}};
-    bus.status.interface = config.bus_interfaces[b];
-    buses_.push_back(std::move(bus));
   }
 }
 

@@ -77,6 +77,14 @@ CanSocket::CanSocket(const std::string& interface, const CanSocketOptions& optio
   fd_ = fd.release();
 }
 
+CanSocket CanSocket::adopt(int fd, const std::string& name) {
+  if (fd < 0) throw CanError("CAN " + name + ": adopt of an invalid descriptor");
+  CanSocket s;
+  s.interface_ = name;
+  s.fd_ = fd;
+  return s;
+}
+
 CanSocket::~CanSocket() { close(); }
 
 CanSocket::CanSocket(CanSocket&& other) noexcept

@@ -64,6 +64,9 @@ class BusManager {
  public:
   // Opens the 4 buses (throws CanError). `model` gives the joint limits for the reply plausibility checks.
   BusManager(const CanConfig& config, const RobotModel& model);
+  // With the 4 buses already open (leg order), e.g. CanSocket::adopt of socketpair ends (tests, fuzzing).
+  // Throws std::invalid_argument unless there are kNumLegs of them.
+  BusManager(const CanConfig& config, const RobotModel& model, std::vector<CanSocket> buses);
 
   // Sends the special frame to every motor and waits for every answer (with retries). Returns the motors that
   // did not answer (empty: all did). Enter marks answering motors enabled with a fresh link; exit disables.
@@ -102,6 +105,7 @@ class BusManager {
   void collect(std::vector<bool>* waiting, std::chrono::steady_clock::time_point deadline,
                std::chrono::steady_clock::time_point* last_reply, bool in_tick);
 
+  void setLimits(const RobotModel& model);
   CanConfig config_;
   std::array<double, kNumJoints> q_min_{}, q_max_{}, qd_max_{};  // joint frame, with margins applied
   std::vector<Bus> buses_;

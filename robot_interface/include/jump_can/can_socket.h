@@ -47,6 +47,10 @@ class CanSocket {
  public:
   // Opens and binds; throws CanError.
   CanSocket(const std::string& interface, const CanSocketOptions& options = {});
+  // Takes ownership of an open descriptor that carries whole struct can_frame records (tests and fuzzing: one
+  // end of a SOCK_SEQPACKET socketpair stands in for a bus). `name` is the interface name reported. Throws
+  // CanError when fd < 0.
+  static CanSocket adopt(int fd, const std::string& name);
   ~CanSocket();
   CanSocket(const CanSocket&) = delete;
   CanSocket& operator=(const CanSocket&) = delete;
@@ -70,6 +74,7 @@ class CanSocket {
   uint64_t malformedReceived() const { return malformed_; }
 
  private:
+  CanSocket() = default;
   void close() noexcept;
   std::string interface_;
   int fd_ = -1;

@@ -141,7 +141,6 @@ class MotorEmulator {
   std::mt19937_64 rng_;
   std::chrono::steady_clock::time_point start_;
   double realtime_plant_clock_ = 0;
-  double last_imu_wall_ = 0;
   uint16_t imu_sequence_ = 0;
   bool publish_imu_now_ = false;
   EmulatorStats stats_;
