@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -86,16 +87,58 @@ CertificationRecord parseCertification(const YAML::Node& c, const std::string& f
   return r;
 }
 
+// Ids and file names are what the builder makes them: letters, digits, '_', '-', '.', not starting with '.'
+// (library_spec.cpp's validId), file names a '/'-separated path of such names. Anything else (control
+// characters, bytes that are not UTF-8, which the YAML writer would not write back as read) is refused:
+// ids end up in log lines and jump_status.
+bool plainName(const std::string& s, size_t max_size) {
+  if (s.empty() || s.size() > max_size || s.front() == '.') return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
+}
+bool plainPath(const std::string& s) {
+  if (s.empty() || s.size() > 255) return false;
+  size_t at = 0;
+  for (;;) {
+    const size_t slash = s.find('/', at);
+    if (!plainName(s.substr(at, slash == std::string::npos ? std::string::npos : slash - at), 255)) return false;
+    if (slash == std::string::npos) return true;
+    at = slash + 1;
+  }
+}
+
+// For messages: bytes outside printable ASCII as \xNN (no terminal control sequences from a file in a log),
+// at most 80 characters.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (out.size() >= 80) return out + "...";
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
 LibraryEntry parseEntry(const YAML::Node& n, const std::string& library_dir) {
   LibraryEntry e;
   e.id = require<std::string>(n, "id");
+  if (!plainName(e.id, 200))
+    throw std::runtime_error("id must be 1-200 letters, digits, '_', '-' or '.' (not first)");
   const std::string family = require<std::string>(n, "family");
   const auto f = familyFromName(family);
   if (!f) throw std::runtime_error("unknown family '" + family + "'");
   e.task.family = *f;
   e.file = require<std::string>(n, "file");
-  if (e.file.empty() || e.file.find("..") != std::string::npos || e.file.front() == '/')
-    throw std::runtime_error("file '" + e.file + "' must be a plain name inside the library directory");
+  if (!plainPath(e.file))
+    throw std::runtime_error("file must be a plain name inside the library directory (letters, digits, '_', "
+                             "'-', '.', not first; '/' between names)");
   e.feasible = require<bool>(n, "feasible");
   if (n["violated"])
     for (const auto& v : n["violated"]) e.violated.push_back(v.as<std::string>());
@@ -264,7 +307,7 @@ LibraryIndex decodeLibraryIndex(const std::string& yaml_text, IndexLoadReport* r
     const YAML::Node n = entries[i];
     std::string label = "entry " + std::to_string(i);
     try {
-      if (n["id"]) label += " '" + n["id"].as<std::string>() + "'";
+      if (n["id"]) label += " '" + printable(n["id"].as<std::string>()) + "'";
       LibraryEntry e = parseEntry(n, library_dir);
       if (!ids.insert(e.id).second) throw std::runtime_error("duplicate id");
       index.entries.push_back(std::move(e));

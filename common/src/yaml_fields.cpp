@@ -39,7 +39,10 @@ double YamlFieldReader::scalar(const YAML::Node& parent, const char* key, double
   const std::string name = label ? label : key;
   try {
     const double v = n.as<double>();
-    if (!std::isfinite(v) || v < lo || v > hi) outside(name, v, lo, hi);
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      outside(name, v, lo, hi);
+      return lo;  // refused anyway; an in-range value keeps a caller's conversion to int defined
+    }
     return v;
   } catch (const YAML::Exception&) {
     errors_.push_back(name + " is not a number");

@@ -74,11 +74,16 @@ ProcessConfig loadProcessConfig(const std::string& path) {
     number(r, "state_estimator", 0, 1000, &c.rates.state_estimator);
     only(r, "publish_rates_hz.", {"jump_status", "leg_control_data", "leg_control_command", "state_estimator"});
   }
-  double v = 0;
-  number(root, "max_messages_per_tick", 1, 1000, &v);
-  c.max_messages_per_tick = static_cast<int>(v);
-  number(root, "subscription_queue_capacity", 1, 10000, &v);
-  c.subscription_queue_capacity = static_cast<int>(v);
+  // Counts: converted only once in range (a refused -.inf or 1e300 converted to int is undefined behaviour;
+  // found by fuzz_config_process). The config is refused anyway when one is out of range.
+  auto count = [&](const std::string& key, double lo, double hi, int* out) {
+    double v = 0;
+    const size_t before = errors.size();
+    number(root, key, lo, hi, &v);
+    if (errors.size() == before) *out = static_cast<int>(v);
+  };
+  count("max_messages_per_tick", 1, 1000, &c.max_messages_per_tick);
+  count("subscription_queue_capacity", 1, 10000, &c.subscription_queue_capacity);
   number(root, "overrun_warning_interval", 0.01, 3600, &c.overrun_warning_interval);
   if (!root["realtime"]) errors.push_back("missing realtime");
   else {

@@ -42,6 +42,7 @@ class Reader {
         std::ostringstream os;
         os << "must be in [" << lo << ", " << hi << "], got " << v;
         fail(key, os.str());
+        return lo;  // refused anyway; an in-range value keeps the conversions to int and long below defined
       }
       return v;
     } catch (const YAML::Exception&) {

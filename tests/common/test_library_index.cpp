@@ -103,6 +103,37 @@ TEST(LibraryIndex, BadEntriesAreRefusedAndTheRestKept) {
   EXPECT_NE(report.errors[3].find("names missing file 'missingfile.traj'"), std::string::npos) << report.errors[3];
 }
 
+// Found by fuzz_library_index: an id with bytes that are not UTF-8 was accepted, and the writer wrote it back
+// changed (U+FFFD), so a library rewritten by merge or certification would rename the entry. Ids and file
+// names are now what the builder makes (letters, digits, '_', '-', '.'); a refused id is quoted printable.
+TEST(LibraryIndex, IdsAndFileNamesOutsideThePlainAlphabetAreRefused) {
+  LibraryIndex idx;
+  idx.robot = "mini_cheetah";
+  idx.entries = {makeEntry("good", JumpFamily::kBackFlip, 1), makeEntry("bad1", JumpFamily::kBackFlip, 2),
+                 makeEntry("bad2", JumpFamily::kBackFlip, 3), makeEntry("bad3", JumpFamily::kBackFlip, 4),
+                 makeEntry("sub", JumpFamily::kBackFlip, 5)};
+  idx.entries[4].file = "tasks/sub.yaml";
+  std::string text = encodeLibraryIndex(idx);
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("id: bad1", "id: \"\\xff\\x06ck\"");  // YAML escapes: U+00FF and a control character
+  replace("file: bad2.traj", "file: \"a\\x1b[2Jb.traj\"");  // a terminal control sequence
+  replace("file: bad3.traj", "file: .hidden/x.traj");
+  IndexLoadReport report;
+  const LibraryIndex got = decodeLibraryIndex(text, &report);
+  ASSERT_EQ(got.entries.size(), 2u);
+  EXPECT_EQ(got.entries[0].id, "good");
+  EXPECT_EQ(got.entries[1].file, "tasks/sub.yaml");
+  ASSERT_EQ(report.errors.size(), 3u);
+  EXPECT_NE(report.errors[0].find("\\x06ck'"), std::string::npos) << report.errors[0];  // quoted printable
+  EXPECT_NE(report.errors[0].find("id must be"), std::string::npos) << report.errors[0];
+  EXPECT_NE(report.errors[1].find("plain name"), std::string::npos) << report.errors[1];
+  EXPECT_NE(report.errors[2].find("plain name"), std::string::npos) << report.errors[2];
+}
+
 TEST(LibraryIndex, NotAnIndexThrows) {
   IndexLoadReport report;
   EXPECT_THROW(decodeLibraryIndex("just: text", &report), ConfigError);

@@ -285,6 +285,28 @@ TEST_F(KeyFile, ProcessConfigResolvesTheKeyPathAndRefusesUnknownKeys) {
   EXPECT_NE(refusal("").find("missing command_auth"), std::string::npos);
 }
 
+// Found by fuzz_config_process (UBSan): a count of -.inf or 1e300 was converted to int before the range check
+// refused the file.
+TEST_F(KeyFile, ProcessConfigCountsOutOfRangeAreRefusedWithoutConversion) {
+  std::ifstream in(defaultProcessConfigPath());
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* value : {"-.inf", ".inf", "1e300", "-1e300", ".nan", "0"}) {
+    for (const char* key : {"max_messages_per_tick:", "subscription_queue_capacity:"}) {
+      std::string text = shipped;
+      const size_t at = text.find(key);
+      ASSERT_NE(at, std::string::npos);
+      const size_t end = text.find('#', at);
+      text.replace(at, end - at, std::string(key) + " " + value + "  ");
+      try {
+        loadProcessConfig(write("counts.yaml", text, 0600));
+        ADD_FAILURE() << key << " " << value << " accepted";
+      } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
 // --- the controller process under each policy --------------------------------------------------------------
 
 const RobotModel& robot() {
