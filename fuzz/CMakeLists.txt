@@ -57,12 +57,12 @@ jump_fuzz_target(fuzz_lcm_command fuzz_lcm_command.cpp jump_ctrl_process)
 jump_fuzz_target(fuzz_can_frames fuzz_can_frames.cpp jump::robot_interface)
 jump_fuzz_target(fuzz_bus_manager fuzz_bus_manager.cpp jump::robot_interface Threads::Threads)
 
-add_test(NAME fuzz_dirs COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/fuzz/artifacts
-         ${CMAKE_BINARY_DIR}/fuzz/work)
+# The work corpora and the artifact directory (libFuzzer needs them to exist): a fixture every fuzz test needs.
+set(fuzz_dirs ${CMAKE_BINARY_DIR}/fuzz/artifacts)
 foreach(t ${JUMP_FUZZ_TARGETS})
-  set_property(TEST fuzz_dirs APPEND PROPERTY FIXTURES_SETUP jump_fuzz_dirs)
-  add_custom_command(TARGET ${t} POST_BUILD COMMAND ${CMAKE_COMMAND} -E make_directory
-                     ${CMAKE_BINARY_DIR}/fuzz/work/${t} ${CMAKE_BINARY_DIR}/fuzz/artifacts)
+  list(APPEND fuzz_dirs ${CMAKE_BINARY_DIR}/fuzz/work/${t})
 endforeach()
+add_test(NAME fuzz_dirs COMMAND ${CMAKE_COMMAND} -E make_directory ${fuzz_dirs})
+set_tests_properties(fuzz_dirs PROPERTIES FIXTURES_SETUP jump_fuzz_dirs)
 set_tests_properties(fuzz_dirs PROPERTIES LABELS fuzz)
 add_custom_target(fuzz_all DEPENDS ${JUMP_FUZZ_TARGETS})
