@@ -106,7 +106,7 @@ TrajectoryLibrary rampLibrary() {
     f.phase = f.t < 0.05 ? JumpPhase::kFourFeet : JumpPhase::kFlight;
     f.q = m.standJointVector();
     f.q[kFR * 3 + kHip] = -0.8 + 0.1 * std::min(k, 10);
-    f.tau_ff[kFR * 3 + kHip] = 2.0 * k;
+    f.tau_ff[kFR * 3 + kHip] = 2.0 * std::min(k, 10);  // within the plausibility check's 1.5 x torque limit
     f.qd[kFR * 3 + kHip] = 0.3 * k;
     t.frames.push_back(f);
   }
