@@ -6,11 +6,19 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <random>
+#include <thread>
+
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <linux/can/error.h>
 
 #include "jump/robot_model.h"
 #include "jump_can/bus_budget.h"
+#include "jump_can/bus_manager.h"
 #include "jump_can/can_bridge.h"
 #include "jump_can/can_config.h"
 #include "jump_can/can_socket.h"
@@ -431,6 +439,91 @@ TEST(CanSocket, MissingInterfaceOrAddressFamilyFailsWithTheReason) {
   EXPECT_THROW(CanSocket("an_interface_name_too_long"), CanError);
   const RobotModel model = loadRobotModel(defaultRobotConfigPath());
   EXPECT_THROW(makeCanBridge(model, configPath("can.yaml")), CanError);
+}
+
+// The bus manager over socketpairs (CanSocket::adopt; what fuzz_bus_manager drives): enter motor mode and a
+// tick with every reply, then the refusals a bus counts: a frame of the wrong size, a late reply, an unknown
+// motor, an error frame.
+TEST(BusManagerSocketpair, TickRepliesAndRefusedFrames) {
+  const RobotModel model = loadRobotModel(defaultRobotConfigPath());
+  CanConfig config = loadCanConfig(configPath("can.yaml"));
+  config.timing.reply_deadline_s = 0.2;
+  config.timing.special_frame_timeout_s = 0.2;
+  std::array<int, kNumLegs> peers{};
+  std::vector<CanSocket> sockets;
+  for (int b = 0; b < kNumLegs; ++b) {
+    int sv[2];
+    ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0, sv), 0);
+    sockets.push_back(CanSocket::adopt(sv[0], "pair" + std::to_string(b)));
+    peers[b] = sv[1];
+  }
+  EXPECT_THROW(BusManager(config, model, {}), std::invalid_argument);
+  BusManager bm(config, model, std::move(sockets));
+  EXPECT_EQ(bm.bus(2).interface, "pair2");
+  // The motors: every frame read gets a reply at the stand (motor frame through the joint map).
+  auto reply = [&](int m, struct can_frame* f) {
+    const MotorSlot& slot = config.motors[m];
+    JointCommand j;
+    j.q_des = model.standJointAngles(slot.leg)[slot.joint];
+    MotorReply r;
+    r.motor_id = static_cast<int>(slot.motor_id);
+    r.position = toMotor(slot.map, j).p_des;
+    int length = 0;
+    const auto bytes = encodeReply(r, slot.ranges, &length);
+    *f = {};
+    f->can_id = config.master_id;
+    f->can_dlc = static_cast<uint8_t>(length);
+    std::memcpy(f->data, bytes.data(), static_cast<size_t>(length));
+  };
+  auto motors = [&] {
+    int answered = 0;
+    for (int tries = 0; answered < kNumJoints && tries < 400; ++tries) {
+      for (int b = 0; b < kNumLegs; ++b) {
+        struct can_frame in;
+        while (::read(peers[b], &in, sizeof in) == static_cast<ssize_t>(CAN_MTU)) {
+          for (int j = 0; j < kJointsPerLeg; ++j) {
+            const int m = b * kJointsPerLeg + j;
+            if (config.motors[m].motor_id != in.can_id) continue;
+            struct can_frame out;
+            reply(m, &out);
+            ASSERT_EQ(::write(peers[b], &out, CAN_MTU), static_cast<ssize_t>(CAN_MTU));
+            ++answered;
+          }
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+    }
+  };
+  std::thread t1(motors);
+  EXPECT_TRUE(bm.sendSpecialToAll(SpecialFrame::kEnterMotorMode).empty());
+  t1.join();
+  std::thread t2(motors);
+  const TickReport tick = bm.exchange({});
+  t2.join();
+  EXPECT_EQ(tick.replies, kNumJoints);
+  EXPECT_TRUE(bm.motorsOk()) << ::testing::PrintToString(bm.problems());
+
+  struct can_frame late;
+  reply(0, &late);
+  ASSERT_EQ(::write(peers[0], &late, CAN_MTU), static_cast<ssize_t>(CAN_MTU));
+  const uint8_t fd_sized[CANFD_MTU] = {};
+  ASSERT_EQ(::write(peers[0], fd_sized, CANFD_MTU), static_cast<ssize_t>(CANFD_MTU));
+  struct can_frame unknown = late;
+  unknown.data[0] = 0x7f;
+  ASSERT_EQ(::write(peers[0], &unknown, CAN_MTU), static_cast<ssize_t>(CAN_MTU));
+  struct can_frame error {};
+  error.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
+  error.can_dlc = 8;
+  ASSERT_EQ(::write(peers[0], &error, CAN_MTU), static_cast<ssize_t>(CAN_MTU));
+  bm.poll();
+  const BusCounters& c = bm.bus(0).counters;
+  EXPECT_EQ(c.late_replies, 1u);
+  EXPECT_EQ(c.malformed, 1u);
+  EXPECT_EQ(c.unknown_motor, 1u);
+  EXPECT_EQ(c.error_frames, 1u);
+  EXPECT_TRUE(bm.bus(0).bus_off);
+  EXPECT_FALSE(bm.motorsOk());
+  for (int fd : peers) ::close(fd);
 }
 
 TEST(BusBudget, ThreeMotorsPerBusAt1kHzAnd1Mbit) {
