@@ -37,11 +37,13 @@ case "$mode" in
   ci) exec ctest --test-dir "$build_dir" -L fuzz --output-on-failure -j "${JUMP_TEST_JOBS:-1}" ;;
   long)
     [ ${#targets[@]} -gt 0 ] || mapfile -t targets < <(cd "$root/fuzz/corpus" && ls)
+    status=0
     for t in "${targets[@]}"; do
       mkdir -p "$build_dir/fuzz/work/$t" "$build_dir/fuzz/artifacts"
       echo "fuzz.sh: $t for $long_seconds s"
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 "$build_dir/fuzz/bin/$t" -max_total_time="$long_seconds" \
         -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$build_dir/fuzz/artifacts/$t-" \
-        "$build_dir/fuzz/work/$t" "$root/fuzz/corpus/$t"
-    done ;;
+        "$build_dir/fuzz/work/$t" "$root/fuzz/corpus/$t" || { status=1; echo "fuzz.sh: $t: FINDING (see above)"; }
+    done
+    exit "$status" ;;
 esac

@@ -293,9 +293,13 @@ Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions&
     if (top.exact.row) stop = std::min(stop, same_k2);
     else if (top.band.row) stop = std::min(stop, band_k2);
     else if (top.any()) stop = std::min(stop, std::max(band_k2, top.nearest.d2));
-    const bool take_lo = gap_lo < gap_hi;
+    // Both sides exhausted ends the sweep even when `stop` is infinite (no row had a finite distance: a task
+    // value so large that every difference overflows, or an infinite tolerance); a side that is exhausted is
+    // never taken, whatever the gaps (found by fuzz_library_load: ASan, a read past the bucket's last row).
+    if (lo == first && hi == last) break;
+    const bool take_lo = hi == last || (lo > first && gap_lo < gap_hi);
     const double gap = take_lo ? gap_lo : gap_hi;
-    if (!(gap * gap <= stop)) break;  // also ends when both sides are exhausted (infinite gap)
+    if (!(gap * gap <= stop)) break;
     const FeatureRow& row = take_lo ? *--lo : *hi++;
     double d2 = 0;
     for (int i = 0; i < kNumTaskFeatures && d2 <= bound; ++i) {

@@ -3,8 +3,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "jump/library_index.h"
+#include "jump/trajectory_library.h"
 
 namespace jump {
 namespace {
@@ -132,6 +134,33 @@ TEST(LibraryIndex, IdsAndFileNamesOutsideThePlainAlphabetAreRefused) {
   EXPECT_NE(report.errors[0].find("id must be"), std::string::npos) << report.errors[0];
   EXPECT_NE(report.errors[1].find("plain name"), std::string::npos) << report.errors[1];
   EXPECT_NE(report.errors[2].find("plain name"), std::string::npos) << report.errors[2];
+}
+
+// Found by fuzz_library_load (ASan): a task whose feature differences overflow to infinity left the nearest
+// distance infinite, so the selector's sweep never stopped and read past the bucket's last row.
+TEST(TrajectoryLibrarySelect, HugeTaskValuesAndInfiniteToleranceEndTheSweep) {
+  std::vector<LibraryEntry> entries;
+  std::vector<Trajectory> trajectories;
+  for (int i = 0; i < 3; ++i) {
+    entries.push_back(makeEntry("e" + std::to_string(i), JumpFamily::kFrontJump, 1.0 + i));
+    entries.back().task = defaultTask(JumpFamily::kFrontJump);
+    entries.back().task.distance = 0.2 + 0.1 * i;
+    Trajectory t;
+    t.frames.resize(2);
+    t.frames[1].t = 0.005;
+    trajectories.push_back(t);
+  }
+  const TrajectoryLibrary lib = TrajectoryLibrary::fromEntries(entries, trajectories);
+  for (double d : {1e300, -1e300, 1.7e308, std::numeric_limits<double>::infinity(), 0.3}) {
+    JumpTask task = defaultTask(JumpFamily::kFrontJump);
+    task.distance = d;
+    SelectorOptions opt;
+    const Selection s = lib.select(task, opt);
+    EXPECT_EQ(s.ok, d == 0.3) << d << ": " << s.reason;
+    opt.tolerance = std::numeric_limits<double>::infinity();
+    const Selection any = lib.select(task, opt);
+    if (std::isfinite(d) && std::abs(d) < 1e200) EXPECT_TRUE(any.ok) << d;
+  }
 }
 
 TEST(LibraryIndex, NotAnIndexThrows) {
