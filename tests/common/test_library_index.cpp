@@ -159,7 +159,9 @@ TEST(TrajectoryLibrarySelect, HugeTaskValuesAndInfiniteToleranceEndTheSweep) {
     EXPECT_EQ(s.ok, d == 0.3) << d << ": " << s.reason;
     opt.tolerance = std::numeric_limits<double>::infinity();
     const Selection any = lib.select(task, opt);
-    if (std::isfinite(d) && std::abs(d) < 1e200) EXPECT_TRUE(any.ok) << d;
+    if (std::isfinite(d) && std::abs(d) < 1e200) {
+      EXPECT_TRUE(any.ok) << d;
+    }
   }
 }
 
