@@ -78,4 +78,9 @@ if(JUMP_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+option(JUMP_BUILD_FUZZ "libFuzzer harnesses under ASan + UBSan (clang only; scripts/fuzz.sh, docs/fuzzing.md)" OFF)
+if(JUMP_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 include(JumpInstall)

@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "jump/trajectory_plausibility.h"
+
 namespace jump {
 namespace {
 
@@ -85,6 +87,15 @@ TaskFeatures taskFeatures(const JumpTask& task) {
 }
 
 TrajectoryLibrary TrajectoryLibrary::load(const std::string& dir, IndexLoadReport* report) {
+  return loadChecked(dir, nullptr, report);
+}
+
+TrajectoryLibrary TrajectoryLibrary::load(const std::string& dir, const RobotModel& model, IndexLoadReport* report) {
+  return loadChecked(dir, &model, report);
+}
+
+TrajectoryLibrary TrajectoryLibrary::loadChecked(const std::string& dir, const RobotModel* model,
+                                                 IndexLoadReport* report) {
   IndexLoadReport local;
   IndexLoadReport* rep = report ? report : &local;
   // The index's own checks (fields, family, duplicate id, invalid task); file checks follow per entry.
@@ -102,6 +113,9 @@ TrajectoryLibrary TrajectoryLibrary::load(const std::string& dir, IndexLoadRepor
       const auto owner = file_owner.emplace(e.file, e.id);
       if (!owner.second) throw std::runtime_error("file '" + e.file + "' is already entry '" + owner.first->second + "''s");
       Trajectory t = readTrajectory(dir + "/" + e.file);  // verifies the CRC, header and layout
+      std::string why;
+      if (model && !checkTrajectoryPlausible(t, *model, &why))
+        throw std::runtime_error(dir + "/" + e.file + ": " + why);
       entries.push_back(std::move(e));
       trajectories.push_back(std::move(t));
     } catch (const std::exception& ex) {
@@ -279,9 +293,13 @@ Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions&
     if (top.exact.row) stop = std::min(stop, same_k2);
     else if (top.band.row) stop = std::min(stop, band_k2);
     else if (top.any()) stop = std::min(stop, std::max(band_k2, top.nearest.d2));
-    const bool take_lo = gap_lo < gap_hi;
+    // Both sides exhausted ends the sweep even when `stop` is infinite (no row had a finite distance: a task
+    // value so large that every difference overflows, or an infinite tolerance); a side that is exhausted is
+    // never taken, whatever the gaps (found by fuzz_library_load: ASan, a read past the bucket's last row).
+    if (lo == first && hi == last) break;
+    const bool take_lo = hi == last || (lo > first && gap_lo < gap_hi);
     const double gap = take_lo ? gap_lo : gap_hi;
-    if (!(gap * gap <= stop)) break;  // also ends when both sides are exhausted (infinite gap)
+    if (!(gap * gap <= stop)) break;
     const FeatureRow& row = take_lo ? *--lo : *hi++;
     double d2 = 0;
     for (int i = 0; i < kNumTaskFeatures && d2 <= bound; ++i) {
