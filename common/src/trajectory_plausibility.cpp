@@ -129,7 +129,9 @@ bool checkTrajectoryPlausible(const Trajectory& traj, const RobotModel& model, s
         return no.column(i, t, kColForce + 3 * l + a, force[a], "N", b);
       }
     }
-    if (fi > 0) {
+    // Up to the planned touchdown: frames after it are never played (the controller holds the touchdown frame)
+    // and a landing's velocity may jump there.
+    if (fi > 0 && f.t <= traj.info.touchdown_time + 1e-9) {
       const TrajectoryFrame& p = traj.frames[fi - 1];
       const double dt = f.t - p.t;
       if (dt > 0) {

@@ -447,7 +447,7 @@ TEST(CanSocket, MissingInterfaceOrAddressFamilyFailsWithTheReason) {
 // motor, an error frame.
 TEST(BusManagerSocketpair, TickRepliesAndRefusedFrames) {
   const RobotModel model = loadRobotModel(defaultRobotConfigPath());
-  CanConfig config = loadCanConfig(configPath("can.yaml"));
+  CanConfig config = loadCanConfig(canConfigPath("can.yaml"));
   config.timing.reply_deadline_s = 0.2;
   config.timing.special_frame_timeout_s = 0.2;
   std::array<int, kNumLegs> peers{};

@@ -216,7 +216,7 @@ const RobotModel& model() {
   static const RobotModel m = loadRobotModel(defaultRobotConfigPath());
   return m;
 }
-std::string plannedDir() { return std::string(JUMP_CONFIG_DIR) + "/../tests/sim/data"; }
+std::string plannedDir() { return jump::configDir() + "/../tests/sim/data"; }
 Trajectory planned(const std::string& name = "front_jump_0p4") {
   return readTrajectory(plannedDir() + "/" + name + ".traj");
 }
@@ -306,7 +306,7 @@ TEST(TrajectoryPlausibility, ChecksumValidHostileFileIsRefusedByTheLibraryLoad) 
   const std::string dir = ::testing::TempDir() + "/plausibility_library";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::filesystem::copy_file(std::string(JUMP_CONFIG_DIR) + "/../tests/can/data/flip_library/index.yaml",
+  std::filesystem::copy_file(jump::configDir() + "/../tests/can/data/flip_library/index.yaml",
                              dir + "/index.yaml");
   std::filesystem::copy_file(plannedDir() + "/window_30cm.traj", dir + "/window_30cm.traj");
   Trajectory hostile = planned("back_flip");

@@ -28,7 +28,9 @@ struct TrajectoryFrame {
   JointVector q{};                            // rad, leg*3 + joint
   JointVector qd{};                           // rad/s
   JointVector tau_ff{};                       // Nm, feed-forward joint torque (Eq. 14)
-  std::array<Vec3, kNumLegs> foot_force_W{};  // N, ground reaction force on each foot, world
+  // N, ground reaction force on each foot, world. Zeroed explicitly: Eigen's default constructor leaves a Vec3
+  // uninitialised, so `{}` alone would not.
+  std::array<Vec3, kNumLegs> foot_force_W = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
 };
 
 // Metadata travelling with the frames in the file header.
