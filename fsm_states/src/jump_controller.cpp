@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "jump/trajectory_plausibility.h"
 #include "jump_fsm/control_fsm.h"
 #include "jump_fsm/jump_request.h"
 
@@ -126,13 +125,8 @@ bool JumpController::requestJump(const JumpTask& task, uint32_t sequence, std::s
   if (!m.data.report.standing || since < 0 || m.time - since < c.standing_min_time)
     return m.refuse(sequence, "not standing still yet (balance_stand check)", why), false;
   Selection sel;
-  const std::string no_entry = selectJumpEntry(c, m.library, task, &sel);
+  const std::string no_entry = selectJumpEntry(c, m.model, m.library, task, &sel);
   if (!no_entry.empty()) return m.refuse(sequence, no_entry, why), false;
-  // A library built in memory (fromEntries) or loaded without a model never met the plausibility check: the
-  // trajectory the robot would play is checked against this controller's model before it is accepted.
-  std::string implausible;
-  if (!checkTrajectoryPlausible(*sel.trajectory, m.model, &implausible))
-    return m.refuse(sequence, "entry " + sel.entry->id + " implausible for this robot: " + implausible, why), false;
   m.data.jump.pending = true;
   m.data.jump.active = false;
   m.data.jump.task = task;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "jump/trajectory_plausibility.h"
+
 namespace jump::fsm {
 
 std::string checkJumpTask(const ControllerConfig& c, const JumpTask& task) {
@@ -27,8 +29,8 @@ std::string checkJumpTask(const ControllerConfig& c, const JumpTask& task) {
   return {};
 }
 
-std::string selectJumpEntry(const ControllerConfig& c, const TrajectoryLibrary* library, const JumpTask& task,
-                            Selection* selection) {
+std::string selectJumpEntry(const ControllerConfig& c, const RobotModel& model, const TrajectoryLibrary* library,
+                            const JumpTask& task, Selection* selection) {
   if (library == nullptr || library->size() == 0) return "no trajectory library loaded";
   SelectorOptions opt;
   opt.tolerance = c.selector_tolerance;
@@ -46,6 +48,9 @@ std::string selectJumpEntry(const ControllerConfig& c, const TrajectoryLibrary* 
     return "entry " + sel.entry->id + " is not certified and allow_uncertified is false";
   if (!c.allow_uncertified && sel.entry->certification.success_rate < c.min_success_rate)
     return "entry " + sel.entry->id + " lands in fewer than min_success_rate of its rollouts";
+  std::string implausible;
+  if (!checkTrajectoryPlausible(*sel.trajectory, model, &implausible))
+    return "entry " + sel.entry->id + " implausible for this robot: " + implausible;
   *selection = sel;
   return {};
 }

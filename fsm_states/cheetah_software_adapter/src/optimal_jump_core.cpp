@@ -67,7 +67,7 @@ struct OptimalJumpCore::Impl {
       const std::string dir = libraryDir(o);
       if (!dir.empty()) {
         IndexLoadReport report;
-        owned_library.emplace(TrajectoryLibrary::load(dir, &report));
+        owned_library.emplace(TrajectoryLibrary::load(dir, model, &report));
         library = &*owned_library;
       }
     }
@@ -166,7 +166,7 @@ bool OptimalJumpCore::select(int family, double distance, double rotation, doubl
   task.landing_height = landing_height;
   std::string reason = fsm::checkJumpTask(m.config, task);
   Selection sel;
-  if (reason.empty()) reason = fsm::selectJumpEntry(m.config, m.library, task, &sel);
+  if (reason.empty()) reason = fsm::selectJumpEntry(m.config, m.model, m.library, task, &sel);
   if (!reason.empty()) {
     m.select_reason = reason;
     if (why) *why = reason;

@@ -13,9 +13,10 @@ namespace jump::fsm {
 // height inside the configured ranges, validateTask(). "" when it passes, else why not.
 std::string checkJumpTask(const ControllerConfig& config, const JumpTask& task);
 
-// The library entry for `task` (selector options and certification policy from the config). "" and
+// The library entry for `task` (selector options and certification policy from the config), its trajectory
+// plausible for `model` (a library built in memory or loaded without a model never met that check). "" and
 // *selection filled when one fits, else why not (*selection then undefined).
-std::string selectJumpEntry(const ControllerConfig& config, const TrajectoryLibrary* library, const JumpTask& task,
-                            Selection* selection);
+std::string selectJumpEntry(const ControllerConfig& config, const RobotModel& model, const TrajectoryLibrary* library,
+                            const JumpTask& task, Selection* selection);
 
 }  // namespace jump::fsm
