@@ -84,6 +84,9 @@ landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotat
 # three numbers above: the stand after the landing keeps that footprint, so no foot slides to reach it.
 landing_feet_at_stand_footprint: true
 landing_foot_extension: 0.04     # m below the stand's foot height: the stroke that absorbs the impact
+# Flips: the trailing legs' feet (hips rising with the rotation) held this much higher (m, world z): an
+# under-rotated flip would touch down on them first, and their push would add to the rotation.
+landing_trailing_feet_raise_flips: 0.03
 landing_attitude_lead_time_flips: 0.03  # s, flips: posture placed for the attitude this far ahead at the measured rate (flips)
 # Body impedance landing: after touchdown the feet stay where they landed and the joint targets are the IK of
 # a body trajectory that starts at the measured touchdown state (velocity, attitude, rotation rate) and settles

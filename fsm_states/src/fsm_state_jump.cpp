@@ -17,7 +17,7 @@ void setLeg(JointVector* v, int leg, const Vec3& q) {
 }  // namespace
 
 void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
-                    const JointVector* plan_posture, double attitude_lead_time) {
+                    const JointVector* plan_posture, double attitude_lead_time, double trailing_raise) {
   const ControllerConfig& c = *data.config;
   const LegController& L = *data.legController;
   const LegKinematics& kin = L.kinematics();
@@ -78,8 +78,13 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
     const Vec3 p_shifted = p_level[leg] + shift;
     // Rotate about the leg's own ab/ad joint: each leg keeps its length and points along gravity.
     const Vec3 hip = data.model->hipOffset(leg);
+    Vec3 foot = hip + Q * (p_shifted - hip);
+    // Trailing legs (their hips rise with the rotation) held higher: an under-rotated flip would put them down
+    // first, and their push would add to the rotation.
+    const Vec3 hip_rate_W = e.omegaWorld.cross(R * hip);
+    if (trailing_raise > 0 && hip_rate_W.z() > 0) foot += R.transpose() * Vec3(0, 0, trailing_raise);
     Vec3 q = q_posture[leg];
-    if (!kin.inverse(leg, hip + Q * (p_shifted - hip), &q) || !q.allFinite()) q = q_posture[leg];
+    if (!kin.inverse(leg, foot, &q) || !q.allFinite()) q = q_posture[leg];
     setLeg(q_out, leg, q);
   }
 }
@@ -128,6 +133,7 @@ void FSM_State_Jump::onEnter() {
   const bool flip = isFlip(data_->jump.task.family);
   use_plan_flight_ = flip ? c.use_plan_flight_for_flips : c.use_plan_flight_for_jumps;
   attitude_lead_ = flip ? c.landing_attitude_lead_time_flips : 0.0;
+  trailing_raise_ = flip ? c.landing_trailing_feet_raise_flips : 0.0;
   // Planned final attitude (continuous rpy, e.g. pitch -2 pi, is the same rotation as 0).
   R_final_ = rotationFromRpy(last.body_rpy);
   traj_->sample(traj_->info.touchdown_time, &ref_);
@@ -245,7 +251,8 @@ void FSM_State_Jump::runUntuck(double tau) {
   }
   // Landing posture from the measured attitude and the velocity (measured, else the plan's).
   const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-  landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_);
+  landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_,
+                   trailing_raise_);
   const double s = smootherstep((tau - untuck_start_) / c.untuck_duration);
   JointVector q{};
   for (int i = 0; i < kNumJoints; ++i) q[i] = lerp(q_phase_start_[i], q_landing_[i], s);
@@ -265,7 +272,8 @@ void FSM_State_Jump::startLanding(double tj, bool detected) {
   // The landing target starts at the current landing posture (or, if the untuck never ran, the command).
   if (r.stage != JumpStage::kUntuck) {
     const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-    landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_);
+    landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_,
+                   trailing_raise_);
   }
   if (config().landing_body_tracking) startBodyLanding(q_meas);
 }

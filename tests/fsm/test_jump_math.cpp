@@ -204,7 +204,7 @@ struct PostureFixture {
     data.stateEstimator = &est;
   }
   JointVector posture(const Quat& orientation, const Vec3& v_W, const Vec3& omega_W = Vec3::Zero(),
-                      double attitude_lead = 0.0) {
+                      double attitude_lead = 0.0, double trailing_raise = 0.0) {
     RobotSensors s;
     s.q = robot().standJointVector();
     s.orientation = orientation;
@@ -212,7 +212,7 @@ struct PostureFixture {
     legs.updateData(s);
     est.update(s, legs);
     JointVector q{};
-    landingPosture(data, v_W, &q, nullptr, attitude_lead);
+    landingPosture(data, v_W, &q, nullptr, attitude_lead, trailing_raise);
     return q;
   }
   ControllerConfig cfg;
@@ -254,6 +254,29 @@ TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
   const JointVector fast = f.posture(Quat::Identity(), Vec3(5.0, 0, 0));
   const Vec3 qfast(fast[0], fast[1], fast[2]), qstill(still[0], still[1], still[2]);
   EXPECT_NEAR(kin.footInBody(kFR, qfast).x() - kin.footInBody(kFR, qstill).x(), 0.10, 1e-6);
+}
+
+// A front flip turns nose-down (+y in W): the rear hips rise with the rotation, so the rear (trailing) feet are
+// held higher and the front feet are left alone; a back flip (-y) swaps them; a roll rate raises one side.
+TEST(LandingPosture, TrailingFeetOfARotationHeldHigher) {
+  PostureFixture f;
+  const LegKinematics kin(robot());
+  const double raise = 0.03;
+  auto footZ = [&](const JointVector& q, int leg) {
+    return kin.footInBody(leg, Vec3(q[leg * 3], q[leg * 3 + 1], q[leg * 3 + 2])).z();
+  };
+  const Vec3 front_flip(0, 11.0, 0), back_flip(0, -11.0, 0), left_flip(-11.0, 0, 0);
+  const JointVector still = f.posture(Quat::Identity(), Vec3::Zero(), front_flip, 0.0, 0.0);
+  const JointVector ff = f.posture(Quat::Identity(), Vec3::Zero(), front_flip, 0.0, raise);
+  const JointVector bf = f.posture(Quat::Identity(), Vec3::Zero(), back_flip, 0.0, raise);
+  const JointVector lf = f.posture(Quat::Identity(), Vec3::Zero(), left_flip, 0.0, raise);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double rear = frontSign(leg) < 0 ? raise : 0.0, front = raise - rear;
+    EXPECT_NEAR(footZ(ff, leg) - footZ(still, leg), rear, 1e-6) << "front flip, " << legName(leg);
+    EXPECT_NEAR(footZ(bf, leg) - footZ(still, leg), front, 1e-6) << "back flip, " << legName(leg);
+    // Rolling left (-x rate): the right hips (y < 0) rise.
+    EXPECT_NEAR(footZ(lf, leg) - footZ(still, leg), sideSign(leg) < 0 ? raise : 0.0, 1e-6) << legName(leg);
+  }
 }
 
 TEST(LandingPosture, CapturePointShiftsFeetOnlyWhereTheFootprintFallsShort) {

@@ -93,6 +93,8 @@ struct ControllerConfig {
   double landing_attitude_lead_time_flips = 0.0;  // s, flips: the posture is placed for the attitude this far ahead (at the
                                             // measured rotation rate)
   double landing_foot_extension = 0.04;    // m the feet reach below the stand's foot height (stroke to absorb)
+  // Flips: the feet of the trailing legs (hips rising with the rotation) held this much higher (m, world z).
+  double landing_trailing_feet_raise_flips = 0.0;
   // Body impedance landing: after touchdown the feet stay where they landed (world) and the joint targets come
   // from the IK of a body trajectory that starts at the touchdown state (position, velocity, attitude,
   // rotation rate) and settles critically damped onto the stand over the landed footprint, level. false: the

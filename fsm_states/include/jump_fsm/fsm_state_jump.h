@@ -69,6 +69,7 @@ class FSM_State_Jump : public FSM_State {
   bool untuck_from_plan_ = false;  // plan's swing to touchdown, then its touchdown joints held (obstacle tasks)
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
+  double trailing_raise_ = 0;      // m, landing_trailing_feet_raise_flips for a flip, else 0
   TakeoffOdometry odometry_;       // stance samples of B's height and vertical speed from the planted legs
   TakeoffOdometryEstimate odo_;    // its fit at take-off (W), latched when the flight starts
   double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown
@@ -102,7 +103,10 @@ class FSM_State_Jump : public FSM_State {
 // posture). `attitude_lead_time` > 0: placed for the attitude predicted that far ahead at the measured rotation
 // rate. Exposed for tests.
 // `plan_posture` (may be null) replaces the configured hips/knees with the plan's touchdown joints.
+// `trailing_raise` (m): the feet of the legs whose hips rise with the measured rotation are held this much
+// higher (world z).
 void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
-                    const JointVector* plan_posture = nullptr, double attitude_lead_time = 0.0);
+                    const JointVector* plan_posture = nullptr, double attitude_lead_time = 0.0,
+                    double trailing_raise = 0.0);
 
 }  // namespace jump::fsm
