@@ -12,9 +12,11 @@ PACKAGES=(
   can-utils iproute2 qemu-system-x86 busybox-static cpio kmod xz-utils
   python3 python3-matplotlib python3-numpy python3-yaml python3-pip python3-venv
   clang libclang-rt-14-dev
+  slurmctld slurmd slurm-client munge
 )
 # clang + libclang-rt-14-dev: the libFuzzer harnesses under ASan + UBSan (scripts/fuzz.sh; the libFuzzer runtime
 # libclang_rt.fuzzer is in libclang-rt-14-dev, libfuzzer-14-dev is not needed).
+# slurmctld slurmd slurm-client munge: the single-node Slurm that tests/slurm starts for the library's job array.
 
 missing=()
 for p in "${PACKAGES[@]}"; do
