@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <random>
 #include <unistd.h>
@@ -44,13 +45,21 @@ JumpTask randomTask(std::mt19937_64& rng, int family) {
   return t;
 }
 
+// `frames` frames at 200 Hz with a valid header (what readTrajectory checks): four feet pushing over the first
+// 45 % of the frames, flight to the planned touchdown at 80 %, landing after it. Joint angles sweep slowly.
 Trajectory tinyTrajectory(int frames) {
   Trajectory tr;
+  tr.info.frame_rate_hz = 200.0;
+  const double dt = 1.0 / tr.info.frame_rate_hz;
+  tr.info.takeoff_time = std::floor(0.45 * (frames - 1)) * dt;
+  tr.info.touchdown_time = std::floor(0.8 * (frames - 1)) * dt;
   for (int i = 0; i < frames; ++i) {
     TrajectoryFrame f;
-    f.t = i * 0.005;
-    for (auto& v : f.foot_force_W) v = Vec3::Zero();
-    f.q.fill(0.1 * i);
+    f.t = i * dt;
+    const bool flight = f.t > tr.info.takeoff_time && f.t < tr.info.touchdown_time;
+    f.phase = f.t <= tr.info.takeoff_time ? JumpPhase::kFourFeet : flight ? JumpPhase::kFlight : JumpPhase::kLanding;
+    f.contact.fill(flight ? 0 : 1);
+    f.q.fill(0.001 * i);
     tr.frames.push_back(f);
   }
   return tr;
@@ -135,7 +144,14 @@ void BM_LoadAndVerify(benchmark::State& state) {
     IndexLoadReport report;
     const TrajectoryLibrary lib = TrajectoryLibrary::load(dir.string(), &report);
     loaded = lib.size();
-    if (!report.errors.empty()) state.SkipWithError(report.errors.front().c_str());
+    if (!report.errors.empty()) {
+      state.SkipWithError(report.errors.front().c_str());
+      break;
+    }
+    if (loaded != static_cast<size_t>(n)) {
+      state.SkipWithError("the library did not load every entry");
+      break;
+    }
   }
   state.counters["entries"] = static_cast<double>(loaded);
   std::filesystem::remove_all(dir);
