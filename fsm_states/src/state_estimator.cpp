@@ -5,20 +5,6 @@
 
 namespace jump::fsm {
 
-Vec3 rpyFromRotation(const Mat3& R) {
-  // ZYX: R = Rz(yaw) Ry(pitch) Rx(roll).
-  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  return Vec3(roll, pitch, yaw);
-}
-
-Mat3 rotationFromRpy(const Vec3& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-      .toRotationMatrix();
-}
-
 double tiltBetween(const Mat3& Ra, const Mat3& Rb) {
   // World vertical in each body frame: R^T e_z = third row of R.
   const Vec3 a = Ra.row(2).transpose();

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "jump/json_text.h"
+#include "jump/rotation.h"
 #include "jump_sim/mujoco_bridge.h"
 
 namespace jump::sim {
@@ -14,12 +15,6 @@ namespace {
 int rotationAxis(JumpFamily f) {
   if (f == JumpFamily::kYawSpin) return 2;
   return isFrontal(f) ? 0 : 1;
-}
-
-Mat3 rpyToMatrix(const Vec3& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-      .toRotationMatrix();
 }
 
 // Counts the plant's forbidden-contact onsets since the last call (non-foot geom on anything, self contact, foot on
@@ -192,7 +187,7 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
   m.final_pos_W = st.base_pos_W;
   m.target_pos_W = task.targetPosition(robot);
   m.landing_position_error_m = std::hypot(st.base_pos_W.x() - m.target_pos_W.x(), st.base_pos_W.y() - m.target_pos_W.y());
-  const Mat3 R_target = rpyToMatrix(task.targetRpy());
+  const Mat3 R_target = rotationFromRpy(task.targetRpy());
   const double geodesic = Eigen::AngleAxisd(R_target.transpose() * st.base_quat.toRotationMatrix()).angle();
   const double target_rotation = task.targetRpy()[axis];
   const double unwrapped = std::abs(rotation - target_rotation);

@@ -10,6 +10,7 @@
 
 #include "FSM_State_OptimalJump.h"
 #include "jump/leg_kinematics.h"
+#include "jump/rotation.h"
 #include "jump/robot_model.h"
 #include "jump_fsm/controller_config.h"
 #include "jump_fsm/state_estimator.h"
@@ -143,7 +144,7 @@ struct StandInCheetah {
     const jump::Mat3 R = s.orientation.toRotationMatrix();  // body -> world
     estimate.orientation = Quat<T>(s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z());
     estimate.rBody = R.transpose().cast<T>();
-    estimate.rpy = jump::fsm::rpyFromRotation(R).cast<T>();
+    estimate.rpy = jump::rpyFromRotation(R).cast<T>();
     estimate.omegaBody = s.gyro_B.cast<T>();
     estimate.omegaWorld = (R * s.gyro_B).cast<T>();
     estimate.position = s.pos_W.cast<T>();

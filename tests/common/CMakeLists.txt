@@ -7,6 +7,7 @@ add_executable(test_common
   test_composite_inertia.cpp
   test_json_text.cpp
   test_config_dir.cpp
+  test_rotation.cpp
 )
 target_link_libraries(test_common PRIVATE jump::common GTest::gtest_main)
 gtest_discover_tests(test_common DISCOVERY_TIMEOUT 60)

@@ -9,18 +9,13 @@
 #include <Eigen/Geometry>
 
 #include "jump/leg_kinematics.h"
+#include "jump/rotation.h"
 #include "jump/trajectory.h"
 #include "jump_planner/plan.h"
 #include "planner_test_support.h"
 
 namespace jump::planner {
 namespace {
-
-Mat3 bodyToWorld(const Vec3& rpy) {  // ZYX
-  return (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-      .toRotationMatrix();
-}
 
 class TrajectorySigns : public ::testing::TestWithParam<int> {};
 
@@ -41,7 +36,7 @@ TEST_P(TrajectorySigns, FeedForwardIsJTransposeOfTheForceOnTheGroundInBForEveryL
   std::array<bool, kNumLegs> have_planted{};
   int stance_checks = 0, flight_checks = 0;
   for (const TrajectoryFrame& f : t.frames) {
-    const Mat3 R = bodyToWorld(f.body_rpy);
+    const Mat3 R = rotationFromRpy(f.body_rpy);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 q(f.q[3 * leg], f.q[3 * leg + 1], f.q[3 * leg + 2]);
       const Vec3 tau(f.tau_ff[3 * leg], f.tau_ff[3 * leg + 1], f.tau_ff[3 * leg + 2]);

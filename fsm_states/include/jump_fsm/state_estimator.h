@@ -7,6 +7,7 @@
 
 #include "jump/leg_types.h"
 #include "jump/robot_bridge.h"
+#include "jump/rotation.h"
 #include "jump_fsm/controller_config.h"
 #include "jump_fsm/leg_controller.h"
 
@@ -33,9 +34,6 @@ class StateEstimator {
   bool first_ = true;
 };
 
-// Roll, pitch, yaw (ZYX) of a body -> world rotation.
-Vec3 rpyFromRotation(const Mat3& R_W_B);
-Mat3 rotationFromRpy(const Vec3& rpy);
 // Angle between the world vertical as seen from two attitudes (tilt error, yaw ignored), rad in [0, pi].
 double tiltBetween(const Mat3& R_W_B_a, const Mat3& R_W_B_b);
 
