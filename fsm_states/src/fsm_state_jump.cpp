@@ -179,8 +179,6 @@ void FSM_State_Jump::onEnter() {
   r.stage = stage_;
 }
 
-double FSM_State_Jump::trajectoryTime() const { return timeInState() - config().blend_duration; }
-
 void FSM_State_Jump::writeJointTargets(const JointVector& q, const JointVector& qd, const JointVector& tau_ff,
                                        const PdGains& gains) {
   LegController& L = legs();

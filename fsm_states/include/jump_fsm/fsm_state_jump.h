@@ -37,7 +37,6 @@ class FSM_State_Jump : public FSM_State {
   JumpStage stage() const { return stage_; }
 
  private:
-  double trajectoryTime() const;  // s since the first frame (negative during the blend)
   void runBlend(double tj);
   void runStance(double tau);
   void runFlight(double tau);
