@@ -1,5 +1,7 @@
 #include "constraints.h"
 
+#include "jump/joint_energy.h"
+
 namespace jump::planner {
 
 std::vector<std::unique_ptr<Constraint>> makeAllConstraints() {
@@ -24,18 +26,13 @@ AllViolations evaluateConstraints(const std::vector<std::unique_ptr<Constraint>>
 
 double jointEnergy(const TaskSetup& setup, const std::vector<Sample>& samples) {
   (void)setup;
-  auto power = [&](const Sample& s) {
+  auto power = [&](std::size_t k) {
+    const Sample& s = samples[k];
     double p = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) p += (s.tau[leg].cwiseProduct(s.qd[leg])).cwiseAbs().sum();
     return p;
   };
-  double e = 0, prev = samples.empty() ? 0.0 : power(samples[0]);
-  for (size_t k = 1; k < samples.size(); ++k) {
-    const double p = power(samples[k]);
-    e += 0.5 * (p + prev) * (samples[k].t - samples[k - 1].t);
-    prev = p;
-  }
-  return e;
+  return trapezoidEnergy(samples.size(), [&](std::size_t k) { return samples[k].t; }, power);
 }
 
 }  // namespace jump::planner

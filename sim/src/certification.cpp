@@ -245,7 +245,7 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
         const std::string file = e.id + "_refined.traj";
         try {
           writeTrajectory(dir + "/" + file, r.trajectory);
-          e.file = file;
+          adoptRefinedTrajectory(file, r.trajectory, &e);
           // Certified afresh: the nominal run and new randomized rollouts of the refined file, not the search.
           e.certification = certifyEntry(robot, config, e, r.trajectory, factory, RunOptions{}, options.robust,
                                          options.seed, options.judge_crc);
@@ -270,6 +270,7 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
   for (size_t c = 0; c < candidates.size(); ++c)
     if (changed[c] && index.entries[candidates[c]].certification.certified) ++summary.refined_passing;
   if (report.errors.empty()) {
+    index.sortByEnergy();  // refined entries carry their own energy now
     writeLibraryIndex(index_path, index);
     summary.index_written = true;
   } else {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "jump/joint_energy.h"
 #include "jump_sim/mujoco_plant.h"
 
 namespace jump::sim {
@@ -48,6 +49,11 @@ Trajectory applyRefinement(const Trajectory& plan, const RefineParams& p) {
     }
   }
   return out;
+}
+
+void adoptRefinedTrajectory(const std::string& file, const Trajectory& refined, LibraryEntry* entry) {
+  entry->file = file;
+  entry->optimal_energy_cost = trajectoryEnergy(refined);
 }
 
 double refinementFitness(const JumpMetrics& m) {

@@ -13,6 +13,7 @@ add_executable(test_planner
   test_frontal_showcase.cpp
   test_spin_touchdown.cpp
   test_trajectory_signs.cpp
+  test_trajectory_energy.cpp
   test_warm_start.cpp
 )
 target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -1,6 +1,7 @@
 // Closed-loop refinement: zero parameters reproduce the plan; tuning improves a plan that misses.
 #include <gtest/gtest.h>
 
+#include "jump/joint_energy.h"
 #include "jump/trajectory.h"
 #include "jump_sim/hop_trajectory.h"
 #include "jump_sim/playback_controller.h"
@@ -45,6 +46,24 @@ TEST_F(SimRefinement, RefinedPlannerTrajectoriesStayLoadable) {
       EXPECT_NO_THROW(jump::decodeTrajectory(jump::encodeTrajectory(r), name)) << name << " shift " << shift;
     }
   }
+}
+
+TEST_F(SimRefinement, ARefinedEntryCarriesItsRefinedTrajectorysEnergy) {
+  // A stronger push and a later take-off change the torques and the timing: the index must not keep the plan's
+  // energy for the refined file.
+  const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/back_flip.traj");
+  jump::sim::RefineParams p;
+  p.push_scale = 0.2;
+  p.takeoff_shift = 0.01;
+  const jump::Trajectory refined = jump::sim::applyRefinement(plan, p);
+  jump::LibraryEntry e;
+  e.id = "back_flip";
+  e.file = "back_flip.traj";
+  e.optimal_energy_cost = jump::trajectoryEnergy(plan);
+  jump::sim::adoptRefinedTrajectory("back_flip_refined.traj", refined, &e);
+  EXPECT_EQ(e.file, "back_flip_refined.traj");
+  EXPECT_DOUBLE_EQ(e.optimal_energy_cost, jump::trajectoryEnergy(refined));
+  EXPECT_GT(e.optimal_energy_cost, 1.1 * jump::trajectoryEnergy(plan));  // 20 % more push torque
 }
 
 TEST_F(SimRefinement, ParametersDoWhatTheySay) {

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "jump/jump_task.h"
+#include "jump/library_index.h"
 #include "jump/trajectory.h"
 #include "jump_sim/certification.h"
 #include "jump_sim/jump_run.h"
@@ -46,6 +47,10 @@ struct RefineResult {
 
 // Applies `p` to `plan` (the parameters above). Frames keep the plan's rate; times and phases follow.
 Trajectory applyRefinement(const Trajectory& plan, const RefineParams& p);
+// The index record of an entry that now plays the refined trajectory `refined`, stored as `file` (relative to
+// the library): its file, and its energy becomes the refined trajectory's own (trajectoryEnergy, the planner's
+// integral), since the refinement changes torques and timing. The design stays the planner's, the one refined.
+void adoptRefinedTrajectory(const std::string& file, const Trajectory& refined, LibraryEntry* entry);
 // Lower is better; 0 only for a success with zero errors. Failures cost at least 10.
 double refinementFitness(const JumpMetrics& m);
 // Deterministic pattern search over the parameters (push_lean last, sagittal families only), starting from the
