@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -14,11 +15,22 @@ namespace jump::sim {
 namespace {
 
 // MuJoCo's default error handler exits the process. Ours records the message; the plant checks it after
-// every call into MuJoCo and marks itself failed.
+// every call into MuJoCo and marks itself failed. The warning handler keeps the last message for the plant to
+// collect (MuJoCo's default prints it and writes MUJOCO_LOG.TXT).
 thread_local std::string t_mujoco_error;
 thread_local std::string t_mujoco_warning;
 void onMujocoError(const char* msg) { t_mujoco_error = msg ? msg : "unknown MuJoCo error"; }
-void onMujocoWarning(const char* msg) { t_mujoco_warning = msg ? msg : ""; }
+void onMujocoWarning(const char* msg) { t_mujoco_warning = msg ? msg : "unknown MuJoCo warning"; }
+
+static_assert(mjNWARNING == 8, "MujocoPlant::warning_seen_ holds one count per MuJoCo warning kind");
+constexpr const char* kWarningNames[mjNWARNING] = {
+    "near-singular inertia matrix", "contact buffer full",   "constraint buffer full", "visual scene full",
+    "bad number in qpos",           "bad number in qvel",    "bad number in qacc",     "bad number in ctrl"};
+
+// Process-wide record of the warnings (mujocoWarningTotal, mujocoWarningTexts).
+std::atomic<long> g_warning_total{0};
+std::mutex g_warning_mutex;
+std::vector<std::string> g_warning_texts;
 void installHandlers() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -27,7 +39,8 @@ void installHandlers() {
   });
 }
 
-mjModel* loadFromMemory(const std::string& xml) {
+// *warning: the compiler's warning for a model it accepted ("" when none).
+mjModel* loadFromMemory(const std::string& xml, std::string* warning) {
   installHandlers();
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -38,9 +51,13 @@ mjModel* loadFromMemory(const std::string& xml) {
   std::memcpy(vfs->filedata[idx], xml.data(), xml.size());
   char err[1024] = {0};
   t_mujoco_error.clear();
+  t_mujoco_warning.clear();
   mjModel* m = mj_loadXML(kName, vfs.get(), err, sizeof(err));
   mj_deleteVFS(vfs.get());
   if (!m) throw ConfigError(std::string("MuJoCo refused the generated MJCF: ") + err + " " + t_mujoco_error);
+  *warning = err;
+  if (!t_mujoco_warning.empty()) *warning += (warning->empty() ? "" : "; ") + t_mujoco_warning;
+  t_mujoco_warning.clear();
   return m;
 }
 
@@ -62,9 +79,18 @@ ContactSides contactSides(const mjModel* m, const mjContact& con, int trunk_body
 }
 }  // namespace
 
+long mujocoWarningTotal() { return g_warning_total.load(); }
+
+std::vector<std::string> mujocoWarningTexts() {
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  return g_warning_texts;
+}
+
 MujocoPlant::MujocoPlant(const RobotModel& robot, const SimConfig& config, const JumpTask* task)
     : robot_(robot), config_(config), mjcf_(buildMjcf(robot, config, task)) {
-  model_ = loadFromMemory(mjcf_);
+  std::string compile_warning;
+  model_ = loadFromMemory(mjcf_, &compile_warning);
+  if (!compile_warning.empty()) recordWarning("model compiler", compile_warning, 1);
   data_ = mj_makeData(model_);
   if (!data_) {
     mj_deleteModel(model_);
@@ -109,6 +135,7 @@ MujocoPlant::~MujocoPlant() {
 
 void MujocoPlant::resetToStand() {
   mj_resetData(model_, data_);
+  warning_seen_.fill(0);  // mj_resetData zeroes mjData's warning counts; warnings_ keeps what was recorded
   // The ground moved in the previous run's flight goes back under the take-off.
   if (desk_geom_ < 0) {
     model_->geom_pos[3 * ground_geom_ + 2] -= landing_offset_applied_;
@@ -152,6 +179,7 @@ void MujocoPlant::setState(const Vec3& p, const Quat& quat, const JointVector& q
   touching_count_ = 0;
   onset_count_ = 0;
   t_mujoco_error.clear();
+  t_mujoco_warning.clear();
   mj_forward(model_, data_);
   checkAfterStep();
 }
@@ -183,6 +211,7 @@ bool MujocoPlant::step(const JointVector& tau) {
     data_->ctrl[i] = last_tau_[i];
   }
   t_mujoco_error.clear();
+  t_mujoco_warning.clear();
   const double t0 = data_->time;
   mj_step(model_, data_);
   const bool ok = checkAfterStep();
@@ -287,7 +316,37 @@ JointVector MujocoPlant::pdTorque(const JointCommands& c) const {
 
 bool MujocoPlant::stepPd(const JointCommands& commands) { return step(pdTorque(commands)); }
 
+void MujocoPlant::recordWarning(const std::string& what, const std::string& detail, long occurrences) {
+  warning_count_ += occurrences;
+  g_warning_total += occurrences;
+  const std::string line = what + " (" + detail + ")";
+  bool listed = false;
+  for (const std::string& w : warnings_) listed = listed || w.compare(0, what.size() + 2, what + " (") == 0;
+  if (!listed && warnings_.size() < static_cast<size_t>(kMaxWarningTexts)) warnings_.push_back(line);
+  std::lock_guard<std::mutex> lock(g_warning_mutex);
+  if (g_warning_texts.size() < static_cast<size_t>(kMaxWarningTexts) &&
+      std::find(g_warning_texts.begin(), g_warning_texts.end(), line) == g_warning_texts.end())
+    g_warning_texts.push_back(line);
+}
+
+void MujocoPlant::collectWarnings() {
+  bool counted = false;
+  for (int k = 0; k < mjNWARNING; ++k) {
+    const int n = data_->warning[k].number;
+    // MuJoCo resets mjData itself on a bad qacc (the counts restart): a count below the recorded one is new.
+    const int fresh = n >= warning_seen_[k] ? n - warning_seen_[k] : n;
+    warning_seen_[k] = n;
+    if (fresh <= 0) continue;
+    counted = true;
+    recordWarning(kWarningNames[k], mju_warningText(k, data_->warning[k].lastinfo), fresh);
+  }
+  // A warning MuJoCo raised outside mjData's counters (the handler's message alone).
+  if (!t_mujoco_warning.empty() && !counted) recordWarning("MuJoCo warning", t_mujoco_warning, 1);
+  t_mujoco_warning.clear();
+}
+
 bool MujocoPlant::checkAfterStep() {
+  collectWarnings();
   if (!t_mujoco_error.empty()) {
     failed_ = true;
     error_ = "MuJoCo error: " + t_mujoco_error;

@@ -17,6 +17,6 @@ gtest_discover_tests(test_run_allocations DISCOVERY_TIMEOUT 60)
 # The controller against MuJoCo (JUMP_BUILD_SIM).
 if(JUMP_BUILD_SIM)
   add_executable(test_mujoco_landing test_mujoco_landing.cpp)
-  target_link_libraries(test_mujoco_landing PRIVATE jump::fsm jump::sim GTest::gtest_main)
+  target_link_libraries(test_mujoco_landing PRIVATE jump_test_mujoco_warning_guard jump::fsm jump::sim GTest::gtest_main)
   gtest_discover_tests(test_mujoco_landing DISCOVERY_TIMEOUT 60)
 endif()

@@ -1,10 +1,14 @@
 # sim tests: model vs common, standing, free fall, bridge, closed-loop jumps (kept to a few seconds each).
-# Tests with the real controller (jump_sim_fsm: sim + fsm_states) live in tests/sim/fsm/.
+# Tests with the real controller (jump_sim_fsm: sim + fsm_states) live in tests/sim/fsm/. Every executable links
+# the MuJoCo warning guard (tests/support/mujoco_warning_guard.h): a test that raises a MuJoCo warning fails.
+add_library(jump_test_mujoco_warning_guard OBJECT ${PROJECT_SOURCE_DIR}/tests/support/mujoco_warning_guard.cpp)
+target_include_directories(jump_test_mujoco_warning_guard PUBLIC ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(jump_test_mujoco_warning_guard PUBLIC jump::sim GTest::gtest)
 file(GLOB JUMP_SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(test_source ${JUMP_SIM_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(sim_${test_name} ${test_source})
-  target_link_libraries(sim_${test_name} PRIVATE jump::sim GTest::gtest_main)
+  target_link_libraries(sim_${test_name} PRIVATE jump_test_mujoco_warning_guard jump::sim GTest::gtest_main)
   target_compile_definitions(sim_${test_name} PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(sim_${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
@@ -13,7 +17,7 @@ file(GLOB JUMP_SIM_FSM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 foreach(test_source ${JUMP_SIM_FSM_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(sim_fsm_${test_name} ${test_source})
-  target_link_libraries(sim_fsm_${test_name} PRIVATE jump_sim_fsm GTest::gtest_main)
+  target_link_libraries(sim_fsm_${test_name} PRIVATE jump_test_mujoco_warning_guard jump_sim_fsm GTest::gtest_main)
   target_compile_definitions(sim_fsm_${test_name} PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(sim_fsm_${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -1,10 +1,14 @@
 // The plant's physics: it stands under joint PD, falls with g, the bridge applies the motor-driver law.
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
 #include <cmath>
 
+#include "jump_sim/mjcf_builder.h"
 #include "jump_sim/mujoco_bridge.h"
 #include "jump_sim/mujoco_plant.h"
+#include "mujoco_warning_guard.h"
 
 namespace {
 
@@ -22,6 +26,41 @@ struct SimPlant : ::testing::Test {
     return c;
   }
 };
+
+TEST_F(SimPlant, RaisesNoMujocoWarningWhileStanding) {
+  jump::sim::MujocoPlant plant(robot, config);
+  const jump::JointCommands cmd = standCommands(100, 2);
+  for (int i = 0; i < 1000; ++i) ASSERT_TRUE(plant.stepPd(cmd)) << plant.error();
+  EXPECT_EQ(plant.warningCount(), 0);
+  EXPECT_TRUE(plant.warnings().empty()) << plant.warnings().front();
+}
+
+TEST_F(SimPlant, RecordsAndCountsMujocoWarnings) {
+  const jump::testing_support::ExpectedMujocoWarnings expected;
+  jump::sim::MujocoPlant plant(robot, config);
+  // Massless legs without rotor inertia: the joint rows of the mass matrix vanish (MuJoCo's mjWARN_INERTIA).
+  mjModel* m = plant.mutableModel();
+  const int trunk = mj_name2id(m, mjOBJ_BODY, jump::sim::kTrunkBody);
+  ASSERT_GE(trunk, 0);
+  for (int b = 1; b < m->nbody; ++b) {
+    if (b == trunk || m->body_rootid[b] != trunk) continue;
+    m->body_mass[b] = 0;
+    for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] = 0;
+  }
+  for (int d = 6; d < m->nv; ++d) m->dof_armature[d] = 0;
+  plant.step(jump::JointVector{});
+  ASSERT_GE(plant.warningCount(), 1);
+  ASSERT_FALSE(plant.warnings().empty());
+  EXPECT_NE(plant.warnings().front().find("inertia"), std::string::npos) << plant.warnings().front();
+  EXPECT_EQ(expected.raised(), plant.warningCount());  // the process-wide count saw the same
+  // A reset keeps what was recorded; the same kind again adds to the count, not to the list.
+  const size_t kinds = plant.warnings().size();
+  const long count = plant.warningCount();
+  plant.resetToStand();
+  plant.step(jump::JointVector{});
+  EXPECT_GT(plant.warningCount(), count);
+  EXPECT_EQ(plant.warnings().size(), kinds);
+}
 
 TEST_F(SimPlant, StandsStablyUnderJointPd) {
   jump::sim::MujocoPlant plant(robot, config);

@@ -2,7 +2,10 @@
 // The plain MuJoCo plant: a Mini Cheetah (and optionally a task's scene) stepped with given joint torques.
 // It is what the RobotBridge (mujoco_bridge.h), the CAN motor emulators and the tests drive.
 // Not thread-safe; one plant per thread. MuJoCo errors never exit the process: they mark the plant failed
-// (failed(), error()) and step() returns false from then on.
+// (failed(), error()) and step() returns false from then on. MuJoCo warnings (a singular inertia matrix, full
+// contact or constraint buffers, bad numbers in qpos/qvel/qacc/ctrl, a full visual scene, the model compiler's
+// warnings) are recorded (warnings()) and counted process-wide (mujocoWarningTotal()); the bad-number and
+// full-buffer ones also fail the plant.
 #include <array>
 #include <memory>
 #include <string>
@@ -55,6 +58,12 @@ struct ContactOnset {
   int robot_geom = -1;
   int other_geom = -1; // world geom, or the second robot geom of a self contact
 };
+
+// Every MuJoCo warning any plant of this process has recorded so far (all threads), and the first
+// MujocoPlant::kMaxWarningTexts distinct texts: what tests check (tests/support/mujoco_warning_guard.h fails a
+// test that raised one).
+long mujocoWarningTotal();
+std::vector<std::string> mujocoWarningTexts();
 
 class MujocoPlant {
  public:
@@ -115,6 +124,11 @@ class MujocoPlant {
 
   double time() const;
   double timestep() const;
+  // MuJoCo warnings since construction (resets keep them): one line per kind, "<what> (<MuJoCo's text>)", in
+  // the order they first occurred; warningCount() counts every occurrence.
+  static constexpr int kMaxWarningTexts = 32;
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  long warningCount() const { return warning_count_; }
   bool failed() const { return failed_; }
   const std::string& error() const { return error_; }
   const RobotModel& robot() const { return robot_; }
@@ -126,6 +140,8 @@ class MujocoPlant {
 
  private:
   bool checkAfterStep();
+  void collectWarnings();
+  void recordWarning(const std::string& what, const std::string& detail, long occurrences);
   void latchContacts(double t0);
   void refreshConstants();
   void shiftLandingSurfaceInFlight();
@@ -152,6 +168,9 @@ class MujocoPlant {
   double landing_offset_ = 0, landing_offset_applied_ = 0;
   bool feet_were_down_ = false;
   bool robot_touches_world_ = true;
+  std::array<int, 8> warning_seen_{};  // mjData's per-kind warning counts already recorded (mjNWARNING = 8)
+  std::vector<std::string> warnings_;
+  long warning_count_ = 0;
   bool failed_ = false;
   std::string error_;
 };
