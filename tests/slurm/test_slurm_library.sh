@@ -118,6 +118,12 @@ for x in s: x.bind(("127.0.0.1", 0))
 print(*[x.getsockname()[1] for x in s])')
 host="$(hostname -s)"
 cpus="$(nproc)"
+# The daemons bind the address their host name resolves to (NoCtldInAddrAny, NoInAddrAny below).
+host_addr="$(getent ahostsv4 "$host" | awk 'NR == 1 {print $1}')"
+case "$host_addr" in
+  127.*) ;;
+  *) fail "host name $host resolves to '${host_addr:-nothing}', not a loopback address: the daemons would listen there" ;;
+esac
 
 # munge: a fresh key and socket of our own.
 head -c 1024 /dev/urandom > "$tmp/munge_key/munge.key"
