@@ -121,7 +121,8 @@ STATUS_FIELDS = ["fsm_state_name", "control_mode", "operating_mode", "jump_stage
                  "last_refusal", "fsm_command_sequence", "fsm_command_response", "fault", "selected_entry",
                  "touchdown_detected", "touchdown_time", "planned_touchdown_time", "robot_time",
                  "requests_accepted", "requests_refused", "commands_received", "loop_overruns",
-                 "command_auth", "auth_refused", "auth_refusal", "armed", "arm_remaining", "disarm_reason"]
+                 "command_auth", "auth_refused", "auth_refusal", "armed", "arm_remaining", "disarm_reason",
+                 "stop_latched", "loop_ticks_timed", "loop_lateness_p50", "loop_lateness_p99", "loop_lateness_max"]
 
 
 def status_dict(s):

@@ -99,7 +99,12 @@ void printStatus(const jump_status_lcmt& s) {
             << "auth_refusal: " << s.auth_refusal << "\n"
             << "armed: " << (s.armed ? "true" : "false") << "\n"
             << "arm_remaining: " << s.arm_remaining << "\n"
-            << "disarm_reason: " << s.disarm_reason << "\n";
+            << "disarm_reason: " << s.disarm_reason << "\n"
+            << "stop_latched: " << s.stop_latched << "\n"
+            << "loop_ticks_timed: " << s.loop_ticks_timed << "\n"
+            << "loop_lateness_p50: " << s.loop_lateness_p50 << "\n"
+            << "loop_lateness_p99: " << s.loop_lateness_p99 << "\n"
+            << "loop_lateness_max: " << s.loop_lateness_max << "\n";
 }
 
 bool parseObstacle(const std::string& text, jump::Obstacle* o) {

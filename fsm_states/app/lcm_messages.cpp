@@ -119,6 +119,11 @@ jump_status_lcmt statusMessage(const JumpStatus& s, const ProcessStatus& p, int6
   m.armed = p.armed;
   m.arm_remaining = p.arm_remaining;
   m.disarm_reason = p.disarm_reason;
+  m.stop_latched = s.stop_latched;
+  m.loop_ticks_timed = p.loop_ticks_timed;
+  m.loop_lateness_p50 = p.loop_lateness_p50;
+  m.loop_lateness_p99 = p.loop_lateness_p99;
+  m.loop_lateness_max = p.loop_lateness_max;
   return m;
 }
 

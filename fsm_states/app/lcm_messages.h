@@ -31,6 +31,10 @@ struct ProcessStatus {
   bool armed = false;
   double arm_remaining = 0;         // s
   std::string disarm_reason;
+  int64_t loop_ticks_timed = 0;     // paced ticks counted in the lateness statistics
+  double loop_lateness_p50 = 0;     // s, wake-up lateness of the loop (tick start - deadline)
+  double loop_lateness_p99 = 0;     // s
+  double loop_lateness_max = 0;     // s
 };
 jump_status_lcmt statusMessage(const JumpStatus& s, const ProcessStatus& p, int64_t timestamp_us);
 leg_control_data_lcmt legDataMessage(const ControllerData& d);

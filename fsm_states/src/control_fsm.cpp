@@ -49,6 +49,7 @@ bool ControlFSM::safetyPreCheck(const RobotSensors& s, bool sensors_ok, const ch
 }
 
 void ControlFSM::switchTo(FSM_State* next) {
+  if (currentState_ == &jump_) stop_latched_ = false;  // a latched stop belongs to the jump it was sent in
   currentState_->onExit();
   currentState_ = next;
   nextState_ = next;
@@ -63,17 +64,50 @@ void ControlFSM::estop(const char* why) {
   if (currentState_ != &damping_) switchTo(&damping_);
 }
 
+namespace {
+bool isStop(ControlMode m) { return m == ControlMode::kPassive || m == ControlMode::kDamping; }
+const char* latchedStopFault(ControlMode m) {
+  return m == ControlMode::kPassive ? "stop (passive) during the jump: held until the landing ended, then damping"
+                                    : "stop (damping) during the jump: held until the landing ended";
+}
+}  // namespace
+
+// A stop the operator asked for (requestControlMode: the desired mode passive or damping, no fault) while the
+// jump state runs. Measured in MuJoCo (docs/controller.md, "Stops during a jump"): limp or damped in the push or
+// the flight, a flip lands on its back or side; held, it lands on its feet. So: before the push (blend, or a
+// jump refused at its start) it is damping at once; from the push on it is latched (the jump goes on) and
+// becomes damping when the jump state hands over at the end of its landing. A fault is never latched: the
+// pre-check and the jump state's own faults (which set the fault text first) go to damping at once.
+void ControlFSM::latchStopDuringJump() {
+  const ControlMode m = data_->desiredMode;
+  if (!isStop(m) || !data_->report.fault.empty()) return;
+  const JumpStage stage = jump_.stage();
+  if (stage == JumpStage::kIdle || stage == JumpStage::kBlend) {
+    data_->desiredMode = ControlMode::kDamping;  // never passive from the jump state
+    return;
+  }
+  stop_latched_ = true;
+  latched_stop_ = m;
+  data_->desiredMode = ControlMode::kJump;
+}
+
 void ControlFSM::runFSM(const RobotSensors& sensors, bool sensors_ok, JointCommands* commands) {
   // Safety before the state runs. Damping itself is the safe state: nothing to escalate to.
   const char* why = "";
   if (currentState_ != &damping_ && !safetyPreCheck(sensors, sensors_ok, &why)) estop(why);
+  if (currentState_ == &jump_) latchStopDuringJump();
   // A state (or the user) asked for Damping: that is an e-stop too.
   if (data_->desiredMode == ControlMode::kDamping && currentState_ != &damping_)
     estop(data_->report.fault.empty() ? "e-stop requested" : data_->report.fault.c_str());
 
   if (operatingMode_ != OperatingMode::kTransitioning) {
     const FsmStateName next = currentState_->checkTransition();
-    if (next != currentState_->stateName) {
+    if (next != currentState_->stateName && currentState_ == &jump_ &&
+        (stop_latched_ || next == FsmStateName::kPassive)) {
+      // The jump is over (landed and settled): the latched stop is carried out, as damping. PASSIVE is never
+      // entered from the jump state (latchStopDuringJump leaves no passive request to it; this holds anyway).
+      estop(stop_latched_ ? latchedStopFault(latched_stop_) : "passive asked for during the jump: damping");
+    } else if (next != currentState_->stateName) {
       nextState_ = stateFor(next);
       if (operatingMode_ != OperatingMode::kEStop) operatingMode_ = OperatingMode::kTransitioning;
       else if (next == FsmStateName::kPassive) operatingMode_ = OperatingMode::kTransitioning;

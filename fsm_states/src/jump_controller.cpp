@@ -177,6 +177,7 @@ JumpStatus JumpController::status() const {
   s.requests_accepted = m.requests_accepted;
   s.requests_refused = m.requests_refused;
   s.standing = m.data.report.standing;
+  if (const ControlMode* stop = m.fsm.latchedStop()) s.stop_latched = controlModeName(*stop);  // control_fsm.cpp
   return s;
 }
 

@@ -69,7 +69,8 @@ TEST(FsmTransitions, BalanceStandAllowsPassiveStandUpAndDamping) {
   EXPECT_EQ(r.state(), FsmStateName::kPassive);
 }
 
-TEST(FsmTransitions, JumpCanOnlyBeAbortedToPassiveOrDamping) {
+// Before the push (blend) a stop damps at once; stops during the push, flight and landing: StopDuringJump below.
+TEST(FsmTransitions, JumpRefusesOtherModesAndAStopBeforeThePushDampsAtOnce) {
   Rig r;
   ASSERT_TRUE(standUp(r.bridge, r.ctrl));
   ASSERT_TRUE(r.ctrl.requestJump(frontJump(0.2), 1, &r.why)) << r.why;
@@ -85,6 +86,81 @@ TEST(FsmTransitions, JumpCanOnlyBeAbortedToPassiveOrDamping) {
   EXPECT_EQ(r.state(), FsmStateName::kDamping);
   EXPECT_EQ(r.ctrl.status().operating_mode, OperatingMode::kEStop);
   EXPECT_EQ(r.ctrl.status().fault, "e-stop requested");
+}
+
+// A stop asked for during the jump (passive or damping) in each stage: PASSIVE is never entered from the jump
+// state. Before the push it damps at once; from the push on it is latched (reported in the status), the jump
+// lands and settles, then the FSM goes to DAMPING.
+struct StopCase {
+  const char* name;
+  JumpStage stage;
+  ControlMode mode;
+};
+class StopDuringJump : public ::testing::TestWithParam<StopCase> {};
+
+TEST_P(StopDuringJump, PassiveIsNeverEnteredFromTheJumpState) {
+  const StopCase& c = GetParam();
+  Rig r;
+  ASSERT_TRUE(standUp(r.bridge, r.ctrl));
+  ASSERT_TRUE(r.ctrl.requestJump(frontJump(0.2), 1, &r.why)) << r.why;
+  const double dt = r.ctrl.dt();
+  int ticks = 0;
+  for (; ticks < 3000 && r.ctrl.status().stage != c.stage; ++ticks) runControlLoop(r.bridge, r.ctrl, dt, 1);
+  ASSERT_EQ(r.ctrl.status().stage, c.stage) << "stage never reached";
+  ASSERT_EQ(r.ctrl.status().state, FsmStateName::kJump);
+  ASSERT_TRUE(r.ctrl.requestControlMode(c.mode, &r.why)) << r.why;
+  const bool latched = c.stage != JumpStage::kBlend;
+  bool left_jump = false;
+  for (int i = 0; i < 4000; ++i) {
+    runControlLoop(r.bridge, r.ctrl, dt, 1);
+    const JumpStatus s = r.ctrl.status();
+    ASSERT_NE(s.state, FsmStateName::kPassive) << "tick " << i << " after the stop; fault " << s.fault << " mode " << static_cast<int>(s.control_mode);
+    if (s.state == FsmStateName::kJump) {
+      ASSERT_TRUE(latched) << "a stop before the push damps at once";
+      EXPECT_EQ(s.stop_latched, controlModeName(c.mode));
+    } else if (!left_jump) {
+      left_jump = true;
+      EXPECT_EQ(s.state, FsmStateName::kDamping) << "the jump state hands a stop over to damping";
+    }
+  }
+  const JumpStatus s = r.ctrl.status();
+  ASSERT_TRUE(left_jump);
+  EXPECT_EQ(s.state, FsmStateName::kDamping);
+  EXPECT_EQ(s.operating_mode, OperatingMode::kEStop);
+  EXPECT_TRUE(s.stop_latched.empty());
+  EXPECT_EQ(s.jumps_completed, latched ? 1u : 0u) << "a latched stop lets the jump land and settle";
+  EXPECT_EQ(s.fault.find("held until the landing ended") != std::string::npos, latched) << s.fault;
+  // Passive only from damping, on a further request.
+  ASSERT_TRUE(r.ctrl.requestControlMode(ControlMode::kPassive, &r.why)) << r.why;
+  r.run(0.01);
+  EXPECT_EQ(r.state(), FsmStateName::kPassive);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Stages, StopDuringJump,
+    ::testing::Values(StopCase{"blend_passive", JumpStage::kBlend, ControlMode::kPassive},
+                      StopCase{"stance_passive", JumpStage::kStance, ControlMode::kPassive},
+                      StopCase{"flight_passive", JumpStage::kFlight, ControlMode::kPassive},
+                      StopCase{"landing_passive", JumpStage::kLanding, ControlMode::kPassive},
+                      StopCase{"stance_damping", JumpStage::kStance, ControlMode::kDamping},
+                      StopCase{"flight_damping", JumpStage::kFlight, ControlMode::kDamping}),
+    [](const ::testing::TestParamInfo<StopCase>& i) { return std::string(i.param.name); });
+
+// A fault while a stop is latched is not held: damping at once.
+TEST(FsmTransitions, FaultWhileAStopIsLatchedDampsAtOnce) {
+  Rig r;
+  ASSERT_TRUE(standUp(r.bridge, r.ctrl));
+  ASSERT_TRUE(r.ctrl.requestJump(frontJump(0.2), 1, &r.why)) << r.why;
+  for (int i = 0; i < 3000 && r.ctrl.status().stage != JumpStage::kFlight; ++i) runControlLoop(r.bridge, r.ctrl, r.ctrl.dt(), 1);
+  ASSERT_EQ(r.ctrl.status().stage, JumpStage::kFlight);
+  ASSERT_TRUE(r.ctrl.requestControlMode(ControlMode::kPassive, &r.why));
+  runControlLoop(r.bridge, r.ctrl, r.ctrl.dt(), 1);
+  ASSERT_EQ(r.ctrl.status().stop_latched, "passive");
+  r.bridge.setMotorsOk(false);
+  runControlLoop(r.bridge, r.ctrl, r.ctrl.dt(), 1);
+  EXPECT_EQ(r.state(), FsmStateName::kDamping);
+  EXPECT_EQ(r.ctrl.status().fault, "motors not ok");
+  EXPECT_TRUE(r.ctrl.status().stop_latched.empty());
 }
 
 TEST(FsmTransitions, DampingIsLeftOnlyToPassive) {

@@ -17,3 +17,12 @@ foreach(test_source ${JUMP_SIM_FSM_TEST_SOURCES})
   target_compile_definitions(sim_fsm_${test_name} PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(sim_fsm_${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Stops during a jump (docs/controller.md): the runner drives the controller process (fsm_states/app) over an
+# in-process LCM; the test and the study program sim_stop_study share it.
+add_library(jump_stop_run STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fsm/stop_run.cpp)
+target_link_libraries(jump_stop_run PUBLIC jump_sim_fsm jump_ctrl_process)
+target_link_libraries(sim_fsm_test_stop_during_jump PRIVATE jump_stop_run)
+add_executable(sim_stop_study ${CMAKE_CURRENT_SOURCE_DIR}/fsm/stop_study.cpp)
+target_link_libraries(sim_stop_study PRIVATE jump_stop_run)
+target_compile_definitions(sim_stop_study PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

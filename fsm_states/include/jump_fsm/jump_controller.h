@@ -45,6 +45,8 @@ struct JumpStatus {
   uint32_t requests_accepted = 0;
   uint32_t requests_refused = 0;
   bool standing = false;                    // the stand check passes right now
+  std::string stop_latched;                 // a stop asked for during the jump and held until its landing ends:
+                                            // "passive" or "damping" as asked for ("" = none); then damping
 };
 
 class JumpController {
