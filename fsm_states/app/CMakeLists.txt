@@ -7,7 +7,7 @@ target_compile_features(jump_command_auth PUBLIC cxx_std_17)
 target_include_directories(jump_command_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jump_command_auth PUBLIC jump::lcm_types PRIVATE PkgConfig::SODIUM)
 
-add_library(jump_ctrl_process STATIC process_config.cpp lcm_messages.cpp controller_process.cpp arming.cpp)
+add_library(jump_ctrl_process STATIC process_config.cpp lcm_messages.cpp controller_process.cpp arming.cpp realtime.cpp)
 target_include_directories(jump_ctrl_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jump_ctrl_process PUBLIC jump::fsm jump::lcm_types jump_command_auth lcm::lcm yaml-cpp
                       Threads::Threads)

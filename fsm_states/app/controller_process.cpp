@@ -158,6 +158,10 @@ void ControllerProcess::publishStatus() {
   process_.armed = arming_.armed();
   process_.arm_remaining = arming_.remaining(s.time);
   process_.disarm_reason = arming_.disarmReason();
+  process_.loop_ticks_timed = lateness_.count();
+  process_.loop_lateness_p50 = lateness_.quantile(0.5);
+  process_.loop_lateness_p99 = lateness_.quantile(0.99);
+  process_.loop_lateness_max = lateness_.max();
   const jump_status_lcmt m = statusMessage(s, process_, wallMicros());
   lcm_.publish(config_.channels.jump_status, &m);
 }
@@ -224,12 +228,14 @@ long ControllerProcess::run(const RunLimits& limits) {
     if (limits.exit_after_jumps > 0 && s.jumps_completed >= limits.exit_after_jumps && s.standing) break;
     if (!config_.realtime) continue;
     // Fixed absolute-time rate: sleep until this tick's deadline; a tick that ends past it is an overrun.
+    // Lateness: how long after its deadline the next tick starts (the sleep's wake-up, or the overrun).
     const auto now = Clock::now();
     if (now > deadline) {
       ++overruns_;
       ++overruns_since_warning;
       process_.loop_overruns = static_cast<int32_t>(overruns_);
       const double late_ms = std::chrono::duration<double, std::milli>(now - deadline).count();
+      lateness_.add(late_ms * 1e-3);
       if (now - last_warning > std::chrono::duration<double>(config_.overrun_warning_interval)) {
         std::fprintf(stderr, "jump_ctrl: control loop overrun (%ld in the last interval, latest %.3f ms late)\n",
                      overruns_since_warning, late_ms);
@@ -240,6 +246,7 @@ long ControllerProcess::run(const RunLimits& limits) {
       if (now - deadline > 10 * period) deadline = now;
     } else {
       std::this_thread::sleep_until(deadline);
+      lateness_.add(std::chrono::duration<double>(Clock::now() - deadline).count());
     }
     deadline += period;
   }

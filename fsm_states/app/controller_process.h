@@ -16,6 +16,7 @@
 #include "jump_fsm/jump_controller.h"
 #include "lcm_messages.h"
 #include "process_config.h"
+#include "realtime.h"
 
 namespace jump::fsm {
 
@@ -54,6 +55,8 @@ class ControllerProcess {
   const ProcessStatus& processStatus() const { return process_; }
   const Arming& arming() const { return arming_; }
   long overruns() const { return overruns_; }
+  // Wake-up lateness of the paced loop (tick start - its deadline), every tick of run() with realtime on.
+  const LatenessHistogram& lateness() const { return lateness_; }
 
  private:
   void onFsmCommand(const lcm::ReceiveBuffer*, const std::string&, const fsm_command_lcmt* msg);
@@ -82,6 +85,7 @@ class ControllerProcess {
   JointCommands commands_;
   double next_status_ = 0, next_data_ = 0, next_command_ = 0, next_estimate_ = 0;
   long overruns_ = 0;
+  LatenessHistogram lateness_;
   std::optional<JumpTask> scheduled_jump_;
 };
 

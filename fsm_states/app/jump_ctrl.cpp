@@ -3,6 +3,7 @@
 //             [--process-config jump_ctrl.yaml] [--lcm-url URL] [--realtime | --fast] [--duration S]
 //             [--exit-after-jumps N] [--can-config can.yaml] [--allow-uncertified] [--stand-up]
 //             [--jump-preset NAME] [--report FILE] [--key FILE | --insecure]
+//             [--rt-priority N] [--cpu K] [--mlockall]
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -37,7 +38,9 @@ const char* kUsage =
     "                 [--config controller.yaml] [--process-config jump_ctrl.yaml] [--lcm-url URL]\n"
     "                 [--realtime | --fast] [--duration S] [--exit-after-jumps N] [--can-config can.yaml]\n"
     "                 [--allow-uncertified] [--stand-up] [--jump-preset NAME] [--report FILE]\n"
-    "                 [--key FILE | --insecure]\n"
+    "                 [--key FILE | --insecure] [--rt-priority N] [--cpu K] [--mlockall]\n"
+    "  --rt-priority N (SCHED_FIFO 1-99), --cpu K (affinity), --mlockall: real-time setup, over the process\n"
+    "  config's scheduling block; a call that fails stops the start (docs/controller.md \"Real time\")\n"
     "  --key FILE: the HMAC key LCM commands must be signed with (default: command_auth.key_file of the process\n"
     "  config); without a key only damping is accepted from LCM. --insecure: accept unsigned commands (tests and\n"
     "  the simulator only). docs/security.md\n"
@@ -56,6 +59,8 @@ struct Args {
   int realtime = -1;  // -1: from the process config
   double duration = 0;
   unsigned exit_after_jumps = 0;
+  int rt_priority = -1, cpu = -2;  // -1 / -2: from the process config
+  bool mlockall = false;
 };
 
 bool parse(int argc, char** argv, Args* a, std::string* err) {
@@ -84,6 +89,14 @@ bool parse(int argc, char** argv, Args* a, std::string* err) {
     else if (k == "--fast") a->realtime = 0;
     else if (k == "--duration") { if (!value(&v)) return false; a->duration = std::atof(v.c_str()); }
     else if (k == "--exit-after-jumps") { if (!value(&v)) return false; a->exit_after_jumps = static_cast<unsigned>(std::atoi(v.c_str())); }
+    else if (k == "--rt-priority" || k == "--cpu") {
+      if (!value(&v)) return false;
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < -1 || n > 1023) return *err = k + " needs an integer, got " + v, false;
+      (k == "--cpu" ? a->cpu : a->rt_priority) = static_cast<int>(n);
+    }
+    else if (k == "--mlockall") a->mlockall = true;
     else if (k == "--help" || k == "-h") return *err = "", false;
     else return *err = "unknown option " + k, false;
   }
@@ -184,6 +197,9 @@ int main(int argc, char** argv) {
         jump::fsm::loadProcessConfig(a.process_config.empty() ? jump::fsm::defaultProcessConfigPath() : a.process_config);
     if (!a.lcm_url.empty()) pc.lcm_url = a.lcm_url;
     if (a.realtime >= 0) pc.realtime = a.realtime == 1;
+    if (a.rt_priority >= 0) pc.scheduling.fifo_priority = a.rt_priority;
+    if (a.cpu >= -1) pc.scheduling.cpu = a.cpu;
+    if (a.mlockall) pc.scheduling.lock_memory = true;
     // Before anything else is loaded: a key file others can read stops the start.
     const jump::fsm::CommandPolicy policy = commandPolicy(a, pc);
 
@@ -218,11 +234,14 @@ int main(int argc, char** argv) {
     limits.duration = a.duration;
     limits.exit_after_jumps = a.exit_after_jumps;
     limits.stop = &g_stop;
+    const std::string scheduling = jump::fsm::applyRealtime(pc.scheduling);  // throws when a call fails
+    std::cerr << "jump_ctrl: " << scheduling << "\n";
     const long ticks = process.run(limits);
     const jump::fsm::JumpStatus s = controller.status();
     std::cerr << "jump_ctrl: stopped after " << ticks << " ticks (" << s.time << " s), state "
               << jump::fsm::fsmStateName(s.state) << ", jumps " << s.jumps_completed << ", overruns "
-              << process.overruns() << "\n";
+              << process.overruns() << ", tick lateness p50/p99/max " << process.lateness().quantile(0.5) * 1e6 << "/"
+              << process.lateness().quantile(0.99) * 1e6 << "/" << process.lateness().max() * 1e6 << " us\n";
     if (!a.report.empty()) writeReport(a.report, s, ticks, sim);
     return 0;
   } catch (const std::exception& e) {

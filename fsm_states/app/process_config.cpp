@@ -31,7 +31,7 @@ ProcessConfig loadProcessConfig(const std::string& path) {
     }
   };
   only(root, "", {"lcm_url", "channels", "publish_rates_hz", "max_messages_per_tick", "subscription_queue_capacity",
-                  "overrun_warning_interval", "realtime", "command_auth"});
+                  "overrun_warning_interval", "realtime", "scheduling", "command_auth"});
   auto text = [&](const YAML::Node& n, const std::string& key, std::string* out, bool allow_empty) {
     if (!n[key]) return errors.push_back("missing " + key);
     try {
@@ -93,6 +93,30 @@ ProcessConfig loadProcessConfig(const std::string& path) {
     } catch (const YAML::Exception&) {
       errors.push_back("realtime must be true or false");
     }
+  }
+  const YAML::Node sch = root["scheduling"];
+  if (!sch || !sch.IsMap()) {
+    errors.push_back("missing scheduling");
+  } else {
+    auto integer = [&](const std::string& key, double lo, double hi, int* out) {
+      double v = 0;
+      const size_t before = errors.size();
+      number(sch, key, lo, hi, &v);
+      if (errors.size() != before) return;
+      if (v != std::floor(v)) return errors.push_back("scheduling." + key + " must be an integer");
+      *out = static_cast<int>(v);
+    };
+    integer("fifo_priority", 0, 99, &c.scheduling.fifo_priority);
+    integer("cpu", -1, 1023, &c.scheduling.cpu);
+    if (!sch["mlockall"]) errors.push_back("missing mlockall");
+    else {
+      try {
+        c.scheduling.lock_memory = sch["mlockall"].as<bool>();
+      } catch (const YAML::Exception&) {
+        errors.push_back("scheduling.mlockall must be true or false");
+      }
+    }
+    only(sch, "scheduling.", {"fifo_priority", "cpu", "mlockall"});
   }
   const YAML::Node a = root["command_auth"];
   if (!a || !a.IsMap()) {

@@ -4,6 +4,8 @@
 // keys included, one ConfigError).
 #include <string>
 
+#include "realtime.h"
+
 namespace jump::fsm {
 
 struct ChannelNames {
@@ -36,6 +38,7 @@ struct ProcessConfig {
   int subscription_queue_capacity = 16;
   double overrun_warning_interval = 1.0;  // s
   bool realtime = true;
+  RealtimeOptions scheduling;        // SCHED_FIFO, CPU affinity, mlockall (realtime.h; off by default)
   CommandAuthConfig command_auth;
 };
 

@@ -5,6 +5,11 @@ add_executable(test_lcm_process test_lcm_process.cpp)
 target_link_libraries(test_lcm_process PRIVATE jump_ctrl_process GTest::gtest_main)
 gtest_discover_tests(test_lcm_process DISCOVERY_TIMEOUT 60)
 
+# jump_ctrl's real-time setup: lateness histogram, SCHED_FIFO / affinity / mlockall options, their config block.
+add_executable(test_realtime test_realtime.cpp)
+target_link_libraries(test_realtime PRIVATE jump_ctrl_process GTest::gtest_main)
+gtest_discover_tests(test_realtime DISCOVERY_TIMEOUT 60)
+
 # The PyPI lcm package in a venv under the build tree (scripts/install_python_lcm.sh; needs PyPI once).
 set(JUMP_LCM_VENV ${PROJECT_BINARY_DIR}/venv-lcm)
 add_test(NAME lcm_python_venv COMMAND ${PROJECT_SOURCE_DIR}/scripts/install_python_lcm.sh ${JUMP_LCM_VENV})

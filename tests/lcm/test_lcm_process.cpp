@@ -194,8 +194,11 @@ TEST(LcmMessages, EncodedStatusDecodesWithTheSameFields) {
   s.stage = JumpStage::kFlight;
   s.last_refusal = "jump already pending or in progress";
   s.jumps_completed = 3;
+  s.stop_latched = "passive";
   ProcessStatus p;
   p.fsm_command_sequence = 4;
+  p.loop_ticks_timed = 10000;
+  p.loop_lateness_p99 = 46e-6;
   const jump_status_lcmt m = statusMessage(s, p, 123);
   std::vector<uint8_t> buf(m.getEncodedSize());
   ASSERT_EQ(m.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
@@ -208,6 +211,9 @@ TEST(LcmMessages, EncodedStatusDecodesWithTheSameFields) {
   EXPECT_EQ(d.jumps_completed, 3);
   EXPECT_EQ(d.fsm_command_sequence, 4);
   EXPECT_EQ(d.timestamp_us, 123);
+  EXPECT_EQ(d.stop_latched, "passive");
+  EXPECT_EQ(d.loop_ticks_timed, 10000);
+  EXPECT_EQ(d.loop_lateness_p99, 46e-6);
 }
 
 }  // namespace

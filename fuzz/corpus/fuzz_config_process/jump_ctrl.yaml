@@ -16,6 +16,10 @@ max_messages_per_tick: 4         # commands handled between two control ticks (a
 subscription_queue_capacity: 16  # LCM keeps at most this many unhandled messages per channel, drops the rest
 overrun_warning_interval: 1.0    # s, at most one overrun warning per interval (with the count)
 realtime: true                   # true: fixed absolute-time rate; false: as fast as possible (simulation)
+scheduling:                      # real-time setup of the process (docs/controller.md "Real time"); a failed call stops the start
+  fifo_priority: 0               # 1-99: SCHED_FIFO at that priority (jump_ctrl --rt-priority N); 0: default scheduler
+  cpu: -1                        # >= 0: pin to that CPU (--cpu K); -1: any
+  mlockall: false                # true: mlockall(MCL_CURRENT | MCL_FUTURE) (--mlockall)
 command_auth:                    # docs/security.md
   key_file: ""                   # HMAC key (jump_cmd keygen FILE), relative to this folder; "" = no key: jump_ctrl
                                  # then accepts only damping from LCM (--key FILE sets one, --insecure accepts all)

@@ -1,0 +1,102 @@
+// jump_ctrl's real-time setup (fsm_states/app/realtime.h): the loop's lateness histogram, the option checks and
+// the process config's scheduling block.
+#include <gtest/gtest.h>
+
+#include <sched.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "process_config.h"
+#include "realtime.h"
+
+namespace jump::fsm {
+namespace {
+
+TEST(LatenessHistogram, QuantilesToTheMicrosecondBelowOneMillisecond) {
+  LatenessHistogram h;
+  EXPECT_EQ(h.quantile(0.5), 0.0) << "empty";
+  for (int i = 0; i < 100; ++i) h.add((i + 0.5) * 1e-6);  // 0.5, 1.5, ..., 99.5 us
+  EXPECT_EQ(h.count(), 100);
+  EXPECT_NEAR(h.quantile(0.5), 50e-6, 1e-9);   // the 50th value lies in [49, 50) us: upper edge 50 us
+  EXPECT_NEAR(h.quantile(0.99), 99e-6, 1e-9);
+  EXPECT_NEAR(h.quantile(1.0), 99.5e-6, 1e-12) << "never above the exact maximum";
+  EXPECT_NEAR(h.max(), 99.5e-6, 1e-12);
+  h.add(-1e-3);  // early: on time
+  h.add(std::nan(""));
+  EXPECT_EQ(h.count(), 102);
+  EXPECT_EQ(h.quantile(0.0), 1e-6);
+}
+
+TEST(LatenessHistogram, CoarseBinsAboveOneMillisecondAndAnOverflow) {
+  LatenessHistogram h;
+  for (int i = 0; i < 98; ++i) h.add(10e-6);
+  h.add(5.05e-3);  // 100 us bins: [5.0, 5.1) ms
+  h.add(0.5);      // beyond 100 ms: the overflow bin, reported by the exact maximum
+  EXPECT_NEAR(h.quantile(0.5), 11e-6, 1e-9);
+  EXPECT_NEAR(h.quantile(0.99), 5.1e-3, 1e-9);
+  EXPECT_EQ(h.quantile(1.0), 0.5);
+  h.clear();
+  EXPECT_EQ(h.count(), 0);
+  EXPECT_EQ(h.max(), 0.0);
+}
+
+TEST(Realtime, OptionsAreCheckedAndTheDefaultChangesNothing) {
+  EXPECT_EQ(checkRealtimeOptions({}), "");
+  EXPECT_EQ(applyRealtime({}), "default scheduling");
+  RealtimeOptions o;
+  o.fifo_priority = 100;
+  EXPECT_NE(checkRealtimeOptions(o).find("SCHED_FIFO priority 100 outside"), std::string::npos);
+  EXPECT_THROW(applyRealtime(o), std::runtime_error);
+  o = {};
+  o.cpu = -2;
+  EXPECT_NE(checkRealtimeOptions(o).find("cpu -2 outside"), std::string::npos);
+  // A CPU this machine does not have: the call fails, with its name, and is not ignored.
+  o.cpu = CPU_SETSIZE - 1;
+  try {
+    applyRealtime(o);
+    ADD_FAILURE() << "affinity to CPU " << o.cpu << " accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sched_setaffinity"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Realtime, ProcessConfigSchedulingBlock) {
+  const ProcessConfig shipped = loadProcessConfig(defaultProcessConfigPath());
+  EXPECT_EQ(shipped.scheduling.fifo_priority, 0) << "off unless asked for";
+  EXPECT_EQ(shipped.scheduling.cpu, -1);
+  EXPECT_FALSE(shipped.scheduling.lock_memory);
+  std::ifstream in(defaultProcessConfigPath());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string path = ::testing::TempDir() + "jump_ctrl_scheduling_" + std::to_string(::getpid()) + ".yaml";
+  auto load = [&](const std::string& block) {
+    const size_t at = text.find("scheduling:"), end = text.find("command_auth:");
+    std::ofstream(path) << text.substr(0, at) + block + text.substr(end);
+    try {
+      const ProcessConfig c = loadProcessConfig(path);
+      std::remove(path.c_str());
+      return std::to_string(c.scheduling.fifo_priority) + " " + std::to_string(c.scheduling.cpu) + " " +
+             (c.scheduling.lock_memory ? "lock" : "nolock");
+    } catch (const std::exception& e) {
+      std::remove(path.c_str());
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(load("scheduling:\n  fifo_priority: 80\n  cpu: 1\n  mlockall: true\n"), "80 1 lock");
+  EXPECT_NE(load("scheduling:\n  fifo_priority: 100\n  cpu: -1\n  mlockall: false\n").find("fifo_priority"), std::string::npos);
+  EXPECT_NE(load("scheduling:\n  fifo_priority: 2.5\n  cpu: -1\n  mlockall: false\n").find("must be an integer"),
+            std::string::npos);
+  EXPECT_NE(load("scheduling:\n  fifo_priority: 0\n  cpu: -2\n  mlockall: false\n").find("cpu"), std::string::npos);
+  EXPECT_NE(load("scheduling:\n  fifo_priority: 0\n  cpu: -1\n  mlockall: maybe\n").find("mlockall must be true or false"),
+            std::string::npos);
+  EXPECT_NE(load("scheduling:\n  fifo_priority: 0\n  cpu: -1\n  mlockall: false\n  nice: 3\n").find("unknown key scheduling.nice"),
+            std::string::npos);
+  EXPECT_NE(load("").find("missing scheduling"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace jump::fsm
