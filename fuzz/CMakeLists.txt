@@ -7,6 +7,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "JUMP_BUILD_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++; scripts/fuzz.sh sets it)")
 endif()
 set(JUMP_FUZZ_SECONDS 15 CACHE STRING "Seconds of fuzzing per target in the ctest run (label fuzz)")
+# The two slowest targets (a controller tick or a bus exchange per step: 60-110 executions per second) get their
+# own budget, so that they too make thousands of executions in a short CI run.
+set(JUMP_FUZZ_SLOW_SECONDS 45 CACHE STRING "Seconds per target of fuzz_lcm_command and fuzz_bus_manager (label fuzz)")
+set(JUMP_FUZZ_SLOW_TARGETS fuzz_lcm_command fuzz_bus_manager)
 
 # The two planner and one sim source files whose loaders are fuzzed, without the rest of those libraries
 # (NLopt, MuJoCo).
@@ -28,11 +32,15 @@ function(jump_fuzz_target name source)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz/bin)
   set(work ${CMAKE_BINARY_DIR}/fuzz/work/${name})
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set(seconds ${JUMP_FUZZ_SECONDS})
+  if(name IN_LIST JUMP_FUZZ_SLOW_TARGETS)
+    set(seconds ${JUMP_FUZZ_SLOW_SECONDS})
+  endif()
   # New inputs go into the build tree's work corpus (first directory); the seeds are only read.
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -E env UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
                    ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
-                   $<TARGET_FILE:${name}> -max_total_time=${JUMP_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                   $<TARGET_FILE:${name}> -max_total_time=${seconds} -timeout=10 -rss_limit_mb=2048
                    -print_final_stats=1 -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz/artifacts/${name}- ${work} ${seeds})
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 300)
   set_property(TEST ${name} APPEND PROPERTY FIXTURES_REQUIRED jump_fuzz_dirs)
