@@ -206,10 +206,11 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
     if (m == "effective") cfg->frontal_effective_stance_inertia = true;
     else if (m == "rigid_body") cfg->frontal_effective_stance_inertia = false;
     else r.fail("stance.frontal_roll_inertia", "must be effective or rigid_body, got '" + m + "'");
-    for (const JumpFamily f : {JumpFamily::kBackFlip, JumpFamily::kFrontFlip}) {
+    for (const JumpFamily f : {JumpFamily::kFrontJump, JumpFamily::kRearJump, JumpFamily::kBackFlip,
+                               JumpFamily::kFrontFlip}) {
       const std::string key = std::string("stance.sagittal_pitch_inertia.") + familyName(f);
       const std::string s = r.text(key);
-      bool& flag = f == JumpFamily::kBackFlip ? cfg->back_flip_multibody_stance : cfg->front_flip_multibody_stance;
+      bool& flag = cfg->multibody_stance2[static_cast<int>(f)];
       if (s == "multibody") flag = true;
       else if (s == "rigid_body") flag = false;
       else r.fail(key, "must be multibody or rigid_body, got '" + s + "'");

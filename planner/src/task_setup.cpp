@@ -71,8 +71,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
 
   stance_inertia = {inertia, inertia};
   calibrate_stance_rotation = kind == ModelKind::kFrontal && cfg.frontal_effective_stance_inertia;
-  multibody_stance2 = (t.family == JumpFamily::kBackFlip && cfg.back_flip_multibody_stance) ||
-                      (t.family == JumpFamily::kFrontFlip && cfg.front_flip_multibody_stance);
+  multibody_stance2 = kind == ModelKind::kSagittal && cfg.multibody_stance2[static_cast<int>(t.family)];
   if (calibrate_stance_rotation) {
     std::array<bool, kNumLegs> planted;
     planted.fill(true);

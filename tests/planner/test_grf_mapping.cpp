@@ -156,7 +156,7 @@ TEST(StanceRotation, SagittalFlipPhaseTwoTurnsAsTheMultibody) {
   // 0.26) under the GRF moment about the whole-robot CoM. With Table I the MuJoCo trunk pitched ~14 % ahead of
   // the plan and the tilted GRFs lost forward impulse (back flips landed 8-13 cm short).
   auto multibody = std::make_shared<PlannerConfig>(*test::config());
-  multibody->front_flip_multibody_stance = true;  // shipped for back flips only (docs/results.md)
+  multibody->multibody_stance2[static_cast<int>(JumpFamily::kFrontFlip)] = true;  // shipped for back flips only (docs/results.md)
   for (const JumpFamily fam : {JumpFamily::kBackFlip, JumpFamily::kFrontFlip}) {
     SCOPED_TRACE(familyName(fam));
     JumpProblem flip(test::robot(), multibody, defaultTask(fam), FitnessMode::kPriority);
@@ -217,7 +217,20 @@ TEST(StanceRotation, SagittalFlipPhaseTwoTurnsAsTheMultibody) {
                    .setup()
                    .multibody_stance2);
   auto rigid = std::make_shared<PlannerConfig>(*test::config());
-  rigid->back_flip_multibody_stance = false;
+  rigid->multibody_stance2[static_cast<int>(JumpFamily::kBackFlip)] = false;
+  // Any sagittal family may take the multibody phase 2 (front jumps: the desk lands with it); frontal ones never.
+  auto mb_jumps = std::make_shared<PlannerConfig>(*test::config());
+  for (const JumpFamily f : {JumpFamily::kFrontJump, JumpFamily::kRearJump, JumpFamily::kLeftFlip})
+    mb_jumps->multibody_stance2[static_cast<int>(f)] = true;
+  EXPECT_TRUE(JumpProblem(test::robot(), mb_jumps, defaultTask(JumpFamily::kFrontJump), FitnessMode::kPriority)
+                  .setup()
+                  .multibody_stance2);
+  EXPECT_TRUE(JumpProblem(test::robot(), mb_jumps, defaultTask(JumpFamily::kRearJump), FitnessMode::kPriority)
+                  .setup()
+                  .multibody_stance2);
+  EXPECT_FALSE(JumpProblem(test::robot(), mb_jumps, defaultTask(JumpFamily::kLeftFlip), FitnessMode::kPriority)
+                   .setup()
+                   .multibody_stance2);
   JumpProblem back(test::robot(), rigid, defaultTask(JumpFamily::kBackFlip), FitnessMode::kPriority);
   EXPECT_FALSE(back.setup().multibody_stance2);
   for (const auto& x : test::randomDesigns(back, 20, 5)) {

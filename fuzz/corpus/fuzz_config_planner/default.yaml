@@ -46,15 +46,16 @@ sampling:
 # legs): at the stand 0.027 with four feet, 0.048 with one side planted; rigid_body = Table I's Ixx (the
 # planned GRFs then carry ~1.4x the angular momentum of the planned joint motion: side flips over-rotate in
 # MuJoCo). Yaw stances and sagittal jumps use Table I.
-# sagittal_pitch_inertia per flip (phase 2: one pair planted, the trunk pivots freely about its feet):
+# sagittal_pitch_inertia per sagittal family (phase 2: one pair planted, the trunk pivots freely about its feet):
 # multibody = the trunk turns as the multibody robot does under the planned joint motion (effective inertia
 # with the planted pair, 0.20-0.23 on back flips, GRF moment about the whole-robot CoM; docs/formulation.md
-# "stance rotation"); rigid_body = Table I's Iyy about B. Chosen per flip by the MuJoCo landings: with rigid_body
-# the back flip's trunk pitches ahead of the plan and lands short; front flips land as planned with rigid_body
-# and pitch ahead with multibody (unexplained).
+# "stance rotation"); rigid_body = Table I's Iyy about B. Chosen per family by the MuJoCo landings: with rigid_body
+# the back flip's trunk pitches ahead of the plan and lands short, and the 27 cm desk jump (a front jump whose
+# rear pair pitches the trunk -0.9 rad) leaves 0.55 rad/s slow in pitch and falls back off the desk; front flips
+# land as planned with rigid_body and pitch ahead with multibody (unexplained).
 stance:
   frontal_roll_inertia: effective
-  sagittal_pitch_inertia: {back_flip: multibody, front_flip: rigid_body}
+  sagittal_pitch_inertia: {front_jump: multibody, rear_jump: rigid_body, back_flip: multibody, front_flip: rigid_body}
 
 # Flight posture schedule per planar leg (q = ab/ad, hip, knee of the representative leg; ab/ad of a left leg).
 swing:

@@ -77,12 +77,12 @@ struct PlannerConfig {
   // stance: roll inertia of the frontal stance phases. true: the effective inertia with the stance feet planted
   // (docs/formulation.md, "stance rotation"); false: the Table I rigid body's
   bool frontal_effective_stance_inertia = true;
-  // stance.sagittal_pitch_inertia.{back_flip, front_flip}: the flip's phase 2 (one pair planted, the trunk
-  // pivots freely about its feet). true (multibody): the trunk turns as the multibody robot under the planned
+  // stance.sagittal_pitch_inertia.{front_jump, rear_jump, back_flip, front_flip}: the family's phase 2 (one pair
+  // planted, the trunk pivots freely about its feet). true (multibody): the trunk turns as the multibody robot under the planned
   // joint motion (effective inertia with the planted pair, GRF moment about the whole-robot CoM;
   // docs/formulation.md "stance rotation"); false (rigid_body): Table I's rigid body about B
-  bool back_flip_multibody_stance = true;
-  bool front_flip_multibody_stance = false;
+  // Indexed by JumpFamily; read for the sagittal families (front/rear jumps and flips), false for the others.
+  std::array<bool, kNumFamilies> multibody_stance2{};
 
   // swing
   double tuck_ramp = 0.09, untuck_lead = 0.15, untuck_ramp = 0.09;
