@@ -4,6 +4,10 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+# Header-only, for the programs' command lines (jump_cli, common/CMakeLists.txt): CLI11 (libcli11-dev) and
+# nlohmann-json (nlohmann-json3-dev). Build dependencies only: no installed header includes them.
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 if(JUMP_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

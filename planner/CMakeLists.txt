@@ -12,5 +12,5 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 file(GLOB JUMP_PLANNER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(jump_planner ${JUMP_PLANNER_APP_SOURCES})
-target_link_libraries(jump_planner PRIVATE jump::planner yaml-cpp Threads::Threads)
+target_link_libraries(jump_planner PRIVATE jump::planner jump_cli yaml-cpp Threads::Threads)
 install(TARGETS jump_planner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,10 +12,10 @@ target_link_libraries(jump_robot_interface PUBLIC jump::common PRIVATE yaml-cpp)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_executable(jump_can_tool app/jump_can_tool.cpp)
-target_link_libraries(jump_can_tool PRIVATE jump::robot_interface)
+target_link_libraries(jump_can_tool PRIVATE jump::robot_interface jump_cli)
 
 add_executable(jump_motor_emulator app/jump_motor_emulator.cpp)
-target_link_libraries(jump_motor_emulator PRIVATE jump::robot_interface)
+target_link_libraries(jump_motor_emulator PRIVATE jump::robot_interface jump_cli)
 if(JUMP_BUILD_SIM)
   target_link_libraries(jump_motor_emulator PRIVATE jump::sim)
   target_compile_definitions(jump_motor_emulator PRIVATE JUMP_HAVE_SIM=1)

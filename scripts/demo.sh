@@ -31,8 +31,8 @@ fi
 # the controller then prefers certified entries. Entries that fail are refined once (closed-loop patch).
 if [ -f "$library/index.yaml" ] && ! grep -q "certification:" "$library/index.yaml"; then
   echo "demo: certifying the library in MuJoCo (sim_jump --certify, then --refine for the failures)"
-  "$bin/sim_jump" --certify --library "$library" --jobs 2 || true
-  nice -n 10 "$bin/sim_jump" --refine --library "$library" --rollouts 30 --jobs 2 || true
+  "$bin/sim_jump" --certify --library "$library" --threads 2 || true
+  nice -n 10 "$bin/sim_jump" --refine --library "$library" --rollouts 30 --threads 2 || true
 fi
 
 # A preset the library has no feasible entry for is planned directly.

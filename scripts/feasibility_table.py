@@ -1,14 +1,14 @@
 #!/usr/bin/python3
 """Feasibility of every motion family and showcase preset over seeds at the default budget (docs/planner.md).
 
-Runs `jump_planner plan --family F --seed S --threads 1 --json` (and `--preset P`) for every task and seed, JOBS
+Runs `jump_planner plan --family F --seed S --threads 1 --json` (and `--preset P`) for every task and seed, THREADS
 runs at a time, keeps each run's JSON summary in OUT/<task>_s<seed>.json (a rerun skips finished runs), then
 prints the markdown table of docs/planner.md: feasible seeds, median energy, median evaluations and seconds to
 the first feasible design, median run time, the worst re-simulation error of the feasible plans, and the groups
 still violated by the infeasible seeds.
 
 usage: /usr/bin/python3 scripts/feasibility_table.py [--bin build/bin/jump_planner] [--out build/feasibility]
-           [--seeds 5] [--jobs 2] [--tasks front_jump,preset:window_30cm,...] [extra plan flags after --]
+           [--seeds 5] [--threads 2] [--tasks front_jump,preset:window_30cm,...] [extra plan flags after --]
 """
 import argparse
 import collections
@@ -84,7 +84,7 @@ def main():
     ap.add_argument("--bin", default=os.path.join(root, "build", "bin", "jump_planner"))
     ap.add_argument("--out", default=os.path.join(root, "build", "feasibility"))
     ap.add_argument("--seeds", type=int, default=5)
-    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=2, help="plans or runs at once")
     ap.add_argument("--tasks", default=",".join(FAMILIES + ["preset:" + p for p in PRESETS]))
     ap.add_argument("extra", nargs="*", help="extra `jump_planner plan` flags (after --)")
     args = ap.parse_args()
@@ -96,7 +96,7 @@ def main():
         sys.exit(f"feasibility_table: unknown task(s) {unknown}; families {FAMILIES}, presets preset:{PRESETS}")
     os.makedirs(os.path.join(args.out, "plans"), exist_ok=True)
     results = collections.defaultdict(list)
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.threads) as pool:
         futures = [pool.submit(run_one, args.bin, args.out, t, s, args.extra)
                    for s in range(1, args.seeds + 1) for t in tasks]
         for fut in concurrent.futures.as_completed(futures):

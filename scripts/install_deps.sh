@@ -4,7 +4,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
-  libeigen3-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev libcli11-dev
+  libeigen3-dev libyaml-cpp-dev libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   liblcm-dev liblcm-bin libglib2.0-dev libsodium-dev
   libnlopt-cxx-dev libnlopt-dev
   libmujoco-dev libqhull-dev libgl-dev libglx-dev libopengl-dev libegl-dev libgles-dev

@@ -7,7 +7,8 @@ set_target_properties(jump_sim PROPERTIES EXPORT_NAME sim)
 target_compile_features(jump_sim PUBLIC cxx_std_17)
 target_include_directories(jump_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(jump_sim PUBLIC jump::common mujoco::mujoco PRIVATE yaml-cpp)
+target_link_libraries(jump_sim PUBLIC jump::common mujoco::mujoco PRIVATE yaml-cpp
+                      $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # Offscreen rendering (EGL surfaceless or OSMesa through Mesa), a separate library so that users of the
@@ -32,7 +33,7 @@ set(JUMP_SIM_APPS)
 foreach(app_source ${JUMP_SIM_APP_SOURCES})
   get_filename_component(app_name ${app_source} NAME_WE)
   add_executable(${app_name} ${app_source})
-  target_link_libraries(${app_name} PRIVATE jump::sim jump_sim_fsm jump_sim_render yaml-cpp)
+  target_link_libraries(${app_name} PRIVATE jump::sim jump_sim_fsm jump_sim_render jump_cli yaml-cpp)
   list(APPEND JUMP_SIM_APPS ${app_name})
 endforeach()
 install(TARGETS ${JUMP_SIM_APPS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

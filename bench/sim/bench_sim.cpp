@@ -10,7 +10,7 @@
 #include "jump_sim/jump_run.h"
 #include "jump_sim/mujoco_plant.h"
 #include "jump_sim/playback_controller.h"
-#include "jump_sim/task_flags.h"
+#include "jump/showcase_tasks.h"
 #ifdef JUMP_SIM_HAVE_FSM
 #include "jump_sim/fsm_loop_controller.h"
 #endif
@@ -96,7 +96,14 @@ std::string fixtureLibrary() {
     e.id = f.id;
     e.file = std::string(f.id) + ".traj";
     e.feasible = true;
-    if (!jump::sim::taskFromFlags(f.preset, f.family, f.distance, "", "", "", {}, &e.task).empty()) return "";
+    if (*f.preset) {
+      const auto task = jump::showcaseTask(f.preset);
+      if (!task) return "";
+      e.task = *task;
+    } else {
+      e.task = jump::defaultTask(*jump::familyFromName(f.family));
+      e.task.distance = std::stod(f.distance);
+    }
     e.pos_d = e.task.targetPosition(robot());
     fs::copy_file(std::string(JUMP_SIM_TEST_DATA) + "/" + e.file, dir + "/" + e.file);
     index.entries.push_back(e);

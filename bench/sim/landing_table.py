@@ -6,7 +6,7 @@ PLAN.yaml or index.yaml next to it) and prints one markdown row per plan: succes
 error, stood after, non-foot contacts, touchdown and final B, drift after touchdown, touchdown speed.
 
     /usr/bin/python3 bench/sim/landing_table.py --sim build/bin/sim_jump PLAN_DIR [DIR ...]
-        [--controller-config FILE] [--json-out results.json] [--jobs 2]
+        [--controller-config FILE] [--json-out results.json] [--threads 2]
 """
 import argparse
 import concurrent.futures
@@ -33,7 +33,7 @@ def main():
     ap.add_argument("--sim", default="build/bin/sim_jump")
     ap.add_argument("--controller-config", default="")
     ap.add_argument("--json-out", default="")
-    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--threads", type=int, default=1, help="plans or runs at once")
     ap.add_argument("--only", default="")
     a = ap.parse_args()
     extra = ["--controller-config", a.controller_config] if a.controller_config else []
@@ -42,7 +42,7 @@ def main():
         for f in sorted(os.listdir(d)):
             if f.endswith(".traj") and a.only in f:
                 plans.append(os.path.join(d, f))
-    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as ex:
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.threads) as ex:
         results = list(ex.map(lambda p: run_one(a.sim, p, extra), plans))
     print("| plan | ok | pos err m | ori err rad | stood | non-foot | touchdown B x,y (plan) | final B x,y | drift m | "
           "touchdown v_xy, v_z m/s | rate rad/s | failure |")

@@ -13,7 +13,7 @@ target_link_libraries(jump_ctrl_process PUBLIC jump::fsm jump::lcm_types jump_co
                       Threads::Threads)
 
 add_executable(jump_ctrl jump_ctrl.cpp)
-target_link_libraries(jump_ctrl PRIVATE jump_ctrl_process)
+target_link_libraries(jump_ctrl PRIVATE jump_ctrl_process jump_cli)
 # The back ends the options build.
 if(JUMP_BUILD_SIM)
   target_link_libraries(jump_ctrl PRIVATE jump::sim)
@@ -25,5 +25,5 @@ if(JUMP_BUILD_CAN)
 endif()
 
 add_executable(jump_cmd jump_cmd.cpp)
-target_link_libraries(jump_cmd PRIVATE jump_ctrl_process)
+target_link_libraries(jump_cmd PRIVATE jump_ctrl_process jump_cli)
 install(TARGETS jump_ctrl jump_cmd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

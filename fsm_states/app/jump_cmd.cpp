@@ -3,45 +3,40 @@
 //     mode passive|stand_up|balance_stand|damping [--seq N]
 //     arm SECONDS [--seq N]          jumps are accepted for SECONDS (at most 30) of robot time
 //     disarm [--seq N]
-//     jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--surface-start M]
-//                 [--obstacle ground|aerial:START:END:HEIGHT]... [--seq N]
-//     status
-//     wait [--state NAME] [--standing] [--jumps N]
+//     jump [FAMILY] [task flags: --preset, --family, --distance, --rotation, --landing-height,
+//                   --landing-surface-start, --ground-obstacle S,E,H, --aerial-obstacle S,E,H] [--seq N]
+//     status [--json]
+//     wait [--state NAME] [--standing] [--jumps N] [--json]
 //     keygen FILE                    a new key file (mode 0600) for jump_ctrl --key and jump_cmd --key
 // Commands are signed with the key of --key, else of command_auth.key_file in the process config, else sent
 // unsigned (accepted only by jump_ctrl --insecure). docs/security.md
-// Exit status: 0 accepted / condition met, 2 refused (the reason is printed), 1 no answer or bad usage.
+// Names are matched exactly (a mode, state, family or preset that is not in its table is bad usage, never a
+// number) and numbers strictly: nothing is published for a bad command line.
+// Exit status (README "Command line"): 0 accepted / condition met, 1 no answer or another runtime failure,
+// 2 bad usage (nothing sent), 3 refused by jump_ctrl (the reason is printed).
 // Without --seq a command uses the controller's last sequence number + 1 (read from its status).
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
+#include <cstdint>
 #include <iostream>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
 #include "command_auth.h"
+#include "jump_cli/cli.h"
+#include "jump_cli/json.h"
+#include "jump_cli/task_flags.h"
 #include "lcm_messages.h"
 #include "process_config.h"
 
 namespace {
 using Clock = std::chrono::steady_clock;
 using namespace jump::fsm;
-
-const char* kUsage =
-    "usage: jump_cmd [--lcm-url URL] [--process-config FILE] [--key FILE] [--timeout S] COMMAND\n"
-    "  mode passive|stand_up|balance_stand|damping [--seq N]\n"
-    "  arm SECONDS [--seq N]\n"
-    "  disarm [--seq N]\n"
-    "  jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--surface-start M]\n"
-    "              [--obstacle ground|aerial:START:END:HEIGHT]... [--seq N]\n"
-    "  status\n"
-    "  wait [--state NAME] [--standing] [--jumps N]\n"
-    "  keygen FILE\n";
+using jump::cli::Json;
 
 class StatusListener {
  public:
@@ -74,75 +69,135 @@ class StatusListener {
   bool have_ = false;
 };
 
-void printStatus(const jump_status_lcmt& s) {
-  std::cout << "state: " << s.fsm_state_name << "\n"
-            << "control_mode: " << s.control_mode << "\n"
-            << "operating_mode: " << s.operating_mode << "\n"
-            << "stage: " << s.jump_stage_name << "\n"
-            << "standing: " << (s.standing ? "true" : "false") << "\n"
-            << "jumps_completed: " << s.jumps_completed << "\n"
-            << "accepted_sequence: " << s.accepted_sequence << "\n"
-            << "last_sequence_seen: " << s.last_sequence_seen << "\n"
-            << "refused_sequence: " << s.refused_sequence << "\n"
-            << "last_refusal: " << s.last_refusal << "\n"
-            << "fsm_command_sequence: " << s.fsm_command_sequence << "\n"
-            << "fsm_command_response: " << s.fsm_command_response << "\n"
-            << "fault: " << s.fault << "\n"
-            << "selected_entry: " << s.selected_entry << "\n"
-            << "touchdown_detected: " << (s.touchdown_detected ? "true" : "false") << "\n"
-            << "touchdown_time: " << s.touchdown_time << "\n"
-            << "planned_touchdown_time: " << s.planned_touchdown_time << "\n"
-            << "robot_time: " << s.robot_time << "\n"
-            << "loop_overruns: " << s.loop_overruns << "\n"
-            << "command_auth: " << s.command_auth << "\n"
-            << "auth_refused: " << s.auth_refused << "\n"
-            << "auth_refusal: " << s.auth_refusal << "\n"
-            << "armed: " << (s.armed ? "true" : "false") << "\n"
-            << "arm_remaining: " << s.arm_remaining << "\n"
-            << "disarm_reason: " << s.disarm_reason << "\n";
+Json statusJson(const jump_status_lcmt& s) {
+  Json j;
+  j["state"] = s.fsm_state_name;
+  j["control_mode"] = s.control_mode;
+  j["operating_mode"] = s.operating_mode;
+  j["stage"] = s.jump_stage_name;
+  j["standing"] = static_cast<bool>(s.standing);
+  j["jumps_completed"] = s.jumps_completed;
+  j["accepted_sequence"] = s.accepted_sequence;
+  j["last_sequence_seen"] = s.last_sequence_seen;
+  j["refused_sequence"] = s.refused_sequence;
+  j["last_refusal"] = s.last_refusal;
+  j["fsm_command_sequence"] = s.fsm_command_sequence;
+  j["fsm_command_response"] = s.fsm_command_response;
+  j["fault"] = s.fault;
+  j["selected_entry"] = s.selected_entry;
+  j["touchdown_detected"] = static_cast<bool>(s.touchdown_detected);
+  j["touchdown_time"] = s.touchdown_time;
+  j["planned_touchdown_time"] = s.planned_touchdown_time;
+  j["robot_time"] = s.robot_time;
+  j["loop_overruns"] = s.loop_overruns;
+  j["command_auth"] = s.command_auth;
+  j["auth_refused"] = s.auth_refused;
+  j["auth_refusal"] = s.auth_refusal;
+  j["armed"] = static_cast<bool>(s.armed);
+  j["arm_remaining"] = s.arm_remaining;
+  j["disarm_reason"] = s.disarm_reason;
+  return j;
 }
 
-bool parseObstacle(const std::string& text, jump::Obstacle* o) {
-  std::stringstream ss(text);
-  std::string kind, a, b, h;
-  if (!std::getline(ss, kind, ':') || !std::getline(ss, a, ':') || !std::getline(ss, b, ':') || !std::getline(ss, h)) return false;
-  if (kind != "ground" && kind != "aerial") return false;
-  o->kind = kind == "ground" ? jump::Obstacle::Kind::kGround : jump::Obstacle::Kind::kAerial;
-  o->start = std::atof(a.c_str());
-  o->end = std::atof(b.c_str());
-  o->height = std::atof(h.c_str());
-  return true;
+// "key: value" lines, or one JSON object.
+void printStatus(const jump_status_lcmt& s, bool json) {
+  const Json j = statusJson(s);
+  if (json) return jump::cli::printJson(j);
+  for (const auto& [key, value] : j.items())
+    std::cout << key << ": " << (value.is_string() ? value.get<std::string>() : jump::cli::dumpJson(value)) << "\n";
 }
 
-int usage(const std::string& err) {
-  if (!err.empty()) std::cerr << "jump_cmd: " << err << "\n";
-  std::cerr << kUsage;
-  return 1;
+// The modes jump_cmd sends (a jump goes out as a jump command, not a mode).
+std::vector<std::string> sendableModes() {
+  std::vector<std::string> names = controlModeNames();
+  names.erase(std::remove(names.begin(), names.end(), std::string(controlModeName(ControlMode::kJump))), names.end());
+  return names;
 }
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
+  using jump::cli::kExitFailure;
+  using jump::cli::kExitOk;
+  using jump::cli::kExitRefused;
+  using jump::cli::kExitUsage;
+  CLI::App app{"Talk to jump_ctrl over LCM: control modes, arming, jumps, status (docs/lcm-channels.md).", "jump_cmd"};
+  app.require_subcommand(1);
+  app.fallthrough();  // the options above are taken after the command too
   std::string url, process_config, key_path;
   double timeout = 3.0;
-  size_t i = 0;
-  for (; i < args.size() && args[i].rfind("--", 0) == 0; ++i) {
-    if (args[i] == "--help") return usage(""), 0;
-    if (i + 1 >= args.size()) return usage(args[i] + " needs a value");
-    if (args[i] == "--lcm-url") url = args[++i];
-    else if (args[i] == "--process-config") process_config = args[++i];
-    else if (args[i] == "--key") key_path = args[++i];
-    else if (args[i] == "--timeout") timeout = std::atof(args[++i].c_str());
-    else return usage("unknown option " + args[i]);
+  app.add_option("--lcm-url", url, "LCM URL (default: the process config's)");
+  app.add_option("--process-config", process_config, "jump_ctrl's process YAML (default: config/process/jump_ctrl.yaml)");
+  app.add_option("--key", key_path, "key file to sign commands with (default: command_auth.key_file of the process config)");
+  app.add_option("--timeout", timeout, "seconds to wait for jump_ctrl's status and answer (default 3)")
+      ->check(CLI::PositiveNumber);
+
+  std::optional<int64_t> seq;
+  auto addSeq = [&](CLI::App* sub) {
+    sub->add_option("--seq", seq, "sequence number (default: the controller's last + 1)")
+        ->check(CLI::Range(int64_t{0}, int64_t{std::numeric_limits<int32_t>::max()}));
+  };
+  CLI::App* mode = app.add_subcommand("mode", "request a control mode");
+  std::string mode_name;
+  mode->add_option("NAME", mode_name, jump::cli::joinNames(sendableModes()))
+      ->required()
+      ->check(jump::cli::oneOf(sendableModes(), "mode"));
+  addSeq(mode);
+  CLI::App* arm = app.add_subcommand("arm", "accept jumps for SECONDS of robot time (at most 30)");
+  double arm_seconds = 0;
+  arm->add_option("SECONDS", arm_seconds, "s")->required()->check(CLI::PositiveNumber);
+  addSeq(arm);
+  CLI::App* disarm = app.add_subcommand("disarm", "stop accepting jumps");
+  addSeq(disarm);
+  CLI::App* jump = app.add_subcommand("jump", "request a jump: FAMILY or the task flags");
+  std::string family;
+  jump::cli::TaskFlags task_flags;
+  jump->add_option("FAMILY", family, "motion family (the same as --family)")
+      ->check(jump::cli::oneOf(jump::cli::familyNames(), "family"));
+  jump::cli::addTaskFlags(*jump, &task_flags);
+  addSeq(jump);
+  bool json = false;
+  CLI::App* status = app.add_subcommand("status", "print the controller's status");
+  status->add_flag("--json", json, "one JSON object");
+  CLI::App* wait = app.add_subcommand("wait", "wait (up to --timeout) until the status meets every condition");
+  std::string state;
+  bool standing = false;
+  std::optional<int> jumps;
+  wait->add_option("--state", state, "FSM state: " + jump::cli::joinNames(fsmStateNames()))
+      ->check(jump::cli::oneOf(fsmStateNames(), "state"));
+  wait->add_flag("--standing", standing, "the standing check holds");
+  wait->add_option("--jumps", jumps, "at least N jumps completed")->check(CLI::NonNegativeNumber);
+  wait->add_flag("--json", json, "print the last status as one JSON object");
+  CLI::App* keygen = app.add_subcommand("keygen", "write a new key file (mode 0600) for jump_ctrl --key and jump_cmd --key");
+  std::string key_file;
+  keygen->add_option("FILE", key_file, "the key file (must not exist)")->required();
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
+
+  // The task, before anything goes out: a bad one is bad usage and nothing is sent.
+  jump::JumpTask task;
+  std::string task_name;
+  if (*jump) {
+    if (!family.empty()) {
+      if (!task_flags.family.empty() || !task_flags.preset.empty()) {
+        std::cerr << "jump_cmd: give the family once (FAMILY, --family or --preset)\n";
+        return kExitUsage;
+      }
+      task_flags.family = family;
+    }
+    try {
+      task = jump::cli::taskFromFlags(task_flags);
+    } catch (const jump::cli::UsageError& e) {
+      std::cerr << "jump_cmd jump: " << e.what() << "\n";
+      return kExitUsage;
+    }
+    task_name = task_flags.preset.empty() ? task_flags.family : task_flags.preset;
   }
-  if (i >= args.size()) return usage("no command");
-  const std::string cmd = args[i++];
+
   try {
-    if (cmd == "keygen") {
-      if (i + 1 != args.size()) return usage("keygen needs exactly one FILE");
-      jump::fsm::auth::writeNewKeyFile(args[i]);
-      std::cout << "wrote a new key to " << args[i] << " (mode 0600)\n";
-      return 0;
+    if (*keygen) {
+      jump::fsm::auth::writeNewKeyFile(key_file);
+      std::cout << "wrote a new key to " << key_file << " (mode 0600)\n";
+      return kExitOk;
     }
     ProcessConfig pc = loadProcessConfig(process_config.empty() ? defaultProcessConfigPath() : process_config);
     if (!url.empty()) pc.lcm_url = url;
@@ -151,137 +206,96 @@ int main(int argc, char** argv) {
     if (!key_path.empty()) key = jump::fsm::auth::loadKeyFile(key_path);
     lcm::LCM lcm(pc.lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM");
-    StatusListener status(lcm, pc.channels.jump_status);
+    StatusListener listener(lcm, pc.channels.jump_status);
     const auto anyStatus = [](const jump_status_lcmt&) { return true; };
 
-    if (cmd == "status") {
-      if (!status.waitFor(timeout, anyStatus)) return std::cerr << "jump_cmd: no status from jump_ctrl\n", 1;
-      printStatus(status.latest());
-      return 0;
+    if (*status) {
+      if (!listener.waitFor(timeout, anyStatus)) return std::cerr << "jump_cmd: no status from jump_ctrl\n", kExitFailure;
+      printStatus(listener.latest(), json);
+      return kExitOk;
     }
-    if (cmd == "wait") {
-      std::string state;
-      bool standing = false;
-      int jumps = -1;
-      for (; i < args.size(); ++i) {
-        if (args[i] == "--state" && i + 1 < args.size()) state = args[++i];
-        else if (args[i] == "--standing") standing = true;
-        else if (args[i] == "--jumps" && i + 1 < args.size()) jumps = std::atoi(args[++i].c_str());
-        else return usage("bad wait option " + args[i]);
-      }
-      const bool met = status.waitFor(timeout, [&](const jump_status_lcmt& s) {
+    if (*wait) {
+      const bool met = listener.waitFor(timeout, [&](const jump_status_lcmt& s) {
         return (state.empty() || s.fsm_state_name == state) && (!standing || s.standing) &&
-               (jumps < 0 || s.jumps_completed >= jumps);
+               (!jumps || s.jumps_completed >= *jumps);
       });
-      if (status.have()) printStatus(status.latest());
+      if (listener.have()) printStatus(listener.latest(), json);
       if (!met) std::cerr << "jump_cmd: condition not met within " << timeout << " s\n";
-      return met ? 0 : 1;
+      return met ? kExitOk : kExitFailure;
     }
 
     // Commands: learn the sequence numbers and the message count from the controller's status first. A stop
     // (mode damping or passive) goes out even without a status: the controller takes it whatever its sequence.
-    const bool stop_mode = cmd == "mode" && i < args.size() &&
-                           (args[i] == "damping" || args[i] == "passive" || args[i] == "99" || args[i] == "0");
-    const bool have_status = status.waitFor(stop_mode ? std::min(timeout, 0.2) : timeout, anyStatus);
-    if (!have_status && !stop_mode) return std::cerr << "jump_cmd: no status from jump_ctrl\n", 1;
-    const int received_before = have_status ? status.latest().commands_received : 0;
-    const int accepted_before = have_status ? status.latest().requests_accepted : 0;
-    const int auth_refused_before = have_status ? status.latest().auth_refused : 0;
-    long seq = -1;
+    const bool stop_mode = *mode && (mode_name == controlModeName(ControlMode::kDamping) ||
+                                     mode_name == controlModeName(ControlMode::kPassive));
+    const bool have_status = listener.waitFor(stop_mode ? std::min(timeout, 0.2) : timeout, anyStatus);
+    if (!have_status && !stop_mode) return std::cerr << "jump_cmd: no status from jump_ctrl\n", kExitFailure;
+    const int received_before = have_status ? listener.latest().commands_received : 0;
+    const int accepted_before = have_status ? listener.latest().requests_accepted : 0;
+    const int auth_refused_before = have_status ? listener.latest().auth_refused : 0;
     // Sequence numbers are int32 on the wire: the next one after INT32_MAX does not exist.
-    auto nextSequence = [&](long last) -> long {
+    auto nextSequence = [&](int64_t last) -> int64_t {
       if (last < std::numeric_limits<int32_t>::max()) return last + 1;
       if (stop_mode) return 0;  // stops are never stale
       std::cerr << "jump_cmd: the controller has seen sequence " << last << " (INT32_MAX); restart jump_ctrl\n";
       return -1;
     };
-    if (cmd == "mode" || cmd == "arm" || cmd == "disarm") {
-      std::string name = cmd;
-      int mode = -1;
+    if (*mode || *arm || *disarm) {
+      std::string name;
+      int32_t control_mode = -1;
       double arm_duration = 0;
-      if (cmd == "arm") {
-        if (i >= args.size()) return usage("arm needs a duration in seconds");
-        arm_duration = std::atof(args[i++].c_str());
-        mode = kArmCommand;
-      } else if (cmd == "disarm") {
-        mode = kDisarmCommand;
+      if (*arm) {
+        name = "arm";
+        arm_duration = arm_seconds;
+        control_mode = kArmCommand;
+      } else if (*disarm) {
+        name = "disarm";
+        control_mode = kDisarmCommand;
       } else {
-        if (i >= args.size()) return usage("mode needs a name");
-        name = args[i++];
-        if (name == "passive") mode = 0;
-        else if (name == "stand_up") mode = 1;
-        else if (name == "balance_stand") mode = 3;
-        else if (name == "damping") mode = 99;
-        else mode = std::atoi(name.c_str());
+        name = mode_name;
+        control_mode = static_cast<int32_t>(*controlModeFromName(mode_name));  // checked by the parser
       }
-      for (; i < args.size(); ++i) {
-        if (args[i] == "--seq" && i + 1 < args.size()) seq = std::atol(args[++i].c_str());
-        else return usage("bad mode option " + args[i]);
-      }
-      if (seq < 0) seq = have_status ? nextSequence(status.latest().fsm_command_sequence) : 0;
-      if (seq < 0) return 2;
+      int64_t sequence = seq ? *seq : have_status ? nextSequence(listener.latest().fsm_command_sequence) : 0;
+      if (sequence < 0) return kExitFailure;
       fsm_command_lcmt m{};
       m.timestamp_us = wallMicros();
-      m.sequence = static_cast<int32_t>(seq);
-      m.control_mode = mode;
+      m.sequence = static_cast<int32_t>(sequence);
+      m.control_mode = control_mode;
       m.arm_duration = arm_duration;
       if (key) jump::fsm::auth::sign(*key, &m);
       lcm.publish(pc.channels.fsm_command, &m);
       if (!have_status) {
         std::cerr << "jump_cmd: sent mode " << name << " without a status from jump_ctrl: not confirmed\n";
-        return 1;
+        return kExitFailure;
       }
-      if (!status.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
-        return std::cerr << "jump_cmd: no answer from jump_ctrl\n", 1;
-      const jump_status_lcmt& s = status.latest();
-      if ((s.fsm_command_sequence == seq || stop_mode) && s.fsm_command_response.empty()) {
-        if (cmd == "arm") std::cout << "accepted: armed for " << s.arm_remaining << " s (sequence " << seq << ")\n";
-        else std::cout << "accepted: " << (cmd == "mode" ? "mode " : "") << name << " (sequence " << seq << ")\n";
-        return 0;
+      if (!listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
+        return std::cerr << "jump_cmd: no answer from jump_ctrl\n", kExitFailure;
+      const jump_status_lcmt& s = listener.latest();
+      if ((s.fsm_command_sequence == sequence || stop_mode) && s.fsm_command_response.empty()) {
+        if (*arm) std::cout << "accepted: armed for " << s.arm_remaining << " s (sequence " << sequence << ")\n";
+        else std::cout << "accepted: " << (*mode ? "mode " : "") << name << " (sequence " << sequence << ")\n";
+        return kExitOk;
       }
       std::cout << "refused: " << s.fsm_command_response << "\n";
-      return 2;
+      return kExitRefused;
     }
-    if (cmd == "jump") {
-      if (i >= args.size()) return usage("jump needs a family");
-      const std::string family = args[i++];
-      jump::JumpTask task;
-      const int f = familyNumber(family);
-      task = f >= 0 ? jump::defaultTask(static_cast<jump::JumpFamily>(f)) : jump::JumpTask();
-      int32_t family_number = f >= 0 ? f : std::atoi(family.c_str());
-      for (; i < args.size(); ++i) {
-        const std::string& k = args[i];
-        if (i + 1 >= args.size()) return usage(k + " needs a value");
-        const std::string v = args[++i];
-        if (k == "--distance") task.distance = std::atof(v.c_str());
-        else if (k == "--rotation") task.rotation = std::atof(v.c_str());
-        else if (k == "--landing-height") task.landing_height = std::atof(v.c_str());
-        else if (k == "--surface-start") task.landing_surface_start = std::atof(v.c_str());
-        else if (k == "--seq") seq = std::atol(v.c_str());
-        else if (k == "--obstacle") {
-          jump::Obstacle o;
-          if (!parseObstacle(v, &o) || !task.addObstacle(o)) return usage("bad obstacle " + v);
-        } else return usage("unknown jump option " + k);
-      }
-      if (seq < 0) seq = nextSequence(status.latest().last_sequence_seen);
-      if (seq < 0) return 2;
-      jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(seq), wallMicros());
-      m.family = family_number;
-      if (key) jump::fsm::auth::sign(*key, &m);
-      lcm.publish(pc.channels.jump_command, &m);
-      if (!status.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
-        return std::cerr << "jump_cmd: no answer from jump_ctrl\n", 1;
-      const jump_status_lcmt& s = status.latest();
-      if (s.requests_accepted > accepted_before && s.accepted_sequence == seq) {
-        std::cout << "accepted: " << family << " (sequence " << seq << ", entry " << s.selected_entry << ")\n";
-        return 0;
-      }
-      std::cout << "refused: " << (s.auth_refused > auth_refused_before ? s.auth_refusal : s.last_refusal) << "\n";
-      return 2;
+    // jump
+    const int64_t sequence = seq ? *seq : nextSequence(listener.latest().last_sequence_seen);
+    if (sequence < 0) return kExitFailure;
+    jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(sequence), wallMicros());
+    if (key) jump::fsm::auth::sign(*key, &m);
+    lcm.publish(pc.channels.jump_command, &m);
+    if (!listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
+      return std::cerr << "jump_cmd: no answer from jump_ctrl\n", kExitFailure;
+    const jump_status_lcmt& s = listener.latest();
+    if (s.requests_accepted > accepted_before && s.accepted_sequence == sequence) {
+      std::cout << "accepted: " << task_name << " (sequence " << sequence << ", entry " << s.selected_entry << ")\n";
+      return kExitOk;
     }
-    return usage("unknown command " + cmd);
+    std::cout << "refused: " << (s.auth_refused > auth_refused_before ? s.auth_refusal : s.last_refusal) << "\n";
+    return kExitRefused;
   } catch (const std::exception& e) {
     std::cerr << "jump_cmd: " << e.what() << "\n";
-    return 1;
+    return kExitFailure;
   }
 }

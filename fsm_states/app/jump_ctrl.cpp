@@ -1,5 +1,5 @@
 // jump_ctrl: the jump controller process (docs/controller.md, docs/lcm-channels.md).
-//   jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library] [--config controller.yaml]
+//   jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library] [--controller-config controller.yaml]
 //             [--process-config jump_ctrl.yaml] [--lcm-url URL] [--realtime | --fast] [--duration S]
 //             [--exit-after-jumps N] [--can-config can.yaml] [--allow-uncertified] [--stand-up]
 //             [--jump-preset NAME] [--report FILE] [--key FILE | --insecure]
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "controller_process.h"
+#include "jump_cli/cli.h"
 #include "jump/showcase_tasks.h"
 #include "jump_fsm/synthetic_jump.h"
 #include "jump_fsm/test_bridge.h"
@@ -32,23 +33,6 @@ namespace {
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop = true; }
 
-const char* kUsage =
-    "usage: jump_ctrl [--backend test|sim|can] [--library DIR | --synthetic-library]\n"
-    "                 [--config controller.yaml] [--process-config jump_ctrl.yaml] [--lcm-url URL]\n"
-    "                 [--realtime | --fast] [--duration S] [--exit-after-jumps N] [--can-config can.yaml]\n"
-    "                 [--allow-uncertified] [--stand-up] [--jump-preset NAME] [--report FILE]\n"
-    "                 [--key FILE | --insecure]\n"
-    "  --key FILE: the HMAC key LCM commands must be signed with (default: command_auth.key_file of the process\n"
-    "  config); without a key only damping is accepted from LCM. --insecure: accept unsigned commands (tests and\n"
-    "  the simulator only). docs/security.md\n"
-    "  --stand-up: request stand_up at the first tick (the simulator starts the robot standing: without it the\n"
-    "  robot collapses in PASSIVE until a command arrives, and a stand-up from the collapse leaves the feet ~1 cm\n"
-    "  off the nominal stance, enough to spoil a back flip in MuJoCo)\n"
-    "  --jump-preset NAME: jump this showcase task (back_flip, window_30cm, ...) at the first tick the robot\n"
-    "  stands in BALANCE_STAND, without a command (the same robot time on every back end); with --backend sim\n"
-    "  the simulated scene holds the task's obstacles\n"
-    "  --report FILE: at exit, the controller's status and (--backend sim) the plant's final state as YAML\n";
-
 struct Args {
   std::string backend = "test";
   std::string library, config, process_config, lcm_url, can_config, jump_preset, report, key;
@@ -58,40 +42,42 @@ struct Args {
   unsigned exit_after_jumps = 0;
 };
 
-bool parse(int argc, char** argv, Args* a, std::string* err) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    auto value = [&](std::string* out) {
-      if (i + 1 >= argc) return *err = k + " needs a value", false;
-      *out = argv[++i];
-      return true;
-    };
-    std::string v;
-    if (k == "--backend") { if (!value(&a->backend)) return false; }
-    else if (k == "--library") { if (!value(&a->library)) return false; }
-    else if (k == "--config") { if (!value(&a->config)) return false; }
-    else if (k == "--process-config") { if (!value(&a->process_config)) return false; }
-    else if (k == "--lcm-url") { if (!value(&a->lcm_url)) return false; }
-    else if (k == "--can-config") { if (!value(&a->can_config)) return false; }
-    else if (k == "--jump-preset") { if (!value(&a->jump_preset)) return false; }
-    else if (k == "--report") { if (!value(&a->report)) return false; }
-    else if (k == "--key") { if (!value(&a->key)) return false; }
-    else if (k == "--insecure") a->insecure = true;
-    else if (k == "--synthetic-library") a->synthetic = true;
-    else if (k == "--allow-uncertified") a->allow_uncertified = true;
-    else if (k == "--stand-up") a->stand_up = true;
-    else if (k == "--realtime") a->realtime = 1;
-    else if (k == "--fast") a->realtime = 0;
-    else if (k == "--duration") { if (!value(&v)) return false; a->duration = std::atof(v.c_str()); }
-    else if (k == "--exit-after-jumps") { if (!value(&v)) return false; a->exit_after_jumps = static_cast<unsigned>(std::atoi(v.c_str())); }
-    else if (k == "--help" || k == "-h") return *err = "", false;
-    else return *err = "unknown option " + k, false;
-  }
-  if (a->backend != "test" && a->backend != "sim" && a->backend != "can") return *err = "unknown backend " + a->backend, false;
-  if (!a->library.empty() && a->synthetic) return *err = "--library and --synthetic-library exclude each other", false;
-  if (a->insecure && !a->key.empty()) return *err = "--key and --insecure exclude each other", false;
-  if (!a->jump_preset.empty() && !jump::showcaseTask(a->jump_preset)) return *err = "unknown --jump-preset " + a->jump_preset, false;
-  return true;
+// The command line (CLI11 through jump_cli: exit 0 after --help / --version, 2 for a bad flag, number or
+// combination; README "Command line"). Returns -1 to go on, else the exit code.
+int parse(int argc, char** argv, Args* a) {
+  CLI::App app{"The jump controller process: the FSM on a back end, commanded over LCM (docs/controller.md, "
+               "docs/lcm-channels.md).",
+               "jump_ctrl"};
+  app.add_option("--backend", a->backend, "test (no plant), sim (MuJoCo) or can (SocketCAN motors)")
+      ->check(jump::cli::oneOf({"test", "sim", "can"}, "backend"));
+  auto* library = app.add_option("--library", a->library, "library directory to jump from (index.yaml + trajectories)");
+  app.add_flag("--synthetic-library", a->synthetic, "the built-in synthetic hops (uncertified test fixtures)")
+      ->excludes(library);
+  app.add_option("--controller-config", a->config, "controller YAML (default: config/controller/)");
+  app.add_option("--process-config", a->process_config, "process YAML: LCM URL, channels, real time, command_auth");
+  app.add_option("--lcm-url", a->lcm_url, "LCM URL (default: the process config's)");
+  auto* realtime = app.add_flag_callback("--realtime", [a] { a->realtime = 1; }, "run the loop in real time");
+  app.add_flag_callback("--fast", [a] { a->realtime = 0; }, "run the loop as fast as possible")->excludes(realtime);
+  app.add_option("--duration", a->duration, "stop after this long (s of robot time; default: until a signal)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--exit-after-jumps", a->exit_after_jumps, "stop after N completed jumps (0: never)");
+  app.add_option("--can-config", a->can_config, "with --backend can: robot-interface YAML (default config/robot_interface/)");
+  app.add_flag("--allow-uncertified", a->allow_uncertified, "play library entries the simulator has not certified");
+  app.add_flag("--stand-up", a->stand_up,
+               "request stand_up at the first tick (the simulator starts the robot standing: without it the robot "
+               "collapses in PASSIVE until a command arrives, and a stand-up from the collapse leaves the feet ~1 cm "
+               "off the nominal stance, enough to spoil a back flip in MuJoCo)");
+  app.add_option("--jump-preset", a->jump_preset,
+                 "jump this showcase task at the first tick the robot stands in BALANCE_STAND, without a command (the "
+                 "same robot time on every back end); with --backend sim the simulated scene holds its obstacles")
+      ->check(jump::cli::oneOf(jump::showcaseTaskNames(), "preset"));
+  app.add_option("--report", a->report, "at exit, the controller's status and (--backend sim) the plant's final state as YAML");
+  auto* key = app.add_option("--key", a->key,
+                             "the HMAC key LCM commands must be signed with (default: command_auth.key_file of the "
+                             "process config); without a key only damping is accepted from LCM (docs/security.md)");
+  app.add_flag("--insecure", a->insecure, "accept unsigned commands (tests and the simulator only)")->excludes(key);
+  jump::cli::addRenamedOption(app, "--config", "--controller-config");
+  return jump::cli::parse(app, argc, argv);
 }
 
 // The simulated plant behind --backend sim, kept for the report.
@@ -168,12 +154,7 @@ jump::fsm::CommandPolicy commandPolicy(const Args& a, const jump::fsm::ProcessCo
 
 int main(int argc, char** argv) {
   Args a;
-  std::string err;
-  if (!parse(argc, argv, &a, &err)) {
-    if (!err.empty()) std::cerr << "jump_ctrl: " << err << "\n";
-    std::cerr << kUsage;
-    return err.empty() ? 0 : 2;
-  }
+  if (const int rc = parse(argc, argv, &a); rc >= 0) return rc;
   try {
     const jump::RobotModel model = jump::loadRobotModel(jump::defaultRobotConfigPath());
     jump::fsm::ControllerConfig cfg =

@@ -1,17 +1,48 @@
 #include "jump_fsm/jump_controller_enums.h"
 
 namespace jump::fsm {
+namespace {
 
-const char* controlModeName(ControlMode m) {
-  switch (m) {
-    case ControlMode::kPassive: return "passive";
-    case ControlMode::kStandUp: return "stand_up";
-    case ControlMode::kBalanceStand: return "balance_stand";
-    case ControlMode::kJump: return "jump";
-    case ControlMode::kDamping: return "damping";
-  }
-  return "unknown";
+template <class E>
+struct NameOf {
+  E value;
+  const char* name;
+};
+constexpr NameOf<ControlMode> kControlModes[] = {{ControlMode::kPassive, "passive"},
+                                                 {ControlMode::kStandUp, "stand_up"},
+                                                 {ControlMode::kBalanceStand, "balance_stand"},
+                                                 {ControlMode::kJump, "jump"},
+                                                 {ControlMode::kDamping, "damping"}};
+constexpr NameOf<FsmStateName> kFsmStates[] = {{FsmStateName::kPassive, "PASSIVE"},
+                                               {FsmStateName::kStandUp, "STAND_UP"},
+                                               {FsmStateName::kBalanceStand, "BALANCE_STAND"},
+                                               {FsmStateName::kJump, "JUMP"},
+                                               {FsmStateName::kDamping, "DAMPING"}};
+
+template <class E, size_t N>
+const char* nameIn(const NameOf<E> (&table)[N], E value, const char* unknown) {
+  for (const auto& e : table)
+    if (e.value == value) return e.name;
+  return unknown;
 }
+template <class E, size_t N>
+std::optional<E> valueIn(const NameOf<E> (&table)[N], const std::string& name) {
+  for (const auto& e : table)
+    if (name == e.name) return e.value;
+  return std::nullopt;
+}
+template <class E, size_t N>
+std::vector<std::string> namesIn(const NameOf<E> (&table)[N]) {
+  std::vector<std::string> out;
+  for (const auto& e : table) out.push_back(e.name);
+  return out;
+}
+
+}  // namespace
+
+const char* controlModeName(ControlMode m) { return nameIn(kControlModes, m, "unknown"); }
+std::optional<ControlMode> controlModeFromName(const std::string& name) { return valueIn(kControlModes, name); }
+std::vector<std::string> controlModeNames() { return namesIn(kControlModes); }
 
 bool controlModeFromInt(int value, ControlMode* mode) {
   switch (value) {
@@ -24,16 +55,9 @@ bool controlModeFromInt(int value, ControlMode* mode) {
   }
 }
 
-const char* fsmStateName(FsmStateName s) {
-  switch (s) {
-    case FsmStateName::kPassive: return "PASSIVE";
-    case FsmStateName::kStandUp: return "STAND_UP";
-    case FsmStateName::kBalanceStand: return "BALANCE_STAND";
-    case FsmStateName::kJump: return "JUMP";
-    case FsmStateName::kDamping: return "DAMPING";
-  }
-  return "UNKNOWN";
-}
+const char* fsmStateName(FsmStateName s) { return nameIn(kFsmStates, s, "UNKNOWN"); }
+std::optional<FsmStateName> fsmStateFromName(const std::string& name) { return valueIn(kFsmStates, name); }
+std::vector<std::string> fsmStateNames() { return namesIn(kFsmStates); }
 
 const char* operatingModeName(OperatingMode m) {
   switch (m) {

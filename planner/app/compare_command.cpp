@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "commands.h"
+#include "jump/progress_bar.h"
+#include "jump_cli/cli.h"
 #include "jump/atomic_file.h"
 #include "jump/crc32.h"
 #include "jump/robot_model.h"
@@ -38,52 +40,6 @@
 namespace jump::planner::app {
 namespace {
 
-void printUsage() {
-  std::fprintf(stderr,
-               "usage: jump_planner compare --suite FILE|NAME [options]\n"
-               "       jump_planner compare --quick [options]\n"
-               "  --suite FILE|NAME   task suite (config/study/NAME.yaml for a bare name)\n"
-               "  --quick             the CI preset: config/study/quick.yaml and its small defaults\n"
-               "  --solvers LIST      comma-separated optimizer names, 'all' = every one (default: the suite's)\n"
-               "  --modes LIST        fitness modes crossed with the solvers: priority, flat_penalty,\n"
-               "                      feasibility_rules (default: the suite's)\n"
-               "  --arms LIST         extra solver:mode arms, e.g. lshade:flat_penalty (default: the suite's, unless\n"
-               "                      --solvers or --modes is given)\n"
-               "  --tasks LIST        only these tasks of the suite\n"
-               "  --seeds N           seeds per arm (default: suite's)\n"
-               "  --first-seed S      first seed (default: suite's); seeds S .. S+N-1 for every arm\n"
-               "  --budget EVALS      evaluations per run (default: suite's)\n"
-               "  --threads T         runs in parallel, each single-threaded (default: all hardware threads)\n"
-               "  --out DIR           output directory (default: study-out)\n"
-               "  --robot FILE        robot YAML (default: config/robot/mini_cheetah.yaml)\n"
-               "  --planner-config F  planner YAML (default: config/planner/default.yaml)\n"
-               "  --list-solvers      print every optimizer name and exit\n"
-               "  --resume            keep the runs already in OUT (runs.csv or runs.partial.csv of an interrupted\n"
-               "                      study) and run only the missing ones; refused if budget or input files changed\n"
-               "  --shard K/N         run only shard K of N (1-based) of the run matrix, e.g. one job of an array\n"
-               "  --summarize DIR     (alone) rewrite DIR/summary.md from DIR/runs.csv or runs.partial.csv\n"
-               "  --merge OUT DIR...  (alone) join the runs.csv and convergence.csv of shard directories into OUT\n"
-               "Results do not depend on --threads.\n");
-}
-
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-long parseLong(const std::string& option, const std::string& value, long min) {
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(value.c_str(), &end, 10);
-  if (errno || end == value.c_str() || *end || v < min)
-    throw std::invalid_argument(option + ": expected an integer >= " + std::to_string(min) + ", got '" + value + "'");
-  return v;
-}
-
 struct CompareOptions {
   std::string suite;
   bool quick = false;
@@ -93,49 +49,86 @@ struct CompareOptions {
   std::string out = "study-out";
   std::string robot, planner_config;
   bool resume = false;
+  bool progress = false, quiet = false;
   int shard_index = 0, shard_count = 1;  // 0-based index
+  bool list_solvers = false;
+  std::string summarize;               // --summarize DIR
+  std::vector<std::string> merge;      // --merge OUT DIR...
 };
 
 // "K/N" with 1 <= K <= N.
 void parseShard(const std::string& text, CompareOptions* o) {
   const auto slash = text.find('/');
-  if (slash == std::string::npos) throw std::invalid_argument("--shard: expected K/N, got '" + text + "'");
-  const long k = parseLong("--shard", text.substr(0, slash), 1);
-  const long n = parseLong("--shard", text.substr(slash + 1), 1);
-  if (k > n) throw std::invalid_argument("--shard: K must be <= N, got '" + text + "'");
+  const std::string k_text = slash == std::string::npos ? "" : text.substr(0, slash);
+  const std::string n_text = slash == std::string::npos ? "" : text.substr(slash + 1);
+  if (slash == std::string::npos || !jump::cli::checkUnsigned(k_text).empty() || !jump::cli::checkUnsigned(n_text).empty())
+    throw jump::cli::UsageError("--shard: expected K/N, got '" + text + "'");
+  const long k = std::stol(k_text), n = std::stol(n_text);
+  if (k < 1 || k > n) throw jump::cli::UsageError("--shard: expected 1 <= K <= N, got '" + text + "'");
   o->shard_index = static_cast<int>(k - 1);
   o->shard_count = static_cast<int>(n);
 }
 
-CompareOptions parseOptions(int argc, char** argv) {
-  CompareOptions o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + ": missing value");
-      return argv[++i];
-    };
-    if (arg == "--suite") o.suite = value();
-    else if (arg == "--quick") o.quick = true;
-    else if (arg == "--solvers") o.solvers = splitList(value());
-    else if (arg == "--modes") o.modes = splitList(value());
-    else if (arg == "--arms") o.arms = splitList(value());
-    else if (arg == "--tasks") o.tasks = splitList(value());
-    else if (arg == "--seeds") o.seeds = parseLong(arg, value(), 1);
-    else if (arg == "--first-seed") o.first_seed = parseLong(arg, value(), 0);
-    else if (arg == "--budget") o.budget = parseLong(arg, value(), 1);
-    else if (arg == "--threads") o.threads = static_cast<int>(parseLong(arg, value(), 0));
-    else if (arg == "--out") o.out = value();
-    else if (arg == "--robot") o.robot = value();
-    else if (arg == "--planner-config") o.planner_config = value();
-    else if (arg == "--resume") o.resume = true;
-    else if (arg == "--shard") parseShard(value(), &o);
-    else throw std::invalid_argument("unknown option '" + arg + "' (see jump_planner compare --help)");
+// Returns -1 to go on, else the exit code (help, version, bad usage).
+int parseOptions(int argc, char** argv, CompareOptions* o) {
+  CLI::App app{"The solver study (docs/solver-comparison.md): every arm (solver x fitness mode) on every task of a "
+               "suite over a range of seeds at one evaluation budget. Writes OUT/runs.csv, convergence.csv, "
+               "summary.md and study-meta.txt. Results do not depend on --threads.",
+               "jump_planner compare"};
+  std::vector<std::string> solvers, modes, arms, tasks;
+  std::string shard;
+  app.add_option("--suite", o->suite, "task suite FILE, or NAME for config/study/NAME.yaml");
+  app.add_flag("--quick", o->quick, "the CI preset: config/study/quick.yaml and its small defaults");
+  auto* solvers_opt = app.add_option("--solvers", solvers, "comma-separated optimizer names, 'all' = every one "
+                                                           "(default: the suite's)")->delimiter(',');
+  auto* modes_opt = app.add_option("--modes", modes, "fitness modes crossed with the solvers: priority, flat_penalty, "
+                                                     "feasibility_rules (default: the suite's)")->delimiter(',');
+  auto* arms_opt = app.add_option("--arms", arms, "extra solver:mode arms, e.g. lshade:flat_penalty (default: the "
+                                                  "suite's, unless --solvers or --modes is given)")->delimiter(',');
+  auto* tasks_opt = app.add_option("--tasks", tasks, "only these tasks of the suite")->delimiter(',');
+  app.add_option("--seeds", o->seeds, "seeds per arm (default: the suite's)")->check(CLI::Range(1L, 1000000L));
+  app.add_option("--first-seed", o->first_seed, "first seed (default: the suite's); seeds S .. S+N-1 for every arm")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--budget", o->budget, "evaluations per run (default: the suite's)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", o->threads, "runs in parallel, each single-threaded (default 0: all hardware threads)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--out", o->out, "output directory (default: study-out)");
+  app.add_option("--robot-config", o->robot, "robot YAML (default: config/robot/mini_cheetah.yaml)");
+  app.add_option("--planner-config", o->planner_config, "planner YAML (default: config/planner/default.yaml)");
+  app.add_flag("--list-solvers", o->list_solvers, "print every optimizer name and exit");
+  app.add_flag("--resume", o->resume,
+               "keep the runs already in OUT (runs.csv or runs.partial.csv of an interrupted study) and run only the "
+               "missing ones; refused if budget or input files changed");
+  app.add_option("--shard", shard, "run only shard K of N (1-based) of the run matrix, e.g. one job of an array");
+  auto* progress = app.add_flag("--progress", o->progress,
+                                "progress bar with ETA on stderr even when it is not a terminal (default: on a terminal)");
+  app.add_flag("--quiet", o->quiet, "no progress bar")->excludes(progress);
+  auto* summarize = app.add_option("--summarize", o->summarize,
+                                   "(alone) rewrite DIR/summary.md from DIR/runs.csv or runs.partial.csv");
+  auto* merge = app.add_option("--merge", o->merge,
+                               "(alone) OUT DIR...: join the runs.csv and convergence.csv of shard directories into OUT")
+                    ->expected(2, -1);
+  jump::cli::addRenamedOption(app, "--robot", "--robot-config");
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
+  try {
+    size_t given = 0;
+    for (const CLI::Option* opt : app.get_options()) given += opt->count() > 0 ? 1 : 0;
+    if ((summarize->count() || merge->count()) && given > 1)
+      throw jump::cli::UsageError("--summarize and --merge take no other option");
+    if (o->list_solvers || !o->summarize.empty() || !o->merge.empty()) return -1;
+    if (solvers_opt->count()) o->solvers = solvers;
+    if (modes_opt->count()) o->modes = modes;
+    if (arms_opt->count()) o->arms = arms;
+    if (tasks_opt->count()) o->tasks = tasks;
+    if (!shard.empty()) parseShard(shard, o);
+    if (o->quick && o->suite.empty()) o->suite = studySuitePath("quick");
+    if (o->suite.empty()) throw jump::cli::UsageError("--suite FILE (or --quick) is required");
+    if (!std::filesystem::exists(o->suite) && o->suite.find('/') == std::string::npos) o->suite = studySuitePath(o->suite);
+  } catch (const jump::cli::UsageError& e) {
+    std::fprintf(stderr, "jump_planner compare: %s\n", e.what());
+    return jump::cli::kExitUsage;
   }
-  if (o.quick && o.suite.empty()) o.suite = studySuitePath("quick");
-  if (o.suite.empty()) throw std::invalid_argument("--suite FILE (or --quick) is required");
-  if (!std::filesystem::exists(o.suite) && o.suite.find('/') == std::string::npos) o.suite = studySuitePath(o.suite);
-  return o;
+  return -1;
 }
 
 // "all" -> every optimizer name; duplicates dropped, order kept.
@@ -215,7 +208,7 @@ int summarizeOnly(const std::string& dir) {
   std::ifstream in(path);
   if (!in) {
     std::fprintf(stderr, "jump_planner compare --summarize: no %s/runs.csv or runs.partial.csv\n", dir.c_str());
-    return 2;
+    return jump::cli::kExitFailure;
   }
   std::stringstream text;
   text << in.rdbuf();
@@ -254,28 +247,23 @@ int mergeOnly(const std::string& out, const std::vector<std::string>& dirs) {
 }  // namespace
 
 int runCompareCommand(int argc, char** argv) {
-  if (argc == 3 && !std::strcmp(argv[1], "--summarize")) return summarizeOnly(argv[2]);
-  if (argc >= 4 && !std::strcmp(argv[1], "--merge"))
-    return mergeOnly(argv[2], std::vector<std::string>(argv + 3, argv + argc));
-  for (int i = 1; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      printUsage();
-      return 0;
-    } else if (!std::strcmp(argv[i], "--list-solvers")) {
-      for (const auto& n : optimizerNames()) std::printf("%s\n", n.c_str());
-      return 0;
-    }
   CompareOptions options;
+  if (const int rc = parseOptions(argc, argv, &options); rc >= 0) return rc;
+  if (!options.summarize.empty()) return summarizeOnly(options.summarize);
+  if (!options.merge.empty())
+    return mergeOnly(options.merge.front(), std::vector<std::string>(options.merge.begin() + 1, options.merge.end()));
+  if (options.list_solvers) {
+    for (const auto& n : optimizerNames()) std::printf("%s\n", n.c_str());
+    return jump::cli::kExitOk;
+  }
   StudySuite suite;
   StudyPlan plan;
   try {
-    options = parseOptions(argc, argv);
     suite = loadStudySuite(options.suite);
     plan = buildPlan(suite, options);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "jump_planner compare: %s\n", e.what());
-    printUsage();
-    return 2;
+  } catch (const std::invalid_argument& e) {  // an unknown task, solver or mode
+    std::fprintf(stderr, "jump_planner compare: %s (jump_planner compare --help)\n", e.what());
+    return jump::cli::kExitUsage;
   }
   const std::string robot_path = options.robot.empty() ? defaultRobotConfigPath() : options.robot;
   const std::string planner_path = options.planner_config.empty() ? defaultPlannerConfigPath() : options.planner_config;
@@ -329,6 +317,12 @@ int runCompareCommand(int argc, char** argv) {
   std::ofstream partial(partial_path, std::ios::app);
   std::ofstream partial_convergence(partial_convergence_path, std::ios::app);
   const auto start = std::chrono::steady_clock::now();
+  // The bar (jump/progress_bar.h) on a terminal or with --progress: each run's line scrolls above it. Without
+  // it, one plain line per run.
+  const bool bar_wanted = !options.quiet && (options.progress || ProgressBar::isTerminal(stderr));
+  std::unique_ptr<ProgressBar> bar;
+  std::unique_ptr<ProgressTicker> ticker;
+  long feasible_runs = 0, infeasible_runs = 0;
   auto onRunDone = [&](const StudyRun& r, size_t done, size_t all) {
     std::string rows = convergenceCsv({r});
     rows.erase(0, rows.find('\n') + 1);
@@ -346,9 +340,24 @@ int runCompareCommand(int argc, char** argv) {
       std::snprintf(final_check, sizeof final_check, ", 1 ms check feasible E=%.2f J", r.final_energy_j);
     else if (r.final_feasible == 0)
       std::snprintf(final_check, sizeof final_check, ", 1 ms check infeasible");
-    std::fprintf(stderr, "[%zu/%zu] %s %s:%s seed %llu: %s%s, %ld evals, first feasible %ld, %.2f s wall %.2f s CPU (%s)\n",
-                 done, all, r.task.c_str(), r.solver.c_str(), r.mode.c_str(), static_cast<unsigned long long>(r.seed), best, final_check,
-                 res.evaluations, res.evaluations_to_first_feasible, res.seconds, r.cpu_seconds, res.stop_reason.c_str());
+    char line[512];
+    std::snprintf(line, sizeof line, "[%zu/%zu] %s %s:%s seed %llu: %s%s, %ld evals, first feasible %ld, %.2f s wall %.2f s CPU (%s)",
+                  done, all, r.task.c_str(), r.solver.c_str(), r.mode.c_str(), static_cast<unsigned long long>(r.seed), best, final_check,
+                  res.evaluations, res.evaluations_to_first_feasible, res.seconds, r.cpu_seconds, res.stop_reason.c_str());
+    (feasible ? feasible_runs : infeasible_runs)++;
+    if (bar_wanted) {
+      if (!bar) {
+        ProgressStyle style;
+        style.title = "compare";
+        style.items = "run(s) to do";
+        style.scroll = true;
+        bar = std::make_unique<ProgressBar>(stderr, static_cast<long>(all), -1, style);
+        ticker = std::make_unique<ProgressTicker>(bar.get());
+      }
+      bar->taskDone(static_cast<long>(done), feasible_runs, infeasible_runs, line);
+    } else {
+      std::fprintf(stderr, "%s\n", line);
+    }
   };
   auto makeProblem = [&](const StudyTask& t, const std::string& mode) {
     const auto variant = std::make_shared<const PlannerConfig>(configForMode(*config, suite, mode));
@@ -376,6 +385,8 @@ int runCompareCommand(int argc, char** argv) {
     std::fprintf(stderr, ")\n");
     return 2;
   }
+  ticker.reset();
+  if (bar) bar->finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   partial.close();

@@ -7,28 +7,23 @@
 #include <thread>
 
 #include "commands.h"
-#include "jump/json_text.h"
 #include "jump/trajectory_library.h"
+#include "jump_cli/cli.h"
+#include "jump_cli/json.h"
+#include "jump_cli/task_flags.h"
 #include "jump_planner/library_builder.h"
 #include "jump_planner/library_progress.h"
-#include "task_flags.h"
 
 namespace jump::planner::app {
 namespace {
 
-int parseOrExit(CLI::App& app, int argc, char** argv) {
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  return -1;
-}
+int parseOrExit(CLI::App& app, int argc, char** argv) { return jump::cli::parse(app, argc, argv); }
 
 }  // namespace
 
 // Exit codes: 0 every task of the shard finished (feasible or recorded infeasible); 1 some task failed with an
-// error (rerun retries it); 2 refused arguments or spec; 5 stopped by --stop-after.
+// error (rerun retries it) or the spec cannot be read; 2 bad arguments, or a spec the planner refuses;
+// 5 stopped by --stop-after (testing).
 int runLibraryCommand(int argc, char** argv) {
   CLI::App app{"Build a pre-motion library from a spec (paper III-E). Resumable: a rerun skips finished tasks.",
                "jump_planner library"};
@@ -50,16 +45,21 @@ int runLibraryCommand(int argc, char** argv) {
   LibrarySpec spec;
   try {
     parseShard(shard, &opt.shard_index, &opt.shard_count);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "jump_planner library: %s\n", e.what());
+    return jump::cli::kExitUsage;
+  }
+  try {
     spec = loadLibrarySpec(spec_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_planner library: %s\n", e.what());
-    return 2;
+    return jump::cli::kExitFailure;
   }
   // Refuse the spec up front if the planner would refuse some of its tasks (not hours into the build).
   if (const auto refused = tasksThePlannerRefuses(spec); !refused.empty()) {
     std::fprintf(stderr, "jump_planner library: %s: the planner refuses %zu task(s):\n", spec_path.c_str(), refused.size());
     for (const auto& r : refused) std::fprintf(stderr, "  %s\n", r.c_str());
-    return 2;
+    return jump::cli::kExitUsage;
   }
   if (list) {
     long budget_total = 0, n = 0;
@@ -77,7 +77,7 @@ int runLibraryCommand(int argc, char** argv) {
   }
   if (opt.out_dir.empty()) {
     std::fprintf(stderr, "jump_planner library: --out DIR is required\n");
-    return 2;
+    return jump::cli::kExitUsage;
   }
   opt.progress = quiet ? nullptr : stderr;
   const TaskPlanner planner = makeJumpTaskPlanner(spec);
@@ -101,11 +101,11 @@ int runSelectCommand(int argc, char** argv) {
                "tolerance.",
                "jump_planner select"};
   std::string dir;
-  TaskFlags flags;
+  jump::cli::TaskFlags flags;
   SelectorOptions opt;
   bool json = false, permissive = false;
   app.add_option("--library", dir, "library directory (holds index.yaml)")->required();
-  addTaskFlags(app, &flags);
+  jump::cli::addTaskFlags(app, &flags);
   app.add_option("--tolerance", opt.tolerance, "largest normalised feature distance accepted (default 1)");
   app.add_option("--accuracy-distance", opt.accuracy_distance_m, "accuracy band: landing distance, m (default 0.02)");
   app.add_option("--accuracy-rotation", opt.accuracy_rotation_rad, "accuracy band: rotation, rad (default 2 deg)");
@@ -121,10 +121,10 @@ int runSelectCommand(int argc, char** argv) {
   opt.conservative_obstacles = !permissive;
   JumpTask task;
   try {
-    task = taskFromFlags(flags);
-  } catch (const std::exception& e) {
+    task = jump::cli::taskFromFlags(flags);
+  } catch (const jump::cli::UsageError& e) {
     std::fprintf(stderr, "jump_planner select: %s\n", e.what());
-    return 2;
+    return jump::cli::kExitUsage;
   }
   IndexLoadReport report;
   TrajectoryLibrary lib;
@@ -137,19 +137,25 @@ int runSelectCommand(int argc, char** argv) {
   for (const auto& e : report.errors) std::fprintf(stderr, "library: refused %s\n", e.c_str());
   const Selection s = lib.select(task, opt);
   if (json) {
-    std::string o = "{\"ok\":" + std::string(s.ok ? "true" : "false") + ",\"task\":" + jsonString(describeTask(task));
-    o += ",\"distance\":" + jsonNumber(s.distance) + ",\"rule\":" + jsonString(selectionRuleName(s.rule));
+    using jump::cli::Json;
+    Json j;
+    j["ok"] = s.ok;
+    j["task"] = describeTask(task);
+    j["distance"] = s.distance;
+    j["rule"] = selectionRuleName(s.rule);
     if (s.ok) {
-      o += ",\"id\":" + jsonString(s.entry->id) + ",\"file\":" + jsonString(dir + "/" + s.entry->file);
-      o += ",\"energy_j\":" + jsonNumber(s.entry->optimal_energy_cost);
-      o += ",\"certified\":" + std::string(s.entry->has_certification && s.entry->certification.certified ? "true" : "false");
-      o += ",\"entry_task\":" + jsonString(describeTask(s.entry->task));
-      o += ",\"duration_s\":" + jsonNumber(s.trajectory->duration());
+      j["id"] = s.entry->id;
+      j["file"] = dir + "/" + s.entry->file;
+      j["energy_j"] = s.entry->optimal_energy_cost;
+      j["certified"] = s.entry->has_certification && s.entry->certification.certified;
+      j["entry_task"] = describeTask(s.entry->task);
+      j["duration_s"] = s.trajectory->duration();
     } else {
-      o += ",\"reason\":" + jsonString(s.reason);
+      j["reason"] = s.reason;
     }
-    o += ",\"library_entries\":" + std::to_string(lib.size()) + ",\"load_errors\":" + std::to_string(report.errors.size()) + "}";
-    std::printf("%s\n", o.c_str());
+    j["library_entries"] = lib.size();
+    j["load_errors"] = report.errors.size();
+    jump::cli::printJson(j);
   } else if (s.ok) {
     std::printf("chose %s (%s/%s) by rule %s\n  planned for: %s\n  distance %.4g (tolerance %.4g), energy %.4g J, "
                 "%s, %.3f s\n",
@@ -164,7 +170,7 @@ int runSelectCommand(int argc, char** argv) {
     else
       std::printf("refused: %s for %s\n", s.reason, describeTask(task).c_str());
   }
-  return s.ok ? 0 : 3;
+  return s.ok ? jump::cli::kExitOk : jump::cli::kExitRefused;
 }
 
 // Exit codes: 0 merged cleanly; 1 some entries could not be merged (listed; the rest are in the index);

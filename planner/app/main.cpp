@@ -1,42 +1,47 @@
 // jump_planner: offline planning of quadruped jumps (plan), the solver study (compare) and the
-// pre-motion library (library, select, merge).
+// pre-motion library (library, select, merge). Each sub-command parses its own options (CLI11 through
+// jump_cli: README "Command line"); this level picks the sub-command.
+#include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "commands.h"
-
-namespace {
-void usage() {
-  std::fprintf(stderr,
-               "usage: jump_planner <command> [options]\n"
-               "  plan      plan one jump (see jump_planner plan --help)\n"
-               "  compare   run solvers on a task suite and tabulate them\n"
-               "  library   build a pre-motion library from a spec\n"
-               "  select    choose a library trajectory for a task\n"
-               "  merge     merge library shards into one index\n");
-}
-}  // namespace
+#include "jump_cli/cli.h"
 
 int main(int argc, char** argv) {
   using namespace jump::planner::app;
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    usage();
-    return argc < 2 ? 2 : 0;
+  CLI::App app{"Offline planning of quadruped jumps and the pre-motion library (docs/planner.md, docs/library.md).",
+               "jump_planner"};
+  app.require_subcommand(1, 1);
+  struct Command {
+    const char* name;
+    const char* help;
+    int (*run)(int, char**);
+  };
+  const Command commands[] = {
+      {"plan", "plan one jump (jump_planner plan --help)", runPlanCommand},
+      {"compare", "run solvers on a task suite and tabulate them", runCompareCommand},
+      {"library", "build a pre-motion library from a spec", runLibraryCommand},
+      {"select", "choose a library trajectory for a task", runSelectCommand},
+      {"merge", "merge library shards into one index", runMergeCommand},
+  };
+  for (const Command& c : commands) {
+    // Everything after the sub-command's name is its own: it parses it (with its own --help).
+    app.add_subcommand(c.name, c.help)->prefix_command()->set_help_flag();
   }
-  const char* cmd = argv[1];
-  try {
-    // Each sub-command sees argv shifted by one: argv[0] is the command name.
-    if (!std::strcmp(cmd, "plan")) return runPlanCommand(argc - 1, argv + 1);
-    if (!std::strcmp(cmd, "compare")) return runCompareCommand(argc - 1, argv + 1);
-    if (!std::strcmp(cmd, "library")) return runLibraryCommand(argc - 1, argv + 1);
-    if (!std::strcmp(cmd, "select")) return runSelectCommand(argc - 1, argv + 1);
-    if (!std::strcmp(cmd, "merge")) return runMergeCommand(argc - 1, argv + 1);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "jump_planner %s: error: %s\n", cmd, e.what());
-    return 1;
+  // Only the first argument is this level's (a sub-command, --help or --version).
+  if (const int rc = jump::cli::parse(app, std::min(argc, 2), argv); rc >= 0) return rc;
+  for (const Command& c : commands) {
+    if (!app.got_subcommand(c.name)) continue;
+    try {
+      // The sub-command sees argv shifted by one: argv[0] is its name.
+      return c.run(argc - 1, argv + 1);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "jump_planner %s: error: %s\n", c.name, e.what());
+      return jump::cli::kExitFailure;
+    }
   }
-  std::fprintf(stderr, "jump_planner: unknown command '%s'\n", cmd);
-  usage();
-  return 2;
+  return jump::cli::kExitUsage;
 }

@@ -1,6 +1,6 @@
 // jump_planner plan: plan one jump, write <out>/<id>.traj, <out>/<id>.yaml (a one-entry library index)
 // and <out>/<id>_convergence.csv; --json prints one summary object. Exit 0 feasible, 3 infeasible (the
-// violated groups are named), 2 refused arguments.
+// violated groups are named), 2 bad usage, 1 a runtime failure (a file that cannot be read or written).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -12,12 +12,14 @@
 
 #include "commands.h"
 #include "jump/json_text.h"
+#include "jump_cli/cli.h"
+#include "jump_cli/json.h"
+#include "jump_cli/task_flags.h"
 #include "jump/library_index.h"
 #include "jump/robot_model.h"
 #include "jump/trajectory.h"
 #include "jump_planner/plan.h"
 #include "jump_planner/planner_config.h"
-#include "task_flags.h"
 
 namespace jump::planner::app {
 namespace {
@@ -53,8 +55,8 @@ void writeConvergence(const std::string& path, const PlanResult& r, const Planne
 int runPlanCommand(int argc, char** argv) {
   CLI::App app{"Plan one energy-optimal jump (paper III) and write its trajectory, index record and convergence."};
   app.name("jump_planner plan");
-  TaskFlags task_flags;
-  addTaskFlags(app, &task_flags);
+  jump::cli::TaskFlags task_flags;
+  jump::cli::addTaskFlags(app, &task_flags);
   std::string solver, fitness_mode, out_dir = ".", id, config_path = defaultPlannerConfigPath(),
                                     robot_path = defaultRobotConfigPath();
   long budget = 0;
@@ -68,8 +70,10 @@ int runPlanCommand(int argc, char** argv) {
   app.add_option("--fitness-mode", fitness_mode, "priority | flat_penalty | feasibility_rules (default: the config's)");
   app.add_option("--out", out_dir, "output directory");
   app.add_option("--id", id, "file stem of the outputs (default: <family or preset>_s<seed>)");
-  app.add_option("--config", config_path, "planner config YAML");
-  app.add_option("--robot", robot_path, "robot config YAML");
+  app.add_option("--planner-config", config_path, "planner config YAML (default: config/planner/default.yaml)");
+  app.add_option("--robot-config", robot_path, "robot config YAML (default: config/robot/mini_cheetah.yaml)");
+  jump::cli::addRenamedOption(app, "--config", "--planner-config");
+  jump::cli::addRenamedOption(app, "--robot", "--robot-config");
   app.add_flag("--json", json, "print one JSON summary on stdout");
   app.add_flag("--quiet", quiet, "no progress on stderr");
   std::string warm_start_dir;
@@ -81,18 +85,19 @@ int runPlanCommand(int argc, char** argv) {
   bool write_infeasible = false;
   app.add_flag("--write-infeasible", write_infeasible,
                "also write the best design's trajectory when it is infeasible (its index record says feasible: false)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
 
   JumpTask task;
   std::shared_ptr<const PlannerConfig> cfg;
   RobotModel robot;
   PlanOptions opt;
   try {
-    task = taskFromFlags(task_flags);
+    task = jump::cli::taskFromFlags(task_flags);
+  } catch (const jump::cli::UsageError& e) {
+    std::fprintf(stderr, "jump_planner plan: %s\n", e.what());
+    return jump::cli::kExitUsage;
+  }
+  try {
     cfg = loadPlannerConfig(config_path);
     robot = loadRobotModel(robot_path);
     opt.solver = solver.empty() ? cfg->default_solver : solver;
@@ -108,9 +113,12 @@ int runPlanCommand(int argc, char** argv) {
         std::fprintf(stderr, "[plan] warm start: %zu designs from %s\n", opt.initial_designs.size(),
                      warm_start_dir.c_str());
     }
-  } catch (const std::exception& e) {
+  } catch (const std::invalid_argument& e) {  // an unknown solver or fitness mode
     std::fprintf(stderr, "jump_planner plan: %s\n", e.what());
-    return 2;
+    return jump::cli::kExitUsage;
+  } catch (const std::exception& e) {  // a config, robot or library file
+    std::fprintf(stderr, "jump_planner plan: %s\n", e.what());
+    return jump::cli::kExitFailure;
   }
   opt.budget = budget;
   opt.keep_infeasible_trajectory = write_infeasible;
@@ -136,7 +144,7 @@ int runPlanCommand(int argc, char** argv) {
     r = planJump(robot, cfg, task, opt);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "jump_planner plan: %s\n", e.what());
-    return 2;
+    return jump::cli::kExitUsage;
   }
 
   makeDirs(out_dir);
@@ -154,27 +162,30 @@ int runPlanCommand(int argc, char** argv) {
   std::string violated;
   for (const auto& v : r.violated) violated += (violated.empty() ? "" : ", ") + v;
   if (json) {
-    std::string vj;
-    for (const auto& v : r.violated) vj += (vj.empty() ? "" : ",") + jsonString(v);
-    std::string gv;
-    for (const auto& [name, v] : r.group_violation) gv += (gv.empty() ? "" : ",") + jsonString(name) + ":" + jsonNumber(v);
-    std::string dj;
-    for (double d : r.design) dj += (dj.empty() ? "" : ",") + jsonNumber(d);
-    std::printf(
-        "{\"id\":%s,\"task\":%s,\"feasible\":%s,\"energy_j\":%s,\"evaluations\":%ld,\"seconds\":%s,"
-        "\"evaluations_to_first_feasible\":%ld,\"seconds_to_first_feasible\":%s,\"violated\":[%s],"
-        "\"violation\":{%s},\"landing_position_error_m\":%s,\"landing_orientation_error_rad\":%s,\"trajectory\":%s,"
-        "\"solver\":%s,\"seed\":%llu,\"stop_reason\":%s,\"final_check_fallbacks\":%d,\"phase_durations\":[%s,%s,%s],"
-        "\"design\":[%s]}\n",
-        jsonString(id).c_str(), jsonString(describeTask(task)).c_str(), r.feasible ? "true" : "false",
-        jsonNumber(r.energy_j).c_str(), r.evaluations, jsonNumber(r.seconds).c_str(),
-        r.optimizer.evaluations_to_first_feasible,
-        r.optimizer.seconds_to_first_feasible < 0 ? "null" : jsonNumber(r.optimizer.seconds_to_first_feasible).c_str(),
-        vj.c_str(), gv.c_str(), jsonNumber(r.landing_position_error_m).c_str(), jsonNumber(r.landing_orientation_error_rad).c_str(),
-        has_traj ? jsonString(traj_path).c_str() : "null", jsonString(r.solver).c_str(),
-        static_cast<unsigned long long>(r.seed), jsonString(r.optimizer.stop_reason).c_str(), r.final_check_fallbacks,
-        jsonNumber(r.phase_durations.x()).c_str(), jsonNumber(r.phase_durations.y()).c_str(),
-        jsonNumber(r.phase_durations.z()).c_str(), dj.c_str());
+    using jump::cli::Json;
+    Json j;
+    j["id"] = id;
+    j["task"] = describeTask(task);
+    j["feasible"] = r.feasible;
+    j["energy_j"] = r.energy_j;
+    j["evaluations"] = r.evaluations;
+    j["seconds"] = r.seconds;
+    j["evaluations_to_first_feasible"] = r.optimizer.evaluations_to_first_feasible;
+    j["seconds_to_first_feasible"] =
+        r.optimizer.seconds_to_first_feasible < 0 ? Json() : Json(r.optimizer.seconds_to_first_feasible);
+    j["violated"] = r.violated;
+    j["violation"] = Json::object();
+    for (const auto& [name, v] : r.group_violation) j["violation"][name] = v;
+    j["landing_position_error_m"] = r.landing_position_error_m;
+    j["landing_orientation_error_rad"] = r.landing_orientation_error_rad;
+    j["trajectory"] = has_traj ? Json(traj_path) : Json();
+    j["solver"] = r.solver;
+    j["seed"] = r.seed;
+    j["stop_reason"] = r.optimizer.stop_reason;
+    j["final_check_fallbacks"] = r.final_check_fallbacks;
+    j["phase_durations"] = jump::cli::jsonVec3(r.phase_durations);
+    j["design"] = r.design;
+    jump::cli::printJson(j);
   } else if (r.feasible) {
     std::printf("feasible: %s, energy %.2f J, %ld evaluations in %.2f s; landing error %.2e m, %.2e rad -> %s\n",
                 describeTask(task).c_str(), r.energy_j, r.evaluations, r.seconds, r.landing_position_error_m,
@@ -184,9 +195,9 @@ int runPlanCommand(int argc, char** argv) {
     std::fprintf(stderr,
                  "jump_planner plan: no feasible plan for %s after %ld evaluations; still violated: %s\n",
                  describeTask(task).c_str(), r.evaluations, violated.c_str());
-    return 3;
+    return jump::cli::kExitRefused;
   }
-  return 0;
+  return jump::cli::kExitOk;
 }
 
 }  // namespace jump::planner::app

@@ -2,8 +2,9 @@
 // the can-utils peer tests (docs/can-wiring.md "Tools").
 //   jump_can_tool send    --interface can0 --id 2 --p 1.0 --v 0 --kp 20 --kd 0.5 --tau 0   (encode + send)
 //   jump_can_tool special --interface can0 --id 2 --frame enter|exit|zero
-//   jump_can_tool listen  --interface can0 --count 3 --timeout-s 2   (decode every frame seen, one line each)
-// Ranges come from --model (a key of motor_models in --config).
+//   jump_can_tool listen  --interface can0 --count 3 --timeout 2   (decode every frame seen, one line each)
+// Ranges come from --model (a key of motor_models in --can-config).
+// Exit status (README "Command line"): 0 ok, 1 a runtime failure (no such interface, timeout), 2 bad usage.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -16,6 +17,7 @@
 #include "jump_can/can_config.h"
 #include "jump_can/can_socket.h"
 #include "jump_can/motor_codec.h"
+#include "jump_cli/cli.h"
 
 using namespace jump::can;
 
@@ -65,11 +67,13 @@ void printFrame(const struct can_frame& f, const MotorRanges& r, uint32_t master
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"MIT motor protocol on one CAN interface"};
+  CLI::App app{"MIT motor protocol on one CAN interface", "jump_can_tool"};
   app.require_subcommand(1);
+  app.fallthrough();  // --can-config and --model after the sub-command too
   std::string interface = "can0", config_path = defaultCanConfigPath(), model = "mini_cheetah";
-  app.add_option("--config", config_path, "robot-interface YAML (motor_models)");
+  app.add_option("--can-config", config_path, "robot-interface YAML (motor_models; default config/robot_interface/)");
   app.add_option("--model", model, "motor model whose ranges encode/decode values");
+  jump::cli::addRenamedOption(app, "--config", "--can-config");
 
   auto* send = app.add_subcommand("send", "encode and send one command frame");
   uint32_t id = 1;
@@ -86,15 +90,16 @@ int main(int argc, char** argv) {
   std::string which = "enter";
   special->add_option("--interface", interface)->required();
   special->add_option("--id", id, "motor CAN id")->required();
-  special->add_option("--frame", which)->check(CLI::IsMember({"enter", "exit", "zero"}));
+  special->add_option("--frame", which, "enter, exit or zero")->check(jump::cli::oneOf({"enter", "exit", "zero"}, "frame"));
 
   auto* listen = app.add_subcommand("listen", "print every frame decoded, one line each");
   int count = 1;
   double timeout_s = 2.0;
   listen->add_option("--interface", interface)->required();
-  listen->add_option("--count", count, "frames to print before exiting");
-  listen->add_option("--timeout-s", timeout_s, "give up after this long (exit code 2)");
-  CLI11_PARSE(app, argc, argv);
+  listen->add_option("--count", count, "frames to print before exiting")->check(CLI::PositiveNumber);
+  listen->add_option("--timeout", timeout_s, "give up after this many seconds (exit code 1)")->check(CLI::PositiveNumber);
+  jump::cli::addRenamedOption(*listen, "--timeout-s", "--timeout");
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
 
   try {
     const CanConfig config = loadCanConfig(config_path);
@@ -128,7 +133,7 @@ int main(int argc, char** argv) {
         const auto now = std::chrono::steady_clock::now();
         if (now >= end) {
           std::fprintf(stderr, "jump_can_tool: timeout after %d of %d frames\n", seen, count);
-          return 2;
+          return jump::cli::kExitFailure;
         }
         if (!socket.waitReadable(end - now)) continue;
         struct can_frame f;
@@ -140,7 +145,7 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_can_tool: %s\n", e.what());
-    return 1;
+    return jump::cli::kExitFailure;
   }
-  return 0;
+  return jump::cli::kExitOk;
 }

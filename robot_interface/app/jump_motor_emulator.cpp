@@ -2,7 +2,7 @@
 // (docs/can-wiring.md "Emulator"). It speaks the firmware's side of the MIT protocol on the 4 motor buses of
 // --config and publishes the body state on the IMU side channel. Plants: "mujoco" (the MuJoCo Mini Cheetah of
 // sim/, standing at the origin) or "rigid" (12 independent joints, for driver tests).
-//   jump_motor_emulator --config config/robot_interface/can_vcan.yaml --plant mujoco --exit-when-disabled
+//   jump_motor_emulator --can-config config/robot_interface/can_vcan.yaml --plant mujoco --exit-when-disabled
 //     --report /tmp/emulator.yaml
 // Faults: --drop-probability, --late-motor/--late-ms, --wrong-id-motor, --silent-motor/--silent-after-ticks,
 // --garbage-every-ticks, --bus-off-at-tick (motor index = leg * 3 + joint, legs FR FL RR RL).
@@ -22,9 +22,10 @@
 #include "jump_can/can_bridge.h"
 #include "jump_can/can_config.h"
 #include "jump_can/motor_emulator.h"
+#include "jump_cli/cli.h"
 
-#ifdef JUMP_HAVE_SIM
 #include "jump/showcase_tasks.h"
+#ifdef JUMP_HAVE_SIM
 #include "jump_sim/mujoco_plant.h"
 #include "jump_sim/plant_summary.h"
 #include "jump_sim/sim_config.h"
@@ -102,7 +103,7 @@ class MujocoJointPlant : public JointPlant {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Emulated Mini Cheetah motor controllers on CAN"};
+  CLI::App app{"Emulated Mini Cheetah motor controllers on CAN", "jump_motor_emulator"};
   std::string config_path = defaultCanConfigPath(), robot_path = defaultRobotConfigPath(), plant_name = "mujoco";
   std::string report_path, clock = "lockstep", scene, sim_config_path;
   double duration_s = 60, late_ms = 0;
@@ -110,18 +111,20 @@ int main(int argc, char** argv) {
   double voltage = 0;
   EmulatorOptions options;
   FaultPlan& f = options.faults;
-  app.add_option("--config", config_path, "robot-interface YAML (buses, ids, ranges, mapping)");
-  app.add_option("--robot", robot_path, "robot YAML");
-  app.add_option("--plant", plant_name)->check(CLI::IsMember({"mujoco", "rigid"}));
+  app.add_option("--can-config", config_path, "robot-interface YAML (buses, ids, ranges, mapping)");
+  app.add_option("--robot-config", robot_path, "robot YAML (default config/robot/mini_cheetah.yaml)");
+  app.add_option("--plant", plant_name, "mujoco or rigid")->check(jump::cli::oneOf({"mujoco", "rigid"}, "plant"));
   app.add_option("--clock", clock, "lockstep: one control period per complete command set; realtime: wall clock")
-      ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--scene", scene, "mujoco plant: the obstacles of this showcase task (jump/showcase_tasks.h)");
+      ->check(jump::cli::oneOf({"lockstep", "realtime"}, "clock"));
+  app.add_option("--scene", scene, "mujoco plant: the obstacles of this showcase task (jump/showcase_tasks.h)")
+      ->check(jump::cli::oneOf(showcaseTaskNames(), "scene"));
   app.add_option("--sim-config", sim_config_path, "mujoco plant: the judge's sim config (default: the shipped one)");
-  app.add_option("--duration-s", duration_s, "serve at most this long (wall clock)");
+  app.add_option("--duration", duration_s, "serve at most this many seconds (wall clock; default 60)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--exit-when-disabled", exit_when_disabled, "exit once every motor left motor mode again");
   app.add_option("--report", report_path, "write statistics and the plant's final state (YAML) here");
   app.add_option("--bus-voltage", voltage, "V; > 0 adds the 7th reply byte");
-  app.add_option("--drop-probability", f.drop_probability);
+  app.add_option("--drop-probability", f.drop_probability, "probability of dropping a reply")->check(CLI::Range(0.0, 1.0));
   app.add_option("--seed", f.seed);
   app.add_option("--late-motor", f.late_motor);
   app.add_option("--late-ms", late_ms);
@@ -130,7 +133,10 @@ int main(int argc, char** argv) {
   app.add_option("--silent-after-ticks", f.silent_after_ticks);
   app.add_option("--garbage-every-ticks", f.garbage_every_ticks);
   app.add_option("--bus-off-at-tick", f.bus_off_at_tick);
-  CLI11_PARSE(app, argc, argv);
+  jump::cli::addRenamedOption(app, "--config", "--can-config");
+  jump::cli::addRenamedOption(app, "--robot", "--robot-config");
+  jump::cli::addRenamedOption(app, "--duration-s", "--duration");
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
   f.late_delay_s = late_ms * 1e-3;
   options.lockstep = clock == "lockstep";
   if (voltage > 0) options.bus_voltage = voltage;
@@ -198,7 +204,7 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_motor_emulator: %s\n", e.what());
-    return 1;
+    return jump::cli::kExitFailure;
   }
-  return 0;
+  return jump::cli::kExitOk;
 }

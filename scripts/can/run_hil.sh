@@ -9,7 +9,7 @@
 #     suite; results come back over the guest's second serial port and qemu's isa-debug-exit device.
 # It FAILS (exit 1, with the reason) whenever it cannot run the suite: there is no silent skip.
 #
-#   scripts/can/run_hil.sh --build-dir build --suite drivers [--mode auto|native|qemu] [--timeout-s 300]
+#   scripts/can/run_hil.sh --build-dir build --suite drivers [--mode auto|native|qemu] [--timeout 300]
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -29,7 +29,8 @@ while [ $# -gt 0 ]; do
     --build-dir) build_dir="$(cd "$2" && pwd)"; shift 2 ;;
     --suite) suite="$2"; shift 2 ;;
     --mode) mode="$2"; shift 2 ;;
-    --timeout-s) timeout_s="$2"; shift 2 ;;
+    --timeout) timeout_s="$2"; shift 2 ;;
+    --timeout-s) die "--timeout-s was renamed --timeout" ;;
     -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) die "unknown argument $1" ;;
   esac

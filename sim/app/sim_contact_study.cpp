@@ -3,9 +3,13 @@
 // acceleration chosen so that every foot pushes at |f_x / f_z| = ratio (mu = 0.7), played by the playback
 // controller (PD + feed-forward). Reports stance slip and take-off velocity against the plan.
 // Usage: sim_contact_study [--ratios 0.3,0.5,0.6,0.65,0.69] [--impratio 10] [--json]
+// --json prints one JSON object: {"runs": [{"model", "ratio", "stance_slip_m", ...}, ...]}.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+
+#include "jump_cli/cli.h"
+#include "jump_cli/json.h"
 
 #include "jump_sim/hop_trajectory.h"
 #include "jump_sim/jump_run.h"
@@ -15,11 +19,13 @@ int main(int argc, char** argv) {
   std::vector<double> ratios = {0.3, 0.5, 0.6, 0.65, 0.69};
   double impratio = 10;
   bool json = false;
-  CLI::App app{"stance slip under a hard push: pyramidal vs elliptic friction cone"};
-  app.add_option("--ratios", ratios, "|f_x/f_z| of the push")->delimiter(',');
+  CLI::App app{"stance slip under a hard push: pyramidal vs elliptic friction cone", "sim_contact_study"};
+  app.add_option("--ratios", ratios, "|f_x/f_z| of the push, comma-separated")
+      ->delimiter(',');
   app.add_option("--impratio", impratio, "impratio of the elliptic runs")->check(CLI::Range(1.0, 1000.0));
-  app.add_flag("--json", json, "JSON lines");
-  CLI11_PARSE(app, argc, argv);
+  app.add_flag("--json", json, "one JSON object on stdout");
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
+  jump::cli::Json runs = jump::cli::Json::array();
   try {
     const jump::RobotModel robot = jump::loadRobotModel(jump::defaultRobotConfigPath());
     const jump::sim::SimConfig base = jump::sim::loadSimConfig(jump::sim::defaultSimConfigPath());
@@ -57,19 +63,24 @@ int main(int argc, char** argv) {
         std::snprintf(label, sizeof(label), "%s%s", model.name,
                       model.impratio == impratio && model.impratio != 1.0 ? (" " + std::to_string(int(impratio))).c_str() : "");
         if (json)
-          std::printf("{\"model\": \"%s\", \"ratio\": %.3f, \"stance_slip_m\": %.5f, \"takeoff_vx\": %.4f, "
-                      "\"planned_vx\": %.4f, \"takeoff_vz\": %.4f, \"planned_vz\": %.4f, \"success\": %s}\n",
-                      label, ratio, m.max_stance_slip_m, m.takeoff_com_vel_W.x(), m.planned_takeoff_vel_W.x(),
-                      m.takeoff_com_vel_W.z(), m.planned_takeoff_vel_W.z(), m.success ? "true" : "false");
+          runs.push_back(jump::cli::Json{{"model", label},
+                                         {"ratio", ratio},
+                                         {"stance_slip_m", m.max_stance_slip_m},
+                                         {"takeoff_vx", m.takeoff_com_vel_W.x()},
+                                         {"planned_vx", m.planned_takeoff_vel_W.x()},
+                                         {"takeoff_vz", m.takeoff_com_vel_W.z()},
+                                         {"planned_vz", m.planned_takeoff_vel_W.z()},
+                                         {"success", m.success}});
         else
           std::printf("%-28s %6.2f %10.1f %10.3f %10.3f %10.3f %10.3f\n", label, ratio, 1000 * m.max_stance_slip_m,
                       m.takeoff_com_vel_W.x(), m.planned_takeoff_vel_W.x(), m.takeoff_com_vel_W.z(),
                       m.planned_takeoff_vel_W.z());
       }
     }
+    if (json) jump::cli::printJson(jump::cli::Json{{"runs", runs}});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_contact_study: %s\n", e.what());
-    return 2;
+    return jump::cli::kExitFailure;
   }
-  return 0;
+  return jump::cli::kExitOk;
 }

@@ -1,6 +1,9 @@
 // sim_jump: runs stand, jump, land, stand in MuJoCo with the controller in the loop and judges the jump;
-// --certify runs every entry of a library and writes the certification into its index.
-// docs/simulation.md lists the flags and the metrics.
+// --certify runs every entry of a library and writes the certification into its index; --refine tunes the
+// uncertified ones. docs/simulation.md lists the flags and the metrics.
+// Exit status (README "Command line"): 0 the jump succeeded / every entry run certified; 1 a runtime failure
+// (a file, nothing could run); 2 bad usage; 3 the jump failed the judge, no library entry for the task, or
+// some entry run is not certified.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -20,7 +23,10 @@
 #include "jump_sim/refinement.h"
 #include "jump_sim/renderer.h"
 #include "jump_sim/run_log_io.h"
-#include "jump_sim/task_flags.h"
+#include "jump/progress_bar.h"
+#include "jump_cli/cli.h"
+#include "jump_cli/json.h"
+#include "jump_cli/task_flags.h"
 #ifdef JUMP_SIM_HAVE_FSM
 #include "jump_sim/fsm_loop_controller.h"
 #endif
@@ -31,10 +37,20 @@ namespace fs = std::filesystem;
 using namespace jump;
 using namespace jump::sim;
 
+using jump::cli::Json;
+using jump::cli::UsageError;
+
+// No library entry for the task: exit 3.
+class Refused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct Args {
-  std::string trajectory, library, preset, family, distance, rotation, landing_height, landing_start;
-  std::vector<std::string> obstacles;
+  std::string trajectory, library;
+  jump::cli::TaskFlags task;
   bool hop = false, json = false, certify = false, no_write = false, refine = false, allow_uncertified = false;
+  bool progress = false, quiet = false;
   int rollouts = 40;
   std::string render_dir, log_csv, name;
   std::string controller =
@@ -45,7 +61,7 @@ struct Args {
 #endif
   std::string robot_config, sim_config, controller_config, cone, only;
   double impratio = 0;
-  int jobs = 1;
+  int threads = 1;
   int robust = -1;      // randomized rollouts per entry (-1: not given)
   bool failures = false;  // print every failed rollout with its perturbation
   int rollout = -1;       // with --trajectory: replay this randomized rollout of the entry (-1: nominal)
@@ -63,18 +79,53 @@ std::string rateText(double rate, int rollouts) {
   return buf;
 }
 
-std::string recordJson(const CertificationRecord& c) {
-  char buf[512];
-  std::snprintf(buf, sizeof(buf),
-                "{\"certified\": %s, \"certified_tight\": %s, \"rollouts\": %d, \"seed\": %llu, \"success_rate\": %.6g, "
-                "\"success_rate_tight\": %.6g, \"worst_landing_position_error_m\": %.6g, "
-                "\"worst_landing_orientation_error_rad\": %.6g, \"refined\": %s, \"judge_crc\": %u}",
-                c.certified ? "true" : "false", c.certified_tight ? "true" : "false", c.rollouts,
-                static_cast<unsigned long long>(c.seed), c.success_rate, c.success_rate_tight,
-                c.worst_landing_position_error_m, c.worst_landing_orientation_error_rad, c.refined ? "true" : "false",
-                c.judge_crc);
-  return buf;
+Json recordJson(const CertificationRecord& c) {
+  Json j;
+  j["certified"] = c.certified;
+  j["certified_tight"] = c.certified_tight;
+  j["rollouts"] = c.rollouts;
+  j["seed"] = c.seed;
+  j["success_rate"] = c.success_rate;
+  j["success_rate_tight"] = c.success_rate_tight;
+  j["worst_landing_position_error_m"] = c.worst_landing_position_error_m;
+  j["worst_landing_orientation_error_rad"] = c.worst_landing_orientation_error_rad;
+  j["refined"] = c.refined;
+  j["judge_crc"] = c.judge_crc;
+  return j;
 }
+
+// The progress bar of --certify and --refine (jump/progress_bar.h): on stderr when it is a terminal or with
+// --progress, never with --quiet; stdout (the --json object) stays clean.
+struct Progress {
+  Progress(const Args& a, const char* title, const char* items) {
+    enabled = !a.quiet && (a.progress || ProgressBar::isTerminal(stderr));
+    style.title = title;
+    style.items = items;
+    style.good = "passed";
+    style.bad = "failed";
+    style.scroll = true;
+  }
+  CertifyProgress callback() {
+    if (!enabled) return {};
+    return [this](size_t done, size_t total, bool success, const std::string& label) {
+      if (!bar) {
+        bar = std::make_unique<ProgressBar>(stderr, static_cast<long>(total), -1, style);
+        ticker = std::make_unique<ProgressTicker>(bar.get());
+      }
+      (success ? good : bad)++;
+      bar->taskDone(static_cast<long>(done), good, bad, label);
+    };
+  }
+  ~Progress() {
+    ticker.reset();
+    if (bar) bar->finish();
+  }
+  bool enabled = false;
+  ProgressStyle style;
+  std::unique_ptr<ProgressBar> bar;
+  std::unique_ptr<ProgressTicker> ticker;
+  long good = 0, bad = 0;
+};
 
 // Per family: entries run, entries reaching a success rate of 0.95 at each bar, mean success rates.
 void printFamilyTable(const CertifySummary& s) {
@@ -98,7 +149,7 @@ void printFamilyTable(const CertifySummary& s) {
                 row.robust_tight, row.rate_tight / row.n);
 }
 
-bool taskGiven(const Args& a) { return !a.preset.empty() || !a.family.empty(); }
+bool taskGiven(const Args& a) { return a.task.any(); }
 
 // The task of a trajectory file from the index next to it: <stem>.yaml (the one-entry record `jump_planner
 // plan` writes) or the library's index.yaml.
@@ -130,7 +181,7 @@ ControllerFactory makeFactory(const Args& a, const RobotModel& robot) {
   };
 #else
   (void)robot;
-  throw ConfigError("this build has no fsm controller (fsm_states); use --controller playback");
+  throw UsageError("this build has no fsm controller (fsm_states); use --controller playback");
 #endif
 }
 
@@ -171,25 +222,37 @@ void printFailedRollouts(const CertifyResult& r, const SimConfig& cfg, uint64_t 
 
 int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   CertifyOptions opt;
-  opt.jobs = a.jobs;
+  opt.jobs = a.threads;
   opt.only = a.only;
   opt.write_index = !a.no_write;
   opt.robust = std::max(0, a.robust);
   opt.seed = a.seed;
   opt.judge_crc = judgeCrc(cfg, robotConfigPath(a));
-  const CertifySummary s = certifyLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
+  CertifySummary s;
+  {
+    Progress progress(a, "certify", "run(s) to do (nominal + rollouts)");
+    opt.progress = progress.callback();
+    s = certifyLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
+  }
   for (const auto& p : s.problems) std::fprintf(stderr, "certify: %s\n", p.c_str());
   if (a.json) {
-    std::printf("{\"entries\": %d, \"ran\": %d, \"passed\": %d, \"index_written\": %s, \"results\": [", s.entries, s.ran,
-                s.passed, s.index_written ? "true" : "false");
-    bool first = true;
+    Json j;
+    j["entries"] = s.entries;
+    j["ran"] = s.ran;
+    j["passed"] = s.passed;
+    j["index_written"] = s.index_written;
+    j["problems"] = s.problems;
+    j["results"] = Json::array();
     for (const auto& r : s.results) {
       if (!r.ran) continue;
-      std::printf("%s{\"id\": \"%s\", \"family\": \"%s\", \"metrics\": %s, \"certification\": %s}", first ? "" : ", ",
-                  r.id.c_str(), r.family.c_str(), metricsJson(r.metrics).c_str(), recordJson(r.record).c_str());
-      first = false;
+      Json e;
+      e["id"] = r.id;
+      e["family"] = r.family;
+      e["metrics"] = jump::cli::parseJson(metricsJson(r.metrics));
+      e["certification"] = recordJson(r.record);
+      j["results"].push_back(std::move(e));
     }
-    std::printf("]}\n");
+    jump::cli::printJson(j);
   } else {
     for (const auto& r : s.results) {
       if (!r.ran) {
@@ -217,7 +280,10 @@ int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
     std::printf("judge crc %u, perturbation seed %llu, rollouts per entry %d\n", opt.judge_crc,
                 static_cast<unsigned long long>(opt.seed), opt.robust);
   }
-  return s.ran > 0 ? 0 : 1;
+  if (s.ran == 0) return jump::cli::kExitFailure;
+  int certified = 0;
+  for (const auto& r : s.results) certified += r.ran && r.record.certified ? 1 : 0;
+  return certified == s.ran ? jump::cli::kExitOk : jump::cli::kExitRefused;
 }
 
 // Randomized rollouts that certify a refined plan when --robust is not given.
@@ -225,19 +291,52 @@ constexpr int kRefinedRobustDefault = 20;
 
 int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   RefineLibraryOptions opt;
-  opt.jobs = a.jobs;
+  opt.jobs = a.threads;
   opt.only = a.only;
   opt.max_rollouts = a.rollouts;
   opt.robust = a.robust < 0 ? kRefinedRobustDefault : a.robust;
   opt.seed = a.seed;
   opt.judge_crc = judgeCrc(cfg, robotConfigPath(a));
-  const RefineLibrarySummary s = refineLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
+  RefineLibrarySummary s;
+  {
+    Progress progress(a, "refine", "uncertified entr(ies) to tune");
+    opt.progress = progress.callback();
+    s = refineLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
+  }
   for (const auto& p : s.problems) std::fprintf(stderr, "refine: %s\n", p.c_str());
-  for (const auto& l : s.lines) std::printf("%s\n", l.c_str());
-  std::printf("refined %d of %d uncertified entries into passing ones; certified entries %d before, %d after%s\n",
-              s.refined_passing, s.candidates, s.certified_before, s.certified_after,
-              s.index_written ? "; index updated" : "");
-  return 0;
+  if (a.json) {
+    Json j;
+    j["candidates"] = s.candidates;
+    j["refined_passing"] = s.refined_passing;
+    j["certified_before"] = s.certified_before;
+    j["certified_after"] = s.certified_after;
+    j["index_written"] = s.index_written;
+    j["problems"] = s.problems;
+    j["results"] = Json::array();
+    for (const auto& r : s.results) {
+      if (!r.ran) continue;
+      Json e;
+      e["id"] = r.id;
+      e["before_success"] = r.before_success;
+      e["after_success"] = r.after_success;
+      e["rollouts"] = r.rollouts;
+      e["refined"] = r.refined;
+      e["certified"] = r.certified;
+      e["before"] = jump::cli::parseJson(metricsJson(r.before));
+      e["after"] = jump::cli::parseJson(metricsJson(r.after));
+      j["results"].push_back(std::move(e));
+    }
+    jump::cli::printJson(j);
+  } else {
+    for (const auto& l : s.lines) std::printf("%s\n", l.c_str());
+    std::printf("refined %d of %d uncertified entries into passing ones; certified entries %d before, %d after%s\n",
+                s.refined_passing, s.candidates, s.certified_before, s.certified_after,
+                s.index_written ? "; index updated" : "");
+  }
+  int certified = 0, ran = 0;
+  for (const auto& r : s.results) ran += r.ran ? 1 : 0, certified += r.ran && r.certified ? 1 : 0;
+  if (ran < s.candidates) return jump::cli::kExitFailure;  // some could not be read
+  return certified == ran ? jump::cli::kExitOk : jump::cli::kExitRefused;
 }
 
 int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
@@ -245,14 +344,17 @@ int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   Trajectory traj;
   std::string name = a.name;
   std::unique_ptr<TrajectoryLibrary> library;
-  if (taskGiven(a)) {
-    const std::string why = taskFromFlags(a.preset, a.family, a.distance, a.rotation, a.landing_height,
-                                          a.landing_start, a.obstacles, &task);
-    if (!why.empty()) throw ConfigError(why);
+  if (a.hop) {
+    // The hop's task is its own: of the task flags only --distance (its forward distance) applies.
+    jump::cli::TaskFlags rest = a.task;
+    rest.distance.reset();
+    if (rest.any()) throw UsageError("--hop takes no task flag but --distance");
+  } else if (taskGiven(a)) {
+    task = jump::cli::taskFromFlags(a.task);
   }
   if (a.hop) {
     HopSpec spec;
-    if (taskGiven(a)) spec.distance = task.distance;
+    if (a.task.distance) spec.distance = *a.task.distance;
     traj = makeHopTrajectory(robot, spec);
     task = hopTask(spec);
     if (name.empty()) name = "hop";
@@ -260,22 +362,22 @@ int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
     traj = readTrajectory(a.trajectory);
     std::string id;
     if (!taskGiven(a) && !taskFromIndex(a.trajectory, &task, &id))
-      throw ConfigError("--trajectory needs task flags (--preset or --family ...) or an index.yaml next to it");
+      throw UsageError("--trajectory needs task flags (--preset or --family ...) or an index.yaml next to it");
     if (name.empty()) name = id.empty() ? fs::path(a.trajectory).stem().string() : id;
   } else if (!a.library.empty()) {
-    if (!taskGiven(a)) throw ConfigError("--library needs task flags (--preset or --family ...)");
+    if (!taskGiven(a)) throw UsageError("--library needs task flags (--preset or --family ...)");
     IndexLoadReport report;
     library = std::make_unique<TrajectoryLibrary>(TrajectoryLibrary::load(a.library, &report));
     for (const auto& e : report.errors) std::fprintf(stderr, "library: %s\n", e.c_str());
     SelectorOptions sel;
     const Selection s = library->select(task, sel);
-    if (!s.ok) throw ConfigError(std::string("no library entry for the task: ") + s.reason);
+    if (!s.ok) throw Refused(std::string("no library entry for the task: ") + s.reason);
     traj = *s.trajectory;
     if (name.empty()) name = s.entry->id;
     std::fprintf(stderr, "library: selected %s (rule %s, distance %.3f)\n", s.entry->id.c_str(),
                  selectionRuleName(s.rule), s.distance);
   } else {
-    throw ConfigError("give --trajectory FILE, --library DIR or --hop");
+    throw UsageError("give --trajectory FILE, --library DIR or --hop");
   }
   std::unique_ptr<LoopController> controller;
 #ifdef JUMP_SIM_HAVE_FSM
@@ -308,78 +410,81 @@ int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
     }
   }
   if (a.json)
-    std::printf("%s\n", metricsJson(m).c_str());
+    jump::cli::printJson(jump::cli::parseJson(metricsJson(m)));
   else
     printHuman(name + " (" + describeTask(task) + ")", m);
-  return m.success ? 0 : 1;
+  return m.success ? jump::cli::kExitOk : jump::cli::kExitRefused;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Args a;
-  CLI::App app{"sim_jump: closed-loop MuJoCo jump of the Mini Cheetah (stand, jump, land, stand)"};
+  CLI::App app{"sim_jump: closed-loop MuJoCo jump of the Mini Cheetah (stand, jump, land, stand)", "sim_jump"};
   app.add_option("--trajectory", a.trajectory, "trajectory file (.traj) to play");
   app.add_option("--library", a.library, "library directory (index.yaml + trajectories)");
-  app.add_flag("--hop", a.hop, "play the planner-independent analytic hop (smoke test)");
-  app.add_flag("--certify", a.certify, "run every feasible entry of --library and write its certification");
+  app.add_flag("--hop", a.hop, "play the planner-independent analytic hop (smoke test; --distance sets its length)");
+  auto* certify = app.add_flag("--certify", a.certify, "run every feasible entry of --library and write its certification");
   app.add_flag("--refine", a.refine,
                "tune push, rotation overshoot, take-off timing, landing posture and (sagittal families) push lean "
                "of the uncertified entries of --library with MuJoCo rollouts (writes <id>_refined.traj and "
-               "updates the index)");
+               "updates the index)")
+      ->excludes(certify);
   app.add_option("--rollouts", a.rollouts, "with --refine: rollouts per entry")->check(CLI::Range(1, 1000));
-  app.add_option("--only", a.only, "with --certify: only entries whose id contains this text");
+  app.add_option("--only", a.only, "with --certify or --refine: only entries whose id contains this text");
   app.add_flag("--no-write", a.no_write, "with --certify: report only, leave the index untouched");
   app.add_option("--rollout", a.rollout, "with --trajectory: run rollout K of --certify --robust for this entry (its id, --seed)")
       ->check(CLI::Range(0, 9999));
   app.add_flag("--failures", a.failures, "with --certify --robust: list every failed rollout and its perturbation");
-  app.add_option("--jobs", a.jobs, "with --certify: runs in parallel")->check(CLI::Range(1, 16));
+  app.add_option("--threads", a.threads, "with --certify or --refine: runs in parallel")->check(CLI::Range(1, 16));
   app.add_option("--robust", a.robust,
                  "with --certify: randomized rollouts per entry besides the nominal run (friction, trunk mass and "
                  "CoM, torque constants, latency, landing height, stance, sensor noise; docs/simulation.md); with "
                  "--refine: rollouts certifying each refined plan afresh (default 20)")
       ->check(CLI::Range(0, 10000));
   app.add_option("--seed", a.seed, "perturbation seed of --robust (rollout k of entry E is a function of seed, E, k)");
-  app.add_option("--preset", a.preset, "showcase task: back_flip, left_flip_over_27cm, window_30cm, desk_27cm");
-  app.add_option("--family", a.family, "task family (front_jump ... right_flip)");
-  app.add_option("--distance", a.distance, "m along the family's axis");
-  app.add_option("--rotation", a.rotation, "rad about the family's axis");
-  app.add_option("--landing-height", a.landing_height, "m, desk height");
-  app.add_option("--landing-start", a.landing_start, "m along the axis where the desk begins");
-  app.add_option("--obstacle", a.obstacles, "ground|aerial:START:END:HEIGHT (repeatable)");
+  auto* progress = app.add_flag("--progress", a.progress,
+                                "with --certify or --refine: progress bar with ETA on stderr even when it is not a "
+                                "terminal (default: on a terminal)");
+  app.add_flag("--quiet", a.quiet, "no progress bar")->excludes(progress);
+  jump::cli::addTaskFlags(app, &a.task);
   app.add_option("--controller", a.controller, "fsm (the project's controller) or playback (the sim's tracker)")
-      ->check(CLI::IsMember({"fsm", "playback"}));
+      ->check(jump::cli::oneOf({"fsm", "playback"}, "controller"));
   app.add_option("--controller-config", a.controller_config, "controller YAML (default config/controller/)");
   app.add_option("--robot-config", a.robot_config, "robot YAML (default config/robot/mini_cheetah.yaml)");
   app.add_option("--sim-config", a.sim_config, "sim YAML (default config/sim/mujoco.yaml)");
-  app.add_option("--cone", a.cone, "override the friction cone")->check(CLI::IsMember({"elliptic", "pyramidal"}));
+  app.add_option("--cone", a.cone, "override the friction cone")->check(jump::cli::oneOf({"elliptic", "pyramidal"}, "cone"));
   app.add_option("--impratio", a.impratio, "override impratio")->check(CLI::Range(1.0, 1000.0));
   app.add_flag("--allow-uncertified", a.allow_uncertified,
                "with --library: let the controller play entries the simulator has not certified");
-  app.add_flag("--json", a.json, "print the metrics as one JSON object");
+  app.add_flag("--json", a.json, "print the result as one JSON object on stdout");
   app.add_option("--render", a.render_dir, "write <name>_strip.png and <name>_run.csv into this directory");
   app.add_option("--log", a.log_csv, "write the run as CSV (simulated vs planned joints)");
   app.add_option("--name", a.name, "name of the run in outputs");
-  CLI11_PARSE(app, argc, argv);
+  jump::cli::addRenamedOption(app, "--jobs", "--threads");
+  jump::cli::addRenamedOption(app, "--robot", "--robot-config");
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
   try {
+    if ((a.refine || a.certify) && a.library.empty())
+      throw UsageError(std::string(a.refine ? "--refine" : "--certify") + " needs --library DIR");
+    // The robot trusts a certificate: it must come from the robot's own controller, not the sim's tracker.
+    if (a.certify && a.controller != "fsm" && !a.no_write)
+      throw UsageError("--certify writes certificates only with --controller fsm (add --no-write to try another)");
     const RobotModel robot = loadRobotModel(robotConfigPath(a));
     SimConfig cfg = loadSimConfig(a.sim_config.empty() ? defaultSimConfigPath() : a.sim_config);
     if (!a.cone.empty()) cfg.cone = a.cone;
     if (a.impratio > 0) cfg.impratio = a.impratio;
-    if (a.refine) {
-      if (a.library.empty()) throw ConfigError("--refine needs --library DIR");
-      return runRefine(a, robot, cfg);
-    }
-    if (a.certify) {
-      if (a.library.empty()) throw ConfigError("--certify needs --library DIR");
-      // The robot trusts a certificate: it must come from the robot's own controller, not the sim's tracker.
-      if (a.controller != "fsm" && !a.no_write)
-        throw ConfigError("--certify writes certificates only with --controller fsm (add --no-write to try another)");
-      return runCertify(a, robot, cfg);
-    }
+    if (a.refine) return runRefine(a, robot, cfg);
+    if (a.certify) return runCertify(a, robot, cfg);
     return runOne(a, robot, cfg);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "sim_jump: %s\n", e.what());
+    return jump::cli::kExitUsage;
+  } catch (const Refused& e) {
+    std::fprintf(stderr, "sim_jump: %s\n", e.what());
+    return jump::cli::kExitRefused;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_jump: %s\n", e.what());
-    return 2;
+    return jump::cli::kExitFailure;
   }
 }

@@ -1,13 +1,15 @@
 // sim_reference: plays one of Cheetah-Software's hardware-proven plans (mc_flip.dat, front_jump_pitchup_v2.dat) with
 // its own controller law in MuJoCo and prints the judge's landing metrics (docs/simulation.md "Calibration on
-// Cheetah-Software's hardware plans"). Exit code 0 = the plan landed, 1 = it did not, 2 = bad input.
+// Cheetah-Software's hardware plans"). Exit code 0 = the plan landed, 3 = it did not, 2 = bad usage, 1 = a file
+// that cannot be read or written.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <string>
 
-#include "jump/json_text.h"
 #include "jump/config_dir.h"
+#include "jump_cli/cli.h"
+#include "jump_cli/json.h"
 #include "jump_sim/cheetah_reference.h"
 #include "jump_sim/run_log_io.h"
 #include "jump_sim/sim_config.h"
@@ -25,17 +27,19 @@ std::string vec(const Vec3& v) {
 
 void printJson(const std::string& plan_name, const std::string& file, const CheetahPlan& plan,
                const CheetahRunResult& r) {
-  std::string spans;
-  for (const auto& c : r.contact_spans) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%s{\"pair\": %s, \"onsets\": %d, \"first_s\": %.4f, \"last_s\": %.4f}",
-                  spans.empty() ? "" : ", ", jsonString(c.pair).c_str(), c.onsets, c.first, c.last);
-    spans += buf;
-  }
-  std::printf("{\"plan\": %s, \"file\": %s, \"rows\": %zu, \"landed\": %s, \"target_distance_m\": %.4f, "
-              "\"peak_torque_by_joint_nm\": %s, \"contacts\": [%s], \"metrics\": %s}\n",
-              jsonString(plan_name).c_str(), jsonString(file).c_str(), plan.rows.size(), r.landed ? "true" : "false",
-              r.task.distance, vec(r.peak_torque_by_joint).c_str(), spans.c_str(), metricsJson(r.metrics).c_str());
+  using jump::cli::Json;
+  Json j;
+  j["plan"] = plan_name;
+  j["file"] = file;
+  j["rows"] = plan.rows.size();
+  j["landed"] = r.landed;
+  j["target_distance_m"] = r.task.distance;
+  j["peak_torque_by_joint_nm"] = jump::cli::jsonVec3(r.peak_torque_by_joint);
+  j["contacts"] = Json::array();
+  for (const auto& c : r.contact_spans)
+    j["contacts"].push_back(Json{{"pair", c.pair}, {"onsets", c.onsets}, {"first_s", c.first}, {"last_s", c.last}});
+  j["metrics"] = jump::cli::parseJson(metricsJson(r.metrics));
+  jump::cli::printJson(j);
 }
 
 void printHuman(const std::string& plan_name, const CheetahPlan& plan, const CheetahRunResult& r) {
@@ -62,23 +66,20 @@ void printHuman(const std::string& plan_name, const CheetahPlan& plan, const Che
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Play a Cheetah-Software plan with its own law in MuJoCo and judge the landing"};
+  CLI::App app{"Play a Cheetah-Software plan with its own law in MuJoCo and judge the landing", "sim_reference"};
   std::string plan_name, file, robot_path = ::jump::configDir() + "/robot/mini_cheetah_cheetah_software.yaml";
   std::string sim_path = defaultSimConfigPath(), log_path;
   bool json = false;
   app.add_option("--plan", plan_name, "back_flip (mc_flip.dat) or front_jump (front_jump_pitchup_v2.dat)")
       ->required()
-      ->check(CLI::IsMember({"back_flip", "front_jump"}));
+      ->check(jump::cli::oneOf({"back_flip", "front_jump"}, "plan"));
   app.add_option("--file", file, "the plan file (22 float32 columns per 1 ms row)")->required();
-  app.add_option("--robot", robot_path, "robot YAML (default: Cheetah-Software's Mini Cheetah)");
+  app.add_option("--robot-config", robot_path, "robot YAML (default: Cheetah-Software's Mini Cheetah)");
+  jump::cli::addRenamedOption(app, "--robot", "--robot-config");
   app.add_option("--sim-config", sim_path, "sim config YAML (default: the shipped judge)");
   app.add_option("--log", log_path, "CSV of the run, one row per control tick (scripts/plot_joints.py)");
   app.add_flag("--json", json, "one JSON object");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
   CheetahMotion motion;
   cheetahMotionFromName(plan_name, &motion);
   try {
@@ -91,12 +92,9 @@ int main(int argc, char** argv) {
       printJson(plan_name, file, plan, r);
     else
       printHuman(plan_name, plan, r);
-    return r.landed ? 0 : 1;
-  } catch (const ConfigError& e) {
+    return r.landed ? jump::cli::kExitOk : jump::cli::kExitRefused;
+  } catch (const std::exception& e) {  // a file that cannot be read, the log that cannot be written
     std::fprintf(stderr, "sim_reference: %s\n", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {  // the log could not be written
-    std::fprintf(stderr, "sim_reference: %s\n", e.what());
-    return 2;
+    return jump::cli::kExitFailure;
   }
 }

@@ -150,18 +150,28 @@ CertifySummary certifyLibrary(const std::string& dir, const RobotModel& robot, c
   std::vector<std::string> errors(index.entries.size());
   std::atomic<size_t> next{0};
   std::mutex mutex;
+  size_t finished = 0;
   auto worker = [&] {
     for (size_t w; (w = next++) < items.size();) {
       const WorkItem& item = items[w];
       const LibraryEntry& e = index.entries[item.entry];
       CertifyResult& r = summary.results[item.entry];
+      bool success = false;
+      std::string label = e.id + (item.rollout < 0 ? std::string(" nominal") : " rollout " + std::to_string(item.rollout));
       try {
         JumpMetrics m = runRollout(robot, config, e.task, trajectories[item.entry], factory, options.run, e.id,
                                    options.seed, item.rollout);
+        success = m.success;
+        label += success ? ": success" : ": failed (" + m.failure + ")";
         (item.rollout < 0 ? r.metrics : r.rollouts[item.rollout]) = std::move(m);
       } catch (const std::exception& ex) {
         std::lock_guard<std::mutex> lock(mutex);
         errors[item.entry] = std::string("run failed: ") + ex.what();
+        label += std::string(": run failed: ") + ex.what();
+      }
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        options.progress(++finished, items.size(), success, label);
       }
     }
   };
@@ -213,19 +223,31 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
   summary.candidates = static_cast<int>(candidates.size());
   std::vector<std::string> lines(candidates.size());
   std::vector<bool> changed(candidates.size(), false);
+  std::vector<RefineCandidateResult> results(candidates.size());
   std::atomic<size_t> next{0};
   std::mutex mutex;
+  size_t finished = 0;
+  auto report = [&](const std::string& label, bool success) {
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(mutex);
+    options.progress(++finished, candidates.size(), success, label);
+  };
   auto worker = [&] {
     for (;;) {
       const size_t c = next++;
       if (c >= candidates.size()) return;
       LibraryEntry& e = index.entries[candidates[c]];
+      RefineCandidateResult& res = results[c];
+      res.id = e.id;
       Trajectory plan;
       try {
         plan = readTrajectory(dir + "/" + e.file);
       } catch (const std::exception& ex) {
-        std::lock_guard<std::mutex> lock(mutex);
-        summary.problems.push_back(e.id + ": " + ex.what());
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          summary.problems.push_back(e.id + ": " + ex.what());
+        }
+        report(e.id + ": " + ex.what(), false);
         continue;
       }
       RefineOptions ro;
@@ -241,6 +263,12 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
                     r.before.landing_position_error_m, r.after.landing_position_error_m,
                     r.before.landing_orientation_error_rad, r.after.landing_orientation_error_rad);
       lines[c] = line;
+      res.ran = true;
+      res.before_success = r.before.success;
+      res.after_success = r.after.success;
+      res.rollouts = r.rollouts;
+      res.before = r.before;
+      res.after = r.after;
       if (r.after.success && !r.before.success) {
         const std::string file = e.id + "_refined.traj";
         try {
@@ -251,6 +279,7 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
                                          options.seed, options.judge_crc);
           e.has_certification = true;
           changed[c] = true;
+          res.refined = true;
         } catch (const std::exception& ex) {
           std::lock_guard<std::mutex> lock(mutex);
           summary.problems.push_back(e.id + ": " + ex.what());
@@ -259,12 +288,17 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
         recordNominal(r.before.success ? r.before : r.after, options.judge_crc, &e);
         changed[c] = true;
       }
+      res.certified = e.has_certification && e.certification.certified;
+      report(e.id + (res.certified ? ": certified" : ": not certified") + " after " + std::to_string(r.rollouts) +
+                 " rollouts",
+             res.certified);
     }
   };
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, options.jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   summary.lines = lines;
+  summary.results = results;
   for (const auto& e : index.entries)
     if (e.has_certification && e.certification.certified) ++summary.certified_after;
   for (size_t c = 0; c < candidates.size(); ++c)

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "jump/json_text.h"
+#include <nlohmann/json.hpp>
+
 #include "jump_sim/mujoco_bridge.h"
 
 namespace jump::sim {
@@ -228,42 +229,48 @@ JumpMetrics runClosedLoop(MujocoPlant& plant, LoopController& controller, const 
 }
 
 std::string metricsJson(const JumpMetrics& m) {
-  std::ostringstream os;
-  os.precision(6);
-  auto vec = [&](const Vec3& v) {
-    std::ostringstream o;
-    o.precision(6);
-    o << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-    return o.str();
-  };
-  os << "{\"success\": " << (m.success ? "true" : "false")
-     << ", \"success_tight\": " << (m.success_tight ? "true" : "false")
-     << ", \"landing_position_error_m\": " << m.landing_position_error_m
-     << ", \"landing_orientation_error_rad\": " << m.landing_orientation_error_rad
-     << ", \"non_foot_contacts\": " << m.non_foot_contacts << ", \"non_foot_contact_geoms\": [";
-  for (size_t i = 0; i < m.non_foot_contact_geoms.size(); ++i)
-    os << (i ? ", " : "") << jsonString(m.non_foot_contact_geoms[i]);
-  os << "], \"stood_after\": " << (m.stood_after ? "true" : "false") << ", \"peak_torque_nm\": " << m.peak_torque_nm
-     << ", \"realtime_factor\": " << m.realtime_factor << ", \"jumped\": " << (m.jumped ? "true" : "false")
-     << ", \"controller\": " << jsonString(m.controller) << ", \"failure\": " << jsonString(m.failure)
-     << ", \"fault\": " << jsonString(m.fault) << ", \"sim_time_s\": " << m.sim_time
-     << ", \"wall_time_s\": " << m.wall_time << ", \"takeoff_time_s\": " << m.takeoff_time
-     << ", \"planned_takeoff_time_s\": " << m.planned_takeoff_time << ", \"touchdown_time_s\": " << m.touchdown_time
-     << ", \"planned_touchdown_time_s\": " << m.planned_touchdown_time
-     << ", \"takeoff_com_vel_W\": " << vec(m.takeoff_com_vel_W)
-     << ", \"planned_takeoff_vel_W\": " << vec(m.planned_takeoff_vel_W) << ", \"takeoff_rate\": " << m.takeoff_rate
-     << ", \"planned_takeoff_rate\": " << m.planned_takeoff_rate
-     << ", \"takeoff_angular_momentum\": " << m.takeoff_angular_momentum
-     << ", \"flight_max_rate\": " << m.flight_max_rate << ", \"touchdown_rotation\": " << m.touchdown_rotation
-     << ", \"planned_touchdown_rotation\": " << m.planned_touchdown_rotation
-     << ", \"touchdown_com_vel_W\": " << vec(m.touchdown_com_vel_W)
-     << ", \"takeoff_body_vel_W\": " << vec(m.takeoff_body_vel_W) << ", \"takeoff_pos_W\": " << vec(m.takeoff_pos_W)
-     << ", \"planned_takeoff_pos_W\": " << vec(m.planned_takeoff_pos_W)
-     << ", \"touchdown_pos_W\": " << vec(m.touchdown_pos_W)
-     << ", \"planned_touchdown_pos_W\": " << vec(m.planned_touchdown_pos_W) << ", \"rotation\": " << m.rotation
-     << ", \"final_pos_W\": " << vec(m.final_pos_W) << ", \"target_pos_W\": " << vec(m.target_pos_W)
-     << ", \"max_stance_slip_m\": " << m.max_stance_slip_m << "}";
-  return os.str();
+  // nlohmann-json: NaN and infinities come out as null, strings escaped (geom names, failure text).
+  using Json = nlohmann::ordered_json;
+  auto vec = [](const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); };
+  Json j;
+  j["success"] = m.success;
+  j["success_tight"] = m.success_tight;
+  j["landing_position_error_m"] = m.landing_position_error_m;
+  j["landing_orientation_error_rad"] = m.landing_orientation_error_rad;
+  j["non_foot_contacts"] = m.non_foot_contacts;
+  j["non_foot_contact_geoms"] = m.non_foot_contact_geoms;
+  j["stood_after"] = m.stood_after;
+  j["peak_torque_nm"] = m.peak_torque_nm;
+  j["realtime_factor"] = m.realtime_factor;
+  j["jumped"] = m.jumped;
+  j["controller"] = m.controller;
+  j["failure"] = m.failure;
+  j["fault"] = m.fault;
+  j["sim_time_s"] = m.sim_time;
+  j["wall_time_s"] = m.wall_time;
+  j["takeoff_time_s"] = m.takeoff_time;
+  j["planned_takeoff_time_s"] = m.planned_takeoff_time;
+  j["touchdown_time_s"] = m.touchdown_time;
+  j["planned_touchdown_time_s"] = m.planned_touchdown_time;
+  j["takeoff_com_vel_W"] = vec(m.takeoff_com_vel_W);
+  j["planned_takeoff_vel_W"] = vec(m.planned_takeoff_vel_W);
+  j["takeoff_rate"] = m.takeoff_rate;
+  j["planned_takeoff_rate"] = m.planned_takeoff_rate;
+  j["takeoff_angular_momentum"] = m.takeoff_angular_momentum;
+  j["flight_max_rate"] = m.flight_max_rate;
+  j["touchdown_rotation"] = m.touchdown_rotation;
+  j["planned_touchdown_rotation"] = m.planned_touchdown_rotation;
+  j["touchdown_com_vel_W"] = vec(m.touchdown_com_vel_W);
+  j["takeoff_body_vel_W"] = vec(m.takeoff_body_vel_W);
+  j["takeoff_pos_W"] = vec(m.takeoff_pos_W);
+  j["planned_takeoff_pos_W"] = vec(m.planned_takeoff_pos_W);
+  j["touchdown_pos_W"] = vec(m.touchdown_pos_W);
+  j["planned_touchdown_pos_W"] = vec(m.planned_touchdown_pos_W);
+  j["rotation"] = m.rotation;
+  j["final_pos_W"] = vec(m.final_pos_W);
+  j["target_pos_W"] = vec(m.target_pos_W);
+  j["max_stance_slip_m"] = m.max_stance_slip_m;
+  return j.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace jump::sim

@@ -32,14 +32,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh)
   if(JUMP_CAN_JUMP_TEST)
     add_test(NAME can_hil_jump
              COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${PROJECT_BINARY_DIR} --suite jump
-                     --timeout-s 900)
+                     --timeout 900)
     # Both boot a guest and share the kernel cache: not at the same time.
     set_tests_properties(can_hil_jump PROPERTIES TIMEOUT 1000 LABELS "can;hil" RESOURCE_LOCK can_hil)
     set_tests_properties(can_hil_drivers PROPERTIES RESOURCE_LOCK can_hil)
     # The planned back flip and window jump over CAN against the same jumps on the sim back end.
     add_test(NAME can_hil_flips
              COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/can/run_hil.sh --build-dir ${PROJECT_BINARY_DIR} --suite flips
-                     --timeout-s 900)
+                     --timeout 900)
     set_tests_properties(can_hil_flips PROPERTIES TIMEOUT 1000 LABELS "can;hil" RESOURCE_LOCK can_hil)
   endif()
 endif()

@@ -32,7 +32,7 @@ expect_line() {  # name file pattern
   log_tail "$2" 10
   return 1
 }
-"$B/jump_can_tool" --model mini_cheetah listen --interface vcan0 --count 6 --timeout-s 20 >"$W/listen.out" 2>&1 &
+"$B/jump_can_tool" --model mini_cheetah listen --interface vcan0 --count 6 --timeout 20 >"$W/listen.out" 2>&1 &
 lp=$!
 wait_for "$W/listen.out" "listening on vcan0"
 cansend vcan0 000#01FFFF000FFF          # reply: motor 1, p max, v min, t max
@@ -73,7 +73,7 @@ candump_check candump_special_zero "003#FFFFFFFFFFFFFFFE" \
   "$B/jump_can_tool" special --interface vcan1 --id 3 --frame zero
 
 # --- can-utils peer of the emulator: cansend speaks the driver side ---------------------------------------
-"$B/jump_motor_emulator" --config "$VCAN_CONFIG" --plant rigid --duration-s 30 --bus-voltage 24 \
+"$B/jump_motor_emulator" --can-config "$VCAN_CONFIG" --plant rigid --duration 30 --bus-voltage 24 \
   >"$W/emulator.out" 2>&1 &
 ep=$!
 wait_for "$W/emulator.out" "serving"

@@ -80,8 +80,8 @@ flip() {  # name preset
   n="$1"; p="$2"
   ctrl "$n" "$p" sim; src=$?
   emu="$W/$n.emulator.yaml"
-  "$B/jump_motor_emulator" --config "$VCAN_CONFIG" --plant mujoco --scene "$p" --exit-when-disabled \
-    --duration-s 450 --report "$emu" >"$W/$n.emulator.log" 2>&1 &
+  "$B/jump_motor_emulator" --can-config "$VCAN_CONFIG" --plant mujoco --scene "$p" --exit-when-disabled \
+    --duration 450 --report "$emu" >"$W/$n.emulator.log" 2>&1 &
   ep=$!
   wait_for "$W/$n.emulator.log" "serving" || sleep 5
   ctrl "$n" "$p" can --can-config "$VCAN_CONFIG"; crc=$?

@@ -24,7 +24,7 @@ fi
 ip link set lo multicast on 2>/dev/null
 ip route add 224.0.0.0/4 dev lo 2>/dev/null
 report="$W/jump_ctrl_emulator.yaml"
-"$B/jump_motor_emulator" --config "$VCAN_CONFIG" --plant mujoco --exit-when-disabled --duration-s 500 \
+"$B/jump_motor_emulator" --can-config "$VCAN_CONFIG" --plant mujoco --exit-when-disabled --duration 500 \
   --report "$report" >"$W/jump_ctrl_emulator.log" 2>&1 &
 ep=$!
 wait_for "$W/jump_ctrl_emulator.log" "serving" || sleep 5

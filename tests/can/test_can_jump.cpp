@@ -34,8 +34,8 @@ namespace {
 const std::string kVcanConfig = ::jump::configDir() + "/robot_interface/can_vcan.yaml";
 
 pid_t spawnEmulator(const std::string& report, const std::string& log) {
-  std::vector<std::string> args = {JUMP_EMULATOR_PATH, "--config", kVcanConfig, "--plant", "mujoco",
-                                   "--exit-when-disabled", "--duration-s", "600", "--report", report};
+  std::vector<std::string> args = {JUMP_EMULATOR_PATH, "--can-config", kVcanConfig, "--plant", "mujoco",
+                                   "--exit-when-disabled", "--duration", "600", "--report", report};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

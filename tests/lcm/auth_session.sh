@@ -41,7 +41,7 @@ printf '%063d' 0 > "$work/short"; chmod 600 "$work/short"
 expect 1 timeout 20 "$bin/jump_ctrl" --backend test --synthetic-library --fast --duration 0.1 --key "$work/short"
 has "64 hex"
 expect 2 timeout 20 "$bin/jump_ctrl" --backend test --synthetic-library --fast --duration 0.1 --key "$key" --insecure
-has "exclude each other"
+has "excludes"
 expect 1 "$bin/jump_cmd" --key "$work/group_readable" status
 has "group or others"
 
@@ -60,16 +60,16 @@ attacker=$!
 pids+=($attacker)
 sleep 0.5
 
-expect 2 "$bin/jump_cmd" mode stand_up
+expect 3 "$bin/jump_cmd" mode stand_up
 has "missing MAC"
-expect 2 "$bin/jump_cmd" --key "$wrong" mode stand_up
+expect 3 "$bin/jump_cmd" --key "$wrong" mode stand_up
 has "bad MAC"
 expect 0 "$bin/jump_cmd" --key "$key" mode stand_up
 expect 0 "${pycmd[@]}" --timeout 6 wait --state BALANCE_STAND --standing
 sleep 0.3
-expect 2 "${pycmd[@]}" --key "$key" jump front_jump --distance 0.2
+expect 3 "${pycmd[@]}" --key "$key" jump front_jump --distance 0.2
 has "not armed"
-expect 2 "$bin/jump_cmd" --key "$key" arm 31
+expect 3 "$bin/jump_cmd" --key "$key" arm 31
 has "outside (0, 30"
 expect 0 "$bin/jump_cmd" --key "$key" arm 30
 # Armed and standing: a forged jump accepted now would jump, a forged stop would end the stand.
@@ -105,12 +105,12 @@ PY
 
 # --- genuine commands still work ---------------------------------------------------------------------------
 expect 0 "${pycmd[@]}" --key "$key" jump front_jump --distance 0.2
-expect 2 "$bin/jump_cmd" --key "$key" jump front_jump --distance 0.2
+expect 3 "$bin/jump_cmd" --key "$key" jump front_jump --distance 0.2
 has "in progress"
 expect 0 "$bin/jump_cmd" --timeout 8 wait --jumps 1 --standing --state BALANCE_STAND
 has "armed: false"
 has "disarm_reason: jump completed"
-expect 2 "$bin/jump_cmd" --key "$key" jump front_jump --distance 0.2
+expect 3 "$bin/jump_cmd" --key "$key" jump front_jump --distance 0.2
 has "not armed"
 expect 0 "${pycmd[@]}" --key "$key" mode damping
 expect 0 "$bin/jump_cmd" --key "$key" mode passive
@@ -125,9 +125,9 @@ ctrl=$!
 pids+=($ctrl)
 expect 0 "$bin/jump_cmd" --timeout 5 wait --state PASSIVE
 has "command_auth: no key"
-expect 2 "$bin/jump_cmd" mode stand_up
+expect 3 "$bin/jump_cmd" mode stand_up
 has "no key"
-expect 2 "${pycmd[@]}" jump front_jump --distance 0.2
+expect 3 "${pycmd[@]}" jump front_jump --distance 0.2
 has "no key"
 expect 0 "$bin/jump_cmd" mode damping
 expect 0 "$bin/jump_cmd" wait --state DAMPING

@@ -31,10 +31,10 @@ pids+=($ctrl)
 
 expect 0 "$bin/jump_cmd" --timeout 5 wait --state PASSIVE
 # Refused transitions and commands change nothing.
-expect 2 "$bin/jump_cmd" mode balance_stand
-expect 2 "${pycmd[@]}" jump front_jump --distance 0.2
+expect 3 "$bin/jump_cmd" mode balance_stand
+expect 3 "${pycmd[@]}" jump front_jump --distance 0.2
 echo "$out" | grep -q "not armed" || fail "jump while passive (and not armed) must be refused as not armed"
-expect 2 "$bin/jump_cmd" arm 10
+expect 3 "$bin/jump_cmd" arm 10
 echo "$out" | grep -q "arm refused in PASSIVE" || fail "no arm while passive"
 # Stand up (C++ client), wait for the standing check (Python client).
 expect 0 "$bin/jump_cmd" mode stand_up
@@ -42,14 +42,20 @@ expect 0 "${pycmd[@]}" --timeout 6 wait --state BALANCE_STAND --standing
 sleep 0.3
 # Armed for the rest of the session: the bad jumps below reach the controller's own checks.
 expect 0 "${pycmd[@]}" arm 30
-# Bad jumps: out of range, NaN, unknown family, off-axis target (C++), stale sequence (Python).
-expect 2 "$bin/jump_cmd" jump front_jump --distance 2.0
+# Bad jumps: out of range (C++), NaN, unknown family, stale sequence (Python: it sends what it is given, so the
+# controller's own checks are exercised). jump_cmd refuses NaN and a family number itself, as bad usage (exit
+# 2, nothing sent: tests/cli); the controller refuses with exit 3.
+expect 3 "$bin/jump_cmd" jump front_jump --distance 2.0
 echo "$out" | grep -q "distance" || fail "out-of-range refusal must name the distance"
 expect 2 "$bin/jump_cmd" jump front_jump --distance nan
+echo "$out" | grep -q "finite" || fail "jump_cmd must refuse NaN as not finite"
+expect 3 "${pycmd[@]}" jump front_jump --distance nan
 echo "$out" | grep -q "finite" || fail "NaN refusal must say finite"
 expect 2 "$bin/jump_cmd" jump 17
+echo "$out" | grep -q "unknown family" || fail "jump_cmd must refuse a family number"
+expect 3 "${pycmd[@]}" jump 17
 echo "$out" | grep -q "unknown family" || fail "unknown family refusal"
-expect 2 "${pycmd[@]}" jump front_jump --distance 0.2 --seq 1
+expect 3 "${pycmd[@]}" jump front_jump --distance 0.2 --seq 1
 echo "$out" | grep -q "stale or repeated" || fail "stale sequence refusal"
 # A flood of 5000 malformed jump commands: LCM keeps at most the queue capacity, the process handles a few
 # per tick, all are refused, the robot keeps standing and the loop keeps running.
@@ -66,7 +72,7 @@ print("flood:", r)
 PY
 # The jump (Python client), then a second request in flight (C++ client) is refused.
 expect 0 "${pycmd[@]}" jump front_jump --distance 0.2
-expect 2 "$bin/jump_cmd" jump front_jump --distance 0.2
+expect 3 "$bin/jump_cmd" jump front_jump --distance 0.2
 echo "$out" | grep -q "in progress" || fail "request in flight must be refused"
 expect 0 "$bin/jump_cmd" --timeout 8 wait --jumps 1 --standing --state BALANCE_STAND
 echo "$out" | grep -q "disarm_reason: jump completed" || fail "each jump ends the arm"
@@ -75,7 +81,7 @@ echo "$out" | grep -q "selected_entry: synthetic_front_" || fail "selected entry
 # E-stop from the shell, then leave it through passive.
 expect 0 "$bin/jump_cmd" mode damping
 expect 0 "${pycmd[@]}" wait --state DAMPING
-expect 2 "$bin/jump_cmd" mode stand_up
+expect 3 "$bin/jump_cmd" mode stand_up
 expect 0 "$bin/jump_cmd" mode passive
 expect 0 "$bin/jump_cmd" wait --state PASSIVE
 expect 0 "${pycmd[@]}" status

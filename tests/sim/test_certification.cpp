@@ -8,7 +8,6 @@
 #include "jump_sim/certification.h"
 #include "jump_sim/hop_trajectory.h"
 #include "jump_sim/playback_controller.h"
-#include "jump_sim/task_flags.h"
 
 namespace {
 
@@ -133,19 +132,6 @@ TEST_F(SimCertification, AnIndexWithRefusedEntriesIsNotRewritten) {
   EXPECT_EQ(before, after);
 }
 
-TEST(SimTaskFlags, PresetsAndFlagsBuildValidTasksAndBadFlagsAreListed) {
-  jump::JumpTask t;
-  EXPECT_EQ(jump::sim::taskFromFlags("window_30cm", "", "", "", "", "", {}, &t), "");
-  EXPECT_EQ(t.family, jump::JumpFamily::kFrontJump);
-  EXPECT_EQ(t.num_obstacles, 2);
-  EXPECT_EQ(jump::sim::taskFromFlags("", "left_flip", "0.4", "", "", "", {"ground:0.1:0.2:0.27"}, &t), "");
-  EXPECT_DOUBLE_EQ(t.rotation, -2 * M_PI);
-  EXPECT_DOUBLE_EQ(t.obstacles[0].height, 0.27);
-  const std::string why = jump::sim::taskFromFlags("", "sideways", "x", "", "", "", {"roof:1:2"}, &t);
-  EXPECT_NE(why.find("unknown family"), std::string::npos) << why;
-  EXPECT_NE(why.find("--distance"), std::string::npos) << why;
-  EXPECT_NE(why.find("--obstacle"), std::string::npos) << why;
-  EXPECT_NE(jump::sim::taskFromFlags("", "back_flip", "", "1.0", "", "", {}, &t), "");  // wrong rotation sign
-}
+// The task flags are tested with the other command-line helpers in tests/cli/test_cli.cpp.
 
 }  // namespace

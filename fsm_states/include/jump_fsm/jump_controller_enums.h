@@ -1,5 +1,9 @@
 #pragma once
-// Control modes, FSM states, operating modes and jump stages of the controller, with their names.
+// Control modes, FSM states, operating modes and jump stages of the controller, with their names. Each name
+// table is one array in names.cpp; the *FromName functions match a name exactly (never a number).
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace jump::fsm {
 
@@ -16,10 +20,16 @@ enum class ControlMode : int {
 const char* controlModeName(ControlMode m);
 // Accepts the numeric values above; false for anything else.
 bool controlModeFromInt(int value, ControlMode* mode);
+// "passive", "stand_up", "balance_stand", "jump", "damping": exactly (no other spelling, no number).
+std::optional<ControlMode> controlModeFromName(const std::string& name);
+std::vector<std::string> controlModeNames();
 
 // The FSM's states (Cheetah-Software FSM_StateName, the subset we implement).
 enum class FsmStateName : int { kPassive = 0, kStandUp = 1, kBalanceStand = 3, kJump = 9, kDamping = 99 };
 const char* fsmStateName(FsmStateName s);
+// "PASSIVE", "STAND_UP", "BALANCE_STAND", "JUMP", "DAMPING": exactly.
+std::optional<FsmStateName> fsmStateFromName(const std::string& name);
+std::vector<std::string> fsmStateNames();
 
 // Cheetah-Software FSM_OperatingMode.
 enum class OperatingMode : int { kNormal = 0, kTransitioning = 1, kEStop = 2 };

@@ -21,6 +21,10 @@ namespace jump::sim {
 using ControllerFactory =
     std::function<std::unique_ptr<LoopController>(const JumpTask& task, const Trajectory& trajectory)>;
 
+// Called after each finished run or entry (from a worker thread, serialised): `done` of `total` finished so
+// far, whether this one succeeded, and a label (entry id, rollout, outcome). For progress bars.
+using CertifyProgress = std::function<void(size_t done, size_t total, bool success, const std::string& label)>;
+
 struct CertifyOptions {
   RunOptions run;
   int jobs = 1;                 // runs in parallel (each thread its own plant and controller)
@@ -29,6 +33,7 @@ struct CertifyOptions {
   int robust = 0;               // randomized rollouts per entry besides the nominal run (perturbation.h)
   uint64_t seed = 1;            // perturbation seed: rollout k of entry E is samplePerturbation(seed, E, k)
   uint32_t judge_crc = 0;       // recorded in each certificate (judgeCrc)
+  CertifyProgress progress;     // after each run (nominal or rollout)
 };
 
 struct CertifyResult {
@@ -62,12 +67,23 @@ struct RefineLibraryOptions {
   int robust = 0;
   uint64_t seed = 1;
   uint32_t judge_crc = 0;
+  CertifyProgress progress;  // after each candidate (success: it passes now)
+};
+struct RefineCandidateResult {
+  std::string id;
+  bool ran = false;                    // false: its file could not be read (a problem says why)
+  bool before_success = false, after_success = false;
+  int rollouts = 0;                    // of the search
+  bool refined = false;                // a refined plan was written (<id>_refined.traj)
+  bool certified = false;              // the entry's certificate after the pass
+  JumpMetrics before, after;           // the plan's own run and the best attempt's
 };
 struct RefineLibrarySummary {
   int candidates = 0, refined_passing = 0, certified_before = 0, certified_after = 0;
   bool index_written = false;
   std::vector<std::string> problems;
   std::vector<std::string> lines;  // one human-readable line per candidate
+  std::vector<RefineCandidateResult> results;  // per candidate, in index order
 };
 RefineLibrarySummary refineLibrary(const std::string& library_dir, const RobotModel& robot, const SimConfig& config,
                                    const ControllerFactory& factory, const RefineLibraryOptions& options);
