@@ -74,7 +74,7 @@ for preset in $presets; do
   echo "=== $preset ==="
   metrics="$results/${preset}_metrics.json"
   rm -f "$metrics"
-  rc=2
+  rc=3
   if [ -f "$library/index.yaml" ]; then
     rc=0
     # The demo shows the jump whether or not the entry is certified (the controller refuses uncertified
@@ -82,7 +82,7 @@ for preset in $presets; do
     "$bin/sim_jump" --library "$library" --preset "$preset" --allow-uncertified --name "$preset" \
       --render "$results" --json > "$metrics" || rc=$?
   fi
-  if [ "$rc" -eq 2 ]; then  # no usable library entry
+  if [ ! -s "$metrics" ]; then  # no usable library entry (exit 3 with nothing run) or no library
     traj="$(plan_directly "$preset")"
     if [ -n "$traj" ]; then
       rc=0

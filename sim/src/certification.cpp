@@ -227,7 +227,7 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
   std::atomic<size_t> next{0};
   std::mutex mutex;
   size_t finished = 0;
-  auto report = [&](const std::string& label, bool success) {
+  auto reportProgress = [&](const std::string& label, bool success) {
     if (!options.progress) return;
     std::lock_guard<std::mutex> lock(mutex);
     options.progress(++finished, candidates.size(), success, label);
@@ -247,7 +247,7 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
           std::lock_guard<std::mutex> lock(mutex);
           summary.problems.push_back(e.id + ": " + ex.what());
         }
-        report(e.id + ": " + ex.what(), false);
+        reportProgress(e.id + ": " + ex.what(), false);
         continue;
       }
       RefineOptions ro;
@@ -289,7 +289,7 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
         changed[c] = true;
       }
       res.certified = e.has_certification && e.certification.certified;
-      report(e.id + (res.certified ? ": certified" : ": not certified") + " after " + std::to_string(r.rollouts) +
+      reportProgress(e.id + (res.certified ? ": certified" : ": not certified") + " after " + std::to_string(r.rollouts) +
                  " rollouts",
              res.certified);
     }
