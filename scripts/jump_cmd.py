@@ -5,7 +5,8 @@
     mode passive|stand_up|balance_stand|damping [--seq N]
     arm SECONDS [--seq N]        jumps are accepted for SECONDS (at most 30) of robot time
     disarm [--seq N]
-    jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--seq N]
+    jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--landing-surface-start M]
+                [--ground-obstacle S,E,H]... [--aerial-obstacle S,E,H]... [--seq N]   (jump_cmd's task flags)
     status
     wait [--state NAME] [--standing] [--jumps N]
     flood --count N              send N malformed (NaN) jump commands as fast as possible
@@ -204,6 +205,9 @@ def main():
     j.add_argument("--distance", type=float)
     j.add_argument("--rotation", type=float)
     j.add_argument("--landing-height", type=float, default=0.0)
+    j.add_argument("--landing-surface-start", type=float, default=0.0)
+    j.add_argument("--ground-obstacle", action="append", default=[], metavar="START,END,HEIGHT")
+    j.add_argument("--aerial-obstacle", action="append", default=[], metavar="START,END,HEIGHT")
     j.add_argument("--seq", type=int)
     sub.add_parser("status")
     w = sub.add_parser("wait")
@@ -315,10 +319,22 @@ def main():
     else:
         pos[0], rpy[1] = distance, rotation
     msg.target_position, msg.target_rpy = pos, rpy
-    msg.landing_surface_start = 0.0
-    msg.num_obstacles = 0
-    msg.obstacle_kind = [0] * 4
-    msg.obstacle_start = msg.obstacle_end = msg.obstacle_height = [0.0] * 4
+    msg.landing_surface_start = a.landing_surface_start
+    obstacles = [(0, o) for o in a.ground_obstacle] + [(1, o) for o in a.aerial_obstacle]
+    if len(obstacles) > 4:
+        print("jump_cmd.py: at most 4 obstacles", file=sys.stderr)
+        return 2
+    kind, start, end, height = [0] * 4, [0.0] * 4, [0.0] * 4, [0.0] * 4
+    for i, (k, text) in enumerate(obstacles):
+        try:
+            start[i], end[i], height[i] = (float(v) for v in text.split(","))
+        except ValueError:
+            print(f"jump_cmd.py: obstacle '{text}' must be START,END,HEIGHT (m)", file=sys.stderr)
+            return 2
+        kind[i] = k
+    msg.num_obstacles = len(obstacles)
+    msg.obstacle_kind = kind
+    msg.obstacle_start, msg.obstacle_end, msg.obstacle_height = start, end, height
     c.publish("jump_command", sign(key, msg))
     if not c.wait_for(a.timeout, lambda s: s.commands_received > before.commands_received):
         print("jump_cmd.py: no answer", file=sys.stderr)

@@ -4,7 +4,9 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <iostream>
 
 #include "jump/version.h"
@@ -143,6 +145,32 @@ double parseReal(const std::string& text, const std::string& what) {
   if (!why.empty()) throw UsageError(what + ": " + why);
   return std::strtod(text.c_str(), nullptr);
 }
+
+namespace {
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+CLI::Validator bounded(double lo, bool lo_open, double hi, const std::string& desc) {
+  return CLI::Validator(
+      [lo, lo_open, hi](std::string& value) -> std::string {
+        const std::string why = checkReal(value);
+        if (!why.empty()) return why;
+        const double v = std::strtod(value.c_str(), nullptr);
+        if (lo_open ? !(v > lo) : !(v >= lo)) return value + (lo_open ? " is not above " : " is below ") + number(lo);
+        if (!(v <= hi)) return value + " is above " + number(hi);
+        return "";
+      },
+      desc);
+}
+}  // namespace
+
+CLI::Validator range(double lo, double hi) {
+  return bounded(lo, false, hi, "in [" + number(lo) + ", " + number(hi) + "]");
+}
+CLI::Validator positive() { return bounded(0, true, std::numeric_limits<double>::max(), "> 0"); }
+CLI::Validator nonNegative() { return bounded(0, false, std::numeric_limits<double>::max(), ">= 0"); }
 
 std::string joinNames(const std::vector<std::string>& names) {
   std::string out;

@@ -130,12 +130,12 @@ int main(int argc, char** argv) {
   app.add_option("--process-config", process_config, "jump_ctrl's process YAML (default: config/process/jump_ctrl.yaml)");
   app.add_option("--key", key_path, "key file to sign commands with (default: command_auth.key_file of the process config)");
   app.add_option("--timeout", timeout, "seconds to wait for jump_ctrl's status and answer (default 3)")
-      ->check(CLI::PositiveNumber);
+      ->check(jump::cli::positive());
 
   std::optional<int64_t> seq;
   auto addSeq = [&](CLI::App* sub) {
     sub->add_option("--seq", seq, "sequence number (default: the controller's last + 1)")
-        ->check(CLI::Range(int64_t{0}, int64_t{std::numeric_limits<int32_t>::max()}));
+        ->check(jump::cli::range(0, std::numeric_limits<int32_t>::max()));
   };
   CLI::App* mode = app.add_subcommand("mode", "request a control mode");
   std::string mode_name;
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
   addSeq(mode);
   CLI::App* arm = app.add_subcommand("arm", "accept jumps for SECONDS of robot time (at most 30)");
   double arm_seconds = 0;
-  arm->add_option("SECONDS", arm_seconds, "s")->required()->check(CLI::PositiveNumber);
+  arm->add_option("SECONDS", arm_seconds, "s")->required()->check(jump::cli::positive());
   addSeq(arm);
   CLI::App* disarm = app.add_subcommand("disarm", "stop accepting jumps");
   addSeq(disarm);
@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   wait->add_option("--state", state, "FSM state: " + jump::cli::joinNames(fsmStateNames()))
       ->check(jump::cli::oneOf(fsmStateNames(), "state"));
   wait->add_flag("--standing", standing, "the standing check holds");
-  wait->add_option("--jumps", jumps, "at least N jumps completed")->check(CLI::NonNegativeNumber);
+  wait->add_option("--jumps", jumps, "at least N jumps completed")->check(jump::cli::nonNegative());
   wait->add_flag("--json", json, "print the last status as one JSON object");
   CLI::App* keygen = app.add_subcommand("keygen", "write a new key file (mode 0600) for jump_ctrl --key and jump_cmd --key");
   std::string key_file;

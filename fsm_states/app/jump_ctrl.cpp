@@ -59,7 +59,7 @@ int parse(int argc, char** argv, Args* a) {
   auto* realtime = app.add_flag_callback("--realtime", [a] { a->realtime = 1; }, "run the loop in real time");
   app.add_flag_callback("--fast", [a] { a->realtime = 0; }, "run the loop as fast as possible")->excludes(realtime);
   app.add_option("--duration", a->duration, "stop after this long (s of robot time; default: until a signal)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(jump::cli::nonNegative());
   app.add_option("--exit-after-jumps", a->exit_after_jumps, "stop after N completed jumps (0: never)");
   app.add_option("--can-config", a->can_config, "with --backend can: robot-interface YAML (default config/robot_interface/)");
   app.add_flag("--allow-uncertified", a->allow_uncertified, "play library entries the simulator has not certified");

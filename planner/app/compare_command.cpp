@@ -86,12 +86,12 @@ int parseOptions(int argc, char** argv, CompareOptions* o) {
   auto* arms_opt = app.add_option("--arms", arms, "extra solver:mode arms, e.g. lshade:flat_penalty (default: the "
                                                   "suite's, unless --solvers or --modes is given)")->delimiter(',');
   auto* tasks_opt = app.add_option("--tasks", tasks, "only these tasks of the suite")->delimiter(',');
-  app.add_option("--seeds", o->seeds, "seeds per arm (default: the suite's)")->check(CLI::Range(1L, 1000000L));
+  app.add_option("--seeds", o->seeds, "seeds per arm (default: the suite's)")->check(jump::cli::range(1, 1000000));
   app.add_option("--first-seed", o->first_seed, "first seed (default: the suite's); seeds S .. S+N-1 for every arm")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--budget", o->budget, "evaluations per run (default: the suite's)")->check(CLI::PositiveNumber);
+      ->check(jump::cli::nonNegative());
+  app.add_option("--budget", o->budget, "evaluations per run (default: the suite's)")->check(jump::cli::positive());
   app.add_option("--threads", o->threads, "runs in parallel, each single-threaded (default 0: all hardware threads)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(jump::cli::nonNegative());
   app.add_option("--out", o->out, "output directory (default: study-out)");
   app.add_option("--robot-config", o->robot, "robot YAML (default: config/robot/mini_cheetah.yaml)");
   app.add_option("--planner-config", o->planner_config, "planner YAML (default: config/planner/default.yaml)");

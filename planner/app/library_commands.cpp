@@ -35,9 +35,9 @@ int runLibraryCommand(int argc, char** argv) {
   app.add_option("--out", opt.out_dir, "library directory (created; reused to resume)");
   app.add_flag("--list", list, "print the spec's tasks of this shard (id, seed, budget, task) and exit");
   app.add_option("--threads", opt.threads, "threads (default: all cores); results do not depend on it")
-      ->check(CLI::PositiveNumber);
+      ->check(jump::cli::positive());
   app.add_option("--shard", shard, "plan only shard K of N (1-based, task i belongs to shard i % N + 1)");
-  app.add_option("--budget-scale", opt.budget_scale, "multiply every task's evaluation budget")->check(CLI::PositiveNumber);
+  app.add_option("--budget-scale", opt.budget_scale, "multiply every task's evaluation budget")->check(jump::cli::positive());
   app.add_option("--stop-after", opt.stop_after, "testing: stop after planning this many tasks, as if killed");
   app.add_flag("--retry-infeasible", opt.retry_infeasible, "replan tasks recorded infeasible (after a planner change)");
   app.add_flag("--quiet", quiet, "no progress bar");

@@ -1,7 +1,6 @@
 // jump_planner: offline planning of quadruped jumps (plan), the solver study (compare) and the
 // pre-motion library (library, select, merge). Each sub-command parses its own options (CLI11 through
 // jump_cli: README "Command line"); this level picks the sub-command.
-#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -31,8 +30,8 @@ int main(int argc, char** argv) {
     // Everything after the sub-command's name is its own: it parses it (with its own --help).
     app.add_subcommand(c.name, c.help)->prefix_command()->set_help_flag();
   }
-  // Only the first argument is this level's (a sub-command, --help or --version).
-  if (const int rc = jump::cli::parse(app, std::min(argc, 2), argv); rc >= 0) return rc;
+  // This level takes a sub-command, --help or --version; what follows the sub-command is left to it.
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
   for (const Command& c : commands) {
     if (!app.got_subcommand(c.name)) continue;
     try {

@@ -64,9 +64,9 @@ int runPlanCommand(int argc, char** argv) {
   int threads = 0;
   bool json = false, quiet = false;
   app.add_option("--solver", solver, "optimiser: de, sade, lshade, jso, or an NLopt one (default: the config's)");
-  app.add_option("--budget", budget, "fitness evaluations (default: the config's)")->check(CLI::NonNegativeNumber);
+  app.add_option("--budget", budget, "fitness evaluations (default: the config's)")->check(jump::cli::nonNegative());
   app.add_option("--seed", seed, "random seed; a run is reproducible from it whatever the thread count");
-  app.add_option("--threads", threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  app.add_option("--threads", threads, "worker threads (0 = all cores)")->check(jump::cli::nonNegative());
   app.add_option("--fitness-mode", fitness_mode, "priority | flat_penalty | feasibility_rules (default: the config's)");
   app.add_option("--out", out_dir, "output directory");
   app.add_option("--id", id, "file stem of the outputs (default: <family or preset>_s<seed>)");
@@ -81,7 +81,7 @@ int runPlanCommand(int argc, char** argv) {
   app.add_option("--warm-start", warm_start_dir,
                  "library directory: seed the population with the designs of its entries nearest the task");
   app.add_option("--warm-start-count", warm_start_count, "how many of the nearest entries seed it (default 8)")
-      ->check(CLI::Range(1, 1000));
+      ->check(jump::cli::range(1, 1000));
   bool write_infeasible = false;
   app.add_flag("--write-infeasible", write_infeasible,
                "also write the best design's trajectory when it is infeasible (its index record says feasible: false)");

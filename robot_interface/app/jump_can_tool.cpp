@@ -96,8 +96,8 @@ int main(int argc, char** argv) {
   int count = 1;
   double timeout_s = 2.0;
   listen->add_option("--interface", interface)->required();
-  listen->add_option("--count", count, "frames to print before exiting")->check(CLI::PositiveNumber);
-  listen->add_option("--timeout", timeout_s, "give up after this many seconds (exit code 1)")->check(CLI::PositiveNumber);
+  listen->add_option("--count", count, "frames to print before exiting")->check(jump::cli::positive());
+  listen->add_option("--timeout", timeout_s, "give up after this many seconds (exit code 1)")->check(jump::cli::positive());
   jump::cli::addRenamedOption(*listen, "--timeout-s", "--timeout");
   if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
 

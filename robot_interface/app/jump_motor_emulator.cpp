@@ -120,11 +120,11 @@ int main(int argc, char** argv) {
       ->check(jump::cli::oneOf(showcaseTaskNames(), "scene"));
   app.add_option("--sim-config", sim_config_path, "mujoco plant: the judge's sim config (default: the shipped one)");
   app.add_option("--duration", duration_s, "serve at most this many seconds (wall clock; default 60)")
-      ->check(CLI::PositiveNumber);
+      ->check(jump::cli::positive());
   app.add_flag("--exit-when-disabled", exit_when_disabled, "exit once every motor left motor mode again");
   app.add_option("--report", report_path, "write statistics and the plant's final state (YAML) here");
   app.add_option("--bus-voltage", voltage, "V; > 0 adds the 7th reply byte");
-  app.add_option("--drop-probability", f.drop_probability, "probability of dropping a reply")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--drop-probability", f.drop_probability, "probability of dropping a reply")->check(jump::cli::range(0.0, 1.0));
   app.add_option("--seed", f.seed);
   app.add_option("--late-motor", f.late_motor);
   app.add_option("--late-ms", late_ms);

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"stance slip under a hard push: pyramidal vs elliptic friction cone", "sim_contact_study"};
   app.add_option("--ratios", ratios, "|f_x/f_z| of the push, comma-separated")
       ->delimiter(',');
-  app.add_option("--impratio", impratio, "impratio of the elliptic runs")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--impratio", impratio, "impratio of the elliptic runs")->check(jump::cli::range(1.0, 1000.0));
   app.add_flag("--json", json, "one JSON object on stdout");
   if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
   jump::cli::Json runs = jump::cli::Json::array();

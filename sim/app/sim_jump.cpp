@@ -430,18 +430,18 @@ int main(int argc, char** argv) {
                "of the uncertified entries of --library with MuJoCo rollouts (writes <id>_refined.traj and "
                "updates the index)")
       ->excludes(certify);
-  app.add_option("--rollouts", a.rollouts, "with --refine: rollouts per entry")->check(CLI::Range(1, 1000));
+  app.add_option("--rollouts", a.rollouts, "with --refine: rollouts per entry")->check(jump::cli::range(1, 1000));
   app.add_option("--only", a.only, "with --certify or --refine: only entries whose id contains this text");
   app.add_flag("--no-write", a.no_write, "with --certify: report only, leave the index untouched");
   app.add_option("--rollout", a.rollout, "with --trajectory: run rollout K of --certify --robust for this entry (its id, --seed)")
-      ->check(CLI::Range(0, 9999));
+      ->check(jump::cli::range(0, 9999));
   app.add_flag("--failures", a.failures, "with --certify --robust: list every failed rollout and its perturbation");
-  app.add_option("--threads", a.threads, "with --certify or --refine: runs in parallel")->check(CLI::Range(1, 16));
+  app.add_option("--threads", a.threads, "with --certify or --refine: runs in parallel")->check(jump::cli::range(1, 16));
   app.add_option("--robust", a.robust,
                  "with --certify: randomized rollouts per entry besides the nominal run (friction, trunk mass and "
                  "CoM, torque constants, latency, landing height, stance, sensor noise; docs/simulation.md); with "
                  "--refine: rollouts certifying each refined plan afresh (default 20)")
-      ->check(CLI::Range(0, 10000));
+      ->check(jump::cli::range(0, 10000));
   app.add_option("--seed", a.seed, "perturbation seed of --robust (rollout k of entry E is a function of seed, E, k)");
   auto* progress = app.add_flag("--progress", a.progress,
                                 "with --certify or --refine: progress bar with ETA on stderr even when it is not a "
@@ -454,7 +454,7 @@ int main(int argc, char** argv) {
   app.add_option("--robot-config", a.robot_config, "robot YAML (default config/robot/mini_cheetah.yaml)");
   app.add_option("--sim-config", a.sim_config, "sim YAML (default config/sim/mujoco.yaml)");
   app.add_option("--cone", a.cone, "override the friction cone")->check(jump::cli::oneOf({"elliptic", "pyramidal"}, "cone"));
-  app.add_option("--impratio", a.impratio, "override impratio")->check(CLI::Range(1.0, 1000.0));
+  app.add_option("--impratio", a.impratio, "override impratio")->check(jump::cli::range(1.0, 1000.0));
   app.add_flag("--allow-uncertified", a.allow_uncertified,
                "with --library: let the controller play entries the simulator has not certified");
   app.add_flag("--json", a.json, "print the result as one JSON object on stdout");

@@ -52,6 +52,12 @@ std::string checkUnsigned(const std::string& text);  // digits only
 // Parses a finite real strictly; throws UsageError("<what>: <reason>").
 double parseReal(const std::string& text, const std::string& what);
 
+// Strict numbers with bounds (use these, not CLI::Range / PositiveNumber / NonNegativeNumber, whose message for
+// a non-number is a range): the text must pass checkReal, then lie in the bounds.
+CLI::Validator range(double lo, double hi);
+CLI::Validator positive();     // > 0
+CLI::Validator nonNegative();  // >= 0
+
 // A validator accepting exactly one of `names` (case and spelling as given): the message lists them.
 CLI::Validator oneOf(const std::vector<std::string>& names, const std::string& what);
 
