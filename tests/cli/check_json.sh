@@ -69,7 +69,11 @@ entries:
     feasible: true
     violated: []
     task: {distance: 0.4, rotation: 0, landing_height: 0, landing_surface_start: 0, obstacles: []}
+    pos_d: [0.4, 0, 0.3]
+    rpy_d: [0, 0, 0]
     optimal_energy_cost: 20.5
+    optimal_design: [0.1, 0.2]
+    optimal_3phase_time: [0.2, 0.2, 0.3]
 YAML
 json select "0" "$bin/jump_planner" select --library "$lib" --family front_jump --distance 0.4 --json
 field select 'j["ok"] is True and j["id"] == "front_jump_0p4"'
