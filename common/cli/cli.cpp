@@ -58,7 +58,11 @@ int report(CLI::App& app, const CLI::ParseError& e) {
     app.exit(e);
     return kExitOk;
   }
-  std::cerr << app.get_name() << ": " << e.what() << "\n" << app.get_name() << " --help lists the options\n";
+  std::string what = e.what();
+  // CLI11 reports a missing sub-command before an argument it did not understand: name that one too.
+  const std::vector<std::string> rest = app.remaining(true);
+  if (!rest.empty() && what.find(rest.front()) == std::string::npos) what += " (not understood: " + joinNames(rest) + ")";
+  std::cerr << app.get_name() << ": " << what << "\n" << app.get_name() << " --help lists the options\n";
   return kExitUsage;
 }
 

@@ -181,14 +181,14 @@ TEST(Json, NonFiniteNumbersAreNullAndStringsAreEscaped) {
   j["design"] = std::vector<double>{1.5, std::nan("")};
   j["v"] = jsonVec3(Vec3(1, std::nan(""), 3));
   const std::string text = dumpJson(j);
-  EXPECT_EQ(text.find("nan"), text.find("\"nan\""));  // only the key
+  EXPECT_EQ(text.find("nan"), text.find("\"nan\"") + 1);  // only the key
   EXPECT_EQ(text.find("inf\":"), text.find("\"inf\":") + 1);
   const Json back = Json::parse(text);
   EXPECT_TRUE(back["nan"].is_null());
   EXPECT_TRUE(back["inf"].is_null());
   EXPECT_TRUE(back["design"][1].is_null());
   EXPECT_TRUE(back["v"][1].is_null());
-  EXPECT_EQ(back["id"].get<std::string>().substr(0, 18), "q\"uote\\back\nline\x01");
+  EXPECT_EQ(back["id"].get<std::string>().substr(0, 17), "q\"uote\\back\nline\x01");
   EXPECT_EQ(text.find('\n'), std::string::npos);  // one line
 }
 
