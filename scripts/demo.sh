@@ -31,8 +31,8 @@ fi
 # the controller then prefers certified entries. Entries that fail are refined once (closed-loop patch).
 if [ -f "$library/index.yaml" ] && ! grep -q "certification:" "$library/index.yaml"; then
   echo "demo: certifying the library in MuJoCo (sim_jump --certify, then --refine for the failures)"
-  "$bin/sim_jump" --certify --library "$library" --jobs 2 || true
-  nice -n 10 "$bin/sim_jump" --refine --library "$library" --rollouts 30 --jobs 2 || true
+  "$bin/sim_jump" --certify --library "$library" --threads 2 || true
+  nice -n 10 "$bin/sim_jump" --refine --library "$library" --rollouts 30 --threads 2 || true
 fi
 
 # A preset the library has no feasible entry for is planned directly.
@@ -74,7 +74,7 @@ for preset in $presets; do
   echo "=== $preset ==="
   metrics="$results/${preset}_metrics.json"
   rm -f "$metrics"
-  rc=2
+  rc=3
   if [ -f "$library/index.yaml" ]; then
     rc=0
     # The demo shows the jump whether or not the entry is certified (the controller refuses uncertified
@@ -82,7 +82,7 @@ for preset in $presets; do
     "$bin/sim_jump" --library "$library" --preset "$preset" --allow-uncertified --name "$preset" \
       --render "$results" --json > "$metrics" || rc=$?
   fi
-  if [ "$rc" -eq 2 ]; then  # no usable library entry
+  if [ ! -s "$metrics" ]; then  # no usable library entry (exit 3 with nothing run) or no library
     traj="$(plan_directly "$preset")"
     if [ -n "$traj" ]; then
       rc=0
