@@ -38,7 +38,7 @@ stop_logger() {
 
 start_logger "$work/bad.lcmlog"
 expect 2 "$bin/jump_cmd" mode stand-up
-echo "$out" | grep -q "unknown mode 'stand-up'" || fail "the message must name the mode"
+grep -q "unknown mode 'stand-up'" <<< "$out" || fail "the message must name the mode"
 expect 2 "$bin/jump_cmd" mode 0
 expect 2 "$bin/jump_cmd" mode 99
 expect 2 "$bin/jump_cmd" mode Damping

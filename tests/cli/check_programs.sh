@@ -21,7 +21,7 @@ expect() {
   fi
 }
 # has TEXT: the last command's output contains TEXT.
-has() { checks=$((checks + 1)); echo "$out" | grep -qF -- "$1" || fail "expected '$1' in the output of the last command: $(echo "$out" | head -3)"; }
+has() { checks=$((checks + 1)); grep -qF -- "$1" <<< "$out" || fail "expected '$1' in the output of the last command: $(echo "$out" | head -3)"; }
 
 for prog in "$@"; do
   name="$(basename "$prog")"

@@ -25,7 +25,7 @@ expect() {  # expect RC COMMAND...: runs COMMAND, prints its output, fails unles
   echo "$ ${*##*/} -> $rc"; echo "$out" | sed 's/^/    /'
   [ "$rc" -eq "$want" ] || fail "expected exit $want from: $*"
 }
-has() { echo "$out" | grep -q -- "$1" || fail "expected '$1' in the output above"; }
+has() { grep -q -- "$1" <<< "$out" || fail "expected '$1' in the output above"; }
 
 # --- key files ---------------------------------------------------------------------------------------------
 expect 0 "$bin/jump_cmd" keygen "$key"

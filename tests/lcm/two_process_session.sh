@@ -33,9 +33,9 @@ expect 0 "$bin/jump_cmd" --timeout 5 wait --state PASSIVE
 # Refused transitions and commands change nothing.
 expect 3 "$bin/jump_cmd" mode balance_stand
 expect 3 "${pycmd[@]}" jump front_jump --distance 0.2
-echo "$out" | grep -q "not armed" || fail "jump while passive (and not armed) must be refused as not armed"
+grep -q "not armed" <<< "$out" || fail "jump while passive (and not armed) must be refused as not armed"
 expect 3 "$bin/jump_cmd" arm 10
-echo "$out" | grep -q "arm refused in PASSIVE" || fail "no arm while passive"
+grep -q "arm refused in PASSIVE" <<< "$out" || fail "no arm while passive"
 # Stand up (C++ client), wait for the standing check (Python client).
 expect 0 "$bin/jump_cmd" mode stand_up
 expect 0 "${pycmd[@]}" --timeout 6 wait --state BALANCE_STAND --standing
@@ -46,17 +46,17 @@ expect 0 "${pycmd[@]}" arm 30
 # controller's own checks are exercised). jump_cmd refuses NaN and a family number itself, as bad usage (exit
 # 2, nothing sent: tests/cli); the controller refuses with exit 3.
 expect 3 "$bin/jump_cmd" jump front_jump --distance 2.0
-echo "$out" | grep -q "distance" || fail "out-of-range refusal must name the distance"
+grep -q "distance" <<< "$out" || fail "out-of-range refusal must name the distance"
 expect 2 "$bin/jump_cmd" jump front_jump --distance nan
-echo "$out" | grep -q "finite" || fail "jump_cmd must refuse NaN as not finite"
+grep -q "finite" <<< "$out" || fail "jump_cmd must refuse NaN as not finite"
 expect 3 "${pycmd[@]}" jump front_jump --distance nan
-echo "$out" | grep -q "finite" || fail "NaN refusal must say finite"
+grep -q "finite" <<< "$out" || fail "NaN refusal must say finite"
 expect 2 "$bin/jump_cmd" jump 17
-echo "$out" | grep -q "unknown family" || fail "jump_cmd must refuse a family number"
+grep -q "unknown family" <<< "$out" || fail "jump_cmd must refuse a family number"
 expect 3 "${pycmd[@]}" jump 17
-echo "$out" | grep -q "unknown family" || fail "unknown family refusal"
+grep -q "unknown family" <<< "$out" || fail "unknown family refusal"
 expect 3 "${pycmd[@]}" jump front_jump --distance 0.2 --seq 1
-echo "$out" | grep -q "stale or repeated" || fail "stale sequence refusal"
+grep -q "stale or repeated" <<< "$out" || fail "stale sequence refusal"
 # A flood of 5000 malformed jump commands: LCM keeps at most the queue capacity, the process handles a few
 # per tick, all are refused, the robot keeps standing and the loop keeps running.
 expect 0 "${pycmd[@]}" --timeout 1.5 flood --count 5000
@@ -73,11 +73,11 @@ PY
 # The jump (Python client), then a second request in flight (C++ client) is refused.
 expect 0 "${pycmd[@]}" jump front_jump --distance 0.2
 expect 3 "$bin/jump_cmd" jump front_jump --distance 0.2
-echo "$out" | grep -q "in progress" || fail "request in flight must be refused"
+grep -q "in progress" <<< "$out" || fail "request in flight must be refused"
 expect 0 "$bin/jump_cmd" --timeout 8 wait --jumps 1 --standing --state BALANCE_STAND
-echo "$out" | grep -q "disarm_reason: jump completed" || fail "each jump ends the arm"
-echo "$out" | grep -q "touchdown_detected: true" || fail "touchdown must be detected from the legs"
-echo "$out" | grep -q "selected_entry: synthetic_front_" || fail "selected entry reported"
+grep -q "disarm_reason: jump completed" <<< "$out" || fail "each jump ends the arm"
+grep -q "touchdown_detected: true" <<< "$out" || fail "touchdown must be detected from the legs"
+grep -q "selected_entry: synthetic_front_" <<< "$out" || fail "selected entry reported"
 # E-stop from the shell, then leave it through passive.
 expect 0 "$bin/jump_cmd" mode damping
 expect 0 "${pycmd[@]}" wait --state DAMPING
@@ -91,9 +91,9 @@ wait "$ctrl" || fail "jump_ctrl must exit cleanly on SIGTERM"
 cat "$work/jump_ctrl.out"
 # No controller, so no status: jump_cmd still sends a stop (and says it is unconfirmed); nothing else goes out.
 expect 1 "$bin/jump_cmd" mode damping
-echo "$out" | grep -q "sent mode damping without a status from jump_ctrl: not confirmed" || fail "the e-stop must go out"
+grep -q "sent mode damping without a status from jump_ctrl: not confirmed" <<< "$out" || fail "the e-stop must go out"
 expect 1 "$bin/jump_cmd" mode stand_up
-echo "$out" | grep -q "no status from jump_ctrl" || fail "only stops go out without a status"
+grep -q "no status from jump_ctrl" <<< "$out" || fail "only stops go out without a status"
 sleep 0.3
 cleanup
 wait 2>/dev/null || true

@@ -181,7 +181,7 @@ if command -v ss >/dev/null; then
   for port in "$ctld_port" "$slurmd_port"; do
     listen="$(ss -Hltn "sport = :$port" | awk '{print $4}')"
     [ -n "$listen" ] || fail "nothing listens on port $port"
-    echo "$listen" | grep -qv '^127\.0\.0\.1:' && fail "port $port is open beyond 127.0.0.1: $listen"
+    grep -qv '^127\.0\.0\.1:' <<< "$listen" && fail "port $port is open beyond 127.0.0.1: $listen"
   done
 fi
 echo "test_slurm_library: Slurm up (controller :$ctld_port, node :$slurmd_port, $cpus CPUs) in $(( $(date +%s) - started )) s"

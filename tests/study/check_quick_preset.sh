@@ -31,7 +31,7 @@ for m in flat_penalty feasibility_rules priority@paper; do
 done
 # GN_AGS is reported as not applicable (n = 12 > 10), with zero evaluations, not hidden.
 ags=$(awk -F, 'NR > 1 && $3 == "nlopt_ags"' "$runs")
-echo "$ags" | grep -q "not applicable" || { echo "nlopt_ags not reported as not applicable: $ags"; fail=1; }
+grep -q "not applicable" <<< "$ags" || { echo "nlopt_ags not reported as not applicable: $ags"; fail=1; }
 grep -q "^| nlopt_ags | priority | n/a" "$summary" || { echo "nlopt_ags n/a row missing in summary.md"; fail=1; }
 # Every other run used evaluations within the budget (1500) and at least one.
 bad=$(awk -F, 'NR > 1 && $3 != "nlopt_ags" && ($10 < 1 || $10 > 1500)' "$runs")
