@@ -30,6 +30,15 @@ jump_stance_gains: {kp: [100, 100, 100], kd: [2.5, 2.5, 2.5]}
 # time constant after each foot's planned lift-off.
 stance_from_measured_feet: true
 stance_offset_release_time: 0.05  # s
+# Trunk feedback during the push (docs/controller.md, "Trunk feedback in the push"): a wrench on the trunk
+# dF = m (kp e_p + kv e_v), dM = I (kR e_R + kw e_w) from the IMU and the planted legs' odometry, shared by the
+# planted feet (least squares), bounded per foot, added to their feed-forward. All gains 0 = off.
+stance_feedback:
+  position_gain: 50.0   # 1/s^2
+  velocity_gain: 10.0   # 1/s
+  attitude_gain: 100.0  # 1/s^2
+  rate_gain: 20.0       # 1/s
+  max_foot_force: 40.0  # N per foot
 flight_gains: {kp: [60, 60, 60], kd: [1.5, 1.5, 1.5]}
 # Paper IV-C landing gains kp diag(25,45,45), kd diag(1.5,2.5,2.5); landing_gains_scale multiplies both. Hip kd
 # 1.65, not 2.5: x3 = 4.95 is within the hip motor's KD_MAX 5 (the firmware would clamp 7.5 to 5).

@@ -16,8 +16,8 @@ void setLeg(JointVector* v, int leg, const Vec3& q) {
 }
 }  // namespace
 
-void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
-                    const JointVector* plan_posture, double attitude_lead_time, double trailing_raise) {
+void landingPosture(const ControlFSMData& data, const LandingAim& aim, JointVector* q_out,
+                    const JointVector* plan_posture) {
   const ControllerConfig& c = *data.config;
   const LegController& L = *data.legController;
   const LegKinematics& kin = L.kinematics();
@@ -25,7 +25,7 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
   // Attitude predicted attitude_lead_time ahead at the measured rate (flips still rotate fast when the
   // feet reach the ground: the posture is placed for the attitude the body will have at contact).
   Mat3 R = e.orientation.toRotationMatrix();  // body -> world
-  const double turn = e.omegaWorld.norm() * attitude_lead_time;
+  const double turn = e.omegaWorld.norm() * aim.attitude_lead_time;
   if (turn > 1e-9) R = Eigen::AngleAxisd(turn, e.omegaWorld.normalized()).toRotationMatrix() * R;
   // Tilt: the rotation Q (in B) taking the body's z axis to the world vertical seen from B. Each leg's foot,
   // rotated by Q about its hip, reaches along gravity as it would from a level trunk. Bounded to the
@@ -37,7 +37,7 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
     Q = Quat::Identity().slerp(c.landing_max_attitude_compensation / angle, Q);
   // Horizontal velocity in the heading frame H (level, yaw of the body): v_H = (R Q)^T v_W.
   const Mat3 RQ = R * Q.toRotationMatrix();
-  const Vec3 v_H = RQ.transpose() * velocity_W;
+  const Vec3 v_H = RQ.transpose() * aim.velocity_W;
   // The posture's feet (B, level trunk) and their footprint around the CoM.
   std::array<Vec3, kNumLegs> q_posture, p_level;
   double x_max = -1e9, x_min = 1e9, y_max = -1e9, y_min = 1e9;
@@ -82,7 +82,7 @@ void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVec
     // Trailing legs (their hips rise with the rotation) held higher: an under-rotated flip would put them down
     // first, and their push would add to the rotation.
     const Vec3 hip_rate_W = e.omegaWorld.cross(R * hip);
-    if (trailing_raise > 0 && hip_rate_W.z() > 0) foot += R.transpose() * Vec3(0, 0, trailing_raise);
+    if (aim.trailing_raise > 0 && hip_rate_W.z() > 0) foot += R.transpose() * Vec3(0, 0, aim.trailing_raise);
     Vec3 q = q_posture[leg];
     if (!kin.inverse(leg, foot, &q) || !q.allFinite()) q = q_posture[leg];
     setLeg(q_out, leg, q);
@@ -172,12 +172,16 @@ void FSM_State_Jump::onEnter() {
   gravityFeedForward(*data_, &tau_entry_);
   q_cmd_ = q_entry_;
   first_ = traj_->frames.front();
+  // The feet as measured now (joints, IMU roll and pitch), in the plan's W: its first body pose and start yaw.
+  const Vec3 rpy = rpyFromRotation(estimate().orientation.toRotationMatrix());
+  plan_from_imu_yaw_ = first_.body_rpy.z() - rpy.z();
+  const Mat3 R_tilt = rotationFromRpy(Vec3(rpy.x(), rpy.y(), first_.body_rpy.z()));
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    start_feet_W_[leg] = first_.body_pos_W + R_tilt * legs().kinematics().footInBody(leg, legs().datas[leg].q);
   retarget_stance_ = c.stance_from_measured_feet;
   if (retarget_stance_) {
-    const Vec3 rpy = rpyFromRotation(estimate().orientation.toRotationMatrix());
     retarget_.configure(c.stance_offset_release_time);
-    retarget_.capture(legs().kinematics(), q_entry_, rotationFromRpy(Vec3(rpy.x(), rpy.y(), first_.body_rpy.z())),
-                      first_, data_->model->standJointVector());
+    retarget_.capture(legs().kinematics(), q_entry_, R_tilt, first_, data_->model->standJointVector());
     retarget_.apply(legs().kinematics(), first_.t, &first_);
   }
   filter_.configure(c.landing_filter_time_constant, data_->dt);
@@ -216,10 +220,12 @@ void FSM_State_Jump::runBlend(double tj) {
   writeJointTargets(q, qd, tau, config().jump_stance_gains);
 }
 
-void FSM_State_Jump::runStance(double tau) {
-  // Frames interpolated linearly at the control rate (ref_ sampled in run()); Eq. 15 feed-forward + PD.
-  (void)tau;
-  writeJointTargets(ref_.q, ref_.qd, ref_.tau_ff, config().jump_stance_gains);
+void FSM_State_Jump::runStance() {
+  // Frames interpolated linearly at the control rate (ref_ sampled in run()); Eq. 15 feed-forward + PD, plus
+  // the trunk feedback when configured.
+  JointVector tau_ff = ref_.tau_ff;
+  if (config().stance_feedback.enabled()) addStanceFeedback(&tau_ff);
+  writeJointTargets(ref_.q, ref_.qd, tau_ff, config().jump_stance_gains);
 }
 
 void FSM_State_Jump::runFlight(double tau) {
@@ -247,14 +253,20 @@ void FSM_State_Jump::runUntuck(double tau) {
     writeJointTargets(plan_landing_q_, zeros_, zeros_, c.flight_gains);
     return;
   }
-  // Landing posture from the measured attitude and the velocity (measured, else the plan's).
-  const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-  landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_,
-                   trailing_raise_);
+  landingPosture(*data_, landingAim(), &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
   const double s = smootherstep((tau - untuck_start_) / c.untuck_duration);
   JointVector q{};
   for (int i = 0; i < kNumJoints; ++i) q[i] = lerp(q_phase_start_[i], q_landing_[i], s);
   writeJointTargets(q, zeros_, zeros_, c.flight_gains);
+}
+
+LandingAim FSM_State_Jump::landingAim() const {
+  LandingAim aim;
+  // Velocity: measured, else the plan's.
+  aim.velocity_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
+  aim.attitude_lead_time = attitude_lead_;
+  aim.trailing_raise = trailing_raise_;
+  return aim;
 }
 
 void FSM_State_Jump::startLanding(double tj, bool detected) {
@@ -268,11 +280,8 @@ void FSM_State_Jump::startLanding(double tj, bool detected) {
   for (int leg = 0; leg < kNumLegs; ++leg) setLeg(&q_meas, leg, legs().datas[leg].q);
   filter_.reset(q_meas);
   // The landing target starts at the current landing posture (or, if the untuck never ran, the command).
-  if (r.stage != JumpStage::kUntuck) {
-    const Vec3 v_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-    landingPosture(*data_, v_W, &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr, attitude_lead_,
-                   trailing_raise_);
-  }
+  if (r.stage != JumpStage::kUntuck)
+    landingPosture(*data_, landingAim(), &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
   if (config().landing_body_tracking) startBodyLanding(q_meas);
 }
 
@@ -336,25 +345,70 @@ void FSM_State_Jump::bodyLandingTargets(double since, JointVector* q_target) {
   *q_target = land_q_prev_;
 }
 
-void FSM_State_Jump::updateLegOdometry(double tau) {
-  // B's height and velocity (W) from the legs the plan has on the ground: a planted foot at p (B, from B) moving
-  // at v_rel relative to the body gives v_B = -R (v_rel + omega x p), z_B = -(R p).z + foot radius. Kept as
-  // residuals against the plan and fitted at take-off (takeoff_odometry.h): one raw sample is too noisy.
+Mat3 FSM_State_Jump::planFromImu() const {
+  return Eigen::AngleAxisd(plan_from_imu_yaw_, Vec3::UnitZ()).toRotationMatrix();
+}
+
+bool FSM_State_Jump::legOdometry(Vec3* position_W, Vec3* velocity_W) const {
+  // B's position and velocity (W of the plan) from the legs the plan has on the ground: a planted foot at p (B,
+  // from B) moving at v_rel relative to the body gives v_B = -R (v_rel + omega x p); B = foot - R p horizontally
+  // from the feet latched at the jump's start, z_B = -(R p).z + foot radius over the ground they stand on.
   const StateEstimate& e = estimate();
-  const Mat3 R = e.orientation.toRotationMatrix();
-  double z = 0, vz = 0;
+  const Mat3 R = planFromImu() * e.orientation.toRotationMatrix();
+  Vec3 p = Vec3::Zero(), v = Vec3::Zero();
   int n = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!ref_.contact[leg]) continue;
     const LegControllerData& d = legs().datas[leg];
     const Vec3 p_B = data_->model->hipOffset(leg) + d.p;
-    z += -(R * p_B).z() + data_->model->foot_radius;
-    vz += -(R * (d.v + e.omegaBody.cross(p_B))).z();
+    const Vec3 foot_from_B_W = R * p_B;
+    p += Vec3(start_feet_W_[leg].x() - foot_from_B_W.x(), start_feet_W_[leg].y() - foot_from_B_W.y(),
+              -foot_from_B_W.z() + data_->model->foot_radius);
+    v += -(R * (d.v + e.omegaBody.cross(p_B)));
     ++n;
   }
-  if (n == 0) return;
-  // Above the ground the feet stand on (obstacle jumps take off from the ground); the plan's CoM is B.
-  odometry_.addSample(tau, z / n, vz / n, ref_.body_pos_W.z(), ref_.body_vel_W.z());
+  if (n == 0) return false;
+  *position_W = p / n;
+  *velocity_W = v / n;
+  return true;
+}
+
+void FSM_State_Jump::updateLegOdometry(double tau) {
+  // Kept as residuals against the plan and fitted at take-off (takeoff_odometry.h): one raw sample is too noisy.
+  // Obstacle jumps take off from the ground; the plan's CoM is B.
+  Vec3 p, v;
+  if (legOdometry(&p, &v)) odometry_.addSample(tau, p, v, ref_.body_pos_W, ref_.body_vel_W);
+}
+
+void FSM_State_Jump::addStanceFeedback(JointVector* tau_ff) const {
+  // The trunk's error against the plan from the IMU and the planted legs, as a wrench shared by the planted
+  // feet and added to their feed-forward (stance_feedback.h).
+  Vec3 p, v;
+  if (!legOdometry(&p, &v)) return;
+  const StateEstimate& e = estimate();
+  const Mat3 R = planFromImu() * e.orientation.toRotationMatrix();  // B -> W of the plan
+  const Mat3 dR = rotationFromRpy(ref_.body_rpy) * R.transpose();    // measured -> planned, W
+  TrunkError err;
+  err.position_W = ref_.body_pos_W - p;
+  err.velocity_W = ref_.body_vel_W - v;
+  err.rotation_W = 0.5 * Vec3(dR(2, 1) - dR(1, 2), dR(0, 2) - dR(2, 0), dR(1, 0) - dR(0, 1));
+  err.omega_W = ref_.body_omega_W - R * e.omegaBody;
+  const StanceFeedbackGains& g = config().stance_feedback;
+  const Mat3 I_W = R * data_->model->body_inertia_B.asDiagonal() * R.transpose();
+  Vec3 F, M;
+  stanceWrench(g, err, data_->model->mass, I_W, &F, &M);
+  std::array<bool, kNumLegs> planted{};
+  std::array<Vec3, kNumLegs> foot_from_B_W, f_W;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    planted[leg] = ref_.contact[leg] != 0;
+    foot_from_B_W[leg] = R * (data_->model->hipOffset(leg) + legs().datas[leg].p);
+  }
+  distributeWrench(planted, foot_from_B_W, F, M, g.max_foot_force, &f_W);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!planted[leg]) continue;
+    const Vec3 tau_leg = legs().torqueForFootForce(leg, -(R.transpose() * f_W[leg]));
+    for (int j = 0; j < kJointsPerLeg; ++j) (*tau_ff)[leg * 3 + j] += tau_leg[j];
+  }
 }
 
 void FSM_State_Jump::advanceFlightClock(double tau) {
@@ -375,8 +429,8 @@ void FSM_State_Jump::advanceFlightClock(double tau) {
   double z = e.position.z(), vz = e.vWorld.z();
   if (odometry) {
     const double t = tau - odo_.t;
-    z = odo_.z + odo_.vz * t - 0.5 * g * t * t;
-    vz = odo_.vz - g * t;
+    z = odo_.position_W.z() + odo_.velocity_W.z() * t - 0.5 * g * t * t;
+    vz = odo_.velocity_W.z() - g * t;
   }
   flight_clock_ += flightClockRate(z, vz, planned_touchdown_z_, touchdown_ - flight_clock_, g, data_->dt) * data_->dt;
 }
@@ -471,7 +525,7 @@ void FSM_State_Jump::run() {
     stage_ = JumpStage::kFlight;
     q_phase_start_ = q_cmd_;
     flight_clock_ = takeoff_;
-    if (flight_clock_measured_) odo_ = odometry_.estimate();
+    odo_ = odometry_.estimate();
   }
   // Flight reference clock (trajectory time): the planned clock, or one that follows the measured fall.
   const bool flying = stage_ == JumpStage::kFlight || stage_ == JumpStage::kUntuck;
@@ -496,8 +550,8 @@ void FSM_State_Jump::run() {
   switch (stage_) {
     case JumpStage::kBlend: runBlend(tj); break;
     case JumpStage::kStance:
-      runStance(tau);
-      if (flight_clock_measured_) updateLegOdometry(tau);  // also with a position source: it may drop out
+      runStance();
+      updateLegOdometry(tau);  // also with a position source: it may drop out
       break;
     case JumpStage::kFlight: runFlight(tf); break;
     case JumpStage::kUntuck: runUntuck(tf); break;

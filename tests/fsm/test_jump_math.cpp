@@ -212,7 +212,11 @@ struct PostureFixture {
     legs.updateData(s);
     est.update(s, legs);
     JointVector q{};
-    landingPosture(data, v_W, &q, nullptr, attitude_lead, trailing_raise);
+    LandingAim aim;
+    aim.velocity_W = v_W;
+    aim.attitude_lead_time = attitude_lead;
+    aim.trailing_raise = trailing_raise;
+    landingPosture(data, aim, &q);
     return q;
   }
   ControllerConfig cfg;

@@ -15,6 +15,11 @@ constexpr double kDt = 0.001;  // s, 1 kHz control
 // A push's last 80 ms as planned: B rising from 0.20 m, accelerating at 25 m/s^2 (W).
 double plannedZ(double t) { return 0.20 + 0.5 * 25.0 * t * t; }
 double plannedVz(double t) { return 25.0 * t; }
+Vec3 up(double z) { return Vec3(0, 0, z); }
+// One sample whose residual is only vertical (z, vz measured against the plan's).
+void addVertical(TakeoffOdometry* odo, double t, double z, double vz, double z_plan, double vz_plan) {
+  odo->addSample(t, up(z), up(vz), up(z_plan), up(vz_plan));
+}
 
 TEST(TakeoffOdometry, EmptyIsInvalid) {
   TakeoffOdometry odo;
@@ -30,13 +35,34 @@ TEST(TakeoffOdometry, ALinearResidualOnTopOfTheFastPlanIsRecoveredExactly) {
   const double T = 0.08;
   for (double t = 0; t <= T + 1e-12; t += kDt) {
     const double vz_err = 2.5 * t, z_err = 0.005 + 0.01 * t;
-    odo.addSample(t, plannedZ(t) + z_err, plannedVz(t) + vz_err, plannedZ(t), plannedVz(t));
+    addVertical(&odo, t, plannedZ(t) + z_err, plannedVz(t) + vz_err, plannedZ(t), plannedVz(t));
   }
   const TakeoffOdometryEstimate e = odo.estimate();
   ASSERT_TRUE(e.valid);
   EXPECT_NEAR(e.t, T, 1e-9);
-  EXPECT_NEAR(e.vz, plannedVz(T) + 2.5 * T, 1e-9);
-  EXPECT_NEAR(e.z, plannedZ(T) + 0.005 + 0.01 * T, 1e-9);
+  EXPECT_NEAR(e.velocity_W.z(), plannedVz(T) + 2.5 * T, 1e-9);
+  EXPECT_NEAR(e.position_W.z(), plannedZ(T) + 0.005 + 0.01 * T, 1e-9);
+}
+
+TEST(TakeoffOdometry, HorizontalResidualsAreFittedAndReportedAsErrors) {
+  // A push that leaves 0.1 m/s slow forward and drifts sideways: the errors against the plan come out per axis
+  // (the landing corrects the touchdown point with them).
+  TakeoffOdometry odo;
+  odo.configure(0.03);
+  const double T = 0.08;
+  for (double t = 0; t <= T + 1e-12; t += kDt) {
+    const Vec3 p_plan(0.3 * t, 0, plannedZ(t)), v_plan(0.3, 0, plannedVz(t));
+    const Vec3 p_err(-0.02 - 0.1 * t, 0.004, 0), v_err(-0.1, 0.05, 0);
+    odo.addSample(t, p_plan + p_err, v_plan + v_err, p_plan, v_plan);
+  }
+  const TakeoffOdometryEstimate e = odo.estimate();
+  ASSERT_TRUE(e.valid);
+  EXPECT_NEAR(e.position_error_W.x(), -0.02 - 0.1 * T, 1e-9);
+  EXPECT_NEAR(e.position_error_W.y(), 0.004, 1e-9);
+  EXPECT_NEAR(e.velocity_error_W.x(), -0.1, 1e-9);
+  EXPECT_NEAR(e.velocity_error_W.y(), 0.05, 1e-9);
+  EXPECT_NEAR(e.velocity_W.x(), 0.2, 1e-9);
+  EXPECT_NEAR(e.position_W.x(), 0.3 * T - 0.02 - 0.1 * T, 1e-9);
 }
 
 TEST(TakeoffOdometry, TheFitCutsVelocityNoiseWellBelowOneRawSample) {
@@ -54,10 +80,10 @@ TEST(TakeoffOdometry, TheFitCutsVelocityNoiseWellBelowOneRawSample) {
     for (int k = 0; k <= 80; ++k) {
       const double t = k * kDt;
       raw = plannedVz(t) + 0.3 + noise(rng);  // 0.3 m/s faster than planned, constant
-      odo.addSample(t, plannedZ(t), raw, plannedZ(t), plannedVz(t));
+      addVertical(&odo, t, plannedZ(t), raw, plannedZ(t), plannedVz(t));
     }
     const double truth = plannedVz(T) + 0.3;
-    sq_fit += std::pow(odo.estimate().vz - truth, 2);
+    sq_fit += std::pow(odo.estimate().velocity_W.z() - truth, 2);
     sq_raw += std::pow(raw - truth, 2);
   }
   const double rms_fit = std::sqrt(sq_fit / kRuns), rms_raw = std::sqrt(sq_raw / kRuns);
@@ -68,11 +94,11 @@ TEST(TakeoffOdometry, TheFitCutsVelocityNoiseWellBelowOneRawSample) {
 TEST(TakeoffOdometry, WindowZeroIsTheLastRawSample) {
   TakeoffOdometry odo;
   odo.configure(0.0);
-  odo.addSample(0.000, 0.20, 1.0, 0.20, 1.0);
-  odo.addSample(0.001, 0.21, 1.7, 0.20, 1.1);
+  addVertical(&odo, 0.000, 0.20, 1.0, 0.20, 1.0);
+  addVertical(&odo, 0.001, 0.21, 1.7, 0.20, 1.1);
   const TakeoffOdometryEstimate e = odo.estimate();
-  EXPECT_DOUBLE_EQ(e.z, 0.21);
-  EXPECT_DOUBLE_EQ(e.vz, 1.7);
+  EXPECT_DOUBLE_EQ(e.position_W.z(), 0.21);
+  EXPECT_DOUBLE_EQ(e.velocity_W.z(), 1.7);
   EXPECT_DOUBLE_EQ(e.t, 0.001);
 }
 
@@ -80,20 +106,20 @@ TEST(TakeoffOdometry, NonFiniteSamplesAreDroppedAndOldSamplesOutsideTheRingForgo
   TakeoffOdometry odo;
   odo.configure(1.0);  // a window longer than the ring: only the newest kCapacity samples count
   // Residual 0.5 m/s for the first samples, then kCapacity samples of exactly 0.
-  for (int k = 0; k < 50; ++k) odo.addSample(k * kDt, 0.2, 1.5, 0.2, 1.0);
-  for (int k = 50; k < 50 + TakeoffOdometry::kCapacity; ++k) odo.addSample(k * kDt, 0.2, 1.0, 0.2, 1.0);
-  odo.addSample(1.0, std::nan(""), 1.0, 0.2, 1.0);
-  odo.addSample(1.0, 0.2, INFINITY, 0.2, 1.0);
+  for (int k = 0; k < 50; ++k) addVertical(&odo, k * kDt, 0.2, 1.5, 0.2, 1.0);
+  for (int k = 50; k < 50 + TakeoffOdometry::kCapacity; ++k) addVertical(&odo, k * kDt, 0.2, 1.0, 0.2, 1.0);
+  addVertical(&odo, 1.0, std::nan(""), 1.0, 0.2, 1.0);
+  addVertical(&odo, 1.0, 0.2, INFINITY, 0.2, 1.0);
   const TakeoffOdometryEstimate e = odo.estimate();
   ASSERT_TRUE(e.valid);
-  EXPECT_NEAR(e.vz, 1.0, 1e-12);
+  EXPECT_NEAR(e.velocity_W.z(), 1.0, 1e-12);
   EXPECT_NEAR(e.t, (49 + TakeoffOdometry::kCapacity) * kDt, 1e-12);
 }
 
 TEST(TakeoffOdometry, ResetForgetsThePreviousJump) {
   TakeoffOdometry odo;
   odo.configure(0.03);
-  odo.addSample(0.0, 0.2, 1.0, 0.2, 1.0);
+  addVertical(&odo, 0.0, 0.2, 1.0, 0.2, 1.0);
   odo.reset();
   EXPECT_FALSE(odo.estimate().valid);
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "jump/types.h"
+#include "jump_fsm/stance_feedback.h"
 
 namespace jump::fsm {
 
@@ -42,6 +43,8 @@ struct ControllerConfig {
   // (StanceRetarget); after a foot's planned lift-off the correction fades with this time constant.
   bool stance_from_measured_feet = true;
   double stance_offset_release_time = 0.05;  // s
+  // Trunk feedback during the push from the IMU and leg odometry (stance_feedback.h); all gains 0 = off.
+  StanceFeedbackGains stance_feedback;
   PdGains flight_gains;                    // tuck and untuck
   PdGains landing_gains;                   // after touchdown (paper IV-C: kp diag(25,45,45), kd diag(1.5,2.5,2.5))
   double landing_gains_scale = 1.0;        // multiplies landing_gains (docs/controller.md)

@@ -20,10 +20,18 @@
 #include "jump/trajectory.h"
 #include "jump_fsm/fsm_state.h"
 #include "jump_fsm/landing_filter.h"
+#include "jump_fsm/stance_feedback.h"
 #include "jump_fsm/stance_retarget.h"
 #include "jump_fsm/takeoff_odometry.h"
 
 namespace jump::fsm {
+
+// What the landing posture aims for, besides the measured attitude (all vectors in the estimator's W).
+struct LandingAim {
+  Vec3 velocity_W = Vec3::Zero();      // m/s, B's horizontal velocity at touchdown (measured, else planned)
+  double attitude_lead_time = 0.0;     // s, placed for the attitude this far ahead at the measured rate
+  double trailing_raise = 0.0;         // m, feet of the legs whose hips rise with the rotation held higher
+};
 
 class FSM_State_Jump : public FSM_State {
  public:
@@ -38,13 +46,17 @@ class FSM_State_Jump : public FSM_State {
 
  private:
   void runBlend(double tj);
-  void runStance(double tau);
+  void runStance();
   void runFlight(double tau);
   void runUntuck(double tau);
   void runLanding(double tj);
   void detectTouchdown(double tau, double tj);
   void advanceFlightClock(double tau);
+  Mat3 planFromImu() const;  // rotation taking the estimator's W to the plan's (yaws at the jump's start)
+  bool legOdometry(Vec3* position_W, Vec3* velocity_W) const;
   void updateLegOdometry(double tau);
+  void addStanceFeedback(JointVector* tau_ff) const;
+  LandingAim landingAim() const;
   void startLanding(double tj, bool detected);
   void startBodyLanding(const JointVector& q_meas);
   void bodyLandingTargets(double since, JointVector* q_target);
@@ -69,8 +81,10 @@ class FSM_State_Jump : public FSM_State {
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
   double trailing_raise_ = 0;      // m, landing_trailing_feet_raise_flips for a flip, else 0
-  TakeoffOdometry odometry_;       // stance samples of B's height and vertical speed from the planted legs
-  TakeoffOdometryEstimate odo_;    // its fit at take-off (W), latched when the flight starts
+  TakeoffOdometry odometry_;       // stance samples of B's position and velocity from the planted legs
+  TakeoffOdometryEstimate odo_;    // its fit at take-off (W of the plan), latched when the flight starts
+  std::array<Vec3, kNumLegs> start_feet_W_{};  // m, feet measured at the jump's start (W of the plan)
+  double plan_from_imu_yaw_ = 0;   // rad, the plan's start yaw minus the IMU's at the jump's start
   double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown
   double cue_since_ = -1;          // s, jump clock since a touchdown cue holds
   bool armed_ = false;             // touchdown cues count (legs hold the landing posture)
@@ -97,15 +111,10 @@ class FSM_State_Jump : public FSM_State {
   JointVector land_q_prev_{};                 // last IK solution (seed and fallback)
 };
 
-// The landing posture: configured hips/knees (or the plan's touchdown joints), feet shifted along the horizontal velocity (W) and rotated
-// through the measured tilt (bounded) so the legs reach along gravity; IK per leg (fallback: the joint
-// posture). `attitude_lead_time` > 0: placed for the attitude predicted that far ahead at the measured rotation
-// rate. Exposed for tests.
-// `plan_posture` (may be null) replaces the configured hips/knees with the plan's touchdown joints.
-// `trailing_raise` (m): the feet of the legs whose hips rise with the measured rotation are held this much
-// higher (world z).
-void landingPosture(const ControlFSMData& data, const Vec3& velocity_W, JointVector* q_out,
-                    const JointVector* plan_posture = nullptr, double attitude_lead_time = 0.0,
-                    double trailing_raise = 0.0);
+// The landing posture: configured hips/knees (or the plan's touchdown joints, `plan_posture` when not null),
+// feet shifted along the horizontal velocity, rotated through the measured tilt
+// (bounded) so the legs reach along gravity; IK per leg (fallback: the joint posture). Exposed for tests.
+void landingPosture(const ControlFSMData& data, const LandingAim& aim, JointVector* q_out,
+                    const JointVector* plan_posture = nullptr);
 
 }  // namespace jump::fsm

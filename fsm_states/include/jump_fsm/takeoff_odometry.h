@@ -1,5 +1,6 @@
-// B's height and vertical velocity at take-off from the planted legs (leg odometry), for the flight clock of
-// jumps over obstacles when no body position source exists (docs/controller.md "Jumps over obstacles").
+// B's position and velocity at take-off from the planted legs (leg odometry), for what the controller must know
+// of the flight without a body position source: the flight clock of jumps over obstacles (height, vertical
+// speed) and the landing's correction toward the target (where B will touch down); docs/controller.md.
 //
 // One stance tick's odometry velocity comes from one J(q) qd sample: encoder velocity noise goes straight into
 // the ballistic propagation of the whole flight. Instead every stance tick is kept as a residual against the
@@ -11,13 +12,17 @@
 
 #include <array>
 
+#include "jump/types.h"
+
 namespace jump::fsm {
 
 struct TakeoffOdometryEstimate {
   bool valid = false;
-  double t = 0;   // s, clock of the last stance sample
-  double z = 0;   // m, B's height over the take-off ground at t (W)
-  double vz = 0;  // m/s, B's vertical velocity at t (W, up positive)
+  double t = 0;                        // s, clock of the last stance sample
+  Vec3 position_W = Vec3::Zero();      // m, B at t (W of the plan; z over the take-off ground)
+  Vec3 velocity_W = Vec3::Zero();      // m/s, B's velocity at t (W of the plan)
+  Vec3 position_error_W = Vec3::Zero();  // m, position_W minus the plan's B at t
+  Vec3 velocity_error_W = Vec3::Zero();  // m/s, velocity_W minus the plan's at t
 };
 
 class TakeoffOdometry {
@@ -27,14 +32,16 @@ class TakeoffOdometry {
   // window_s > 0: the fit's span; 0 keeps only the last sample (no fit).
   void configure(double window_s) { window_ = window_s; }
   void reset() { size_ = 0; }
-  // One stance tick at clock t (s): odometry z, vz (W) and the plan's z, vz at the same clock. Non-finite
-  // samples are dropped.
-  void addSample(double t, double z_measured, double vz_measured, double z_planned, double vz_planned);
+  // One stance tick at clock t (s): odometry position and velocity of B (W) and the plan's at the same clock.
+  // Samples with a non-finite value are dropped.
+  void addSample(double t, const Vec3& p_measured, const Vec3& v_measured, const Vec3& p_planned,
+                 const Vec3& v_planned);
   TakeoffOdometryEstimate estimate() const;
 
  private:
   struct Sample {
-    double t, z_residual, vz_residual, z_planned, vz_planned;
+    double t;
+    Vec3 p_residual, v_residual, p_planned, v_planned;
   };
   const Sample& fromNewest(int k) const { return ring_[(head_ + kCapacity - 1 - k) % kCapacity]; }
   std::array<Sample, kCapacity> ring_{};

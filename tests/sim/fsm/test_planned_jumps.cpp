@@ -250,6 +250,33 @@ TEST_F(SimPlannedJumps, BackFlipSetDownOffTheFootprintPushesOffAsPlanned) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
+TEST_F(SimPlannedJumps, TrunkFeedbackHoldsTheBackFlipsTakeOffOnAnOffCentreHeavierTrunk) {
+  // The trunk 10 % heavier with its CoM 1.5 cm back and to the left, the rear motors 10 % weak: through the rear
+  // pair's pivot the push leaves off the planned velocity. The trunk feedback (shipped stance_feedback) from the
+  // IMU and the planted legs holds the take-off to the plan; with its gains at 0 the error is larger.
+  const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/back_flip.traj");
+  const jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kBackFlip);
+  auto takeoffError = [&](const jump::sim::ControllerConfigEdit& edit) {
+    auto ctrl = jump::sim::makeFsmControllerForTrajectory(robot, "", task, plan, edit);
+    jump::sim::MujocoPlant plant(robot, config, &task);
+    plant.scaleTrunkMass(1.1);
+    plant.offsetTrunkCom(jump::Vec3(-0.015, 0.015, 0));
+    jump::JointVector kt;
+    kt.fill(1.0);
+    for (int j = 6; j < jump::kNumJoints; ++j) kt[j] = 0.9;  // RR, RL
+    plant.setTorqueScale(kt);
+    plant.resetToStand();
+    jump::sim::RunOptions opt;
+    opt.plan = &plan;
+    const jump::sim::JumpMetrics m = jump::sim::runClosedLoop(plant, *ctrl, task, opt);
+    EXPECT_TRUE(m.jumped);
+    return (m.takeoff_com_vel_W - m.planned_takeoff_vel_W).norm();
+  };
+  const double with_feedback = takeoffError({});
+  const double without = takeoffError([](jump::fsm::ControllerConfig* c) { c->stance_feedback = {}; });
+  EXPECT_LT(with_feedback, 0.7 * without) << "with " << with_feedback << " m/s, without " << without << " m/s";
+}
+
 }  // namespace
 
 namespace {
