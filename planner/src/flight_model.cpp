@@ -10,6 +10,13 @@
 namespace jump::planner {
 namespace {
 
+constexpr int kFlightLegs[4] = {kFR, kRL, kFL, kRR};  // counted legs first (planar: the first two)
+
+// The coordinate axis k of B along the normal: y sagittal, x frontal, z yaw.
+int normalAxisOf(const TaskSetup& setup) {
+  return setup.kind == ModelKind::kSagittal ? 1 : setup.kind == ModelKind::kFrontal ? 0 : 2;
+}
+
 // Cubic Hermite from (p0, v0) to (p1, 0) over a span h, at s = (t - start) / h in [0, 1]: value and rate.
 template <typename T>
 void hermiteToRest(const T& p0, const T& v0, const T& p1, double h, double s, T* p, T* v) {
@@ -55,48 +62,49 @@ SwingSegment Swing::eval(double t, Vec3* q, Vec3* qd) const {
   return SwingSegment::kMoving;
 }
 
-void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
-                          const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal,
-                          std::array<LegPoints, kNumLegs>* points,
-                          const std::array<const LegPoints*, kNumLegs>* known, Vec3* com_B, Vec3* com_vel_B) {
+void legInertiaTerms(const TaskSetup& setup, int leg, const LegPoints& p, const Vec3& qd, LegInertiaTerms* out) {
   // About the normal n (a coordinate axis k of B: y sagittal, x frontal, z yaw), with the robot's links
   // (jump/composite_inertia.h): I_n = sum of n.R I R^T n + m |c x n|^2 over the trunk and the links, and the
-  // legs' momentum relative to the trunk h_n = sum of n.(R I R^T w) + m n.(c x c'); both then shifted from B
-  // to the whole-robot CoM.
-  const int k = setup.kind == ModelKind::kSagittal ? 1 : setup.kind == ModelKind::kFrontal ? 0 : 2;
-  const bool planar = setup.planar();
+  // legs' momentum relative to the trunk h_n = sum of n.(R I R^T w) + m n.(c x c').
+  const int k = normalAxisOf(setup);
+  const double weight = setup.planar() ? 2.0 : 1.0;  // a planar leg stands for its pair
+  std::array<LinkMotion, kJointsPerLeg> links;
+  setup.mass_model.motions(leg, p, qd, &links);
+  for (int l = 0; l < kJointsPerLeg; ++l) {
+    const LinkInertial& li = setup.mass_model.link(leg, l);
+    const LinkMotion& m = links[l];
+    // n.R I R^T v = (I r)^T (R^T v) with r = R^T n, the k-th row of R.
+    const Vec3 r = m.R.row(k).transpose();
+    const Vec3 Ir = li.inertia * r;
+    const double mass = weight * li.mass;
+    out->I[l] = weight * r.dot(Ir) + mass * (m.com.squaredNorm() - m.com[k] * m.com[k]);
+    out->h[l] = weight * Ir.dot(m.R.transpose() * m.omega) + mass * m.com.cross(m.com_vel)[k];
+    out->mp[l] = mass * m.com;
+    out->mv[l] = mass * m.com_vel;
+    out->mass[l] = mass;
+  }
+}
+
+void compositeFromTerms(const TaskSetup& setup, const std::array<const LegInertiaTerms*, kNumLegs>& terms,
+                        double* inertia, double* internal, Vec3* com_B, Vec3* com_vel_B) {
+  // The legs' terms summed in the order FR, RL (, FL, RR), link by link, then shifted from B to the composite
+  // CoM c (its component along n dropped: the rotation is about n): I_c = I_B - M |c x n|^2, h_c = h_B - M n.(c x c').
+  const int k = normalAxisOf(setup);
   double I = setup.robot.trunk_inertia_B[k];
   double h = 0;
   Vec3 msum_p = Vec3::Zero(), msum_v = Vec3::Zero();
   double mtot = setup.robot.trunk_mass;
-  const int legs[4] = {kFR, kRL, kFL, kRR};
-  const int count = planar ? 2 : 4;
-  const double weight = planar ? 2.0 : 1.0;  // a planar leg stands for its pair
-  std::array<LinkMotion, kJointsPerLeg> links;
+  const int count = setup.planar() ? 2 : 4;
   for (int i = 0; i < count; ++i) {
-    const int leg = legs[i];
-    LegPoints local;
-    const LegPoints* given = known ? (*known)[leg] : nullptr;
-    if (given && points) (*points)[leg] = *given;
-    if (!given) setup.geom.compute(leg, q[leg], points ? &(*points)[leg] : &local, &qd[leg]);
-    const LegPoints& p = given ? *given : points ? (*points)[leg] : local;
-    setup.mass_model.motions(leg, p, qd[leg], &links);
+    const LegInertiaTerms& t = *terms[kFlightLegs[i]];
     for (int l = 0; l < kJointsPerLeg; ++l) {
-      const LinkInertial& li = setup.mass_model.link(leg, l);
-      const LinkMotion& m = links[l];
-      // n.R I R^T v = (I r)^T (R^T v) with r = R^T n, the k-th row of R.
-      const Vec3 r = m.R.row(k).transpose();
-      const Vec3 Ir = li.inertia * r;
-      const double mass = weight * li.mass;
-      I += weight * r.dot(Ir) + mass * (m.com.squaredNorm() - m.com[k] * m.com[k]);
-      h += weight * Ir.dot(m.R.transpose() * m.omega) + mass * m.com.cross(m.com_vel)[k];
-      msum_p += mass * m.com;
-      msum_v += mass * m.com_vel;
-      mtot += mass;
+      I += t.I[l];
+      h += t.h[l];
+      msum_p += t.mp[l];
+      msum_v += t.mv[l];
+      mtot += t.mass[l];
     }
   }
-  // Shift to the composite CoM c (its component along n dropped: the rotation is about n):
-  // I_c = I_B - M |c x n|^2, h_c = h_B - M n.(c x c').
   Vec3 c = msum_p / mtot, cv = msum_v / mtot;
   c[k] = 0;
   cv[k] = 0;
@@ -108,37 +116,55 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
   if (com_vel_B) *com_vel_B = cv;
 }
 
-namespace {
-constexpr int kFlightLegs[4] = {kFR, kRL, kFL, kRR};  // counted legs first (planar: the first two)
+void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
+                          const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal,
+                          std::array<LegPoints, kNumLegs>* points,
+                          const std::array<const LegPoints*, kNumLegs>* known, Vec3* com_B, Vec3* com_vel_B) {
+  std::array<LegInertiaTerms, kNumLegs> terms;
+  std::array<const LegInertiaTerms*, kNumLegs> given{};
+  const int count = setup.planar() ? 2 : 4;
+  for (int i = 0; i < count; ++i) {
+    const int leg = kFlightLegs[i];
+    LegPoints local;
+    const LegPoints* known_pts = known ? (*known)[leg] : nullptr;
+    if (known_pts && points) (*points)[leg] = *known_pts;
+    if (!known_pts) setup.geom.compute(leg, q[leg], points ? &(*points)[leg] : &local, &qd[leg]);
+    const LegPoints& p = known_pts ? *known_pts : points ? (*points)[leg] : local;
+    legInertiaTerms(setup, leg, p, qd[leg], &terms[leg]);
+    given[leg] = &terms[leg];
+  }
+  compositeFromTerms(setup, given, inertia, internal, com_B, com_vel_B);
+}
 
-// Points of the counted legs at rest in postures q, and the composite inertia / internal momentum there.
+namespace {
+
+// Points of the counted legs at rest in postures q, their terms, and the composite inertia / internal momentum there.
 void restPostures(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q, std::array<LegPoints, kNumLegs>* pts,
-                  double* inertia, double* internal, Vec3* com_B) {
+                  std::array<LegInertiaTerms, kNumLegs>* terms, double* inertia, double* internal, Vec3* com_B) {
   const Vec3 zero = Vec3::Zero();
-  std::array<Vec3, kNumLegs> qd;
-  qd.fill(Vec3::Zero());
-  std::array<const LegPoints*, kNumLegs> known{};
+  std::array<const LegInertiaTerms*, kNumLegs> given{};
   const int count = setup.planar() ? 2 : 4;
   for (int i = 0; i < count; ++i) {
     const int leg = kFlightLegs[i];
     setup.geom.compute(leg, q[leg], &(*pts)[leg], &zero);
-    known[leg] = &(*pts)[leg];
+    legInertiaTerms(setup, leg, (*pts)[leg], zero, &(*terms)[leg]);
+    given[leg] = &(*terms)[leg];
   }
-  compositeAboutNormal(setup, q, qd, inertia, internal, nullptr, &known, com_B);
+  compositeFromTerms(setup, given, inertia, internal, com_B, nullptr);
 }
 }  // namespace
 
 void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan) {
   RestPostures& r = plan->rest;
   for (int leg = 0; leg < kNumLegs; ++leg) r.q_landed[leg] = setup.q_land[leg];
-  restPostures(setup, r.q_landed, &r.landed, &r.I_landed, &r.h_landed, &r.com_landed);
+  restPostures(setup, r.q_landed, &r.landed, &r.landed_terms, &r.I_landed, &r.h_landed, &r.com_landed);
   r.has_landed = true;
 }
 
 void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan) {
   RestPostures& r = plan->rest;
   for (int leg = 0; leg < kNumLegs; ++leg) r.q_tucked[leg] = plan->swing[leg].q_tuck;
-  restPostures(setup, r.q_tucked, &r.tucked, &r.I_tucked, &r.h_tucked, &r.com_tucked);
+  restPostures(setup, r.q_tucked, &r.tucked, &r.tucked_terms, &r.I_tucked, &r.h_tucked, &r.com_tucked);
   r.has_tucked = true;
 }
 
@@ -147,27 +173,48 @@ void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, 
                      std::array<LegPoints, kNumLegs>* points, Vec3* com_B, Vec3* com_vel_B) {
   const int count = setup.planar() ? 2 : 4;
   std::array<const LegPoints*, kNumLegs> known{};
+  std::array<const LegInertiaTerms*, kNumLegs> terms{};
   bool all_tucked = true, all_landed = true;
+  const RestPostures& r = plan.rest;
   for (int i = 0; i < count; ++i) {
     const int leg = kFlightLegs[i];
     const SwingSegment seg = plan.swing[leg].eval(t, &(*q)[leg], &(*qd)[leg]);
     all_tucked = all_tucked && seg == SwingSegment::kTucked;
     all_landed = all_landed && seg == SwingSegment::kLanded;
-    const RestPostures& r = plan.rest;
-    if (seg == SwingSegment::kTucked && r.has_tucked && (*q)[leg] == r.q_tucked[leg]) known[leg] = &r.tucked[leg];
-    else if (seg == SwingSegment::kLanded && r.has_landed && (*q)[leg] == r.q_landed[leg]) known[leg] = &r.landed[leg];
-    else all_tucked = all_landed = false;  // moving, or a posture the cache does not hold
+    if (seg == SwingSegment::kTucked && r.has_tucked && (*q)[leg] == r.q_tucked[leg]) {
+      known[leg] = &r.tucked[leg];
+      terms[leg] = &r.tucked_terms[leg];
+    } else if (seg == SwingSegment::kLanded && r.has_landed && (*q)[leg] == r.q_landed[leg]) {
+      known[leg] = &r.landed[leg];
+      terms[leg] = &r.landed_terms[leg];
+    } else {
+      all_tucked = all_landed = false;  // moving, or a posture the cache does not hold
+    }
   }
   if (all_tucked || all_landed) {
-    *inertia = all_tucked ? plan.rest.I_tucked : plan.rest.I_landed;
-    *internal = all_tucked ? plan.rest.h_tucked : plan.rest.h_landed;
-    if (com_B) *com_B = all_tucked ? plan.rest.com_tucked : plan.rest.com_landed;
+    *inertia = all_tucked ? r.I_tucked : r.I_landed;
+    *internal = all_tucked ? r.h_tucked : r.h_landed;
+    if (com_B) *com_B = all_tucked ? r.com_tucked : r.com_landed;
     if (com_vel_B) com_vel_B->setZero();
     if (points)
       for (int i = 0; i < count; ++i) (*points)[kFlightLegs[i]] = *known[kFlightLegs[i]];
     return;
   }
-  compositeAboutNormal(setup, *q, *qd, inertia, internal, points, &known, com_B, com_vel_B);
+  // Legs at rest in a cached posture take its terms (motions at zero joint speed); the others are computed.
+  std::array<LegInertiaTerms, kNumLegs> fresh;
+  for (int i = 0; i < count; ++i) {
+    const int leg = kFlightLegs[i];
+    if (known[leg]) {
+      if (points) (*points)[leg] = *known[leg];
+      continue;
+    }
+    LegPoints local;
+    LegPoints& p = points ? (*points)[leg] : local;
+    setup.geom.compute(leg, (*q)[leg], &p, &(*qd)[leg]);
+    legInertiaTerms(setup, leg, p, (*qd)[leg], &fresh[leg]);
+    terms[leg] = &fresh[leg];
+  }
+  compositeFromTerms(setup, terms, inertia, internal, com_B, com_vel_B);
 }
 
 double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t) {

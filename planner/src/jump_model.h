@@ -141,6 +141,14 @@ struct Swing {
   SwingSegment eval(double t, Vec3* q, Vec3* qd) const;
 };
 
+// One leg's terms of the composite sums about the normal axis (compositeAboutNormal), link by link: inertia,
+// internal momentum, mass times the link CoM and its velocity (from B, in B), and mass. The composite adds them
+// in a fixed order, so terms computed once for a posture give bit-identical sums.
+struct LegInertiaTerms {
+  std::array<double, kJointsPerLeg> I{}, h{}, mass{};
+  std::array<Vec3, kJointsPerLeg> mp{}, mv{};
+};
+
 // The flight postures at rest, computed once per decode (speed: most flight samples hold a posture):
 // the counted legs' points with zero joint speed in their swings' tuck and in the landing posture, and the
 // composite inertia / internal momentum with every counted leg tucked or landed. Used only where a swing
@@ -149,6 +157,7 @@ struct RestPostures {
   bool has_tucked = false, has_landed = false;
   std::array<Vec3, kNumLegs> q_tucked{}, q_landed{};
   std::array<LegPoints, kNumLegs> tucked{}, landed{};
+  std::array<LegInertiaTerms, kNumLegs> tucked_terms{}, landed_terms{};  // at zero joint speed
   double I_tucked = 0, h_tucked = 0, I_landed = 0, h_landed = 0;
   Vec3 com_tucked = Vec3::Zero(), com_landed = Vec3::Zero();  // composite CoM from B, B (in-plane components)
 };
@@ -224,6 +233,12 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
                           std::array<LegPoints, kNumLegs>* points = nullptr,
                           const std::array<const LegPoints*, kNumLegs>* known = nullptr, Vec3* com_B = nullptr,
                           Vec3* com_vel_B = nullptr);
+// One leg's terms for its points p at joint speeds qd (the points' velocities must be those of qd).
+void legInertiaTerms(const TaskSetup& setup, int leg, const LegPoints& p, const Vec3& qd, LegInertiaTerms* out);
+// The composite inertia and internal momentum about the composite CoM from the counted legs' terms (planar: FR
+// and RL; the others unread), as compositeAboutNormal.
+void compositeFromTerms(const TaskSetup& setup, const std::array<const LegInertiaTerms*, kNumLegs>& terms,
+                        double* inertia, double* internal_momentum, Vec3* com_B = nullptr, Vec3* com_vel_B = nullptr);
 // Fill plan->rest: the landing posture from setup.q_land, the tuck from the counted legs' swings (all made).
 void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan);
 void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan);
