@@ -182,18 +182,16 @@ Swing makeSwing(const TaskSetup& setup, double t0, const Vec3& q0, const Vec3& q
   return s;
 }
 
-// Simpson's rule for the rotation over [a, b] with n intervals; *rate_a (if given) receives the rate at a.
+// Simpson's rule for the rotation over [a, b] with n intervals; *rate_a (if given) receives the rate at a, and
+// *com_a, *com_vel_a (if given) the composite CoM from B and its rate there.
 double simpson(const TaskSetup& setup, const DecodedPlan& plan, double L, double a, double b, int n,
-               double* rate_a = nullptr) {
-  if (b <= a) {
-    if (rate_a) *rate_a = flightRate(setup, plan, L, a);
-    return 0.0;
-  }
-  const double h = (b - a) / n;
-  const double fa = flightRate(setup, plan, L, a);
+               SwingTermsMemo* memo, double* rate_a = nullptr, Vec3* com_a = nullptr, Vec3* com_vel_a = nullptr) {
+  const double fa = flightRate(setup, plan, L, a, memo, com_a, com_vel_a);
   if (rate_a) *rate_a = fa;
-  double sum = fa + flightRate(setup, plan, L, b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * flightRate(setup, plan, L, a + i * h);
+  if (b <= a) return 0.0;
+  const double h = (b - a) / n;
+  double sum = fa + flightRate(setup, plan, L, b, memo);
+  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * flightRate(setup, plan, L, a + i * h, memo);
   return sum * h / 3.0;
 }
 
@@ -290,6 +288,9 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
   s2.dtheta = s3.dtheta;
   double tail = 0.0, change = 1.0;
   bool tail_done = false;
+  // The lifting pair's swing stays as it is through the iteration: its terms at the head's nodes are kept.
+  SwingTermsMemo lift_memo;
+  lift_memo.leg = planar ? setup.lift_leg : -1;
   const double tol = flight_intervals > 0 ? 1e-10 : 1e-7;
   for (int it = 0; it < 40 && change > tol; ++it) {
     for (int i = 0; i < n_push; ++i) {
@@ -305,24 +306,25 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     const double t_a = sw[push_legs[0]].t_tucked;
     if (!tail_done) {
       computeTuckedRest(setup, &P);  // every counted leg's swing is made now
-      tail = simpson(setup, P, L, t_a, P.T3, flight_intervals > 0 ? flight_intervals : setup.config->flight_rotation_intervals);
+      tail = simpson(setup, P, L, t_a, P.T3, flight_intervals > 0 ? flight_intervals : setup.config->flight_rotation_intervals,
+                     nullptr);
       tail_done = true;
     }
+    // The rate at T2 and the lift-off posture's composite CoM o2 (from B) and its rate come with the head.
     double rate2;
+    Vec3 o2, ov2;
     const int n_head = flight_intervals > 0 ? 16 : 4;
     // A knee-first tuck has a kink where the knee stops: integrate both sides of it separately.
     const double t_k = sw[push_legs[0]].t_knee_tucked;
     const double head = t_k > P.T2 && t_k < t_a
-                            ? simpson(setup, P, L, P.T2, t_k, n_head, &rate2) + simpson(setup, P, L, t_k, t_a, n_head)
-                            : simpson(setup, P, L, P.T2, t_a, n_head, &rate2);
+                            ? simpson(setup, P, L, P.T2, t_k, n_head, &lift_memo, &rate2, &o2, &ov2) +
+                                  simpson(setup, P, L, t_k, t_a, n_head, &lift_memo)
+                            : simpson(setup, P, L, P.T2, t_a, n_head, &lift_memo, &rate2, &o2, &ov2);
     const double theta2 = s3.theta - head - tail;
-    // B = CoM - R o2 and B' = CoM' - theta2' x R o2 - R o2' for the lift-off posture's composite CoM o2.
-    std::array<Vec3, kNumLegs> q2, qd2;
-    double I2, h2;
-    Vec3 o2, ov2;
-    flightComposite(setup, P, P.T2, &q2, &qd2, &I2, &h2, nullptr, &o2, &ov2);
-    const Vec2 b2 = P.com2 - setup.toPlane(o2, 0.0, 0.0, theta2);
-    const Vec2 bv2 = P.com_vel2 - setup.planeVelocity(o2, ov2, theta2, rate2);
+    // B = CoM - R o2 and B' = CoM' - theta2' x R o2 - R o2'.
+    const double c2 = std::cos(theta2), sn2 = std::sin(theta2);
+    const Vec2 b2 = P.com2 - setup.toPlane(o2, 0.0, 0.0, c2, sn2);
+    const Vec2 bv2 = P.com_vel2 - setup.planeVelocity(o2, ov2, c2, sn2, rate2);
     change = std::abs(theta2 - s2.theta) + std::abs(rate2 - s2.dtheta) * 0.01 + std::abs(b2.x() - s2.u) +
              std::abs(b2.y() - s2.z) + 0.01 * (std::abs(bv2.x() - s2.du) + std::abs(bv2.y() - s2.dz));
     s2.theta = theta2;
@@ -424,10 +426,18 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
           turning.du = turning.dz = 0;
           turning.dtheta = 1.0;
           stanceLeg(setup, turning, setup.push_leg, &q[setup.push_leg], &qdw[setup.push_leg], &pts, &excess);
-          sw[setup.lift_leg].eval(P.T1 + tau, &q[setup.lift_leg], &qd[setup.lift_leg]);
+          const int lift = setup.lift_leg;
+          const SwingSegment seg = sw[lift].eval(P.T1 + tau, &q[lift], &qd[lift]);
+          // A lifting leg resting in its tuck (at zero speed here, as qdw) has the cached points and terms.
+          std::array<const LegPoints*, kNumLegs> known{};
+          std::array<const LegInertiaTerms*, kNumLegs> known_terms{};
+          if (seg == SwingSegment::kTucked && P.rest.has_tucked && q[lift] == P.rest.q_tucked[lift]) {
+            known[lift] = &P.rest.tucked[lift];
+            known_terms[lift] = &P.rest.tucked_terms[lift];
+          }
           double Ic, hw;
           Vec3 com_B;
-          compositeAboutNormal(setup, q, qdw, &Ic, &hw, nullptr, nullptr, &com_B);
+          compositeAboutNormal(setup, q, qdw, &Ic, &hw, nullptr, &known, &com_B, nullptr, &known_terms);
           const Vec2 o = setup.toPlane(com_B, 0.0, 0.0, b.theta);
           sj[j] = sn;
           Iej[j] = Ic + hw;

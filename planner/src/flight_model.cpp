@@ -119,7 +119,8 @@ void compositeFromTerms(const TaskSetup& setup, const std::array<const LegInerti
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
                           const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal,
                           std::array<LegPoints, kNumLegs>* points,
-                          const std::array<const LegPoints*, kNumLegs>* known, Vec3* com_B, Vec3* com_vel_B) {
+                          const std::array<const LegPoints*, kNumLegs>* known, Vec3* com_B, Vec3* com_vel_B,
+                          const std::array<const LegInertiaTerms*, kNumLegs>* known_terms) {
   std::array<LegInertiaTerms, kNumLegs> terms;
   std::array<const LegInertiaTerms*, kNumLegs> given{};
   const int count = setup.planar() ? 2 : 4;
@@ -128,6 +129,7 @@ void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLeg
     LegPoints local;
     const LegPoints* known_pts = known ? (*known)[leg] : nullptr;
     if (known_pts && points) (*points)[leg] = *known_pts;
+    if (known_pts && known_terms && (given[leg] = (*known_terms)[leg])) continue;
     if (!known_pts) setup.geom.compute(leg, q[leg], points ? &(*points)[leg] : &local, &qd[leg]);
     const LegPoints& p = known_pts ? *known_pts : points ? (*points)[leg] : local;
     legInertiaTerms(setup, leg, p, qd[leg], &terms[leg]);
@@ -170,7 +172,7 @@ void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan) {
 
 void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, std::array<Vec3, kNumLegs>* q,
                      std::array<Vec3, kNumLegs>* qd, double* inertia, double* internal,
-                     std::array<LegPoints, kNumLegs>* points, Vec3* com_B, Vec3* com_vel_B) {
+                     std::array<LegPoints, kNumLegs>* points, Vec3* com_B, Vec3* com_vel_B, SwingTermsMemo* memo) {
   const int count = setup.planar() ? 2 : 4;
   std::array<const LegPoints*, kNumLegs> known{};
   std::array<const LegInertiaTerms*, kNumLegs> terms{};
@@ -208,19 +210,26 @@ void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, 
       if (points) (*points)[leg] = *known[leg];
       continue;
     }
+    const bool memoised = !points && memo && leg == memo->leg;
+    if (memoised && (terms[leg] = memo->find(t))) continue;
     LegPoints local;
     LegPoints& p = points ? (*points)[leg] : local;
     setup.geom.compute(leg, (*q)[leg], &p, &(*qd)[leg]);
     legInertiaTerms(setup, leg, p, (*qd)[leg], &fresh[leg]);
     terms[leg] = &fresh[leg];
+    if (memoised && memo->size < SwingTermsMemo::kCapacity) {
+      memo->t[memo->size] = t;
+      memo->terms[memo->size++] = fresh[leg];
+    }
   }
   compositeFromTerms(setup, terms, inertia, internal, com_B, com_vel_B);
 }
 
-double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t) {
+double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t, SwingTermsMemo* memo,
+                  Vec3* com_B, Vec3* com_vel_B) {
   std::array<Vec3, kNumLegs> q, qd;
   double I, h;
-  flightComposite(setup, plan, t, &q, &qd, &I, &h);
+  flightComposite(setup, plan, t, &q, &qd, &I, &h, nullptr, com_B, com_vel_B, memo);
   return (L - h) / I;
 }
 

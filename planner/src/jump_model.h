@@ -87,6 +87,7 @@ struct TaskSetup {
   Vec2 toPlane(const Vec3& p_B, double u, double z, double theta) const;
   // Velocity in the plane of a body-frame offset p_B moving at p_B' (B) while the body turns at `rate`.
   Vec2 planeVelocity(const Vec3& p_B, const Vec3& p_vel_B, double theta, double rate) const;
+  Vec2 planeVelocity(const Vec3& p_B, const Vec3& p_vel_B, double c, double s, double rate) const;
   // Same with cos/sin of theta precomputed.
   Vec2 toPlane(const Vec3& p_B, double u, double z, double c, double s) const;
   Mat3 rotation(double theta) const;
@@ -118,14 +119,16 @@ inline Vec2 TaskSetup::toPlane(const Vec3& p_B, double u, double z, double c, do
 inline Vec2 TaskSetup::toPlane(const Vec3& p_B, double u, double z, double theta) const {
   return toPlane(p_B, u, z, std::cos(theta), std::sin(theta));
 }
-inline Vec2 TaskSetup::planeVelocity(const Vec3& p_B, const Vec3& p_vel_B, double theta, double rate) const {
+inline Vec2 TaskSetup::planeVelocity(const Vec3& p_B, const Vec3& p_vel_B, double c, double s, double rate) const {
   // d/dt toPlane(p, 0, 0, theta) = toPlane(p', ...) + rate * d/dtheta toPlane(p, ...), the latter the offset
   // turned a quarter: sagittal (a, b) -> (b, -a), frontal (a, b) -> (-b, a); yaw: heights do not turn.
-  const double c = std::cos(theta), s = std::sin(theta);
   const Vec2 w = toPlane(p_B, 0.0, 0.0, c, s), v = toPlane(p_vel_B, 0.0, 0.0, c, s);
   if (kind == ModelKind::kSagittal) return v + rate * Vec2(w.y(), -w.x());
   if (kind == ModelKind::kFrontal) return v + rate * Vec2(-w.y(), w.x());
   return v;
+}
+inline Vec2 TaskSetup::planeVelocity(const Vec3& p_B, const Vec3& p_vel_B, double theta, double rate) const {
+  return planeVelocity(p_B, p_vel_B, std::cos(theta), std::sin(theta), rate);
 }
 
 // Segment of a swing at a time: moving, or at rest in the tuck or the landing posture.
@@ -227,12 +230,14 @@ double plantedInertia(const TaskSetup& setup, const std::array<bool, kNumLegs>& 
 // Composite (whole-robot) inertia about the normal axis and the legs' internal angular momentum about
 // the composite CoM, for joint angles/speeds of all four legs.
 // `com_B` (optional): the composite CoM relative to B, in B, its in-plane components (the normal one is 0).
-// `known`: per leg, points already computed for (q, qd) (nullptr: compute them).
+// `known`: per leg, points already computed for (q, qd) (nullptr: compute them); `known_terms`: per leg with
+// known points, its terms for (q, qd) (nullptr: compute them).
 void compositeAboutNormal(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q,
                           const std::array<Vec3, kNumLegs>& qd, double* inertia, double* internal_momentum,
                           std::array<LegPoints, kNumLegs>* points = nullptr,
                           const std::array<const LegPoints*, kNumLegs>* known = nullptr, Vec3* com_B = nullptr,
-                          Vec3* com_vel_B = nullptr);
+                          Vec3* com_vel_B = nullptr,
+                          const std::array<const LegInertiaTerms*, kNumLegs>* known_terms = nullptr);
 // One leg's terms for its points p at joint speeds qd (the points' velocities must be those of qd).
 void legInertiaTerms(const TaskSetup& setup, int leg, const LegPoints& p, const Vec3& qd, LegInertiaTerms* out);
 // The composite inertia and internal momentum about the composite CoM from the counted legs' terms (planar: FR
@@ -242,14 +247,31 @@ void compositeFromTerms(const TaskSetup& setup, const std::array<const LegInerti
 // Fill plan->rest: the landing posture from setup.q_land, the tuck from the counted legs' swings (all made).
 void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan);
 void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan);
+// One leg's terms at the times its swing was evaluated, valid while that swing stays as it is (the decoder's
+// fixed point re-evaluates the lifting pair, whose swing it does not change, at the same times).
+struct SwingTermsMemo {
+  static constexpr int kCapacity = 16;
+  int leg = -1;  // none
+  int size = 0;
+  std::array<double, kCapacity> t{};
+  std::array<LegInertiaTerms, kCapacity> terms{};
+  const LegInertiaTerms* find(double time) const {
+    for (int i = 0; i < size; ++i)
+      if (t[i] == time) return &terms[i];
+    return nullptr;
+  }
+};
 // Swing states of the legs that count in flight (planar: FR and RL; the others are left untouched) at time
 // t of the flight and the composite inertia / internal momentum there, using plan.rest where legs hold a
-// posture. `points` (optional) receives the counted legs' points.
+// posture. `points` (optional) receives the counted legs' points; without it, `memo` (optional) supplies and
+// keeps its leg's terms.
 void flightComposite(const TaskSetup& setup, const DecodedPlan& plan, double t, std::array<Vec3, kNumLegs>* q,
                      std::array<Vec3, kNumLegs>* qd, double* inertia, double* internal_momentum,
                      std::array<LegPoints, kNumLegs>* points = nullptr, Vec3* com_B = nullptr,
-                     Vec3* com_vel_B = nullptr);
-// Trunk rotation rate (L - h) / I in flight at time t for the plan's leg swings and angular momentum L.
-double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t);
+                     Vec3* com_vel_B = nullptr, SwingTermsMemo* memo = nullptr);
+// Trunk rotation rate (L - h) / I in flight at time t for the plan's leg swings and angular momentum L; the
+// composite CoM from B and its rate there (optional).
+double flightRate(const TaskSetup& setup, const DecodedPlan& plan, double L, double t, SwingTermsMemo* memo = nullptr,
+                  Vec3* com_B = nullptr, Vec3* com_vel_B = nullptr);
 
 }  // namespace jump::planner

@@ -93,7 +93,10 @@ void sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt, std::
   phase(p.T1, p.d2, stance_dt, false);
   tail(p.T2);
   phase(p.T2, p.d3, flight_dt, false);
-  std::sort(t.begin(), t.end());
+  // Sorted by insertion: only the tails are out of place, a few steps each (a sort's result is unique here: the
+  // times are finite and none is -0).
+  for (size_t i = 1; i < t.size(); ++i)
+    for (size_t j = i; j > 0 && t[j] < t[j - 1]; --j) std::swap(t[j], t[j - 1]);
 }
 
 void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>& times, std::vector<Sample>* out) {
@@ -219,7 +222,7 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
     const Vec2 c(p.com2.x() + p.com_vel2.x() * tau, p.com2.y() + p.com_vel2.y() * tau - 0.5 * g * tau * tau);
     const Vec2 cv(p.com_vel2.x(), p.com_vel2.y() - g * tau);
     const Vec2 b = c - s.toPlane(o.com_B, 0.0, 0.0, o.cth, o.sth);
-    const Vec2 bv = cv - s.planeVelocity(o.com_B, o.com_vel_B, o.body.theta, o.body.dtheta);
+    const Vec2 bv = cv - s.planeVelocity(o.com_B, o.com_vel_B, o.cth, o.sth, o.body.dtheta);
     o.body.u = b.x();
     o.body.z = b.y();
     o.body.du = bv.x();
