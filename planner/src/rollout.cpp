@@ -34,6 +34,22 @@ Vec3 velocityOf(const TaskSetup& s, const PlanarState& b) { return b.du * s.axis
 Vec3 bodyPosition(const TaskSetup& s, const PlanarState& b) { return b.u * s.axis_u_W + Vec3(0, 0, b.z); }
 
 namespace {
+// m^-1 v with Eigen's 3x3 inverse (cofactors, one reciprocal of the determinant) and product, the same operations
+// in the same order, without the inverse's temporary in memory: result(i, j) = cofactor(j, i) / det; Eigen sums
+// rows 0 and 1 of the product as a packet, (a0 + a1) + a2, and row 2 as a scalar reduction, a0 + (a1 + a2).
+Vec3 inverseTimes(const Mat3& m, const Vec3& v) {
+  const double c00 = m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1), c10 = m(2, 1) * m(0, 2) - m(2, 2) * m(0, 1),
+               c20 = m(0, 1) * m(1, 2) - m(0, 2) * m(1, 1);
+  const double invdet = 1.0 / ((c00 * m(0, 0) + c10 * m(1, 0)) + c20 * m(2, 0));
+  const double r00 = c00 * invdet, r01 = c10 * invdet, r02 = c20 * invdet;
+  const double r10 = (m(1, 2) * m(2, 0) - m(1, 0) * m(2, 2)) * invdet, r11 = (m(2, 2) * m(0, 0) - m(2, 0) * m(0, 2)) * invdet,
+               r12 = (m(0, 2) * m(1, 0) - m(0, 0) * m(1, 2)) * invdet;
+  const double r20 = (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0)) * invdet, r21 = (m(2, 0) * m(0, 1) - m(2, 1) * m(0, 0)) * invdet,
+               r22 = (m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0)) * invdet;
+  return Vec3((r00 * v[0] + r01 * v[1]) + r02 * v[2], (r10 * v[0] + r11 * v[1]) + r12 * v[2],
+              r20 * v[0] + (r21 * v[1] + r22 * v[2]));
+}
+
 bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int leg, Vec3* q, Vec3* qd,
                 LegPoints* pts, double* excess) {
   const Vec3 rel_W = s.foot_W[leg] - bodyPosition(s, body);
@@ -46,7 +62,7 @@ bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int 
   }
   // The foot is fixed in W: d/dt foot_B = -R^T (omega x (p - c) + c').
   const Vec3 vfoot_B = -(R.transpose() * (omegaOf(s, body).cross(rel_W) + velocityOf(s, body)));
-  *qd = pts->J.inverse() * vfoot_B;
+  *qd = inverseTimes(pts->J, vfoot_B);
   pts->foot_vel = vfoot_B;
   return true;
 }
