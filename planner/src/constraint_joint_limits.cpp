@@ -39,15 +39,15 @@ class JointLimit : public Constraint {
       for (int leg = 0; leg < kNumLegs; ++leg) {
         const Vec3& x = kLimit == Limit::kAngle ? s.q[leg] : kLimit == Limit::kSpeed ? s.qd[leg] : s.tau[leg];
         for (int j = 0; j < kJointsPerLeg; ++j) {
-          double viol;
           if (kLimit == Limit::kAngle) {
             // ab/ad limits are given for a left leg; a right leg mirrors them.
             const double q = j == kAbad ? sideSign(leg) * x[j] : x[j];
-            viol = std::max(std::max(0.0, q - hi[j]), lo[j] - q);
+            (*v)[j] += std::max(std::max(0.0, q - hi[j]), lo[j] - q);
           } else {
-            viol = std::max(0.0, std::abs(x[j]) - hi[j]) / scale[j];
+            // max(0, excess) / scale, added only when positive (adding +0 leaves the sum as it is).
+            const double excess = std::abs(x[j]) - hi[j];
+            if (excess > 0.0) (*v)[j] += excess / scale[j];
           }
-          (*v)[j] += viol;
         }
       }
   }

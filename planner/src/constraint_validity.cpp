@@ -32,7 +32,9 @@ class Validity : public Constraint {
       for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
         const int leg = c.setup.checkedLeg(i);
         for (int j = 0; j < kJointsPerLeg; ++j) {
-          (*v)[2] += std::max(0.0, std::abs(s.qd[leg][j]) - cfg.absurd_joint_speed_factor * r.qd_max[j]) / r.qd_max[j];
+          // max(0, excess) / qd_max, added only when positive (adding +0 leaves the sum as it is).
+          const double excess = std::abs(s.qd[leg][j]) - cfg.absurd_joint_speed_factor * r.qd_max[j];
+          if (excess > 0.0) (*v)[2] += excess / r.qd_max[j];
           const double q = j == kAbad ? sideSign(leg) * s.q[leg][j] : s.q[leg][j];
           (*v)[1] += std::max({0.0, q - (r.q_max[j] + kAbsurdAngle), (r.q_min[j] - kAbsurdAngle) - q});
         }

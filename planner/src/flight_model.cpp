@@ -105,9 +105,12 @@ void compositeFromTerms(const TaskSetup& setup, const std::array<const LegInerti
       mtot += t.mass[l];
     }
   }
-  Vec3 c = msum_p / mtot, cv = msum_v / mtot;
-  c[k] = 0;
-  cv[k] = 0;
+  Vec3 c = Vec3::Zero(), cv = Vec3::Zero();
+  for (int i = 0; i < 3; ++i)
+    if (i != k) {
+      c[i] = msum_p[i] / mtot;
+      cv[i] = msum_v[i] / mtot;
+    }
   I -= mtot * c.squaredNorm();
   h -= mtot * c.cross(cv)[k];
   *inertia = I;
@@ -156,11 +159,17 @@ void restPostures(const TaskSetup& setup, const std::array<Vec3, kNumLegs>& q, s
 }
 }  // namespace
 
-void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan) {
-  RestPostures& r = plan->rest;
+RestPostures landedRest(const TaskSetup& setup) {
+  RestPostures r;
   for (int leg = 0; leg < kNumLegs; ++leg) r.q_landed[leg] = setup.q_land[leg];
   restPostures(setup, r.q_landed, &r.landed, &r.landed_terms, &r.I_landed, &r.h_landed, &r.com_landed);
   r.has_landed = true;
+  return r;
+}
+
+void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan) {
+  // The tuck part of landed_rest is unset, as that of a fresh plan.
+  plan->rest = setup.landed_rest;
 }
 
 void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan) {

@@ -23,6 +23,27 @@ struct Rect2 {
   double u_lo, u_hi, z_lo, z_hi;  // +-infinity allowed
 };
 
+// One leg's terms of the composite sums about the normal axis (compositeAboutNormal), link by link: inertia,
+// internal momentum, mass times the link CoM and its velocity (from B, in B), and mass. The composite adds them
+// in a fixed order, so terms computed once for a posture give bit-identical sums.
+struct LegInertiaTerms {
+  std::array<double, kJointsPerLeg> I{}, h{}, mass{};
+  std::array<Vec3, kJointsPerLeg> mp{}, mv{};
+};
+
+// The flight postures at rest, computed once per decode (speed: most flight samples hold a posture):
+// the counted legs' points with zero joint speed in their swings' tuck and in the landing posture, and the
+// composite inertia / internal momentum with every counted leg tucked or landed. Used only where a swing
+// holds exactly the cached posture, so results are bit-identical to computing them afresh.
+struct RestPostures {
+  bool has_tucked = false, has_landed = false;
+  std::array<Vec3, kNumLegs> q_tucked{}, q_landed{};
+  std::array<LegPoints, kNumLegs> tucked{}, landed{};
+  std::array<LegInertiaTerms, kNumLegs> tucked_terms{}, landed_terms{};  // at zero joint speed
+  double I_tucked = 0, h_tucked = 0, I_landed = 0, h_landed = 0;
+  Vec3 com_tucked = Vec3::Zero(), com_landed = Vec3::Zero();  // composite CoM from B, B (in-plane components)
+};
+
 // Everything about the task and the robot that does not depend on the design vector.
 struct TaskSetup {
   RobotModel robot;
@@ -74,6 +95,8 @@ struct TaskSetup {
   bool straddle_obstacle = false;
   int design_dim = 13;
   std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
+  // The landing posture at rest (its part of RestPostures), computed once at construction from q_land.
+  RestPostures landed_rest;
 
   TaskSetup(const RobotModel& robot, const PlannerConfig& config, const JumpTask& task);
   bool planar() const { return kind != ModelKind::kYaw; }
@@ -142,27 +165,6 @@ struct Swing {
   double t_knee_tucked = 0;
   Vec3 q0 = Vec3::Zero(), qd0 = Vec3::Zero(), q_tuck = Vec3::Zero(), q_land = Vec3::Zero();
   SwingSegment eval(double t, Vec3* q, Vec3* qd) const;
-};
-
-// One leg's terms of the composite sums about the normal axis (compositeAboutNormal), link by link: inertia,
-// internal momentum, mass times the link CoM and its velocity (from B, in B), and mass. The composite adds them
-// in a fixed order, so terms computed once for a posture give bit-identical sums.
-struct LegInertiaTerms {
-  std::array<double, kJointsPerLeg> I{}, h{}, mass{};
-  std::array<Vec3, kJointsPerLeg> mp{}, mv{};
-};
-
-// The flight postures at rest, computed once per decode (speed: most flight samples hold a posture):
-// the counted legs' points with zero joint speed in their swings' tuck and in the landing posture, and the
-// composite inertia / internal momentum with every counted leg tucked or landed. Used only where a swing
-// holds exactly the cached posture, so results are bit-identical to computing them afresh.
-struct RestPostures {
-  bool has_tucked = false, has_landed = false;
-  std::array<Vec3, kNumLegs> q_tucked{}, q_landed{};
-  std::array<LegPoints, kNumLegs> tucked{}, landed{};
-  std::array<LegInertiaTerms, kNumLegs> tucked_terms{}, landed_terms{};  // at zero joint speed
-  double I_tucked = 0, h_tucked = 0, I_landed = 0, h_landed = 0;
-  Vec3 com_tucked = Vec3::Zero(), com_landed = Vec3::Zero();  // composite CoM from B, B (in-plane components)
 };
 
 // A decoded design: phase times, polynomial motions, GRFs, flight swing and rotation.
@@ -244,7 +246,9 @@ void legInertiaTerms(const TaskSetup& setup, int leg, const LegPoints& p, const 
 // and RL; the others unread), as compositeAboutNormal.
 void compositeFromTerms(const TaskSetup& setup, const std::array<const LegInertiaTerms*, kNumLegs>& terms,
                         double* inertia, double* internal_momentum, Vec3* com_B = nullptr, Vec3* com_vel_B = nullptr);
-// Fill plan->rest: the landing posture from setup.q_land, the tuck from the counted legs' swings (all made).
+// Fill plan->rest: the landing posture (setup.landed_rest, computed by landedRest from setup.q_land), the tuck from
+// the counted legs' swings (all made).
+RestPostures landedRest(const TaskSetup& setup);
 void computeLandedRest(const TaskSetup& setup, DecodedPlan* plan);
 void computeTuckedRest(const TaskSetup& setup, DecodedPlan* plan);
 // One leg's terms at the times its swing was evaluated, valid while that swing stays as it is (the decoder's

@@ -212,6 +212,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
     push(lead);
   }
   if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
+  landed_rest = landedRest(*this);
 }
 
 double plantedInertia(const TaskSetup& s, const std::array<bool, kNumLegs>& planted) {
