@@ -26,9 +26,10 @@ struct Rect2 {
 // One leg's terms of the composite sums about the normal axis (compositeAboutNormal), link by link: inertia,
 // internal momentum, mass times the link CoM and its velocity (from B, in B), and mass. The composite adds them
 // in a fixed order, so terms computed once for a posture give bit-identical sums.
+// No member initialisers: scratch arrays of them cost nothing to declare; `{}` zeroes one.
 struct LegInertiaTerms {
-  std::array<double, kJointsPerLeg> I{}, h{}, mass{};
-  std::array<Vec3, kJointsPerLeg> mp{}, mv{};
+  std::array<double, kJointsPerLeg> I, h, mass;
+  std::array<Vec3, kJointsPerLeg> mp, mv;
 };
 
 // The flight postures at rest, computed once per decode (speed: most flight samples hold a posture):
