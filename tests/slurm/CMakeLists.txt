@@ -4,5 +4,5 @@ if(NOT JUMP_BUILD_PLANNER)
   return()
 endif()
 add_test(NAME slurm_library_array
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_library.sh --build-dir ${PROJECT_BINARY_DIR} --timeout-s 900)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_library.sh --build-dir ${PROJECT_BINARY_DIR} --timeout 900)
 set_tests_properties(slurm_library_array PROPERTIES LABELS "slurm" TIMEOUT 1000 SKIP_RETURN_CODE 77)

@@ -7,7 +7,7 @@
 # builder is deterministic from the seed). Also checks that docs/library.md shows both scripts verbatim. Every
 # daemon it started is stopped on exit, failure included.
 #
-#   tests/slurm/test_slurm_library.sh --build-dir DIR [--timeout-s S] [--keep]
+#   tests/slurm/test_slurm_library.sh --build-dir DIR [--timeout S] [--keep]
 #
 # DIR holds bin/jump_planner. Needs root (slurmd starts jobs as their user) and the packages of
 # scripts/install_deps.sh (slurmctld, slurmd, slurm-client, munge). Exit 0 pass, 1 fail, 77 skipped (not root).
@@ -20,13 +20,14 @@ keep=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build_dir="$2"; shift 2 ;;
-    --timeout-s) timeout_s="$2"; shift 2 ;;
+    --timeout) timeout_s="$2"; shift 2 ;;
+    --timeout-s) echo "test_slurm_library: --timeout-s was renamed --timeout" >&2; exit 2 ;;
     --keep) keep=1; shift ;;
     *) echo "test_slurm_library: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 [ -n "$build_dir" ] || { echo "test_slurm_library: --build-dir DIR is required" >&2; exit 2; }
-[[ "$timeout_s" =~ ^[0-9]+$ ]] || { echo "test_slurm_library: --timeout-s needs whole seconds" >&2; exit 2; }
+[[ "$timeout_s" =~ ^[0-9]+$ ]] || { echo "test_slurm_library: --timeout needs whole seconds" >&2; exit 2; }
 build_dir="$(cd "$build_dir" && pwd)"
 planner="$build_dir/bin/jump_planner"
 [ -x "$planner" ] || { echo "test_slurm_library: $planner not built" >&2; exit 1; }
