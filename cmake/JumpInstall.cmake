@@ -3,7 +3,8 @@
 # CMakeLists.txt: every library target exists by then.
 include(CMakePackageConfigHelpers)
 
-set(JUMP_EXPORTED_TARGETS jump_common jump_fsm jump_lcm_types jump_cheetah_adapter)
+set(JUMP_EXPORTED_TARGETS jump_common jump_fsm jump_lcm_types jump_cheetah_adapter jump_command_auth
+                          jump_ctrl_process)
 if(JUMP_BUILD_PLANNER)
   list(APPEND JUMP_EXPORTED_TARGETS jump_planner_lib)
 endif()

@@ -24,7 +24,7 @@
 #include "jump_can/can_config.h"
 #define JUMP_FUZZ_LOAD(path) (void)jump::can::loadCanConfig(path)
 #elif JUMP_FUZZ_CONFIG == 6
-#include "process_config.h"
+#include "jump_ctrl/process_config.h"
 #define JUMP_FUZZ_LOAD(path) (void)jump::fsm::loadProcessConfig(path)
 #else
 #error "JUMP_FUZZ_CONFIG must be 1..6"

@@ -1,4 +1,4 @@
-#include "arming.h"
+#include "jump_ctrl/arming.h"
 
 #include <algorithm>
 #include <cmath>

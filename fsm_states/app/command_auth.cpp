@@ -1,4 +1,4 @@
-#include "command_auth.h"
+#include "jump_ctrl/command_auth.h"
 
 #include <fcntl.h>
 #include <sodium.h>

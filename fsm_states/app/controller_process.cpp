@@ -1,4 +1,4 @@
-#include "controller_process.h"
+#include "jump_ctrl/controller_process.h"
 
 #include <poll.h>
 

@@ -26,12 +26,12 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "command_auth.h"
+#include "jump_ctrl/command_auth.h"
 #include "jump_cli/cli.h"
 #include "jump_cli/json.h"
 #include "jump_cli/task_flags.h"
-#include "lcm_messages.h"
-#include "process_config.h"
+#include "jump_ctrl/lcm_messages.h"
+#include "jump_ctrl/process_config.h"
 
 namespace {
 using Clock = std::chrono::steady_clock;

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "controller_process.h"
+#include "jump_ctrl/controller_process.h"
 #include "jump_cli/cli.h"
 #include "jump/showcase_tasks.h"
 #include "jump_fsm/synthetic_jump.h"

@@ -1,4 +1,4 @@
-#include "lcm_messages.h"
+#include "jump_ctrl/lcm_messages.h"
 
 #include <chrono>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "process_config.h"
+#include "jump_ctrl/process_config.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "realtime.h"
+#include "jump_ctrl/realtime.h"
 
 #include <sched.h>
 #include <sys/mman.h>

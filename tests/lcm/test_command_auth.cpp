@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "command_auth.h"
-#include "controller_process.h"
+#include "jump_ctrl/command_auth.h"
+#include "jump_ctrl/controller_process.h"
 #include "jump_fsm/synthetic_jump.h"
 #include "jump_fsm/test_bridge.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "controller_process.h"
+#include "jump_ctrl/controller_process.h"
 #include "jump_fsm/synthetic_jump.h"
 #include "jump_fsm/test_bridge.h"
 

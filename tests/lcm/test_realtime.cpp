@@ -1,4 +1,4 @@
-// jump_ctrl's real-time setup (fsm_states/app/realtime.h): the loop's lateness histogram, the option checks and
+// jump_ctrl's real-time setup (jump_ctrl/realtime.h): the loop's lateness histogram, the option checks and
 // the process config's scheduling block.
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <iterator>
 #include <string>
 
-#include "process_config.h"
-#include "realtime.h"
+#include "jump_ctrl/process_config.h"
+#include "jump_ctrl/realtime.h"
 
 namespace jump::fsm {
 namespace {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "controller_process.h"
+#include "jump_ctrl/controller_process.h"
 #include "jump_sim/fsm_loop_controller.h"
 #include "jump_sim/mujoco_bridge.h"
 #include "jump_sim/mujoco_plant.h"

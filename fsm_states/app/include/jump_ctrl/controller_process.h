@@ -10,13 +10,13 @@
 #include <optional>
 #include <string>
 
-#include "arming.h"
-#include "command_auth.h"
+#include "jump_ctrl/arming.h"
+#include "jump_ctrl/command_auth.h"
 #include "jump/robot_bridge.h"
 #include "jump_fsm/jump_controller.h"
-#include "lcm_messages.h"
-#include "process_config.h"
-#include "realtime.h"
+#include "jump_ctrl/lcm_messages.h"
+#include "jump_ctrl/process_config.h"
+#include "jump_ctrl/realtime.h"
 
 namespace jump::fsm {
 

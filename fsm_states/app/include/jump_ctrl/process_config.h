@@ -4,7 +4,7 @@
 // keys included, one ConfigError).
 #include <string>
 
-#include "realtime.h"
+#include "jump_ctrl/realtime.h"
 
 namespace jump::fsm {
 
