@@ -69,38 +69,29 @@ class StatusListener {
   bool have_ = false;
 };
 
+// The status fields jump_cmd prints, in this order: X(field) under its own name, NAMED(key, field) under key;
+// booleans as true / false.
+#define JUMP_CMD_STATUS_FIELDS(X, NAMED)                                                                        \
+  NAMED(state, fsm_state_name) X(control_mode) X(operating_mode) NAMED(stage, jump_stage_name) X(standing)    \
+  X(jumps_completed) X(accepted_sequence) X(last_sequence_seen) X(refused_sequence) X(last_refusal)            \
+  X(fsm_command_sequence) X(fsm_command_response) X(fault) X(selected_entry) X(touchdown_detected)              \
+  X(touchdown_time) X(planned_touchdown_time) X(robot_time) X(loop_overruns) X(command_auth) X(auth_refused)    \
+  X(auth_refusal) X(armed) X(arm_remaining) X(disarm_reason) X(stop_latched) X(loop_ticks_timed)                \
+  X(loop_lateness_p50) X(loop_lateness_p99) X(loop_lateness_max)
+
+template <class T>
+Json statusValue(const T& v) {
+  return v;
+}
+Json statusValue(int8_t lcm_boolean) { return lcm_boolean != 0; }
+
 Json statusJson(const jump_status_lcmt& s) {
   Json j;
-  j["state"] = s.fsm_state_name;
-  j["control_mode"] = s.control_mode;
-  j["operating_mode"] = s.operating_mode;
-  j["stage"] = s.jump_stage_name;
-  j["standing"] = static_cast<bool>(s.standing);
-  j["jumps_completed"] = s.jumps_completed;
-  j["accepted_sequence"] = s.accepted_sequence;
-  j["last_sequence_seen"] = s.last_sequence_seen;
-  j["refused_sequence"] = s.refused_sequence;
-  j["last_refusal"] = s.last_refusal;
-  j["fsm_command_sequence"] = s.fsm_command_sequence;
-  j["fsm_command_response"] = s.fsm_command_response;
-  j["fault"] = s.fault;
-  j["selected_entry"] = s.selected_entry;
-  j["touchdown_detected"] = static_cast<bool>(s.touchdown_detected);
-  j["touchdown_time"] = s.touchdown_time;
-  j["planned_touchdown_time"] = s.planned_touchdown_time;
-  j["robot_time"] = s.robot_time;
-  j["loop_overruns"] = s.loop_overruns;
-  j["command_auth"] = s.command_auth;
-  j["auth_refused"] = s.auth_refused;
-  j["auth_refusal"] = s.auth_refusal;
-  j["armed"] = static_cast<bool>(s.armed);
-  j["arm_remaining"] = s.arm_remaining;
-  j["disarm_reason"] = s.disarm_reason;
-  j["stop_latched"] = s.stop_latched;
-  j["loop_ticks_timed"] = s.loop_ticks_timed;
-  j["loop_lateness_p50"] = s.loop_lateness_p50;
-  j["loop_lateness_p99"] = s.loop_lateness_p99;
-  j["loop_lateness_max"] = s.loop_lateness_max;
+#define JUMP_CMD_STATUS_NAMED(key, field) j[#key] = statusValue(s.field);
+#define JUMP_CMD_STATUS_FIELD(field) JUMP_CMD_STATUS_NAMED(field, field)
+  JUMP_CMD_STATUS_FIELDS(JUMP_CMD_STATUS_FIELD, JUMP_CMD_STATUS_NAMED)
+#undef JUMP_CMD_STATUS_FIELD
+#undef JUMP_CMD_STATUS_NAMED
   return j;
 }
 

@@ -220,21 +220,44 @@ void printFailedRollouts(const CertifyResult& r, const SimConfig& cfg, uint64_t 
   }
 }
 
-int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
-  CertifyOptions opt;
+// A pass over the library (certifyLibrary or refineLibrary) with the options every pass takes from the command
+// line and a progress bar named `name`; its problems go to stderr.
+template <class Options, class Pass>
+auto runLibraryPass(const Args& a, const RobotModel& robot, const SimConfig& cfg, Options opt, const char* name,
+                    const char* unit, Pass pass) {
   opt.jobs = a.threads;
   opt.only = a.only;
-  opt.write_index = !a.no_write;
-  opt.robust = std::max(0, a.robust);
   opt.seed = a.seed;
   opt.judge_crc = judgeCrc(cfg, robotConfigPath(a));
-  CertifySummary s;
-  {
-    Progress progress(a, "certify", "run(s) to do (nominal + rollouts)");
+  const auto s = [&] {
+    Progress progress(a, name, unit);  // the bar is finished before the problems are printed
     opt.progress = progress.callback();
-    s = certifyLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
+    return pass(a.library, robot, cfg, makeFactory(a, robot), opt);
+  }();
+  for (const auto& p : s.problems) std::fprintf(stderr, "%s: %s\n", name, p.c_str());
+  return s;
+}
+
+// The JSON array of the results that ran, each as `entry(result)` with its id first.
+template <class Result, class Entry>
+Json ranResultsJson(const std::vector<Result>& results, Entry entry) {
+  Json out = Json::array();
+  for (const auto& r : results) {
+    if (!r.ran) continue;
+    Json e;
+    e["id"] = r.id;
+    entry(r, e);
+    out.push_back(std::move(e));
   }
-  for (const auto& p : s.problems) std::fprintf(stderr, "certify: %s\n", p.c_str());
+  return out;
+}
+
+int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
+  CertifyOptions opt;
+  opt.write_index = !a.no_write;
+  opt.robust = std::max(0, a.robust);
+  const CertifySummary s =
+      runLibraryPass(a, robot, cfg, opt, "certify", "run(s) to do (nominal + rollouts)", certifyLibrary);
   if (a.json) {
     Json j;
     j["entries"] = s.entries;
@@ -242,16 +265,11 @@ int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
     j["passed"] = s.passed;
     j["index_written"] = s.index_written;
     j["problems"] = s.problems;
-    j["results"] = Json::array();
-    for (const auto& r : s.results) {
-      if (!r.ran) continue;
-      Json e;
-      e["id"] = r.id;
+    j["results"] = ranResultsJson(s.results, [](const auto& r, Json& e) {
       e["family"] = r.family;
       e["metrics"] = jump::cli::parseJson(metricsJson(r.metrics));
       e["certification"] = recordJson(r.record);
-      j["results"].push_back(std::move(e));
-    }
+    });
     jump::cli::printJson(j);
   } else {
     for (const auto& r : s.results) {
@@ -291,19 +309,10 @@ constexpr int kRefinedRobustDefault = 20;
 
 int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   RefineLibraryOptions opt;
-  opt.jobs = a.threads;
-  opt.only = a.only;
   opt.max_rollouts = a.rollouts;
   opt.robust = a.robust < 0 ? kRefinedRobustDefault : a.robust;
-  opt.seed = a.seed;
-  opt.judge_crc = judgeCrc(cfg, robotConfigPath(a));
-  RefineLibrarySummary s;
-  {
-    Progress progress(a, "refine", "uncertified entr(ies) to tune");
-    opt.progress = progress.callback();
-    s = refineLibrary(a.library, robot, cfg, makeFactory(a, robot), opt);
-  }
-  for (const auto& p : s.problems) std::fprintf(stderr, "refine: %s\n", p.c_str());
+  const RefineLibrarySummary s =
+      runLibraryPass(a, robot, cfg, opt, "refine", "uncertified entr(ies) to tune", refineLibrary);
   if (a.json) {
     Json j;
     j["candidates"] = s.candidates;
@@ -312,11 +321,7 @@ int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
     j["certified_after"] = s.certified_after;
     j["index_written"] = s.index_written;
     j["problems"] = s.problems;
-    j["results"] = Json::array();
-    for (const auto& r : s.results) {
-      if (!r.ran) continue;
-      Json e;
-      e["id"] = r.id;
+    j["results"] = ranResultsJson(s.results, [](const auto& r, Json& e) {
       e["before_success"] = r.before_success;
       e["after_success"] = r.after_success;
       e["rollouts"] = r.rollouts;
@@ -324,8 +329,7 @@ int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
       e["certified"] = r.certified;
       e["before"] = jump::cli::parseJson(metricsJson(r.before));
       e["after"] = jump::cli::parseJson(metricsJson(r.after));
-      j["results"].push_back(std::move(e));
-    }
+    });
     jump::cli::printJson(j);
   } else {
     for (const auto& l : s.lines) std::printf("%s\n", l.c_str());
