@@ -27,6 +27,7 @@
 #include "jump_can/joint_mapping.h"
 #include "jump_can/motor_codec.h"
 #include "jump_can/motor_firmware.h"
+#include "../support/config_edit.h"
 
 #ifdef JUMP_HAVE_FSM
 #include "jump_fsm/controller_config.h"
@@ -245,9 +246,29 @@ TEST(CanConfig, EveryProblemIsListedOnce) {
     EXPECT_NE(what.find("joint_sign.RL"), std::string::npos) << what;
     EXPECT_NE(what.find("motor_models.mini_cheetah.torque"), std::string::npos) << what;
     EXPECT_NE(what.find("id: must be 1..255"), std::string::npos) << what;
-    EXPECT_NE(what.find("5 problem(s)"), std::string::npos) << what;
+    size_t problems = 0;
+    for (size_t at = what.find("\n  - "); at != std::string::npos; at = what.find("\n  - ", at + 1)) ++problems;
+    EXPECT_EQ(problems, 5u) << what;
+    EXPECT_NE(what.find(path), std::string::npos) << what;
   }
   EXPECT_THROW(loadCanConfig(::testing::TempDir() + "/does_not_exist.yaml"), ConfigError);
+}
+
+TEST(CanConfig, AMisspeltKeyIsRefusedByItsPath) {
+  test::expectRefusals(canConfigPath("can.yaml"), loadCanConfig, {
+      {"  reply_deadline_s:", "  reply_deadline:", "unknown key timing.reply_deadline"},
+      {"zero_on_enable:", "zero_on_enabled:", "unknown key zero_on_enabled"},
+      {"    kd: [0.0, 5.0]            # Nm s/rad", "    kdd: [0.0, 5.0]", "unknown key motor_models.mini_cheetah.kdd"},
+      {"knee: {id: 3,", "knee: {idd: 3, id: 3,", "unknown key motors.knee.idd"}});
+}
+
+TEST(CanConfig, ANonNumberIsRefusedNeverZero) {
+  test::expectRefusals(canConfigPath("can.yaml"), loadCanConfig, {
+      {"master_id: 0 ", "master_id: zero ", "master_id is not an integer"},
+      {"bitrate: 1000000 ", "bitrate: 1e6x ", "bitrate is not an integer"},
+      {"control_period_s: 0.001", "control_period_s: 1ms", "timing.control_period_s is not a number"},
+      {"ratio: 1.555}", "ratio: fast}", "motors.knee.ratio is not a number"},
+      {"FR: [0.0, 0.0, 0.3]", "FR: [0.0, \"\", 0.3]", "joint_offset.FR[1] is not a number"}});
 }
 
 TEST(CanConfig, GainLimitsBeyondAMotorModelAreListedPerMotor) {
