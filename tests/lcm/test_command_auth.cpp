@@ -282,7 +282,7 @@ TEST_F(KeyFile, ProcessConfigResolvesTheKeyPathAndRefusesUnknownKeys) {
   EXPECT_NE(refusal("command_auth:\n  key_file: \"\"\n  timestamp_window: 0\n").find("timestamp_window"), std::string::npos);
   EXPECT_NE(refusal("command_auth:\n  key_file: \"\"\n  timestamp_window: 0.5\nrealtim: true\n").find("unknown key realtim"),
             std::string::npos);
-  EXPECT_NE(refusal("").find("missing command_auth"), std::string::npos);
+  EXPECT_NE(refusal("").find("missing section 'command_auth'"), std::string::npos);
 }
 
 // Found by fuzz_config_process (UBSan): a count of -.inf or 1e300 was converted to int before the range check
@@ -301,7 +301,10 @@ TEST_F(KeyFile, ProcessConfigCountsOutOfRangeAreRefusedWithoutConversion) {
         loadProcessConfig(write("counts.yaml", text, 0600));
         ADD_FAILURE() << key << " " << value << " accepted";
       } catch (const std::exception& e) {
-        EXPECT_NE(std::string(e.what()).find("outside"), std::string::npos) << e.what();
+        const std::string what = e.what();
+        EXPECT_TRUE(what.find(std::string(key, std::strlen(key) - 1) + " = " + value) != std::string::npos ||
+                    what.find(std::string(key, std::strlen(key) - 1) + " is not an integer") != std::string::npos)
+            << what;
       }
     }
   }

@@ -5,12 +5,15 @@
 #include <sched.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
+#include "../support/config_edit.h"
 #include "jump_ctrl/process_config.h"
 #include "jump_ctrl/realtime.h"
 
@@ -88,14 +91,30 @@ TEST(Realtime, ProcessConfigSchedulingBlock) {
   };
   EXPECT_EQ(load("scheduling:\n  fifo_priority: 80\n  cpu: 1\n  mlockall: true\n"), "80 1 lock");
   EXPECT_NE(load("scheduling:\n  fifo_priority: 100\n  cpu: -1\n  mlockall: false\n").find("fifo_priority"), std::string::npos);
-  EXPECT_NE(load("scheduling:\n  fifo_priority: 2.5\n  cpu: -1\n  mlockall: false\n").find("must be an integer"),
+  EXPECT_NE(load("scheduling:\n  fifo_priority: 2.5\n  cpu: -1\n  mlockall: false\n").find("scheduling.fifo_priority is not an integer"),
             std::string::npos);
   EXPECT_NE(load("scheduling:\n  fifo_priority: 0\n  cpu: -2\n  mlockall: false\n").find("cpu"), std::string::npos);
   EXPECT_NE(load("scheduling:\n  fifo_priority: 0\n  cpu: -1\n  mlockall: maybe\n").find("mlockall must be true or false"),
             std::string::npos);
   EXPECT_NE(load("scheduling:\n  fifo_priority: 0\n  cpu: -1\n  mlockall: false\n  nice: 3\n").find("unknown key scheduling.nice"),
             std::string::npos);
-  EXPECT_NE(load("").find("missing scheduling"), std::string::npos);
+  EXPECT_NE(load("").find("missing section 'scheduling'"), std::string::npos);
+}
+
+TEST(ProcessConfig, AMisspeltKeyIsRefusedByItsPath) {
+  test::expectRefusals(defaultProcessConfigPath(), loadProcessConfig, {
+      {"lcm_url:", "lcm_uri:", "unknown key lcm_uri"},
+      {"  jump_status: 20", "  jump_status: 20\n  jump_stauts: 20", "unknown key publish_rates_hz.jump_stauts"},
+      {"  leg_control_data: leg_control_data", "  leg_contrl_data: leg_control_data",
+       "unknown key channels.leg_contrl_data"}});
+}
+
+TEST(ProcessConfig, ANonNumberIsRefusedNeverZero) {
+  test::expectRefusals(defaultProcessConfigPath(), loadProcessConfig, {
+      {"  jump_status: 20", "  jump_status: twenty", "publish_rates_hz.jump_status is not a number"},
+      {"max_messages_per_tick: 4 ", "max_messages_per_tick: 4x ", "max_messages_per_tick is not an integer"},
+      {"timestamp_window: 0.5", "timestamp_window: \"\"", "command_auth.timestamp_window is not a number"},
+      {"overrun_warning_interval: 1.0", "overrun_warning_interval: [1.0]", "overrun_warning_interval is not a number"}});
 }
 
 }  // namespace
