@@ -3,183 +3,115 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <climits>
 #include <set>
-#include <sstream>
 
 #include "jump/config_dir.h"
-#include "jump/types.h"
+#include "jump/jump_task_yaml.h"
+#include "jump/yaml_fields.h"
 #include "jump_planner/presets.h"
 
 namespace jump::planner {
 namespace {
 
-// Collects problems while reading; throws once at the end.
-class Problems {
- public:
-  void add(const std::string& what) { list_.push_back(what); }
-  void throwIfAny(const std::string& path) const {
-    if (list_.empty()) return;
-    std::ostringstream os;
-    os << "study suite " << path << ": " << list_.size() << " problem(s):";
-    for (const auto& p : list_) os << "\n  - " << p;
-    throw ConfigError(os.str());
-  }
+constexpr long long kMaxCount = 1000000000LL;
 
- private:
-  std::vector<std::string> list_;
-};
-
-template <typename T>
-bool readOptional(const YAML::Node& node, const char* key, T& out, const std::string& where, Problems& problems) {
-  if (!node[key]) return false;
-  try {
-    out = node[key].as<T>();
-    return true;
-  } catch (const YAML::Exception&) {
-    problems.add(where + "." + key + ": wrong type");
-    return false;
-  }
-}
-
-Obstacle readObstacle(const YAML::Node& node, const std::string& where, Problems& problems) {
-  Obstacle o;
-  std::string kind = "ground";
-  readOptional(node, "kind", kind, where, problems);
-  if (kind == "ground")
-    o.kind = Obstacle::Kind::kGround;
-  else if (kind == "aerial")
-    o.kind = Obstacle::Kind::kAerial;
-  else
-    problems.add(where + ".kind: '" + kind + "' is neither ground nor aerial");
-  for (const char* key : {"start", "end", "height"})
-    if (!node[key]) problems.add(where + "." + key + ": missing");
-  readOptional(node, "start", o.start, where, problems);
-  readOptional(node, "end", o.end, where, problems);
-  readOptional(node, "height", o.height, where, problems);
-  return o;
-}
-
-StudyTask readTask(const YAML::Node& node, const std::string& where, Problems& problems) {
+StudyTask readTask(YamlFieldReader& r, const YAML::Node& node) {
   StudyTask t;
-  readOptional(node, "name", t.name, where, problems);
-  if (t.name.empty() && !node["preset"]) problems.add(where + ".name: missing");
-  std::string preset;
-  if (readOptional(node, "preset", preset, where, problems)) {
+  if (r.has(node, "name")) t.name = r.text(node, "name");
+  if (r.has(node, "preset")) {
     // The planner's showcase task (jump_planner/presets.h), geometry chosen against the footprint.
+    const std::string preset = r.text(node, "preset");
+    bool fields = false;
+    for (const char* key : kTaskFieldKeys) fields = r.has(node, key) || fields;
+    if (fields)
+      r.error(r.name(node, "preset") + ": a preset task takes no family, distance, rotation, landing or obstacles");
     const auto task = presetTask(preset);
     if (!task) {
       std::string known;
       for (const auto& n : presetNames()) known += (known.empty() ? "" : ", ") + n;
-      problems.add(where + ".preset: unknown preset '" + preset + "' (known: " + known + ")");
+      r.error(r.name(node, "preset") + ": unknown preset '" + preset + "' (known: " + known + ")");
       return t;
     }
-    if (node["family"] || node["distance"] || node["rotation"] || node["obstacles"] || node["landing_height"])
-      problems.add(where + ": a preset task takes no family, distance, rotation, landing or obstacles");
     t.task = *task;
     if (t.name.empty()) t.name = preset;
     return t;
   }
-  std::string family;
-  if (!readOptional(node, "family", family, where, problems)) {
-    problems.add(where + ".family: missing");
-    return t;
-  }
-  const auto f = familyFromName(family);
-  if (!f) {
-    problems.add(where + ".family: unknown family '" + family + "'");
-    return t;
-  }
-  t.task = defaultTask(*f);
-  readOptional(node, "distance", t.task.distance, where, problems);
-  readOptional(node, "rotation", t.task.rotation, where, problems);
-  readOptional(node, "landing_height", t.task.landing_height, where, problems);
-  readOptional(node, "landing_surface_start", t.task.landing_surface_start, where, problems);
-  if (const auto obstacles = node["obstacles"]) {
-    if (!obstacles.IsSequence()) {
-      problems.add(where + ".obstacles: must be a list");
-    } else {
-      for (size_t i = 0; i < obstacles.size(); ++i) {
-        const std::string w = where + ".obstacles[" + std::to_string(i) + "]";
-        if (!t.task.addObstacle(readObstacle(obstacles[i], w, problems)))
-          problems.add(w + ": more than " + std::to_string(kMaxObstacles) + " obstacles");
-      }
-    }
-  }
+  if (t.name.empty()) r.error("missing field '" + r.name(node, "name") + "'");
+  if (!readTaskFields(r, node, &t.task)) return t;
   const std::string invalid = validateTask(t.task);
-  if (!invalid.empty()) problems.add(where + " (" + t.name + "): " + invalid);
+  if (!invalid.empty()) r.error(r.path(node) + " (" + t.name + "): " + invalid);
   return t;
 }
 
-StudyDefaults readDefaults(const YAML::Node& node, Problems& problems) {
+StudyDefaults readDefaults(YamlFieldReader& r, const YAML::Node& root) {
   StudyDefaults d;
-  if (!node) return d;
-  const std::string where = "defaults";
-  readOptional(node, "solvers", d.solvers, where, problems);
-  readOptional(node, "modes", d.modes, where, problems);
-  readOptional(node, "arms", d.arms, where, problems);
-  readOptional(node, "seeds", d.seeds, where, problems);
-  readOptional(node, "first_seed", d.first_seed, where, problems);
-  readOptional(node, "budget", d.budget, where, problems);
-  if (d.seeds < 1) problems.add("defaults.seeds: must be >= 1");
-  if (d.budget < 1) problems.add("defaults.budget: must be >= 1");
-  if (d.modes.empty()) problems.add("defaults.modes: must not be empty");
+  if (!r.has(root, "defaults")) return d;
+  const YAML::Node n = r.section(root, "defaults");
+  if (r.has(n, "solvers")) d.solvers = r.texts(n, "solvers");
+  if (r.has(n, "modes")) d.modes = r.texts(n, "modes");
+  if (r.has(n, "arms")) d.arms = r.texts(n, "arms");
+  if (r.has(n, "seeds")) d.seeds = static_cast<int>(r.integer(n, "seeds", 1, kMaxCount, d.seeds));
+  if (r.has(n, "first_seed"))
+    d.first_seed =
+        static_cast<uint64_t>(r.integer(n, "first_seed", 0, LLONG_MAX, static_cast<long long>(d.first_seed)));
+  if (r.has(n, "budget")) d.budget = static_cast<long>(r.integer(n, "budget", 1, kMaxCount, d.budget));
+  if (d.modes.empty()) r.error("defaults.modes: must not be empty");
   return d;
+}
+
+// tier_orders: {name: [every constraint group once, lowest priority first]}.
+void readTierOrders(YamlFieldReader& r, const YAML::Node& root, std::map<std::string, TierOrder>* out) {
+  if (!r.has(root, "tier_orders")) return;
+  const YAML::Node orders = r.section(root, "tier_orders");
+  for (const std::string& name : r.keys(orders)) {
+    const std::string where = r.name(orders, name.c_str());
+    const std::vector<std::string> groups = r.texts(orders, name.c_str());
+    if (groups.size() != static_cast<size_t>(kNumConstraintGroups)) {
+      r.error(where + ": must list all " + std::to_string(kNumConstraintGroups) + " constraint groups once");
+      continue;
+    }
+    TierOrder order{};
+    std::array<bool, kNumConstraintGroups> seen{};
+    bool ok = true;
+    for (int i = 0; i < kNumConstraintGroups; ++i) {
+      const std::string& g = groups[i];
+      if (!constraintGroupFromName(g, &order[i])) {
+        r.error(where + ": unknown group '" + g + "'");
+        ok = false;
+      } else if (seen[static_cast<int>(order[i])]) {
+        r.error(where + ": group '" + g + "' listed twice");
+        ok = false;
+      } else {
+        seen[static_cast<int>(order[i])] = true;
+      }
+    }
+    if (ok) (*out)[name] = order;
+  }
 }
 
 }  // namespace
 
 StudySuite loadStudySuite(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("study suite " + path + ": " + e.what());
-  }
-  Problems problems;
+  const YAML::Node root = loadYamlFile("study suite", path);
+  YamlFieldReader r("study suite", path);
   StudySuite suite;
-  readOptional(root, "name", suite.name, "suite", problems);
-  readOptional(root, "description", suite.description, "suite", problems);
-  suite.defaults = readDefaults(root["defaults"], problems);
-  if (const auto orders = root["tier_orders"]) {
-    if (!orders.IsMap()) problems.add("tier_orders: must map names to lists of constraint groups");
-    for (const auto& kv : orders) {
-      const std::string name = kv.first.as<std::string>("");
-      const std::string where = "tier_orders." + name;
-      const YAML::Node list = kv.second;
-      if (name.empty() || !list.IsSequence() || list.size() != static_cast<size_t>(kNumConstraintGroups)) {
-        problems.add(where + ": must list all " + std::to_string(kNumConstraintGroups) + " constraint groups once");
-        continue;
-      }
-      TierOrder order{};
-      std::array<bool, kNumConstraintGroups> seen{};
-      bool ok = true;
-      for (int i = 0; i < kNumConstraintGroups; ++i) {
-        const std::string g = list[i].as<std::string>("");
-        if (!constraintGroupFromName(g, &order[i])) {
-          problems.add(where + ": unknown group '" + g + "'");
-          ok = false;
-        } else if (seen[static_cast<int>(order[i])]) {
-          problems.add(where + ": group '" + g + "' listed twice");
-          ok = false;
-        } else {
-          seen[static_cast<int>(order[i])] = true;
-        }
-      }
-      if (ok) suite.tier_orders[name] = order;
-    }
+  if (r.has(root, "name")) suite.name = r.text(root, "name");
+  if (r.has(root, "description")) suite.description = r.text(root, "description");
+  suite.defaults = readDefaults(r, root);
+  readTierOrders(r, root, &suite.tier_orders);
+  const YAML::Node tasks = r.sequence(root, "tasks", 1);
+  std::set<std::string> names;
+  for (size_t i = 0; tasks && i < tasks.size(); ++i) {
+    const YAML::Node n = r.element(tasks, i);
+    if (!n) continue;
+    StudyTask t = readTask(r, n);
+    if (!t.name.empty() && !names.insert(t.name).second)
+      r.error("tasks[" + std::to_string(i) + "]: duplicate name '" + t.name + "'");
+    suite.tasks.push_back(std::move(t));
   }
-  const auto tasks = root["tasks"];
-  if (!tasks || !tasks.IsSequence() || tasks.size() == 0) {
-    problems.add("tasks: missing or empty list");
-  } else {
-    std::set<std::string> names;
-    for (size_t i = 0; i < tasks.size(); ++i) {
-      StudyTask t = readTask(tasks[i], "tasks[" + std::to_string(i) + "]", problems);
-      if (!t.name.empty() && !names.insert(t.name).second) problems.add("tasks[" + std::to_string(i) + "]: duplicate name '" + t.name + "'");
-      suite.tasks.push_back(std::move(t));
-    }
-  }
-  problems.throwIfAny(path);
+  r.rejectUnknownKeys();
+  r.finish();
   if (suite.name.empty()) suite.name = path;
   return suite;
 }

@@ -2,11 +2,13 @@
 // solver gets a row (AGS as not applicable), statistics as documented, suites validated as a whole.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 
+#include "../support/config_edit.h"
 #include "analytic_problems.h"
 #include "jump/types.h"
 #include "jump_planner/nlopt_optimizer.h"
@@ -312,8 +314,8 @@ tasks:
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     const std::string msg = e.what();
-    for (const char* expected : {"seeds", "moon_jump", "tasks[1].name: missing", "duplicate name 'a'", "floating",
-                                 "obstacles[0].end: missing", "unknown preset 'moon_landing'"})
+    for (const char* expected : {"seeds", "moon_jump", "missing field 'tasks[1].name'", "duplicate name 'a'", "floating",
+                                 "missing field 'tasks[2].obstacles[0].end'", "unknown preset 'moon_landing'"})
       EXPECT_NE(msg.find(expected), std::string::npos) << expected << " not in: " << msg;
   }
 }
@@ -356,6 +358,21 @@ tasks:
     for (const char* expected : {"tier_orders.short", "listed twice", "unknown group 'contact_forces'"})
       EXPECT_NE(msg.find(expected), std::string::npos) << expected << " not in: " << msg;
   }
+}
+
+TEST(StudySuite, AMisspeltKeyIsRefusedByItsPath) {
+  jump::test::expectRefusals(studySuitePath("quick"), loadStudySuite, {
+      {"  seeds: 1", "  seed: 1", "unknown key defaults.seed"},
+      {"description:", "descripton:", "unknown key descripton"},
+      {"{name: back_flip, family: back_flip}", "{name: back_flip, family: back_flip, distanse: 0.1}",
+       "unknown key tasks[1].distanse"}});
+}
+
+TEST(StudySuite, ANonNumberIsRefusedNeverZero) {
+  jump::test::expectRefusals(studySuitePath("quick"), loadStudySuite, {
+      {"  budget: 1500", "  budget: lots", "defaults.budget is not an integer"},
+      {"  seeds: 1", "  seeds: 1.5", "defaults.seeds is not an integer"},
+      {"distance: 0.4}", "distance: 0.4m}", "tasks[0].distance is not a number"}});
 }
 
 TEST(StudySuite, ShippedSuitesLoad) {
