@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,7 +14,9 @@
 #include <sstream>
 
 #include "jump/config_dir.h"
+#include "jump/jump_task_yaml.h"
 #include "jump/types.h"
+#include "jump/yaml_fields.h"
 #include "jump_planner/presets.h"
 
 namespace jump::planner {
@@ -27,44 +30,36 @@ struct Param {
   double value(double u) const { return sampled ? lo + u * (hi - lo) : lo; }
 };
 
-// Problems are collected here; the spec is refused once with the full list.
-struct Problems {
-  std::vector<std::string> list;
-  void add(const std::string& where, const std::string& what) { list.push_back(where + ": " + what); }
-};
+// Lengths and angles of a spec: finite, any sign (validateTask judges the tasks).
+constexpr double kAnyValue = 1e6;
 
-void checkKeys(const YAML::Node& n, const std::set<std::string>& known, const std::string& where, Problems* p) {
-  if (!n.IsMap()) return;
-  for (const auto& kv : n) {
-    const std::string k = kv.first.as<std::string>();
-    if (!known.count(k)) p->add(where, "unknown key '" + k + "'");
-  }
-}
-
-Param readParam(const YAML::Node& parent, const char* key, const std::string& where, Problems* p) {
+// A number (fixed) or a [lo, hi] range with lo <= hi (sampled when lo < hi); not given when absent.
+Param readParam(YamlFieldReader& r, const YAML::Node& parent, const char* key) {
   Param out;
-  const YAML::Node n = parent[key];
-  if (!n) return out;
-  const std::string at = where + "." + key;
-  try {
-    if (n.IsScalar()) {
-      out.lo = out.hi = n.as<double>();
-    } else if (n.IsSequence() && n.size() == 2) {
-      out.lo = n[0].as<double>();
-      out.hi = n[1].as<double>();
-      out.sampled = out.hi != out.lo;
-      if (out.hi < out.lo) p->add(at, "range [lo, hi] needs lo <= hi");
-    } else {
-      p->add(at, "must be a number or a [lo, hi] range");
-      return out;
-    }
-  } catch (const YAML::Exception&) {
-    p->add(at, "must be a number or a [lo, hi] range of numbers");
-    return out;
+  if (!r.has(parent, key)) return out;
+  if (parent[key].IsSequence()) {
+    const auto range = r.pair(parent, key, -kAnyValue, kAnyValue, YamlFieldReader::PairOrder::kNotAbove);
+    out.lo = range[0];
+    out.hi = range[1];
+    out.sampled = out.hi != out.lo;
+  } else {
+    out.lo = out.hi = r.scalar(parent, key, -kAnyValue, kAnyValue);
   }
-  if (!std::isfinite(out.lo) || !std::isfinite(out.hi)) p->add(at, "must be finite");
   out.given = true;
   return out;
+}
+
+// An optional text.
+std::string optionalText(YamlFieldReader& r, const YAML::Node& parent, const char* key, const std::string& fallback) {
+  return r.has(parent, key) ? r.text(parent, key) : fallback;
+}
+
+// An optional budget factor (> 0), 1 when absent.
+double budgetFactor(YamlFieldReader& r, const YAML::Node& n) {
+  if (!r.has(n, "budget_factor")) return 1;
+  const double f = r.scalar(n, "budget_factor", 0, 1e6);
+  if (!(f > 0)) r.error(r.name(n, "budget_factor") + " must be > 0");
+  return f > 0 ? f : 1;
 }
 
 bool validId(const std::string& id) {
@@ -88,29 +83,23 @@ struct ObstacleParams {
   Param height, opening, center, center_fraction, width;
 };
 
-ObstacleParams readObstacle(const YAML::Node& g, const char* key, bool window, const std::string& where,
-                            Problems* p) {
+ObstacleParams readObstacle(YamlFieldReader& r, const YAML::Node& g, const char* key, bool window) {
   ObstacleParams o;
-  const YAML::Node n = g[key];
-  if (!n) return o;
-  const std::string at = where + "." + key;
-  if (!n.IsMap()) {
-    p->add(at, "must be a map");
-    return o;
-  }
+  if (!r.has(g, key)) return o;
+  const YAML::Node n = r.section(g, key);
+  if (!n.IsDefined() || !n.IsMap()) return o;
   o.present = true;
-  std::set<std::string> known = {"height", "center", "center_fraction", "width"};
-  if (window) known.insert("opening");
-  checkKeys(n, known, at, p);
-  o.height = readParam(n, "height", at, p);
-  o.center = readParam(n, "center", at, p);
-  o.center_fraction = readParam(n, "center_fraction", at, p);
-  o.width = readParam(n, "width", at, p);
-  if (window) o.opening = readParam(n, "opening", at, p);
-  if (!o.height.given) p->add(at, "needs 'height'");
-  if (!o.width.given) p->add(at, "needs 'width'");
-  if (window && !o.opening.given) p->add(at, "needs 'opening' (vertical gap above the lower part)");
-  if (o.center.given == o.center_fraction.given) p->add(at, "needs exactly one of 'center' (m) or 'center_fraction'");
+  const std::string at = r.path(n);
+  o.height = readParam(r, n, "height");
+  o.center = readParam(r, n, "center");
+  o.center_fraction = readParam(r, n, "center_fraction");
+  o.width = readParam(r, n, "width");
+  if (window) o.opening = readParam(r, n, "opening");
+  if (!o.height.given) r.error(at + ": needs 'height'");
+  if (!o.width.given) r.error(at + ": needs 'width'");
+  if (window && !o.opening.given) r.error(at + ": needs 'opening' (vertical gap above the lower part)");
+  if (o.center.given == o.center_fraction.given)
+    r.error(at + ": needs exactly one of 'center' (m) or 'center_fraction'");
   return o;
 }
 
@@ -193,92 +182,53 @@ void expandGroup(GroupSpec g, const LibrarySpec& spec, std::vector<LibraryTaskSp
   }
 }
 
-GroupSpec readGroup(const YAML::Node& n, const std::string& where, Problems* p) {
+GroupSpec readGroup(YamlFieldReader& r, const YAML::Node& n) {
   GroupSpec g;
-  checkKeys(n,
-            {"name", "family", "count", "budget_factor", "solver", "distance", "rotation", "ground_obstacle",
-             "aerial_obstacle", "window", "desk"},
-            where, p);
-  try {
-    g.name = n["name"] ? n["name"].as<std::string>() : "";
-    if (!validId(g.name)) p->add(where, "needs a 'name' of letters, digits, '_', '-', '.'");
-    const std::string fam = n["family"] ? n["family"].as<std::string>() : "";
-    if (const auto f = familyFromName(fam)) g.family = *f;
-    else p->add(where, "unknown or missing family '" + fam + "'");
-    g.count = n["count"] ? n["count"].as<long>() : 0;
-    if (g.count < 1 || g.count > 100000) p->add(where, "count must be in [1, 100000]");
-    if (n["budget_factor"]) g.budget_factor = n["budget_factor"].as<double>();
-    if (!(g.budget_factor > 0) || !std::isfinite(g.budget_factor)) p->add(where, "budget_factor must be > 0");
-    if (n["solver"]) g.solver = n["solver"].as<std::string>();
-  } catch (const YAML::Exception& e) {
-    p->add(where, std::string("wrong type: ") + e.what());
-  }
-  g.distance = readParam(n, "distance", where, p);
-  g.rotation = readParam(n, "rotation", where, p);
-  g.ground = readObstacle(n, "ground_obstacle", false, where, p);
-  g.aerial = readObstacle(n, "aerial_obstacle", false, where, p);
-  g.window = readObstacle(n, "window", true, where, p);
-  if (const YAML::Node d = n["desk"]) {
+  const std::string where = r.path(n);
+  g.name = optionalText(r, n, "name", "");
+  if (!validId(g.name)) r.error(where + ": needs a 'name' of letters, digits, '_', '-', '.'");
+  const std::string fam = optionalText(r, n, "family", "");
+  if (const auto f = familyFromName(fam)) g.family = *f;
+  else r.error(where + ": unknown or missing family '" + fam + "'");
+  g.count = static_cast<long>(r.integer(n, "count", 1, 100000, 0));
+  g.budget_factor = budgetFactor(r, n);
+  g.solver = optionalText(r, n, "solver", "");
+  g.distance = readParam(r, n, "distance");
+  g.rotation = readParam(r, n, "rotation");
+  g.ground = readObstacle(r, n, "ground_obstacle", false);
+  g.aerial = readObstacle(r, n, "aerial_obstacle", false);
+  g.window = readObstacle(r, n, "window", true);
+  if (r.has(n, "desk")) {
+    const YAML::Node d = r.section(n, "desk");
     g.desk = true;
-    checkKeys(d, {"height", "edge_before_landing"}, where + ".desk", p);
-    g.desk_height = readParam(d, "height", where + ".desk", p);
-    g.desk_edge_before_landing = readParam(d, "edge_before_landing", where + ".desk", p);
+    g.desk_height = readParam(r, d, "height");
+    g.desk_edge_before_landing = readParam(r, d, "edge_before_landing");
     if (!g.desk_height.given || !g.desk_edge_before_landing.given)
-      p->add(where + ".desk", "needs 'height' and 'edge_before_landing'");
+      r.error(where + ".desk: needs 'height' and 'edge_before_landing'");
   }
-  if (sampledParams(&g).empty() && g.count > 1) p->add(where, "count > 1 but no parameter is a range: duplicate tasks");
+  if (sampledParams(&g).empty() && g.count > 1)
+    r.error(where + ": count > 1 but no parameter is a range: duplicate tasks");
   return g;
 }
 
-LibraryTaskSpec readListedTask(const YAML::Node& n, const LibrarySpec& spec, const std::string& where, Problems* p) {
+LibraryTaskSpec readListedTask(YamlFieldReader& r, const YAML::Node& n, const LibrarySpec& spec) {
   LibraryTaskSpec ts;
-  checkKeys(n,
-            {"id", "preset", "family", "distance", "rotation", "landing_height", "landing_surface_start", "obstacles",
-             "budget_factor", "solver"},
-            where, p);
-  try {
-    ts.id = n["id"] ? n["id"].as<std::string>() : "";
-    if (!validId(ts.id)) p->add(where, "needs an 'id' of letters, digits, '_', '-', '.'");
-    ts.group = "tasks";
-    if (n["preset"]) {
-      // The planner's showcase geometry (jump_planner/presets.h) fixes the whole task.
-      const std::string name = n["preset"].as<std::string>();
-      for (const char* k : {"family", "distance", "rotation", "landing_height", "landing_surface_start", "obstacles"})
-        if (n[k]) p->add(where, std::string("'preset' fixes the task: '") + k + "' not allowed with it");
-      if (const auto t = presetTask(name)) ts.task = *t;
-      else p->add(where, "unknown preset '" + name + "'");
-    } else {
-      const std::string fam = n["family"] ? n["family"].as<std::string>() : "";
-      if (const auto f = familyFromName(fam)) ts.task = defaultTask(*f);
-      else p->add(where, "unknown or missing family '" + fam + "'");
-      if (n["distance"]) ts.task.distance = n["distance"].as<double>();
-      if (n["rotation"]) ts.task.rotation = n["rotation"].as<double>();
-      if (n["landing_height"]) ts.task.landing_height = n["landing_height"].as<double>();
-      if (n["landing_surface_start"]) ts.task.landing_surface_start = n["landing_surface_start"].as<double>();
-      if (const YAML::Node obs = n["obstacles"]) {
-        for (size_t i = 0; i < obs.size(); ++i) {
-          const std::string at = where + ".obstacles[" + std::to_string(i) + "]";
-          checkKeys(obs[i], {"kind", "start", "end", "height"}, at, p);
-          Obstacle o;
-          const std::string kind = obs[i]["kind"] ? obs[i]["kind"].as<std::string>() : "";
-          if (kind == "ground") o.kind = Obstacle::Kind::kGround;
-          else if (kind == "aerial") o.kind = Obstacle::Kind::kAerial;
-          else p->add(at, "kind must be 'ground' or 'aerial'");
-          if (!obs[i]["start"] || !obs[i]["end"] || !obs[i]["height"]) p->add(at, "needs start, end and height");
-          o.start = obs[i]["start"] ? obs[i]["start"].as<double>() : 0;
-          o.end = obs[i]["end"] ? obs[i]["end"].as<double>() : 0;
-          o.height = obs[i]["height"] ? obs[i]["height"].as<double>() : 0;
-          if (!ts.task.addObstacle(o)) p->add(at, "more than " + std::to_string(kMaxObstacles) + " obstacles");
-        }
-      }
-    }
-    double factor = n["budget_factor"] ? n["budget_factor"].as<double>() : 1.0;
-    if (!(factor > 0) || !std::isfinite(factor)) p->add(where, "budget_factor must be > 0"), factor = 1;
-    ts.budget = std::max(1L, std::lround(spec.budget * factor));
-    ts.solver = n["solver"] ? n["solver"].as<std::string>() : spec.solver;
-  } catch (const YAML::Exception& e) {
-    p->add(where, std::string("wrong type: ") + e.what());
+  const std::string where = r.path(n);
+  ts.id = optionalText(r, n, "id", "");
+  if (!validId(ts.id)) r.error(where + ": needs an 'id' of letters, digits, '_', '-', '.'");
+  ts.group = "tasks";
+  if (r.has(n, "preset")) {
+    // The planner's showcase geometry (jump_planner/presets.h) fixes the whole task.
+    const std::string name = r.text(n, "preset");
+    for (const char* k : kTaskFieldKeys)
+      if (r.has(n, k)) r.error(where + ": 'preset' fixes the task: '" + k + "' not allowed with it");
+    if (const auto t = presetTask(name)) ts.task = *t;
+    else r.error(where + ": unknown preset '" + name + "'");
+  } else {
+    readTaskFields(r, n, &ts.task);
   }
+  ts.budget = std::max(1L, std::lround(spec.budget * budgetFactor(r, n)));
+  ts.solver = optionalText(r, n, "solver", spec.solver);
   ts.seed = taskSeed(spec.seed, ts.id);
   return ts;
 }
@@ -310,6 +260,45 @@ double haltonCoordinate(long index, int dim) {
   return r;
 }
 
+namespace {
+
+// The spec's own fields: name, robot and planner config, solver, budget, seed.
+void readSpecFields(YamlFieldReader& r, const YAML::Node& root, LibrarySpec* spec) {
+  r.has(root, "format");  // checked by the caller
+  r.integer(root, "version", 1, 1);
+  spec->name = r.text(root, "name");
+  if (!validId(spec->name)) r.error("name: needs letters, digits, '_', '-', '.'");
+  spec->robot_path = resolveConfigPath(optionalText(r, root, "robot", "robot/mini_cheetah.yaml"));
+  spec->planner_config_path = resolveConfigPath(optionalText(r, root, "planner_config", "planner/default.yaml"));
+  spec->solver = optionalText(r, root, "solver", "lshade");
+  spec->budget = static_cast<long>(r.integer(root, "budget", 1, 1000000000000LL, 0));
+  if (r.has(root, "seed")) spec->seed = static_cast<uint64_t>(r.integer(root, "seed", 0, LLONG_MAX, 1));
+  else spec->seed = 1;
+}
+
+// Groups in spec order (expanded while the spec has no problem), then the listed tasks.
+void readTasks(YamlFieldReader& r, const YAML::Node& root, LibrarySpec* spec) {
+  if (r.has(root, "groups")) {
+    const YAML::Node groups = r.sequence(root, "groups");
+    std::set<std::string> names;
+    for (size_t i = 0; groups && i < groups.size(); ++i) {
+      const YAML::Node n = r.element(groups, i);
+      if (!n) continue;
+      GroupSpec g = readGroup(r, n);
+      if (!g.name.empty() && !names.insert(g.name).second)
+        r.error(r.path(n) + ": duplicate group name '" + g.name + "'");
+      if (r.ok()) expandGroup(g, *spec, &spec->tasks);
+    }
+  }
+  if (r.has(root, "tasks")) {
+    const YAML::Node tasks = r.sequence(root, "tasks");
+    for (size_t i = 0; tasks && i < tasks.size(); ++i)
+      if (const YAML::Node n = r.element(tasks, i)) spec->tasks.push_back(readListedTask(r, n, *spec));
+  }
+}
+
+}  // namespace
+
 LibrarySpec parseLibrarySpec(const std::string& yaml_text, const std::string& what) {
   YAML::Node root;
   try {
@@ -317,51 +306,22 @@ LibrarySpec parseLibrarySpec(const std::string& yaml_text, const std::string& wh
   } catch (const YAML::Exception& e) {
     throw ConfigError(what + ": not valid YAML: " + e.what());
   }
-  if (!root.IsMap() || !root["format"] || root["format"].as<std::string>() != "jump_library_spec")
+  if (!root.IsMap() || !root["format"] || !root["format"].IsScalar() || root["format"].Scalar() != "jump_library_spec")
     throw ConfigError(what + ": not a library spec (format: jump_library_spec missing)");
-  Problems p;
-  checkKeys(root, {"format", "version", "name", "robot", "planner_config", "solver", "budget", "seed", "groups", "tasks"},
-            "spec", &p);
+  YamlFieldReader r("library spec", what);
   LibrarySpec spec;
-  try {
-    if (!root["version"] || root["version"].as<int>() != 1) p.add("spec", "version must be 1");
-    spec.name = root["name"] ? root["name"].as<std::string>() : "";
-    if (!validId(spec.name)) p.add("spec", "needs a 'name' of letters, digits, '_', '-', '.'");
-    spec.robot_path = resolveConfigPath(root["robot"] ? root["robot"].as<std::string>() : "robot/mini_cheetah.yaml");
-    spec.planner_config_path =
-        resolveConfigPath(root["planner_config"] ? root["planner_config"].as<std::string>() : "planner/default.yaml");
-    spec.solver = root["solver"] ? root["solver"].as<std::string>() : "lshade";
-    spec.budget = root["budget"] ? root["budget"].as<long>() : 0;
-    if (spec.budget < 1) p.add("spec", "budget (evaluations per task) must be >= 1");
-    spec.seed = root["seed"] ? root["seed"].as<uint64_t>() : 1;
-  } catch (const YAML::Exception& e) {
-    p.add("spec", std::string("wrong type: ") + e.what());
-  }
-  if (const YAML::Node groups = root["groups"]) {
-    std::set<std::string> names;
-    for (size_t i = 0; i < groups.size(); ++i) {
-      const std::string where = "groups[" + std::to_string(i) + "]";
-      GroupSpec g = readGroup(groups[i], where, &p);
-      if (!g.name.empty() && !names.insert(g.name).second) p.add(where, "duplicate group name '" + g.name + "'");
-      if (p.list.empty()) expandGroup(g, spec, &spec.tasks);
-    }
-  }
-  if (const YAML::Node tasks = root["tasks"])
-    for (size_t i = 0; i < tasks.size(); ++i)
-      spec.tasks.push_back(readListedTask(tasks[i], spec, "tasks[" + std::to_string(i) + "]", &p));
-  if (spec.tasks.empty() && p.list.empty()) p.add("spec", "no tasks (give 'groups' and/or 'tasks')");
+  readSpecFields(r, root, &spec);
+  readTasks(r, root, &spec);
+  if (spec.tasks.empty() && r.ok()) r.error("no tasks (give 'groups' and/or 'tasks')");
   // Every generated task must be valid and its id unique.
   std::set<std::string> ids;
   for (const LibraryTaskSpec& t : spec.tasks) {
-    if (!ids.insert(t.id).second) p.add("task '" + t.id + "'", "duplicate id");
+    if (!ids.insert(t.id).second) r.error("task '" + t.id + "': duplicate id");
     const std::string why = validateTask(t.task);
-    if (!why.empty()) p.add("task '" + t.id + "'", "invalid task (" + describeTask(t.task) + "): " + why);
+    if (!why.empty()) r.error("task '" + t.id + "': invalid task (" + describeTask(t.task) + "): " + why);
   }
-  if (!p.list.empty()) {
-    std::string msg = what + ": " + std::to_string(p.list.size()) + " problem(s):";
-    for (const auto& s : p.list) msg += "\n  " + s;
-    throw ConfigError(msg);
-  }
+  r.rejectUnknownKeys();
+  r.finish();
   return spec;
 }
 

@@ -2,9 +2,13 @@
 // specs are refused with every problem listed.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <map>
 #include <set>
+#include <string>
+#include <vector>
 
+#include "../support/config_edit.h"
 #include "jump_planner/library_spec.h"
 #include "jump/config_dir.h"
 
@@ -132,10 +136,30 @@ tasks:
     FAIL() << "bad spec accepted";
   } catch (const ConfigError& e) {
     const std::string m = e.what();
-    for (const char* want : {"budget", "unknown key 'colour'", "unknown or missing family 'moon_walk'",
+    for (const char* want : {"budget", "unknown key colour", "unknown or missing family 'moon_walk'",
                              "no parameter is a range", "duplicate id", "yaw_spin needs a non-zero rotation"})
       EXPECT_NE(m.find(want), std::string::npos) << "missing '" << want << "' in:\n" << m;
   }
+}
+
+TEST(LibrarySpec, AMisspeltKeyIsRefusedByItsPath) {
+  jump::test::expectRefusals(kConfig + "/library/small.yaml", loadLibrarySpec, {
+      {"seed: 20220725", "sead: 20220725", "unknown key sead"},
+      {"budget_factor: 2}", "budget_factr: 2}", "unknown key groups[0].budget_factr"},
+      {"desk: {height: [0.10, 0.20], edge_before_landing: 0.25}", "desk: {height: [0.10, 0.20], edge_before_landing: 0.25, hight: 1}",
+       "unknown key groups[15].desk.hight"},
+      {"window: {height: [0.05, 0.15], opening", "window: {height: [0.05, 0.15], openin: 1, opening",
+       "unknown key groups[14].window.openin"},
+      {"{id: showcase_back_flip, preset: back_flip,", "{id: showcase_back_flip, preset: back_flip, seed: 3,",
+       "unknown key tasks[0].seed"}});
+}
+
+TEST(LibrarySpec, ANonNumberIsRefusedNeverZero) {
+  jump::test::expectRefusals(kConfig + "/library/small.yaml", loadLibrarySpec, {
+      {"budget: 30000", "budget: 3e4", "budget is not an integer"},
+      {"count: 3, distance: [0.3, 0.55]", "count: 3, distance: [0.3, far]", "groups[0].distance must be a list of 2 numbers"},
+      {"budget_factor: 2}", "budget_factor: double}", "groups[0].budget_factor is not a number"},
+      {"edge_before_landing: 0.25}", "edge_before_landing: .nan}", "groups[15].desk.edge_before_landing = nan outside"}});
 }
 
 TEST(LibrarySpec, InvalidGeneratedTasksAreRefused) {

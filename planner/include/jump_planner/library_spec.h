@@ -33,7 +33,8 @@ struct LibrarySpec {
 // problem (unknown key, bad range, invalid task, duplicate id...) is collected; throws ConfigError with the
 // whole list.
 LibrarySpec loadLibrarySpec(const std::string& path);
-LibrarySpec parseLibrarySpec(const std::string& yaml_text, const std::string& what = "library spec");
+// `what` names the text in messages (its file for loadLibrarySpec).
+LibrarySpec parseLibrarySpec(const std::string& yaml_text, const std::string& what = "(text)");
 
 // Deterministic per-task seed: splitmix64 of the spec seed mixed with FNV-1a of the id.
 uint64_t taskSeed(uint64_t spec_seed, const std::string& id);
