@@ -1,6 +1,11 @@
 // The planner config loads, and an invalid one is refused with every problem listed.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <string>
+#include <vector>
+
+#include "../support/config_edit.h"
 #include "planner_test_support.h"
 
 namespace jump::planner {
@@ -28,6 +33,27 @@ TEST(PlannerConfig, InvalidFileListsEveryProblem) {
   replace("beta: 1000.0", "beta: lots");
   replace("friction_cone, contact_force, validity]", "friction_cone, contact_force, obstacle]");
   test::expectPlannerConfigRefused("bad_planner.yaml", text, {"margins.mu_plan", "fitness.beta", "listed twice"});
+}
+
+TEST(PlannerConfig, AMisspeltKeyIsRefusedByItsPath) {
+  jump::test::expectRefusals(defaultPlannerConfigPath(), loadPlannerConfig, {
+      {"  population: 0", "  populaton: 0", "unknown key solver.populaton"},
+      {"  mu_plan: 0.5", "  mu_plan: 0.5\n  mu_plann: 0.5", "unknown key margins.mu_plann"},
+      {"    tuck_hip_ramp_factor: 1.6", "    tuck_hip_ramp_factr: 1.6\n    tuck_hip_ramp_factor: 1.6",
+       "unknown key obstacle_swing.over.tuck_hip_ramp_factr"},
+      {"    tuck: [0.0, 1.0]\n    shape: [-6.0, 6.0]", "    tuck: [0.0, 1.0]\n    tuk: [0.0, 1.0]\n    shape: [-6.0, 6.0]",
+       "unknown key bounds.jump.tuk"},
+      {"  yaw_spin: {push_last: all, bounds: yaw}", "  yaw_spin: {push_last: all, bounds: yaw}\n  yaw_spinn: {}",
+       "unknown key families.yaw_spinn"}});
+}
+
+TEST(PlannerConfig, ANonNumberIsRefusedNeverZero) {
+  jump::test::expectRefusals(defaultPlannerConfigPath(), loadPlannerConfig, {
+      {"  f_zmin: 1.0", "  f_zmin: one", "margins.f_zmin is not a number"},
+      {"  budget: 60000", "  budget: 6e4", "solver.budget is not an integer"},
+      {"    tuck: [0.0, 1.0]", "    tuck: [0.0, full]", "bounds.jump.tuck must be a list of 2 numbers"},
+      {"  tuck_front: [0.0, -1.2, 2.6]", "  tuck_front: [0.0, -1.2, \"\"]", "swing.tuck_front[2] is not a number"},
+      {"  flight_rotation_intervals: 12", "  flight_rotation_intervals: 12.5", "sampling.flight_rotation_intervals is not an integer"}});
 }
 
 TEST(PlannerConfig, FitnessModeNamesRoundTrip) {

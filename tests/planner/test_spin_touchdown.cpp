@@ -73,7 +73,7 @@ TEST(SpinOvershoot, ConfigRefusesATableThatIsNotIncreasing) {
   test::expectPlannerConfigRefused("bad_spin_overshoot.yaml", text,
                                    {"swing.spin_overshoot[1]: rates must increase",
                                     "swing.spin_overshoot[2]: overshoot must not decrease",
-                                    "swing.spin_overshoot[3]: must be a [rate, overshoot] pair"});
+                                    "swing.spin_overshoot[3] must be a list of 2 numbers"});
 }
 
 }  // namespace
