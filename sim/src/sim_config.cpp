@@ -24,7 +24,6 @@ void readRandomization(YamlFieldReader& r, const YAML::Node& root, Randomization
   r.require(out->friction[0] <= out->friction[1], "randomization.friction must be [lo, hi] with lo <= hi");
   r.require(out->command_latency[0] <= out->command_latency[1],
             "randomization.command_latency must be [lo, hi] with lo <= hi");
-  r.rejectUnknownKeys(n);
 }
 
 }  // namespace
@@ -39,8 +38,8 @@ SimConfig loadSimConfig(const std::string& path) {
   c.cone = r.choice(contact, "cone", {"elliptic", "pyramidal"});
   c.impratio = r.scalar(contact, "impratio", 1.0, 1000.0);
   c.friction = r.scalar(contact, "friction", 0.01, 5.0);
-  c.condim = static_cast<int>(r.scalar(contact, "condim", 1, 6));
-  if (c.condim != 1 && c.condim != 3 && c.condim != 4 && c.condim != 6) c.condim = 3;
+  c.condim = static_cast<int>(r.integer(contact, "condim", 1, 6, c.condim));
+  r.require(c.condim == 1 || c.condim == 3 || c.condim == 4 || c.condim == 6, "contact.condim must be 1, 3, 4 or 6");
   r.numbers(contact, "solref", c.solref, 2, 1e-4, 10.0);
   r.numbers(contact, "solimp", c.solimp, 3, 1e-4, 1.0);
   const YAML::Node robot = r.section(root, "robot");
@@ -62,7 +61,7 @@ SimConfig loadSimConfig(const std::string& path) {
     c.joint_position_noise = r.scalar(noise, "joint_position", 0.0, 0.1);
     c.joint_velocity_noise = r.scalar(noise, "joint_velocity", 0.0, 10.0);
     c.gyro_noise = r.scalar(noise, "gyro", 0.0, 1.0);
-    c.noise_seed = static_cast<unsigned>(r.scalar(noise, "seed", 0, 4294967295.0));
+    c.noise_seed = static_cast<unsigned>(r.integer(noise, "seed", 0, 4294967295LL, c.noise_seed));
   }
   if (root["command_latency"]) c.command_latency = r.scalar(root, "command_latency", 0.0, kMaxCommandLatency);
   readRandomization(r, root, &c.randomization);
@@ -71,6 +70,7 @@ SimConfig loadSimConfig(const std::string& path) {
   c.obstacle_width = r.scalar(scene, "obstacle_width", 0.1, 20.0);
   c.aerial_thickness = r.scalar(scene, "aerial_thickness", 0.01, 5.0);
   c.desk_length = r.scalar(scene, "desk_length", 0.1, 20.0);
+  r.rejectUnknownKeys();
   r.finish();
   return c;
 }

@@ -3,11 +3,15 @@
 #include <mujoco/mujoco.h>
 
 #include <random>
+#include <string>
+#include <vector>
 
 #include "jump/composite_inertia.h"
 #include "jump/leg_kinematics.h"
 #include "jump_sim/mjcf_builder.h"
 #include "jump_sim/mujoco_plant.h"
+#include "jump_sim/sim_config.h"
+#include "../support/config_edit.h"
 
 namespace {
 
@@ -199,6 +203,21 @@ TEST_F(SimModel, BadSimConfigNamesEveryProblem) {
     EXPECT_NE(msg.find("joint_velocity"), std::string::npos) << msg;  // a noise std must be >= 0
     EXPECT_NE(msg.find("gyro"), std::string::npos) << msg;            // a given section is complete
   }
+}
+
+TEST(SimConfig, AMisspeltKeyIsRefusedByItsPath) {
+  jump::test::expectRefusals(jump::sim::defaultSimConfigPath(), jump::sim::loadSimConfig, {
+      {"  impratio: 10", "  imp_ratio: 10", "unknown key contact.imp_ratio"},
+      {"  trunk_mass_fraction: 0.10", "  trunk_mass_fractoin: 0.10", "unknown key randomization.trunk_mass_fractoin"},
+      {"  obstacle_width: 2.0", "  obstacle_width: 2.0\n  obstacle_widht: 2.0", "unknown key scene.obstacle_widht"}});
+}
+
+TEST(SimConfig, ANonNumberIsRefusedNeverZero) {
+  jump::test::expectRefusals(jump::sim::defaultSimConfigPath(), jump::sim::loadSimConfig, {
+      {"  friction: 0.7", "  friction: high", "contact.friction is not a number"},
+      {"  condim: 3", "  condim: 3.5", "contact.condim is not an integer"},
+      {"  condim: 3", "  condim: 2", "contact.condim must be 1, 3, 4 or 6"},
+      {"  friction: [0.45, 0.9]", "  friction: [0.45, x]", "randomization.friction[1] is not a number"}});
 }
 
 TEST_F(SimModel, ShippedJudgeSeesWhatTheRobotSees) {
