@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "../support/config_edit.h"
 #include "jump/robot_model.h"
 
 namespace jump {
@@ -53,6 +54,20 @@ TEST(RobotModel, BrokenConfigNamesEveryProblem) {
     EXPECT_NE(msg.find("leg_links.shank.inertia must be positive definite"), std::string::npos) << msg;
     EXPECT_NE(msg.find("unknown key body_inertia"), std::string::npos) << msg;
   }
+}
+
+TEST(RobotModel, AMisspeltKeyIsRefusedByItsPath) {
+  test::expectRefusals(defaultRobotConfigPath(), loadRobotModel, {
+      {"mass: 10.4", "mass: 10.4\nmas: 10.4", "unknown key mas"},
+      {"thigh: {mass: 0.634,", "thigh: {mass: 0.634, mass_: 1,", "unknown key leg_links.thigh.mass_"},
+      {"  abad:  {", "  abd: {mass: 1}\n  abad:  {", "unknown key leg_links.abd"}});
+}
+
+TEST(RobotModel, ANonNumberIsRefusedNeverZero) {
+  test::expectRefusals(defaultRobotConfigPath(), loadRobotModel, {
+      {"rotor_inertia: 6.3e-5", "rotor_inertia: small", "rotor_inertia is not a number"},
+      {"thigh: {mass: 0.634,", "thigh: {mass: \"\",", "leg_links.thigh.mass is not a number"},
+      {"com: [0.0, 0.036, 0.0]", "com: [0.0, 0.036, zero]", "leg_links.abad.com[2] is not a number"}});
 }
 
 TEST(RobotModel, MissingFileIsAClearError) {
