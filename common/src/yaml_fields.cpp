@@ -21,9 +21,10 @@ bool isMap(const YAML::Node& n) { return n.IsDefined() && n.IsMap(); }
 
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
-// A YAML integer: [-+]digits or 0x hex digits, nothing else.
-std::optional<long long> parseInteger(const std::string& s) {
-  size_t i = s.size() > 0 && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+// A YAML integer: [-+]digits or 0x hex digits, nothing else (`sign` false: no sign), in the range of T.
+template <class T>
+std::optional<T> parseInteger(const std::string& s, bool sign) {
+  size_t i = sign && s.size() > 0 && (s[0] == '-' || s[0] == '+') ? 1 : 0;
   int base = 10;
   if (s.size() > i + 2 && s[i] == '0' && (s[i + 1] == 'x' || s[i + 1] == 'X')) {
     base = 16;
@@ -37,7 +38,8 @@ std::optional<long long> parseInteger(const std::string& s) {
     if (!digit) return std::nullopt;
   }
   errno = 0;
-  const long long v = std::strtoll(s.c_str(), nullptr, base);
+  const T v = sign ? static_cast<T>(std::strtoll(s.c_str(), nullptr, base))
+                   : static_cast<T>(std::strtoull(s.c_str(), nullptr, base));
   if (errno == ERANGE) return std::nullopt;
   return v;
 }
@@ -122,12 +124,22 @@ double YamlFieldReader::scalar(const YAML::Node& parent, const char* key, double
   return std::isfinite(*v) && *v >= lo && *v <= hi ? *v : lo;
 }
 
+std::optional<std::string> YamlFieldReader::integerText(const YAML::Node& parent, const char* key, const char* label) {
+  const auto f = field(parent, key, label);
+  if (!f) return std::nullopt;
+  if (!f->IsScalar()) {
+    errors_.push_back(fieldName(parent, key, label) + " is not an integer");
+    return std::nullopt;
+  }
+  return f->Scalar();
+}
+
 long long YamlFieldReader::integer(const YAML::Node& parent, const char* key, long long lo, long long hi,
                                    long long fallback, const char* label) {
-  const auto f = field(parent, key, label);
-  if (!f) return fallback;
+  const auto s = integerText(parent, key, label);
+  if (!s) return fallback;
   const std::string n = fieldName(parent, key, label);
-  const std::optional<long long> v = f->IsScalar() ? parseInteger(f->Scalar()) : std::nullopt;
+  const std::optional<long long> v = parseInteger<long long>(*s, true);
   if (!v) {
     errors_.push_back(n + " is not an integer");
     return fallback;
@@ -135,6 +147,23 @@ long long YamlFieldReader::integer(const YAML::Node& parent, const char* key, lo
   if (*v < lo || *v > hi) {
     errors_.push_back(n + " = " + std::to_string(*v) + " outside [" + std::to_string(lo) + ", " +
                       std::to_string(hi) + "]");
+    return fallback;
+  }
+  return *v;
+}
+
+uint64_t YamlFieldReader::unsignedInteger(const YAML::Node& parent, const char* key, uint64_t hi, uint64_t fallback,
+                                          const char* label) {
+  const auto s = integerText(parent, key, label);
+  if (!s) return fallback;
+  const std::string n = fieldName(parent, key, label);
+  const std::optional<uint64_t> v = parseInteger<uint64_t>(*s, false);
+  if (!v) {
+    errors_.push_back(n + " is not an integer");
+    return fallback;
+  }
+  if (*v > hi) {
+    errors_.push_back(n + " = " + std::to_string(*v) + " outside [0, " + std::to_string(hi) + "]");
     return fallback;
   }
   return *v;

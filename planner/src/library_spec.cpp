@@ -5,7 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
-#include <climits>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -272,7 +272,7 @@ void readSpecFields(YamlFieldReader& r, const YAML::Node& root, LibrarySpec* spe
   spec->planner_config_path = resolveConfigPath(optionalText(r, root, "planner_config", "planner/default.yaml"));
   spec->solver = optionalText(r, root, "solver", "lshade");
   spec->budget = static_cast<long>(r.integer(root, "budget", 1, 1000000000000LL, 0));
-  if (r.has(root, "seed")) spec->seed = static_cast<uint64_t>(r.integer(root, "seed", 0, LLONG_MAX, 1));
+  if (r.has(root, "seed")) spec->seed = r.unsignedInteger(root, "seed", UINT64_MAX, 1);
   else spec->seed = 1;
 }
 

@@ -3,7 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <climits>
+#include <cstdint>
 #include <set>
 
 #include "jump/config_dir.h"
@@ -53,8 +53,7 @@ StudyDefaults readDefaults(YamlFieldReader& r, const YAML::Node& root) {
   if (r.has(n, "arms")) d.arms = r.texts(n, "arms");
   if (r.has(n, "seeds")) d.seeds = static_cast<int>(r.integer(n, "seeds", 1, kMaxCount, d.seeds));
   if (r.has(n, "first_seed"))
-    d.first_seed =
-        static_cast<uint64_t>(r.integer(n, "first_seed", 0, LLONG_MAX, static_cast<long long>(d.first_seed)));
+    d.first_seed = r.unsignedInteger(n, "first_seed", UINT64_MAX, d.first_seed);
   if (r.has(n, "budget")) d.budget = static_cast<long>(r.integer(n, "budget", 1, kMaxCount, d.budget));
   if (d.modes.empty()) r.error("defaults.modes: must not be empty");
   return d;

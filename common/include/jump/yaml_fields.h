@@ -22,6 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -46,6 +47,9 @@ class YamlFieldReader {
   // A whole number (decimal or 0x hexadecimal) in [lo, hi]; `fallback` when it is missing or wrong.
   long long integer(const YAML::Node& parent, const char* key, long long lo, long long hi, long long fallback = 0,
                     const char* label = nullptr);
+  // The same for the full unsigned 64-bit range (seeds, CRCs), no sign.
+  uint64_t unsignedInteger(const YAML::Node& parent, const char* key, uint64_t hi, uint64_t fallback = 0,
+                           const char* label = nullptr);
   Vec3 vec3(const YAML::Node& parent, const char* key, double lo, double hi, const char* label = nullptr);
   // `count` numbers into out[0..count).
   void numbers(const YAML::Node& parent, const char* key, double* out, int count, double lo, double hi,
@@ -110,6 +114,8 @@ class YamlFieldReader {
   // A required list: "KEY must be a list of <of>" when it is none.
   std::optional<YAML::Node> listField(const YAML::Node& parent, const char* key, const char* label, const char* of);
   std::optional<double> number(const YAML::Node& n, const std::string& name, double lo, double hi);
+  // The text of an integer field (nullopt: reported missing or "NAME is not an integer").
+  std::optional<std::string> integerText(const YAML::Node& parent, const char* key, const char* label);
   void outside(const std::string& name, double v, double lo, double hi);
   std::string what_, path_;
   std::vector<std::string> errors_;
