@@ -24,23 +24,25 @@ bool readTaskFields(YamlFieldReader& r, const YAML::Node& map, JumpTask* task) {
   if (r.has(map, "landing_height")) t.landing_height = r.scalar(map, "landing_height", -kAnyLength, kAnyLength);
   if (r.has(map, "landing_surface_start"))
     t.landing_surface_start = r.scalar(map, "landing_surface_start", -kAnyLength, kAnyLength);
-  if (r.has(map, "obstacles")) {
-    const YAML::Node list = r.sequence(map, "obstacles");
-    for (size_t i = 0; list && i < list.size(); ++i) {
-      const YAML::Node n = r.element(list, i);
-      if (!n) continue;
-      Obstacle o;
-      if (r.has(n, "kind"))
-        o.kind = r.choice(n, "kind", {"ground", "aerial"}) == "aerial" ? Obstacle::Kind::kAerial : Obstacle::Kind::kGround;
-      o.start = r.scalar(n, "start", -kAnyLength, kAnyLength);
-      o.end = r.scalar(n, "end", -kAnyLength, kAnyLength);
-      o.height = r.scalar(n, "height", -kAnyLength, kAnyLength);
-      if (!t.addObstacle(o))
-        r.error(r.name(map, "obstacles") + "[" + std::to_string(i) + "]: more than " + std::to_string(kMaxObstacles) + " obstacles");
-    }
-  }
+  readObstacles(r, map, &t);
   *task = t;
   return true;
+}
+
+void readObstacles(YamlFieldReader& r, const YAML::Node& map, JumpTask* task) {
+  if (!r.has(map, "obstacles")) return;
+  const YAML::Node list = r.sequence(map, "obstacles");
+  for (size_t i = 0; list && i < list.size(); ++i) {
+    const YAML::Node n = r.element(list, i);
+    if (!n) continue;
+    Obstacle o;
+    if (r.has(n, "kind") && r.choice(n, "kind", {"ground", "aerial"}) == "aerial") o.kind = Obstacle::Kind::kAerial;
+    o.start = r.scalar(n, "start", -kAnyLength, kAnyLength);
+    o.end = r.scalar(n, "end", -kAnyLength, kAnyLength);
+    o.height = r.scalar(n, "height", -kAnyLength, kAnyLength);
+    if (!task->addObstacle(o))
+      r.error(r.path(n) + ": more than " + std::to_string(kMaxObstacles) + " obstacles");
+  }
 }
 
 }  // namespace jump

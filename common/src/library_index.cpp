@@ -4,13 +4,18 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <sys/stat.h>
 
 #include "jump/atomic_file.h"
+#include "jump/jump_task_yaml.h"
+#include "jump/yaml_fields.h"
 
 namespace jump {
 namespace {
@@ -19,30 +24,15 @@ void emitVec(YAML::Emitter& e, const Vec3& v) {
   e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
 }
 
-Vec3 readVec3(const YAML::Node& n, const char* key) {
-  const YAML::Node v = n[key];
-  if (!v) throw std::runtime_error(std::string("missing field '") + key + "'");
-  if (!v.IsSequence() || v.size() != 3) throw std::runtime_error(std::string("field '") + key + "' must hold 3 numbers");
-  Vec3 out(v[0].as<double>(), v[1].as<double>(), v[2].as<double>());
-  if (!out.allFinite()) throw std::runtime_error(std::string("field '") + key + "' is not finite");
-  return out;
-}
+// Energies, errors, times, positions: any finite number.
+constexpr double kAnyFinite = std::numeric_limits<double>::max();
 
-template <typename T>
-T require(const YAML::Node& n, const char* key) {
-  const YAML::Node v = n[key];
-  if (!v) throw std::runtime_error(std::string("missing field '") + key + "'");
-  try {
-    return v.as<T>();
-  } catch (const YAML::Exception&) {
-    throw std::runtime_error(std::string("field '") + key + "' has the wrong type");
-  }
-}
-
-double requireFinite(const YAML::Node& n, const char* key) {
-  const double v = require<double>(n, key);
-  if (!std::isfinite(v)) throw std::runtime_error(std::string("field '") + key + "' is not finite");
-  return v;
+// The entry's problems so far, one message (the entry is refused with them).
+void refuseIfAny(const YamlFieldReader& r) {
+  if (r.ok()) return;
+  std::string all;
+  for (const auto& e : r.errors()) all += (all.empty() ? "" : "; ") + e;
+  throw std::runtime_error(all);
 }
 
 // The tightened bar of a nominal-only record written without `certified_tight`.
@@ -56,35 +46,37 @@ bool fileExists(const std::string& path) {
 
 // A certification record. Records without the robust fields are nominal-only certificates (rollouts 0): their
 // rates and worst cases follow from the nominal run; `refined` then follows the refinement's file name.
-CertificationRecord parseCertification(const YAML::Node& c, const std::string& file) {
-  CertificationRecord r;
-  r.certified = require<bool>(c, "certified");
-  r.landing_position_error_m = requireFinite(c, "landing_position_error_m");
-  r.landing_orientation_error_rad = requireFinite(c, "landing_orientation_error_rad");
-  r.non_foot_contacts = require<int>(c, "non_foot_contacts");
-  r.stood_after = require<bool>(c, "stood_after");
-  r.peak_torque_nm = requireFinite(c, "peak_torque_nm");
-  r.certified_tight = c["certified_tight"] ? require<bool>(c, "certified_tight")
-                                           : r.certified && r.landing_position_error_m <= kTightPositionM &&
-                                                 r.landing_orientation_error_rad <= kTightOrientationRad;
-  r.rollouts = c["rollouts"] ? require<int>(c, "rollouts") : 0;
-  if (r.rollouts < 0) throw std::runtime_error("field 'rollouts' must be >= 0");
-  if (r.rollouts == 0) {
-    setNominalOnlyRecord(&r);
+CertificationRecord parseCertification(YamlFieldReader& r, const YAML::Node& c, const std::string& file) {
+  CertificationRecord rec;
+  rec.certified = r.flag(c, "certified");
+  rec.landing_position_error_m = r.scalar(c, "landing_position_error_m", -kAnyFinite, kAnyFinite);
+  rec.landing_orientation_error_rad = r.scalar(c, "landing_orientation_error_rad", -kAnyFinite, kAnyFinite);
+  rec.non_foot_contacts = static_cast<int>(r.integer(c, "non_foot_contacts", INT_MIN, INT_MAX));
+  rec.stood_after = r.flag(c, "stood_after");
+  rec.peak_torque_nm = r.scalar(c, "peak_torque_nm", -kAnyFinite, kAnyFinite);
+  rec.certified_tight = r.has(c, "certified_tight")
+                            ? r.flag(c, "certified_tight")
+                            : rec.certified && rec.landing_position_error_m <= kTightPositionM &&
+                                  rec.landing_orientation_error_rad <= kTightOrientationRad;
+  rec.rollouts = r.has(c, "rollouts") ? static_cast<int>(r.integer(c, "rollouts", 0, INT_MAX)) : 0;
+  const char* robust[] = {"success_rate", "success_rate_tight", "worst_landing_position_error_m",
+                          "worst_landing_orientation_error_rad"};
+  if (rec.rollouts == 0) {
+    for (const char* key : robust) r.has(c, key);  // written for every record; a nominal-only one derives them
+    setNominalOnlyRecord(&rec);
   } else {
-    r.success_rate = requireFinite(c, "success_rate");
-    r.success_rate_tight = requireFinite(c, "success_rate_tight");
-    r.worst_landing_position_error_m = requireFinite(c, "worst_landing_position_error_m");
-    r.worst_landing_orientation_error_rad = requireFinite(c, "worst_landing_orientation_error_rad");
-    if (!(r.success_rate >= 0 && r.success_rate <= 1) || !(r.success_rate_tight >= 0 && r.success_rate_tight <= 1))
-      throw std::runtime_error("success rates must be in [0, 1]");
+    rec.success_rate = r.scalar(c, "success_rate", 0, 1);
+    rec.success_rate_tight = r.scalar(c, "success_rate_tight", 0, 1);
+    rec.worst_landing_position_error_m = r.scalar(c, "worst_landing_position_error_m", -kAnyFinite, kAnyFinite);
+    rec.worst_landing_orientation_error_rad =
+        r.scalar(c, "worst_landing_orientation_error_rad", -kAnyFinite, kAnyFinite);
   }
-  if (c["seed"]) r.seed = require<uint64_t>(c, "seed");
+  if (r.has(c, "seed")) rec.seed = r.unsignedInteger(c, "seed", UINT64_MAX);
   const std::string suffix = "_refined.traj";
   const bool refined_name = file.size() > suffix.size() && file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0;
-  r.refined = c["refined"] ? require<bool>(c, "refined") : refined_name;
-  if (c["judge_crc"]) r.judge_crc = require<uint32_t>(c, "judge_crc");
-  return r;
+  rec.refined = r.has(c, "refined") ? r.flag(c, "refined") : refined_name;
+  if (r.has(c, "judge_crc")) rec.judge_crc = static_cast<uint32_t>(r.unsignedInteger(c, "judge_crc", UINT32_MAX));
+  return rec;
 }
 
 // Ids and file names are what the builder makes them: letters, digits, '_', '-', '.', not starting with '.'
@@ -126,66 +118,75 @@ std::string printable(const std::string& s) {
   return out;
 }
 
-LibraryEntry parseEntry(const YAML::Node& n, const std::string& library_dir) {
-  LibraryEntry e;
-  e.id = require<std::string>(n, "id");
-  if (!plainName(e.id, 200))
-    throw std::runtime_error("id must be 1-200 letters, digits, '_', '-' or '.' (not first)");
-  const std::string family = require<std::string>(n, "family");
+// The task: the entry's family and its geometry (every field written, obstacles optional).
+void readEntryTask(YamlFieldReader& r, const YAML::Node& n, JumpTask* t) {
+  const std::string family = r.text(n, "family");
+  refuseIfAny(r);
   const auto f = familyFromName(family);
   if (!f) throw std::runtime_error("unknown family '" + family + "'");
-  e.task.family = *f;
-  e.file = require<std::string>(n, "file");
+  t->family = *f;
+  const YAML::Node task = r.section(n, "task");
+  t->distance = r.scalar(task, "distance", -kAnyFinite, kAnyFinite);
+  t->rotation = r.scalar(task, "rotation", -kAnyFinite, kAnyFinite);
+  t->landing_height = r.scalar(task, "landing_height", -kAnyFinite, kAnyFinite);
+  t->landing_surface_start = r.scalar(task, "landing_surface_start", -kAnyFinite, kAnyFinite);
+  readObstacles(r, task, t);
+  refuseIfAny(r);
+  const std::string why = validateTask(*t);
+  if (!why.empty()) throw std::runtime_error("invalid task: " + why);
+}
+
+// The optimum design vector, at most 64 finite numbers: design vectors are 10-23 long; the cap refuses an
+// anchored huge list aliased into every entry before copying.
+std::vector<double> readDesign(YamlFieldReader& r, const YAML::Node& entry) {
+  constexpr size_t kMaxDesignSize = 64;
+  const YAML::Node d = entry["optimal_design"];
+  if (d && !d.IsSequence()) {
+    r.has(entry, "optimal_design");
+    r.error(r.name(entry, "optimal_design") + " must be a list of numbers");
+    return {};
+  }
+  const size_t size = d ? d.size() : 0;
+  if (size > kMaxDesignSize)
+    throw std::runtime_error("optimal_design has " + std::to_string(size) + " values (at most " +
+                             std::to_string(kMaxDesignSize) + ")");
+  std::vector<double> design(size, 0.0);
+  r.numbers(entry, "optimal_design", design.data(), static_cast<int>(size), -kAnyFinite, kAnyFinite);
+  for (const double v : design)
+    if (!std::isfinite(v)) throw std::runtime_error("optimal_design holds a non-finite value");
+  return design;
+}
+
+LibraryEntry parseEntry(const YAML::Node& n, const std::string& library_dir) {
+  YamlFieldReader r("library index entry", "");
+  LibraryEntry e;
+  e.id = r.text(n, "id");
+  refuseIfAny(r);
+  if (!plainName(e.id, 200))
+    throw std::runtime_error("id must be 1-200 letters, digits, '_', '-' or '.' (not first)");
+  readEntryTask(r, n, &e.task);
+  e.file = r.text(n, "file");
+  refuseIfAny(r);
   if (!plainPath(e.file))
     throw std::runtime_error("file must be a plain name inside the library directory (letters, digits, '_', "
                              "'-', '.', not first; '/' between names)");
-  e.feasible = require<bool>(n, "feasible");
-  if (n["violated"])
-    for (const auto& v : n["violated"]) e.violated.push_back(v.as<std::string>());
-  const YAML::Node task = n["task"];
-  if (!task) throw std::runtime_error("missing field 'task'");
-  e.task.distance = requireFinite(task, "distance");
-  e.task.rotation = requireFinite(task, "rotation");
-  e.task.landing_height = requireFinite(task, "landing_height");
-  e.task.landing_surface_start = requireFinite(task, "landing_surface_start");
-  if (task["obstacles"]) {
-    for (const auto& o : task["obstacles"]) {
-      Obstacle ob;
-      const std::string kind = require<std::string>(o, "kind");
-      if (kind == "ground") ob.kind = Obstacle::Kind::kGround;
-      else if (kind == "aerial") ob.kind = Obstacle::Kind::kAerial;
-      else throw std::runtime_error("unknown obstacle kind '" + kind + "'");
-      ob.start = requireFinite(o, "start");
-      ob.end = requireFinite(o, "end");
-      ob.height = requireFinite(o, "height");
-      if (!e.task.addObstacle(ob)) throw std::runtime_error("more than " + std::to_string(kMaxObstacles) + " obstacles");
-    }
-  }
-  const std::string why = validateTask(e.task);
-  if (!why.empty()) throw std::runtime_error("invalid task: " + why);
-  e.pos_d = readVec3(n, "pos_d");
-  e.rpy_d = readVec3(n, "rpy_d");
-  e.optimal_energy_cost = requireFinite(n, "optimal_energy_cost");
-  const YAML::Node d = n["optimal_design"];
-  if (!d || !d.IsSequence()) throw std::runtime_error("missing field 'optimal_design'");
-  // Design vectors are 10-23 long; a cap refuses an anchored huge list aliased into every entry before copying.
-  constexpr size_t kMaxDesignSize = 64;
-  if (d.size() > kMaxDesignSize)
-    throw std::runtime_error("optimal_design has " + std::to_string(d.size()) + " values (at most " +
-                             std::to_string(kMaxDesignSize) + ")");
-  for (const auto& x : d) {
-    e.optimal_design.push_back(x.as<double>());
-    if (!std::isfinite(e.optimal_design.back())) throw std::runtime_error("optimal_design holds a non-finite value");
-  }
-  e.optimal_3phase_time = readVec3(n, "optimal_3phase_time");
-  if (n["solver"]) e.solver = n["solver"].as<std::string>();
-  if (n["seed"]) e.seed = n["seed"].as<uint64_t>();
-  if (n["evaluations"]) e.evaluations = n["evaluations"].as<long>();
-  if (n["seconds"]) e.seconds = n["seconds"].as<double>();
-  if (const YAML::Node c = n["certification"]) {
+  e.feasible = r.flag(n, "feasible");
+  if (r.has(n, "violated")) e.violated = r.texts(n, "violated");
+  e.pos_d = r.vec3(n, "pos_d", -kAnyFinite, kAnyFinite);
+  e.rpy_d = r.vec3(n, "rpy_d", -kAnyFinite, kAnyFinite);
+  e.optimal_energy_cost = r.scalar(n, "optimal_energy_cost", -kAnyFinite, kAnyFinite);
+  e.optimal_design = readDesign(r, n);
+  e.optimal_3phase_time = r.vec3(n, "optimal_3phase_time", -kAnyFinite, kAnyFinite);
+  if (r.has(n, "solver")) e.solver = r.text(n, "solver");
+  if (r.has(n, "seed")) e.seed = r.unsignedInteger(n, "seed", UINT64_MAX);
+  if (r.has(n, "evaluations")) e.evaluations = static_cast<long>(r.integer(n, "evaluations", LONG_MIN, LONG_MAX));
+  if (r.has(n, "seconds")) e.seconds = r.scalar(n, "seconds", -kAnyFinite, kAnyFinite);
+  if (r.has(n, "certification")) {
     e.has_certification = true;
-    e.certification = parseCertification(c, e.file);
+    e.certification = parseCertification(r, r.section(n, "certification"), e.file);
   }
+  r.rejectUnknownKeys();
+  refuseIfAny(r);
   if (!library_dir.empty() && !fileExists(library_dir + "/" + e.file))
     throw std::runtime_error("names missing file '" + e.file + "'");
   return e;
@@ -291,14 +292,13 @@ LibraryIndex decodeLibraryIndex(const std::string& yaml_text, IndexLoadReport* r
     throw ConfigError(std::string("library index is not valid YAML: ") + ex.what());
   }
   LibraryIndex index;
-  try {  // a scalar of the wrong type (format: [x], version: abc) is a ConfigError like any other
-    if (!root.IsMap() || !root["format"] || root["format"].as<std::string>() != "jump_library_index")
-      throw ConfigError("not a library index (format: jump_library_index missing)");
-    index.version = root["version"] ? root["version"].as<int>() : 0;
-    if (root["robot"]) index.robot = root["robot"].as<std::string>();
-  } catch (const YAML::Exception& ex) {
-    throw ConfigError(std::string("library index header: ") + ex.what());
-  }
+  if (!root.IsMap() || !root["format"] || !root["format"].IsScalar() || root["format"].Scalar() != "jump_library_index")
+    throw ConfigError("not a library index (format: jump_library_index missing)");
+  // Other top-level keys are allowed (the library builder's task records add `builder`); an entry's are not.
+  YamlFieldReader header("library index", "header");
+  index.version = static_cast<int>(header.integer(root, "version", INT_MIN, INT_MAX));
+  if (header.has(root, "robot")) index.robot = header.text(root, "robot");
+  header.finish();
   if (index.version != 1) throw ConfigError("unsupported library index version " + std::to_string(index.version));
   const YAML::Node entries = root["entries"];
   if (!entries || !entries.IsSequence()) throw ConfigError("library index has no 'entries' list");

@@ -66,6 +66,64 @@ TEST(LibraryIndex, RoundTripKeepsEveryField) {
   EXPECT_FALSE(r.entries[1].has_certification);
 }
 
+TEST(LibraryIndex, RobustCertificationRoundTripsWithFullWidthSeeds) {
+  LibraryIndex idx;
+  LibraryEntry a = makeEntry("a", JumpFamily::kBackFlip, 60.5);
+  a.seed = 18000000000000000000ull;  // above INT64_MAX: task seeds use the full 64 bits
+  a.has_certification = true;
+  CertificationRecord& c = a.certification;
+  c.certified = c.certified_tight = c.stood_after = true;
+  c.rollouts = 20;
+  c.seed = 17000000000000000001ull;
+  c.success_rate = 0.95;
+  c.success_rate_tight = 0.5;
+  c.worst_landing_position_error_m = 0.09;
+  c.judge_crc = 4146589748u;
+  idx.entries.push_back(a);
+  IndexLoadReport report;
+  const LibraryIndex r = decodeLibraryIndex(encodeLibraryIndex(idx), &report);
+  ASSERT_TRUE(report.errors.empty()) << report.errors.front();
+  ASSERT_EQ(r.entries.size(), 1u);
+  EXPECT_EQ(r.entries[0].seed, a.seed);
+  EXPECT_EQ(r.entries[0].certification.seed, c.seed);
+  EXPECT_EQ(r.entries[0].certification.rollouts, 20);
+  EXPECT_EQ(r.entries[0].certification.success_rate, 0.95);
+  EXPECT_EQ(r.entries[0].certification.judge_crc, c.judge_crc);
+  EXPECT_EQ(encodeLibraryIndex(r), encodeLibraryIndex(idx));
+}
+
+// An entry with `from` replaced by `to` is refused naming `expected`; the other entry stays.
+void expectEntryRefused(const std::string& from, const std::string& to, const std::string& expected) {
+  LibraryIndex idx;
+  LibraryEntry a = makeEntry("a", JumpFamily::kBackFlip, 60.5);
+  a.has_certification = true;
+  idx.entries = {a, makeEntry("b", JumpFamily::kFrontJump, 10)};
+  std::string text = encodeLibraryIndex(idx);
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  IndexLoadReport report;
+  const LibraryIndex r = decodeLibraryIndex(text, &report);
+  ASSERT_EQ(report.errors.size(), 1u) << from << " -> " << to;
+  EXPECT_NE(report.errors[0].find(expected), std::string::npos) << report.errors[0];
+  EXPECT_EQ(r.entries.size(), 1u);
+}
+
+TEST(LibraryIndex, AnEntryWithAMisspeltKeyIsRefusedByItsPath) {
+  expectEntryRefused("    seconds:", "    second: 1\n    seconds:", "entry 0 'a': unknown key second");
+  expectEntryRefused("      rollouts:", "      rolouts: 1\n      rollouts:", "unknown key certification.rolouts");
+  expectEntryRefused("      landing_height:", "      landing_hight: 0\n      landing_height:",
+                     "unknown key task.landing_hight");
+}
+
+TEST(LibraryIndex, AnEntryWithANonNumberIsRefusedNeverZero) {
+  expectEntryRefused("optimal_energy_cost: 60.5", "optimal_energy_cost: cheap", "optimal_energy_cost is not a number");
+  expectEntryRefused("evaluations: 1234", "evaluations: 1234.5", "evaluations is not an integer");
+  expectEntryRefused("seed: 42", "seed: -42", "seed is not an integer");
+  expectEntryRefused("pos_d: [0.40000000000000002, 0,", "pos_d: [0.40000000000000002, zero,",
+                     "pos_d[1] is not a number");
+}
+
 TEST(LibraryIndex, SortPutsFeasibleFirstByEnergy) {
   LibraryIndex idx;
   idx.entries = {makeEntry("x", JumpFamily::kBackFlip, 50), makeEntry("y", JumpFamily::kBackFlip, 10),

@@ -20,5 +20,7 @@ constexpr std::array<const char*, 6> kTaskFieldKeys = {"family",         "distan
 // Reads the task of `map` into `task`; false (and the problem reported to `r`) when its family is missing or
 // unknown, the task then left as it was. Not validated (validateTask).
 bool readTaskFields(YamlFieldReader& r, const YAML::Node& map, JumpTask* task);
+// Adds the obstacles of `map`'s optional list "obstacles" to `task` (readTaskFields reads them so too).
+void readObstacles(YamlFieldReader& r, const YAML::Node& map, JumpTask* task);
 
 }  // namespace jump
