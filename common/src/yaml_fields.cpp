@@ -21,6 +21,9 @@ bool isMap(const YAML::Node& n) { return n.IsDefined() && n.IsMap(); }
 
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
+// A map key as text; a list or map used as a key (never known) reads as "?".
+std::string keyText(const YAML::Node& key) { return key.IsScalar() ? key.Scalar() : std::string("?"); }
+
 // A YAML integer: [-+]digits or 0x hex digits, nothing else (`sign` false: no sign), in the range of T.
 template <class T>
 std::optional<T> parseInteger(const std::string& s, bool sign) {
@@ -48,16 +51,19 @@ std::optional<T> parseInteger(const std::string& s, bool sign) {
 
 YamlFieldReader::YamlFieldReader(std::string what, std::string path) : what_(std::move(what)), path_(std::move(path)) {}
 
+// Nodes are looked up by their position in the text first (a file of many maps stays linear), then by identity.
 const YamlFieldReader::MapRecord* YamlFieldReader::find(const YAML::Node& n) const {
   if (!n.IsDefined()) return nullptr;
-  for (const MapRecord& m : maps_)
-    if (m.node.is(n)) return &m;
+  const auto [begin, end] = by_position_.equal_range(n.Mark().pos);
+  for (auto it = begin; it != end; ++it)
+    if (maps_[it->second].node.is(n)) return &maps_[it->second];
   return nullptr;
 }
 
 YamlFieldReader::MapRecord* YamlFieldReader::record(const YAML::Node& n) {
   if (!n.IsDefined()) return nullptr;
   if (const MapRecord* m = find(n)) return const_cast<MapRecord*>(m);
+  by_position_.emplace(n.Mark().pos, maps_.size());
   maps_.push_back(MapRecord{n, "", {}});
   return &maps_.back();
 }
@@ -358,7 +364,7 @@ std::vector<std::string> YamlFieldReader::keys(const YAML::Node& map) {
   if (!isMap(map)) return out;
   MapRecord* m = record(map);
   for (const auto& kv : map) {
-    out.push_back(kv.first.as<std::string>());
+    out.push_back(keyText(kv.first));
     m->seen.insert(out.back());
   }
   return out;
@@ -372,7 +378,7 @@ void YamlFieldReader::rejectUnknownKeys(const YAML::Node& map) {
   if (!isMap(map)) return;
   const MapRecord* m = find(map);
   for (const auto& kv : map) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = keyText(kv.first);
     if (!m || !m->seen.count(k)) errors_.push_back("unknown key " + join(path(map), k));
   }
 }

@@ -26,6 +26,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "jump/types.h"
@@ -120,6 +121,7 @@ class YamlFieldReader {
   std::string what_, path_;
   std::vector<std::string> errors_;
   std::vector<MapRecord> maps_;
+  std::unordered_multimap<int, size_t> by_position_;  // a node's position in the text -> its records (find())
 };
 
 }  // namespace jump
