@@ -1,7 +1,8 @@
 #pragma once
 // The config reader: typed, range-checked reads of YAML config fields that collect every problem, so that a bad
 // file fails once with the whole list (parameters read once, validated, every problem reported). Every config
-// loader reads through it (robot, sim, controller, planner, CAN, process, study suite, library spec).
+// loader reads through it (robot, sim, controller, planner, CAN, process, study suite, library spec, the library
+// index's entries).
 //
 //   const YAML::Node root = loadYamlFile("sim config", path);
 //   YamlFieldReader r("sim config", path);
