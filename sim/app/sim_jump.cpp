@@ -238,18 +238,21 @@ auto runLibraryPass(const Args& a, const RobotModel& robot, const SimConfig& cfg
   return s;
 }
 
-// The JSON array of the results that ran, each as `entry(result)` with its id first.
-template <class Result, class Entry>
-Json ranResultsJson(const std::vector<Result>& results, Entry entry) {
-  Json out = Json::array();
-  for (const auto& r : results) {
+// The --json object of a pass: its counts (`head`), then index_written, problems and the results that ran, each
+// as `entry(result)` with its id first.
+template <class Summary, class Entry>
+Json passJson(Json head, const Summary& s, Entry entry) {
+  head["index_written"] = s.index_written;
+  head["problems"] = s.problems;
+  head["results"] = Json::array();
+  for (const auto& r : s.results) {
     if (!r.ran) continue;
     Json e;
     e["id"] = r.id;
     entry(r, e);
-    out.push_back(std::move(e));
+    head["results"].push_back(std::move(e));
   }
-  return out;
+  return head;
 }
 
 int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
@@ -259,18 +262,12 @@ int runCertify(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   const CertifySummary s =
       runLibraryPass(a, robot, cfg, opt, "certify", "run(s) to do (nominal + rollouts)", certifyLibrary);
   if (a.json) {
-    Json j;
-    j["entries"] = s.entries;
-    j["ran"] = s.ran;
-    j["passed"] = s.passed;
-    j["index_written"] = s.index_written;
-    j["problems"] = s.problems;
-    j["results"] = ranResultsJson(s.results, [](const auto& r, Json& e) {
-      e["family"] = r.family;
-      e["metrics"] = jump::cli::parseJson(metricsJson(r.metrics));
-      e["certification"] = recordJson(r.record);
-    });
-    jump::cli::printJson(j);
+    jump::cli::printJson(passJson(Json{{"entries", s.entries}, {"ran", s.ran}, {"passed", s.passed}}, s,
+                                  [](const auto& r, Json& e) {
+                                    e["family"] = r.family;
+                                    e["metrics"] = jump::cli::parseJson(metricsJson(r.metrics));
+                                    e["certification"] = recordJson(r.record);
+                                  }));
   } else {
     for (const auto& r : s.results) {
       if (!r.ran) {
@@ -314,14 +311,11 @@ int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   const RefineLibrarySummary s =
       runLibraryPass(a, robot, cfg, opt, "refine", "uncertified entr(ies) to tune", refineLibrary);
   if (a.json) {
-    Json j;
-    j["candidates"] = s.candidates;
-    j["refined_passing"] = s.refined_passing;
-    j["certified_before"] = s.certified_before;
-    j["certified_after"] = s.certified_after;
-    j["index_written"] = s.index_written;
-    j["problems"] = s.problems;
-    j["results"] = ranResultsJson(s.results, [](const auto& r, Json& e) {
+    const Json head{{"candidates", s.candidates},
+                    {"refined_passing", s.refined_passing},
+                    {"certified_before", s.certified_before},
+                    {"certified_after", s.certified_after}};
+    jump::cli::printJson(passJson(head, s, [](const auto& r, Json& e) {
       e["before_success"] = r.before_success;
       e["after_success"] = r.after_success;
       e["rollouts"] = r.rollouts;
@@ -329,8 +323,7 @@ int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
       e["certified"] = r.certified;
       e["before"] = jump::cli::parseJson(metricsJson(r.before));
       e["after"] = jump::cli::parseJson(metricsJson(r.after));
-    });
-    jump::cli::printJson(j);
+    }));
   } else {
     for (const auto& l : s.lines) std::printf("%s\n", l.c_str());
     std::printf("refined %d of %d uncertified entries into passing ones; certified entries %d before, %d after%s\n",
