@@ -103,15 +103,13 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.jump_stance_gains = readGains(r, root, "jump_stance_gains", kBig, kBig);
   c.stance_from_measured_feet = r.flag(root, "stance_from_measured_feet");
   c.stance_offset_release_time = r.scalar(root, "stance_offset_release_time", 0.001, 1);
-  if (const YAML::Node f = r.section(root, "stance_feedback"); f && f.IsMap()) {
-    StanceFeedbackGains& g = c.stance_feedback;
-    g.position = r.scalar(f, "position_gain", 0, 2000, "stance_feedback.position_gain");
-    g.velocity = r.scalar(f, "velocity_gain", 0, 100, "stance_feedback.velocity_gain");
-    g.attitude = r.scalar(f, "attitude_gain", 0, 2000, "stance_feedback.attitude_gain");
-    g.rate = r.scalar(f, "rate_gain", 0, 100, "stance_feedback.rate_gain");
-    g.max_foot_force = r.scalar(f, "max_foot_force", 0, 200, "stance_feedback.max_foot_force");
-    r.rejectUnknownKeys(f);
-  }
+  const YAML::Node feedback = r.section(root, "stance_feedback");
+  StanceFeedbackGains& g = c.stance_feedback;
+  g.position = r.scalar(feedback, "position_gain", 0, 2000);
+  g.velocity = r.scalar(feedback, "velocity_gain", 0, 100);
+  g.attitude = r.scalar(feedback, "attitude_gain", 0, 2000);
+  g.rate = r.scalar(feedback, "rate_gain", 0, 100);
+  g.max_foot_force = r.scalar(feedback, "max_foot_force", 0, 200);
   c.flight_gains = readGains(r, root, "flight_gains", kBig, kBig);
   c.landing_gains = readGains(r, root, "landing_gains", kBig, kBig);
   c.landing_gains_scale = r.scalar(root, "landing_gains_scale", 0.01, 100);
@@ -176,7 +174,7 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.max_joint_speed_factor = r.scalar(root, "max_joint_speed_factor", 1, 10);
   c.max_kp = r.vec3(root, "max_kp", 1, 10000);
   c.max_kd = r.vec3(root, "max_kd", 0.01, 1000);
-  r.rejectUnknownKeys(root);
+  r.rejectUnknownKeys();
   if (r.ok()) {
     const std::string v = validateControllerConfig(c);
     if (!v.empty()) r.error(v);

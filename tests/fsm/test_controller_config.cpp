@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "../support/config_edit.h"
 #include "fsm_test_support.h"
 #include "jump_fsm/leg_controller.h"
 
@@ -53,6 +54,15 @@ TEST(ControllerConfig, BrokenFileListsEveryProblem) {
     EXPECT_NE(m.find("flight_gains.kp must be a list of 3"), std::string::npos) << m;
   }
   std::remove(path.c_str());
+}
+
+TEST(ControllerConfig, AMisspeltKeyInsideASectionIsRefusedByItsPath) {
+  const auto load = [](const std::string& p) { loadControllerConfig(p); };
+  const std::string shipped = defaultControllerConfigPath();
+  std::string m = test::refusalAfterEdit(shipped, "  velocity_gain:", "  velocity_gian:", load);
+  EXPECT_NE(m.find("unknown key stance_feedback.velocity_gian"), std::string::npos) << m;
+  m = test::refusalAfterEdit(shipped, "max_foot_force: 40.0", "max_foot_force: forty", load);
+  EXPECT_NE(m.find("stance_feedback.max_foot_force is not a number"), std::string::npos) << m;
 }
 
 TEST(ControllerConfig, SelectorAccuracyBandShippedAndValidated) {
