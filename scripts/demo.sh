@@ -40,10 +40,19 @@ plan_directly() {
   local preset="$1" out="$results/plan-$1"
   if ! ls "$out"/*.traj > /dev/null 2>&1; then
     echo "demo: planning $preset directly (niced)" >&2
-    # --write-infeasible: a task the planner cannot solve under its margins is still shown in MuJoCo, as
-    # the near-miss it is (its record says feasible: false).
-    nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$out" --id "$preset" --quiet \
-      --write-infeasible >&2 || echo "demo: no feasible plan for $preset; simulating the best infeasible one" >&2
+    # Restarts from seeds 1-3 (a search that ends infeasible under the margins often succeeds from another
+    # start); the last one with --write-infeasible: a task the planner cannot solve is still shown in MuJoCo,
+    # as the near-miss it is (its record says feasible: false).
+    local seed
+    for seed in 1 2 3; do
+      local keep=()
+      [ "$seed" = 3 ] && keep=(--write-infeasible)
+      if nice -n 10 "$bin/jump_planner" plan --preset "$preset" --out "$out" --id "$preset" --seed "$seed" \
+        --quiet "${keep[@]}" >&2; then
+        break
+      fi
+      echo "demo: no feasible plan for $preset from seed $seed" >&2
+    done
   fi
   ls "$out"/*.traj 2> /dev/null | head -n 1 || true
 }

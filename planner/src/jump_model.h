@@ -94,7 +94,7 @@ struct TaskSetup {
   // obstacle_swing.straddle): it lands with the front pair beyond the obstacle and the rear pair short of it, in
   // the straddle landing posture (docs/planner.md, "Straddled ground obstacles").
   bool straddle_obstacle = false;
-  int design_dim = 13;
+  int design_dim = 0;  // set by the constructor: 10 spatial, 18 planar, 23 planar with the obstacle swing
   std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
   // The landing posture at rest (its part of RestPostures), computed once at construction from q_land.
   RestPostures landed_rest;
