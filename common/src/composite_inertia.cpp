@@ -15,8 +15,8 @@ AllLinks legLinks(const RobotModel& model, const JointVector& q, const JointVect
   const LegKinematics kin(model);
   AllLinks out;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 ql(q[leg * 3], q[leg * 3 + 1], q[leg * 3 + 2]);
-    const Vec3 qdl = qd ? Vec3((*qd)[leg * 3], (*qd)[leg * 3 + 1], (*qd)[leg * 3 + 2]) : Vec3::Zero();
+    const Vec3 ql = legJoints(q, leg);
+    const Vec3 qdl = qd ? legJoints(*qd, leg) : Vec3::Zero();
     LegPoints p;
     kin.compute(leg, ql, &p, &qdl);
     mass.motions(leg, p, qdl, &out[leg]);

@@ -17,7 +17,7 @@ JointVector RobotModel::standJointVector() const {
   JointVector q{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 ql = standJointAngles(leg);
-    for (int j = 0; j < kJointsPerLeg; ++j) q[leg * 3 + j] = ql[j];
+    for (int j = 0; j < kJointsPerLeg; ++j) q[jointIndex(leg, j)] = ql[j];
   }
   return q;
 }

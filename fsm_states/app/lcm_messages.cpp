@@ -132,7 +132,7 @@ leg_control_data_lcmt legDataMessage(const ControllerData& d) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegControllerData& l = d.legData[leg];
     for (int j = 0; j < 3; ++j) {
-      const int i = leg * 3 + j;
+      const int i = jointIndex(leg, j);
       m.q[i] = static_cast<float>(l.q[j]);
       m.qd[i] = static_cast<float>(l.qd[j]);
       m.p[i] = static_cast<float>(l.p[j]);
@@ -148,7 +148,7 @@ leg_control_command_lcmt legCommandMessage(const ControllerData& d) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const LegControllerCommand& c = d.legCommand[leg];
     for (int j = 0; j < 3; ++j) {
-      const int i = leg * 3 + j;
+      const int i = jointIndex(leg, j);
       // Joint targets as sent to the back end (after the safety clamps); Cartesian terms as the state asked.
       m.tau_ff[i] = static_cast<float>(d.jointCommands.tau_ff[i]);
       m.f_ff[i] = static_cast<float>(c.forceFeedForward[j]);

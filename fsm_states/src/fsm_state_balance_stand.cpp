@@ -12,7 +12,7 @@ void gravityFeedForward(const ControlFSMData& data, JointVector* tau) {
   const Vec3 f_on_ground_B = e.rBody * Vec3(0, 0, -data.model->mass * data.model->gravity / kNumLegs);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 t = L.torqueForFootForce(leg, f_on_ground_B);
-    for (int j = 0; j < kJointsPerLeg; ++j) (*tau)[leg * 3 + j] = t[j];
+    for (int j = 0; j < kJointsPerLeg; ++j) (*tau)[jointIndex(leg, j)] = t[j];
   }
 }
 
@@ -24,8 +24,8 @@ void commandStandPosture(ControlFSMData* data, const JointVector& q_target, cons
     LegControllerCommand& c = L.commands[leg];
     c.zero();
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      c.qDes[j] = q_target[leg * 3 + j];
-      c.tauFeedForward[j] = weight_share * tau[leg * 3 + j];
+      c.qDes[j] = q_target[jointIndex(leg, j)];
+      c.tauFeedForward[j] = weight_share * tau[jointIndex(leg, j)];
     }
     c.kpJoint = gains.kp.asDiagonal();
     c.kdJoint = gains.kd.asDiagonal();
@@ -74,7 +74,7 @@ void FSM_State_BalanceStand::run() {
     p.z() -= c.stand_height_gain * dz;
     Vec3 q = q_stand;
     if (!kin.inverse(leg, p, &q)) q = q_stand;
-    for (int j = 0; j < kJointsPerLeg; ++j) q_target[leg * 3 + j] = q[j];
+    for (int j = 0; j < kJointsPerLeg; ++j) q_target[jointIndex(leg, j)] = q[j];
   }
   commandStandPosture(data_, q_target, c.stand_gains, 1.0);
   const bool standing = isStanding(*data_);

@@ -10,10 +10,6 @@
 namespace jump::fsm {
 namespace {
 constexpr double kPlannedRotationThreshold = 0.5;  // rad: above this the plan "rotates" (flip, spin)
-
-void setLeg(JointVector* v, int leg, const Vec3& q) {
-  for (int j = 0; j < kJointsPerLeg; ++j) (*v)[leg * 3 + j] = q[j];
-}
 }  // namespace
 
 void landingPosture(const ControlFSMData& data, const LandingAim& aim, JointVector* q_out,
@@ -53,7 +49,7 @@ void landingPosture(const ControlFSMData& data, const LandingAim& aim, JointVect
       if (kin.inverse(leg, p, &q) && q.allFinite()) q_posture[leg] = q;
     }
     if (plan_posture)
-      q_posture[leg] = Vec3((*plan_posture)[leg * 3], (*plan_posture)[leg * 3 + 1], (*plan_posture)[leg * 3 + 2]);
+      q_posture[leg] = legJoints((*plan_posture), leg);
     p_level[leg] = kin.footInBody(leg, q_posture[leg]);
     x_max = std::max(x_max, p_level[leg].x());
     x_min = std::min(x_min, p_level[leg].x());
@@ -85,7 +81,7 @@ void landingPosture(const ControlFSMData& data, const LandingAim& aim, JointVect
     if (aim.trailing_raise > 0 && hip_rate_W.z() > 0) foot += R.transpose() * Vec3(0, 0, aim.trailing_raise);
     Vec3 q = q_posture[leg];
     if (!kin.inverse(leg, foot, &q) || !q.allFinite()) q = q_posture[leg];
-    setLeg(q_out, leg, q);
+    setLegJoints(q_out, leg, q);
   }
 }
 
@@ -164,8 +160,8 @@ void FSM_State_Jump::onEnter() {
   ref_ = traj_->frames.front();
 
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    setLeg(&q_entry_, leg, legs().datas[leg].q);
-    setLeg(&tuck_, leg, Vec3(sideSign(leg) * (frontSign(leg) > 0 ? c.tuck_front_q.x() : c.tuck_rear_q.x()),
+    setLegJoints(&q_entry_, leg, legs().datas[leg].q);
+    setLegJoints(&tuck_, leg, Vec3(sideSign(leg) * (frontSign(leg) > 0 ? c.tuck_front_q.x() : c.tuck_rear_q.x()),
                              frontSign(leg) > 0 ? c.tuck_front_q.y() : c.tuck_rear_q.y(),
                              frontSign(leg) > 0 ? c.tuck_front_q.z() : c.tuck_rear_q.z()));
   }
@@ -196,9 +192,9 @@ void FSM_State_Jump::writeJointTargets(const JointVector& q, const JointVector& 
     LegControllerCommand& cmd = L.commands[leg];
     cmd.zero();
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      cmd.qDes[j] = q[leg * 3 + j];
-      cmd.qdDes[j] = qd[leg * 3 + j];
-      cmd.tauFeedForward[j] = tau_ff[leg * 3 + j];
+      cmd.qDes[j] = q[jointIndex(leg, j)];
+      cmd.qdDes[j] = qd[jointIndex(leg, j)];
+      cmd.tauFeedForward[j] = tau_ff[jointIndex(leg, j)];
     }
     cmd.kpJoint = gains.kp.asDiagonal();
     cmd.kdJoint = gains.kd.asDiagonal();
@@ -277,7 +273,7 @@ void FSM_State_Jump::startLanding(double tj, bool detected) {
   r.touchdown_time = tj;
   // Eq. 16 starts from the measured joints: the command begins where the legs are.
   JointVector q_meas{};
-  for (int leg = 0; leg < kNumLegs; ++leg) setLeg(&q_meas, leg, legs().datas[leg].q);
+  for (int leg = 0; leg < kNumLegs; ++leg) setLegJoints(&q_meas, leg, legs().datas[leg].q);
   filter_.reset(q_meas);
   // The landing target starts at the current landing posture (or, if the untuck never ran, the command).
   if (r.stage != JumpStage::kUntuck)
@@ -294,7 +290,7 @@ void FSM_State_Jump::startBodyLanding(const JointVector& q_meas) {
   const Mat3 R = e.orientation.toRotationMatrix();
   double z_min = 1e9;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 q(q_meas[leg * 3], q_meas[leg * 3 + 1], q_meas[leg * 3 + 2]);
+    const Vec3 q = legJoints(q_meas, leg);
     land_feet_W_[leg] = R * kin.footInBody(leg, q);
     z_min = std::min(z_min, land_feet_W_[leg].z());
   }
@@ -339,8 +335,8 @@ void FSM_State_Jump::bodyLandingTargets(double since, JointVector* q_target) {
                                                  : Mat3::Identity());
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vec3 p_B = R_des.transpose() * (land_feet_W_[leg] - offset);
-    Vec3 q(land_q_prev_[leg * 3], land_q_prev_[leg * 3 + 1], land_q_prev_[leg * 3 + 2]);
-    if (kin.inverse(leg, p_B, &q) && q.allFinite()) setLeg(&land_q_prev_, leg, q);
+    Vec3 q = legJoints(land_q_prev_, leg);
+    if (kin.inverse(leg, p_B, &q) && q.allFinite()) setLegJoints(&land_q_prev_, leg, q);
   }
   *q_target = land_q_prev_;
 }
@@ -407,7 +403,7 @@ void FSM_State_Jump::addStanceFeedback(JointVector* tau_ff) const {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!planted[leg]) continue;
     const Vec3 tau_leg = legs().torqueForFootForce(leg, -(R.transpose() * f_W[leg]));
-    for (int j = 0; j < kJointsPerLeg; ++j) (*tau_ff)[leg * 3 + j] += tau_leg[j];
+    for (int j = 0; j < kJointsPerLeg; ++j) (*tau_ff)[jointIndex(leg, j)] += tau_leg[j];
   }
 }
 
@@ -466,7 +462,7 @@ void FSM_State_Jump::detectTouchdown(double tau, double tj) {
     // with a fast untuck lags by as much but is extending (left_flip_ground_000 without motion capture: 0.26 rad
     // at -11 rad/s while the flip's rotation kept the IMU at 5 m/s^2, 70 ms before touchdown).
     const LegControllerData& d = legs().datas[leg];
-    if (d.q[kKnee] - q_cmd_[leg * 3 + kKnee] > c.touchdown_knee_deflection && d.qd[kKnee] > 0) cue = true;
+    if (d.q[kKnee] - q_cmd_[jointIndex(leg, kKnee)] > c.touchdown_knee_deflection && d.qd[kKnee] > 0) cue = true;
   }
   if (!cue) {
     cue_since_ = -1;
@@ -487,7 +483,7 @@ void FSM_State_Jump::runLanding(double tj) {
   } else {
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vec3 qs = legs().standQ(leg);
-      for (int j = 0; j < kJointsPerLeg; ++j) target[leg * 3 + j] = lerp(q_landing_[leg * 3 + j], qs[j], s);
+      for (int j = 0; j < kJointsPerLeg; ++j) target[jointIndex(leg, j)] = lerp(q_landing_[jointIndex(leg, j)], qs[j], s);
     }
   }
   const JointVector& q = filter_.step(target);

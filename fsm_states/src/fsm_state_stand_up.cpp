@@ -10,7 +10,7 @@ FSM_State_StandUp::FSM_State_StandUp(ControlFSMData* data) : FSM_State(data, Fsm
 void FSM_State_StandUp::onEnter() {
   markEntered();
   for (int leg = 0; leg < kNumLegs; ++leg)
-    for (int j = 0; j < kJointsPerLeg; ++j) q_start_[leg * 3 + j] = legs().datas[leg].q[j];
+    for (int j = 0; j < kJointsPerLeg; ++j) q_start_[jointIndex(leg, j)] = legs().datas[leg].q[j];
 }
 
 void FSM_State_StandUp::run() {
@@ -27,10 +27,10 @@ void FSM_State_StandUp::run() {
     c.zero();
     const Vec3 q_stand = L.standQ(leg);
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const double q0 = q_start_[leg * 3 + j];
+      const double q0 = q_start_[jointIndex(leg, j)];
       c.qDes[j] = lerp(q0, q_stand[j], s);
       c.qdDes[j] = (q_stand[j] - q0) * ds;
-      c.tauFeedForward[j] = s * tau[leg * 3 + j];
+      c.tauFeedForward[j] = s * tau[jointIndex(leg, j)];
     }
     c.kpJoint = g.kp.asDiagonal();
     c.kdJoint = g.kd.asDiagonal();

@@ -25,9 +25,9 @@ void LegController::updateData(const RobotSensors& s) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegControllerData& d = datas[leg];
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      d.q[j] = s.q[leg * 3 + j];
-      d.qd[j] = s.qd[leg * 3 + j];
-      d.tauEstimate[j] = s.tau_est[leg * 3 + j];
+      d.q[j] = s.q[jointIndex(leg, j)];
+      d.qd[j] = s.qd[jointIndex(leg, j)];
+      d.tauEstimate[j] = s.tau_est[jointIndex(leg, j)];
       double& f = qdFiltered[leg][j];
       f = std::isfinite(f) ? f + alpha * (d.qd[j] - f) : d.qd[j];  // a NaN reading passes once, then restarts
     }
@@ -58,7 +58,7 @@ bool LegController::updateCommand(JointCommands* out) const {
       return false;
     }
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const int i = leg * 3 + j;
+      const int i = jointIndex(leg, j);
       out->q_des[i] = clampTo(c.qDes[j], model_.q_min[j] + m, model_.q_max[j] - m);
       out->qd_des[i] = clampTo(c.qdDes[j], -model_.qd_max[j], model_.qd_max[j]);
       out->kp[i] = clampTo(c.kpJoint(j, j), 0.0, config_.max_kp[j]);
@@ -72,7 +72,7 @@ bool LegController::updateCommand(JointCommands* out) const {
 void LegController::writeDamping(JointCommands* out) const {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (int j = 0; j < kJointsPerLeg; ++j) {
-      const int i = leg * 3 + j;
+      const int i = jointIndex(leg, j);
       const double q = datas[leg].q[j];
       out->q_des[i] = std::isfinite(q) ? clampTo(q, model_.q_min[j], model_.q_max[j]) : 0.0;
       out->qd_des[i] = 0.0;

@@ -6,19 +6,12 @@
 
 namespace jump::fsm {
 
-namespace {
-Vec3 legOf(const JointVector& v, int leg) { return Vec3(v[3 * leg], v[3 * leg + 1], v[3 * leg + 2]); }
-void setLegOf(JointVector* v, int leg, const Vec3& x) {
-  for (int j = 0; j < kJointsPerLeg; ++j) (*v)[3 * leg + j] = x[j];
-}
-}  // namespace
-
 void StanceRetarget::capture(const LegKinematics& kin, const JointVector& q_meas, const Mat3& R_tilt,
                              const TrajectoryFrame& first, const JointVector& q_footprint) {
   const Mat3 R_first = rotationFromRpy(first.body_rpy);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    foot_W_[leg] = first.body_pos_W + R_tilt * kin.footInBody(leg, legOf(q_meas, leg));
-    plan_foot_W_[leg] = first.body_pos_W + R_first * kin.footInBody(leg, legOf(q_footprint, leg));
+    foot_W_[leg] = first.body_pos_W + R_tilt * kin.footInBody(leg, legJoints(q_meas, leg));
+    plan_foot_W_[leg] = first.body_pos_W + R_first * kin.footInBody(leg, legJoints(q_footprint, leg));
     offset_q_[leg].setZero();
     lift_t_[leg] = -1;
   }
@@ -43,12 +36,12 @@ void StanceRetarget::apply(const LegKinematics& kin, double t, TrajectoryFrame* 
   const Mat3 R = rotationFromRpy(ref->body_rpy);  // B -> W, planned
   const Vec3 omega_B = R.transpose() * ref->body_omega_W;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 q_plan = legOf(ref->q, leg), qd_plan = legOf(ref->qd, leg);
+    const Vec3 q_plan = legJoints(ref->q, leg), qd_plan = legJoints(ref->qd, leg);
     if (ref->contact[leg] == 0 && lift_t_[leg] < 0) lift_t_[leg] = t;
     if (lift_t_[leg] >= 0) {  // planned swing or flight: the correction fades
       const double w = std::exp(-(t - lift_t_[leg]) / release_time_);
-      setLegOf(&ref->q, leg, q_plan + w * offset_q_[leg]);
-      setLegOf(&ref->qd, leg, qd_plan - (w / release_time_) * offset_q_[leg]);
+      setLegJoints(&ref->q, leg, q_plan + w * offset_q_[leg]);
+      setLegJoints(&ref->qd, leg, qd_plan - (w / release_time_) * offset_q_[leg]);
       continue;
     }
     // The correction is the difference between the measured and the planned foot, both seen from the planned
@@ -57,15 +50,15 @@ void StanceRetarget::apply(const LegKinematics& kin, double t, TrajectoryFrame* 
     Mat3 J_m, J_p;
     if (!plantedLeg(kin, leg, foot_W_[leg], *ref, R, omega_B, &q_m, &qd_m, &J_m) ||
         !plantedLeg(kin, leg, plan_foot_W_[leg], *ref, R, omega_B, &q_p, &qd_p, &J_p)) {
-      setLegOf(&ref->q, leg, q_plan + offset_q_[leg]);
+      setLegJoints(&ref->q, leg, q_plan + offset_q_[leg]);
       continue;
     }
     offset_q_[leg] = q_m - q_p;
-    setLegOf(&ref->q, leg, q_plan + offset_q_[leg]);
-    setLegOf(&ref->qd, leg, qd_plan + (qd_m - qd_p));
+    setLegJoints(&ref->q, leg, q_plan + offset_q_[leg]);
+    setLegJoints(&ref->qd, leg, qd_plan + (qd_m - qd_p));
     // The same planned force on the ground (-GRF, B) through the measured foot's Jacobian.
     const Vec3 force_on_ground_B = -(R.transpose() * ref->foot_force_W[leg]);
-    setLegOf(&ref->tau_ff, leg, legOf(ref->tau_ff, leg) + (J_m - J_p).transpose() * force_on_ground_B);
+    setLegJoints(&ref->tau_ff, leg, legJoints(ref->tau_ff, leg) + (J_m - J_p).transpose() * force_on_ground_B);
   }
 }
 

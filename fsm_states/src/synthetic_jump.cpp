@@ -53,9 +53,9 @@ Trajectory makeSyntheticHop(const RobotModel& model, const SyntheticHopOptions& 
         const Vec3 qd = J.inverse() * (-f.body_vel_W);
         const Vec3 tau = J.transpose() * (-grf);
         for (int j = 0; j < 3; ++j) {
-          f.q[leg * 3 + j] = q[j];
-          f.qd[leg * 3 + j] = qd[j];
-          f.tau_ff[leg * 3 + j] = tau[j];
+          f.q[jointIndex(leg, j)] = q[j];
+          f.qd[jointIndex(leg, j)] = qd[j];
+          f.tau_ff[jointIndex(leg, j)] = tau[j];
         }
         f.foot_force_W[leg] = grf;
       }

@@ -45,8 +45,8 @@ struct TestRobotBridge::State {
     contacts = 0;
     JointVector tau_ext{};
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const Vec3 ql(q[leg * 3], q[leg * 3 + 1], q[leg * 3 + 2]);
-      const Vec3 qdl(qd[leg * 3], qd[leg * 3 + 1], qd[leg * 3 + 2]);
+      const Vec3 ql = legJoints(q, leg);
+      const Vec3 qdl = legJoints(qd, leg);
       const Vec3 foot_W = pos_W + kin.footInBody(leg, ql);  // trunk level: B axes = W axes
       const Mat3 J = kin.jacobian(leg, ql);
       const Vec3 v_foot = vel_W + J * qdl;
@@ -54,7 +54,7 @@ struct TestRobotBridge::State {
       if (f.z() > 0) ++contacts;
       f_body += f;
       const Vec3 t = J.transpose() * f;  // ground force on the foot, through the leg
-      for (int j = 0; j < 3; ++j) tau_ext[leg * 3 + j] = t[j];
+      for (int j = 0; j < 3; ++j) tau_ext[jointIndex(leg, j)] = t[j];
     }
     // Trunk box bottom on the floor.
     const Vec3 ft = contactForce(pos_W.z() - 0.5 * model.trunk_size.z(), vel_W);
@@ -84,9 +84,9 @@ TestRobotBridge::TestRobotBridge(const RobotModel& model, const TestBridgeOption
   State& s = *s_;
   if (options.start_lying) {
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      s.q[leg * 3 + 0] = 0.0;
-      s.q[leg * 3 + 1] = -1.1;
-      s.q[leg * 3 + 2] = 2.7;
+      s.q[jointIndex(leg, 0)] = 0.0;
+      s.q[jointIndex(leg, 1)] = -1.1;
+      s.q[jointIndex(leg, 2)] = 2.7;
     }
     s.pos_W = Vec3(0, 0, 0.5 * model.trunk_size.z() + 0.005);
   } else {

@@ -33,9 +33,9 @@ Trajectory buildTrajectory(const TaskSetup& setup, const DecodedPlan& plan) {
     f.body_omega_W = s.body.dtheta * setup.normal_W;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       for (int j = 0; j < kJointsPerLeg; ++j) {
-        f.q[leg * 3 + j] = s.q[leg][j];
-        f.qd[leg * 3 + j] = s.qd[leg][j];
-        f.tau_ff[leg * 3 + j] = s.tau[leg][j];
+        f.q[jointIndex(leg, j)] = s.q[leg][j];
+        f.qd[jointIndex(leg, j)] = s.qd[leg][j];
+        f.tau_ff[jointIndex(leg, j)] = s.tau[leg][j];
       }
       f.foot_force_W[leg] = s.force_W[leg];
     }

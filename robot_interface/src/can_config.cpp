@@ -77,7 +77,7 @@ void readMotors(YamlFieldReader& r, const YAML::Node& root, CanConfig* c) {
     if (!model.empty() && model_it == c->motor_models.end())
       r.error(where + "model: unknown motor model '" + model + "'");
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      MotorSlot& s = c->motors[leg * kJointsPerLeg + j];
+      MotorSlot& s = c->motors[jointIndex(leg, j)];
       s.leg = leg;
       s.joint = j;
       s.bus = leg;
@@ -99,8 +99,8 @@ void readJointMaps(YamlFieldReader& r, const YAML::Node& root, CanConfig* c) {
     r.numbers(offsets, legName(leg), offset, 3, -1e3, 1e3);
     for (int j = 0; j < 3; ++j) {
       if (sign[j] != 1.0 && sign[j] != -1.0) r.error(r.name(signs, legName(leg)) + ": each sign must be +1 or -1");
-      c->motors[leg * 3 + j].map.sign = sign[j];
-      c->motors[leg * 3 + j].map.offset = offset[j];
+      c->motors[jointIndex(leg, j)].map.sign = sign[j];
+      c->motors[jointIndex(leg, j)].map.offset = offset[j];
     }
   }
 }

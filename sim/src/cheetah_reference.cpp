@@ -196,7 +196,7 @@ double kneeGainScale(const RobotModel& robot) {
 void toJointCommands(const SagittalCommand& s, JointCommands* out, double knee_gain_scale) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const bool front = frontSign(leg) > 0;
-    const int a = leg * 3 + kAbad, h = leg * 3 + kHip, k = leg * 3 + kKnee;
+    const int a = jointIndex(leg, kAbad), h = jointIndex(leg, kHip), k = jointIndex(leg, kKnee);
     out->q_des[a] = sideSign(leg) * s.abad_out;
     out->q_des[h] = front ? s.q.front_hip : s.q.rear_hip;
     out->q_des[k] = front ? s.q.front_knee : s.q.rear_knee;
@@ -210,8 +210,8 @@ void toJointCommands(const SagittalCommand& s, JointCommands* out, double knee_g
   out->kp.fill(s.kp);
   out->kd.fill(s.kd);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    out->kp[leg * 3 + kKnee] *= knee_gain_scale;
-    out->kd[leg * 3 + kKnee] *= knee_gain_scale;
+    out->kp[jointIndex(leg, kKnee)] *= knee_gain_scale;
+    out->kd[jointIndex(leg, kKnee)] *= knee_gain_scale;
   }
 }
 
@@ -300,8 +300,8 @@ class CheetahReferenceController final : public LoopController {
     cmd->kp.fill(kp);
     cmd->kd.fill(kd);
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      cmd->kp[leg * 3 + kKnee] *= knee_scale_;
-      cmd->kd[leg * 3 + kKnee] *= knee_scale_;
+      cmd->kp[jointIndex(leg, kKnee)] *= knee_scale_;
+      cmd->kd[jointIndex(leg, kKnee)] *= knee_scale_;
     }
   }
 

@@ -55,7 +55,7 @@ Trajectory makeHopTrajectory(const RobotModel& robot, const HopSpec& spec) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
         Vec3 ql;
         if (!kin.inverse(leg, foot_W[leg] - p, &ql)) ql = robot.standJointAngles(leg);
-        for (int j = 0; j < 3; ++j) q[leg * 3 + j] = ql[j];
+        for (int j = 0; j < 3; ++j) q[jointIndex(leg, j)] = ql[j];
       }
       return q;
     }
@@ -86,17 +86,17 @@ Trajectory makeHopTrajectory(const RobotModel& robot, const HopSpec& spec) {
       const Vec3 force = 0.25 * m * (a + Vec3(0, 0, g));  // ground on each foot, world = body axes
       for (int leg = 0; leg < kNumLegs; ++leg) {
         f.foot_force_W[leg] = force;
-        const Vec3 ql(f.q[leg * 3], f.q[leg * 3 + 1], f.q[leg * 3 + 2]);
+        const Vec3 ql = legJoints(f.q, leg);
         const Vec3 tau = -kin.jacobian(leg, ql).transpose() * force;
-        for (int j = 0; j < 3; ++j) f.tau_ff[leg * 3 + j] = tau[j];
+        for (int j = 0; j < 3; ++j) f.tau_ff[jointIndex(leg, j)] = tau[j];
       }
     } else if (f.phase == JumpPhase::kLanding) {
       const Vec3 force = 0.25 * m * Vec3(0, 0, g);
       for (int leg = 0; leg < kNumLegs; ++leg) {
         f.foot_force_W[leg] = force;
-        const Vec3 ql(f.q[leg * 3], f.q[leg * 3 + 1], f.q[leg * 3 + 2]);
+        const Vec3 ql = legJoints(f.q, leg);
         const Vec3 tau = -kin.jacobian(leg, ql).transpose() * force;
-        for (int j = 0; j < 3; ++j) f.tau_ff[leg * 3 + j] = tau[j];
+        for (int j = 0; j < 3; ++j) f.tau_ff[jointIndex(leg, j)] = tau[j];
       }
     }
     traj.frames.push_back(f);

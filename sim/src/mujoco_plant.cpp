@@ -100,11 +100,11 @@ MujocoPlant::MujocoPlant(const RobotModel& robot, const SimConfig& config, const
     for (int leg = 0; leg < kNumLegs; ++leg) {
       for (int j = 0; j < kJointsPerLeg; ++j) {
         const int jid = requireId(model_, mjOBJ_JOINT, jointName(leg, j));
-        qpos_adr_[leg * 3 + j] = model_->jnt_qposadr[jid];
-        dof_adr_[leg * 3 + j] = model_->jnt_dofadr[jid];
-        model_->dof_frictionloss[dof_adr_[leg * 3 + j]] = config_.joint_dry_friction;
+        qpos_adr_[jointIndex(leg, j)] = model_->jnt_qposadr[jid];
+        dof_adr_[jointIndex(leg, j)] = model_->jnt_dofadr[jid];
+        model_->dof_frictionloss[dof_adr_[jointIndex(leg, j)]] = config_.joint_dry_friction;
         const int aid = requireId(model_, mjOBJ_ACTUATOR, jointName(leg, j));
-        if (aid != leg * 3 + j) throw ConfigError("MuJoCo actuator order differs from the joint order");
+        if (aid != jointIndex(leg, j)) throw ConfigError("MuJoCo actuator order differs from the joint order");
       }
       foot_geom_[leg] = requireId(model_, mjOBJ_GEOM, footGeomName(leg));
     }
@@ -146,11 +146,11 @@ void MujocoPlant::resetToStand() {
   const LegKinematics kin(robot_);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (stance_offsets_B_[leg].isZero()) continue;
-    const Vec3 q_leg(q[3 * leg], q[3 * leg + 1], q[3 * leg + 2]);
+    const Vec3 q_leg = legJoints(q, leg);
     Vec3 q_new;
     if (!kin.inverse(leg, kin.footInBody(leg, q_leg) + stance_offsets_B_[leg], &q_new))
       throw ConfigError("stance offset puts the " + std::string(legName(leg)) + " foot out of reach");
-    for (int j = 0; j < kJointsPerLeg; ++j) q[3 * leg + j] = q_new[j];
+    for (int j = 0; j < kJointsPerLeg; ++j) q[jointIndex(leg, j)] = q_new[j];
   }
   setState(Vec3(0, 0, robot_.standHeight() + config_.ground_clearance), Quat::Identity(), q, Vec3::Zero(),
            Vec3::Zero(), JointVector{});

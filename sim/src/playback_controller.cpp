@@ -168,7 +168,7 @@ class PlaybackController final : public LoopController {
       qt.x() *= sideSign(leg);
       ql.x() *= sideSign(leg);
       for (int j = 0; j < 3; ++j) {
-        const int i = leg * 3 + j;
+        const int i = jointIndex(leg, j);
         const double tucked = lerp(q_takeoff_[i], qt[j], tuck);
         cmd->q_des[i] = lerp(tucked, ql[j], untuck);
       }
@@ -179,8 +179,8 @@ class PlaybackController final : public LoopController {
   bool touchdown(const RobotSensors& s) const {
     const Mat3 R = s.orientation.toRotationMatrix();
     for (int leg = 0; leg < kNumLegs; ++leg) {
-      const Vec3 q(s.q[leg * 3], s.q[leg * 3 + 1], s.q[leg * 3 + 2]);
-      const Vec3 tau(s.tau_est[leg * 3], s.tau_est[leg * 3 + 1], s.tau_est[leg * 3 + 2]);
+      const Vec3 q = legJoints(s.q, leg);
+      const Vec3 tau = legJoints(s.tau_est, leg);
       const Mat3 J = kin_.jacobian(leg, q);
       if (std::abs(J.determinant()) < 1e-6) continue;
       // tau = -J^T f  =>  f = -J^-T tau (ground on foot, body axes).

@@ -39,12 +39,12 @@ Trajectory applyRefinement(const Trajectory& plan, const RefineParams& p) {
     if (scale != 1.0)
       for (auto& tau : f.tau_ff) tau *= scale;
     if (p.push_lean != 0 && (f.phase == JumpPhase::kFourFeet || f.phase == JumpPhase::kTwoFeet))
-      for (int leg = 0; leg < kNumLegs; ++leg) f.q[leg * 3 + kHip] += p.push_lean;
+      for (int leg = 0; leg < kNumLegs; ++leg) f.q[jointIndex(leg, kHip)] += p.push_lean;
     if (p.landing_hip != 0 && f.phase == JumpPhase::kFlight && flight_end > flight_start) {
       const double s = (f.t - flight_start) / (flight_end - flight_start);
       if (s > 0.6) {
         const double w = std::min(1.0, (s - 0.6) / 0.2);  // ramps in over 20 % of the flight
-        for (int leg = 0; leg < kNumLegs; ++leg) f.q[leg * 3 + kHip] += w * p.landing_hip;
+        for (int leg = 0; leg < kNumLegs; ++leg) f.q[jointIndex(leg, kHip)] += w * p.landing_hip;
       }
     }
   }

@@ -30,7 +30,19 @@ inline double sideSign(int leg) { return (leg == kFR || leg == kRR) ? -1.0 : 1.0
 // +1 for front legs, -1 for rear legs.
 inline double frontSign(int leg) { return (leg == kFR || leg == kFL) ? 1.0 : -1.0; }
 
-using JointVector = std::array<double, kNumJoints>;  // indexed leg * 3 + joint
+using JointVector = std::array<double, kNumJoints>;  // indexed jointIndex(leg, joint)
+
+// Position of joint `joint` of leg `leg` in a 12-joint vector (legs FR FL RR RL, joints ab/ad hip knee).
+constexpr int jointIndex(int leg, int joint) { return leg * kJointsPerLeg + joint; }
+// Leg `leg`'s three joints of a 12-joint vector, and their write-back.
+template <class Vector12>
+Vec3 legJoints(const Vector12& v, int leg) {
+  return Vec3(v[jointIndex(leg, kAbad)], v[jointIndex(leg, kHip)], v[jointIndex(leg, kKnee)]);
+}
+template <class Vector12>
+void setLegJoints(Vector12* v, int leg, const Vec3& q) {
+  for (int j = 0; j < kJointsPerLeg; ++j) (*v)[jointIndex(leg, j)] = q[j];
+}
 
 // Thrown for invalid configuration or input files; the message names every problem found.
 class ConfigError : public std::runtime_error {
