@@ -96,6 +96,9 @@ landing_foot_extension: 0.04     # m below the stand's foot height: the stroke t
 # Flips: the trailing legs' feet (hips rising with the rotation) held this much higher (m, world z): an
 # under-rotated flip would touch down on them first, and their push would add to the rotation.
 landing_trailing_feet_raise_flips: 0.03
+# ... plus this fraction of their hip's drop below B at the attitude predicted for contact, at most another
+# landing_trailing_feet_raise_flips: an under-rotated flip has those hips low (docs/controller.md, "Untuck").
+landing_trailing_feet_level_gain_flips: 0.5
 landing_attitude_lead_time_flips: 0.03  # s, flips: posture placed for the attitude this far ahead at the measured rate (flips)
 # Body impedance landing: after touchdown the feet stay where they landed and the joint targets are the IK of
 # a body trajectory that starts at the measured touchdown state (velocity, attitude, rotation rate) and settles

@@ -78,7 +78,13 @@ void landingPosture(const ControlFSMData& data, const LandingAim& aim, JointVect
     // Trailing legs (their hips rise with the rotation) held higher: an under-rotated flip would put them down
     // first, and their push would add to the rotation.
     const Vec3 hip_rate_W = e.omegaWorld.cross(R * hip);
-    if (aim.trailing_raise > 0 && hip_rate_W.z() > 0) foot += R.transpose() * Vec3(0, 0, aim.trailing_raise);
+    // An under-rotated flip has them below B too (by the hip's drop at the predicted attitude): part of that
+    // drop is added, at most the raise again (more tips a front flip over its front legs).
+    if (aim.trailing_raise > 0 && hip_rate_W.z() > 0) {
+      const double raise =
+          aim.trailing_raise + std::min(aim.trailing_raise, aim.trailing_level_gain * std::max(0.0, -(R * hip).z()));
+      foot += R.transpose() * Vec3(0, 0, raise);
+    }
     Vec3 q = q_posture[leg];
     if (!kin.inverse(leg, foot, &q) || !q.allFinite()) q = q_posture[leg];
     setLegJoints(q_out, leg, q);
@@ -130,6 +136,7 @@ void FSM_State_Jump::onEnter() {
   use_plan_flight_ = flip ? c.use_plan_flight_for_flips : c.use_plan_flight_for_jumps;
   attitude_lead_ = flip ? c.landing_attitude_lead_time_flips : 0.0;
   trailing_raise_ = flip ? c.landing_trailing_feet_raise_flips : 0.0;
+  trailing_level_gain_ = flip ? c.landing_trailing_feet_level_gain_flips : 0.0;
   // Planned final attitude (continuous rpy, e.g. pitch -2 pi, is the same rotation as 0).
   R_final_ = rotationFromRpy(last.body_rpy);
   traj_->sample(traj_->info.touchdown_time, &ref_);
@@ -262,6 +269,7 @@ LandingAim FSM_State_Jump::landingAim() const {
   aim.velocity_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
   aim.attitude_lead_time = attitude_lead_;
   aim.trailing_raise = trailing_raise_;
+  aim.trailing_level_gain = trailing_level_gain_;
   return aim;
 }
 

@@ -216,6 +216,7 @@ struct PostureFixture {
     aim.velocity_W = v_W;
     aim.attitude_lead_time = attitude_lead;
     aim.trailing_raise = trailing_raise;
+    aim.trailing_level_gain = trailing_level_gain;
     landingPosture(data, aim, &q);
     return q;
   }
@@ -223,6 +224,7 @@ struct PostureFixture {
   LegController legs;
   StateEstimator est;
   ControlFSMData data;
+  double trailing_level_gain = 0.0;  // LandingAim's, for the postures above
 };
 
 TEST(LandingPosture, FeetAheadInTheDirectionOfTravelKneesStraighterThanStand) {
@@ -281,6 +283,33 @@ TEST(LandingPosture, TrailingFeetOfARotationHeldHigher) {
     // Rolling left (-x rate): the right hips (y < 0) rise.
     EXPECT_NEAR(footZ(lf, leg) - footZ(still, leg), sideSign(leg) < 0 ? raise : 0.0, 1e-6) << legName(leg);
   }
+}
+
+TEST(LandingPosture, TrailingFeetOfAnUnderRotatedFlipRaisedByPartOfTheirHipsDrop) {
+  // A back flip 0.3 rad short of its turn (nose down, still turning nose-up): the front hips, trailing, sit
+  // 0.19 sin 0.3 = 5.6 cm below B. With the level gain g their feet go up by g x that drop (at most the raise
+  // again) on top of the raise (world z); the rear (leading) feet do not move.
+  PostureFixture f;
+  const LegKinematics kin(robot());
+  const Quat under_rotated(Eigen::AngleAxisd(0.3, Vec3::UnitY()));
+  const Mat3 R = under_rotated.toRotationMatrix();
+  const Vec3 back_flip(0, -11.0, 0);
+  auto footZ_W = [&](const JointVector& q, int leg) { return (R * kin.footInBody(leg, legJoints(q, leg))).z(); };
+  const JointVector raised = f.posture(under_rotated, Vec3::Zero(), back_flip, 0.0, 0.03);
+  f.trailing_level_gain = 0.5;
+  const JointVector levelled = f.posture(under_rotated, Vec3::Zero(), back_flip, 0.0, 0.03);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double drop = -(R * robot().hipOffset(leg)).z();
+    const double expected = frontSign(leg) > 0 ? 0.5 * drop : 0.0;
+    if (frontSign(leg) > 0) {
+      EXPECT_GT(drop, 0.05);
+    }
+    EXPECT_NEAR(footZ_W(levelled, leg) - footZ_W(raised, leg), expected, 1e-6) << legName(leg);
+  }
+  // The whole drop (5.6 cm) would be more than the raise again: the extra is capped at the raise (3 cm).
+  f.trailing_level_gain = 1.0;
+  const JointVector capped = f.posture(under_rotated, Vec3::Zero(), back_flip, 0.0, 0.03);
+  EXPECT_NEAR(footZ_W(capped, kFR) - footZ_W(raised, kFR), 0.03, 1e-6);
 }
 
 TEST(LandingPosture, CapturePointShiftsFeetOnlyWhereTheFootprintFallsShort) {

@@ -98,6 +98,9 @@ struct ControllerConfig {
   double landing_foot_extension = 0.04;    // m the feet reach below the stand's foot height (stroke to absorb)
   // Flips: the feet of the trailing legs (hips rising with the rotation) held this much higher (m, world z).
   double landing_trailing_feet_raise_flips = 0.0;
+  // ... plus this fraction of their hip's drop below B at the predicted attitude (an under-rotated flip), at most
+  // another landing_trailing_feet_raise_flips.
+  double landing_trailing_feet_level_gain_flips = 0.0;
   // Body impedance landing: after touchdown the feet stay where they landed (world) and the joint targets come
   // from the IK of a body trajectory that starts at the touchdown state (position, velocity, attitude,
   // rotation rate) and settles critically damped onto the stand over the landed footprint, level. false: the

@@ -31,6 +31,7 @@ struct LandingAim {
   Vec3 velocity_W = Vec3::Zero();      // m/s, B's horizontal velocity at touchdown (measured, else planned)
   double attitude_lead_time = 0.0;     // s, placed for the attitude this far ahead at the measured rate
   double trailing_raise = 0.0;         // m, feet of the legs whose hips rise with the rotation held higher
+  double trailing_level_gain = 0.0;    // and by this fraction of their hip's drop below B
 };
 
 class FSM_State_Jump : public FSM_State {
@@ -81,6 +82,7 @@ class FSM_State_Jump : public FSM_State {
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
   double trailing_raise_ = 0;      // m, landing_trailing_feet_raise_flips for a flip, else 0
+  double trailing_level_gain_ = 0; // landing_trailing_feet_level_gain_flips for a flip, else 0
   TakeoffOdometry odometry_;       // stance samples of B's position and velocity from the planted legs
   TakeoffOdometryEstimate odo_;    // its fit at take-off (W of the plan), latched when the flight starts
   std::array<Vec3, kNumLegs> start_feet_W_{};  // m, feet measured at the jump's start (W of the plan)
