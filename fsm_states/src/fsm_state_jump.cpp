@@ -223,11 +223,17 @@ void FSM_State_Jump::runBlend(double tj) {
   writeJointTargets(q, qd, tau, config().jump_stance_gains);
 }
 
-void FSM_State_Jump::runStance() {
+void FSM_State_Jump::runStance(double tau) {
   // Frames interpolated linearly at the control rate (ref_ sampled in run()); Eq. 15 feed-forward + PD, plus
-  // the trunk feedback when configured.
+  // the trunk feedback when configured. The planted legs' odometry of this tick serves both the feedback and
+  // the take-off fit (kept as residuals against the plan, takeoff_odometry.h: one raw sample is too noisy; also
+  // with a position source, which may drop out).
   JointVector tau_ff = ref_.tau_ff;
-  if (config().stance_feedback.enabled()) addStanceFeedback(&tau_ff);
+  Vec3 p, v;
+  if (legOdometry(&p, &v)) {
+    odometry_.addSample(tau, p, v, ref_.body_pos_W, ref_.body_vel_W);
+    if (config().stance_feedback.enabled()) addStanceFeedback(p, v, &tau_ff);
+  }
   writeJointTargets(ref_.q, ref_.qd, tau_ff, config().jump_stance_gains);
 }
 
@@ -377,18 +383,9 @@ bool FSM_State_Jump::legOdometry(Vec3* position_W, Vec3* velocity_W) const {
   return true;
 }
 
-void FSM_State_Jump::updateLegOdometry(double tau) {
-  // Kept as residuals against the plan and fitted at take-off (takeoff_odometry.h): one raw sample is too noisy.
-  // Obstacle jumps take off from the ground; the plan's CoM is B.
-  Vec3 p, v;
-  if (legOdometry(&p, &v)) odometry_.addSample(tau, p, v, ref_.body_pos_W, ref_.body_vel_W);
-}
-
-void FSM_State_Jump::addStanceFeedback(JointVector* tau_ff) const {
-  // The trunk's error against the plan from the IMU and the planted legs, as a wrench shared by the planted
-  // feet and added to their feed-forward (stance_feedback.h).
-  Vec3 p, v;
-  if (!legOdometry(&p, &v)) return;
+void FSM_State_Jump::addStanceFeedback(const Vec3& p, const Vec3& v, JointVector* tau_ff) const {
+  // The trunk's error against the plan from the IMU and the planted legs' odometry (p, v: B in the plan's W),
+  // as a wrench shared by the planted feet and added to their feed-forward (stance_feedback.h).
   const StateEstimate& e = estimate();
   const Mat3 R = planFromImu() * e.orientation.toRotationMatrix();  // B -> W of the plan
   const Mat3 dR = rotationFromRpy(ref_.body_rpy) * R.transpose();    // measured -> planned, W
@@ -554,8 +551,7 @@ void FSM_State_Jump::run() {
   switch (stage_) {
     case JumpStage::kBlend: runBlend(tj); break;
     case JumpStage::kStance:
-      runStance();
-      updateLegOdometry(tau);  // also with a position source: it may drop out
+      runStance(tau);
       break;
     case JumpStage::kFlight: runFlight(tf); break;
     case JumpStage::kUntuck: runUntuck(tf); break;

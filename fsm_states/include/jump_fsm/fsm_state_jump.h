@@ -47,7 +47,7 @@ class FSM_State_Jump : public FSM_State {
 
  private:
   void runBlend(double tj);
-  void runStance();
+  void runStance(double tau);
   void runFlight(double tau);
   void runUntuck(double tau);
   void runLanding(double tj);
@@ -55,8 +55,7 @@ class FSM_State_Jump : public FSM_State {
   void advanceFlightClock(double tau);
   Mat3 planFromImu() const;  // rotation taking the estimator's W to the plan's (yaws at the jump's start)
   bool legOdometry(Vec3* position_W, Vec3* velocity_W) const;
-  void updateLegOdometry(double tau);
-  void addStanceFeedback(JointVector* tau_ff) const;
+  void addStanceFeedback(const Vec3& p, const Vec3& v, JointVector* tau_ff) const;
   LandingAim landingAim() const;
   void startLanding(double tj, bool detected);
   void startBodyLanding(const JointVector& q_meas);
