@@ -88,6 +88,8 @@ landing_capture_reach_factor: 1.6 # the footprint's reach (feet around the CoM) 
 landing_velocity_gain: 0.06       # m extra foot shift per m/s of horizontal velocity (measured, else planned);
                                  # less lets a 1.5 m/s front-jump landing vault (MuJoCo)
 landing_max_foot_shift: 0.12     # m
+landing_obstacle_clearance: 0.04 # m beyond the foot radius: a shifted foot stops this far short of the face of a
+                                 # ground obstacle it was planned beside (the plan checked its own feet, not the shift)
 landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotated for
 # Feet at the stand footprint for the landing (under the hips, landing_foot_extension lower), instead of the
 # three numbers above: the stand after the landing keeps that footprint, so no foot slides to reach it.

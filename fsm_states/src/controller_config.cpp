@@ -134,6 +134,7 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   c.landing_capture_reach_factor = r.scalar(root, "landing_capture_reach_factor", 0.5, 3);
   c.landing_velocity_gain = r.scalar(root, "landing_velocity_gain", 0, 1);
   c.landing_max_foot_shift = r.scalar(root, "landing_max_foot_shift", 0, 0.3);
+  c.landing_obstacle_clearance = r.scalar(root, "landing_obstacle_clearance", 0, 0.1);
   c.landing_max_attitude_compensation = r.scalar(root, "landing_max_attitude_compensation", 0, 1.5);
   c.landing_feet_at_stand_footprint = r.flag(root, "landing_feet_at_stand_footprint");
   c.landing_foot_extension = r.scalar(root, "landing_foot_extension", 0, 0.15);

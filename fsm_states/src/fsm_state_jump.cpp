@@ -71,7 +71,9 @@ void landingPosture(const ControlFSMData& data, const LandingAim& aim, JointVect
   const double n = shift.norm();
   if (n > c.landing_max_foot_shift) shift *= c.landing_max_foot_shift / n;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vec3 p_shifted = p_level[leg] + shift;
+    const Vec3 leg_shift =
+        aim.shift_bounds ? Vec3(RQ.transpose() * boundedShift(*aim.shift_bounds, leg, RQ * shift)) : shift;
+    const Vec3 p_shifted = p_level[leg] + leg_shift;
     // Rotate about the leg's own ab/ad joint: each leg keeps its length and points along gravity.
     const Vec3 hip = data.model->hipOffset(leg);
     Vec3 foot = hip + Q * (p_shifted - hip);
@@ -160,6 +162,11 @@ void FSM_State_Jump::onEnter() {
   odometry_.reset();
   odo_ = TakeoffOdometryEstimate{};
   planned_touchdown_z_ = ref_.body_pos_W.z();
+  std::array<Vec3, kNumLegs> planned_feet_W;
+  const Mat3 R_touchdown = rotationFromRpy(ref_.body_rpy);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    planned_feet_W[leg] = ref_.body_pos_W + R_touchdown * legs().kinematics().footInBody(leg, legJoints(ref_.q, leg));
+  shift_bounds_ = landingShiftBounds(task, planned_feet_W, data_->model->foot_radius + c.landing_obstacle_clearance);
   // Only when the flight follows the plan's swing: the hold below continues it to touchdown.
   untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump && use_plan_flight_;
   if (untuck_from_plan_) untuck_start_ = touchdown_;
@@ -276,6 +283,7 @@ LandingAim FSM_State_Jump::landingAim() const {
   aim.attitude_lead_time = attitude_lead_;
   aim.trailing_raise = trailing_raise_;
   aim.trailing_level_gain = trailing_level_gain_;
+  aim.shift_bounds = &shift_bounds_;
   return aim;
 }
 

@@ -3,7 +3,8 @@ add_library(jump_fsm_test_support STATIC fsm_test_support.cpp)
 target_link_libraries(jump_fsm_test_support PUBLIC jump::fsm GTest::gtest)
 
 foreach(name test_fsm_transitions test_jump_math test_jump_commands test_jump_e2e test_controller_config
-             test_takeoff_odometry test_obstacle_flight_clock test_stance_retarget test_stance_feedback)
+             test_takeoff_odometry test_obstacle_flight_clock test_stance_retarget test_stance_feedback
+             test_landing_clearance)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE jump_fsm_test_support GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

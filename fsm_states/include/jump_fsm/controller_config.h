@@ -88,6 +88,9 @@ struct ControllerConfig {
   double landing_capture_reach_factor = 1.0;  // the footprint's reach counts this much (leg compliance adds reach)
   double landing_velocity_gain = 0.0;      // m of foot shift per m/s of body velocity (direction of travel)
   double landing_max_foot_shift = 0.10;    // m, bound on that shift
+  // m beyond the foot radius: a shifted foot stays this far from the face of a ground obstacle it was planned
+  // beside (landing_clearance.h)
+  double landing_obstacle_clearance = 0.04;
   double landing_max_attitude_compensation = 0.7;  // rad, largest tilt the posture is rotated for
   // Landing posture with the feet at the stand footprint (feet under the hips, lowered by
   // landing_foot_extension), instead of the hip offsets and knee above: a footprint that the stand after the

@@ -19,6 +19,7 @@
 // standing. run() allocates nothing and does no I/O.
 #include "jump/trajectory.h"
 #include "jump_fsm/fsm_state.h"
+#include "jump_fsm/landing_clearance.h"
 #include "jump_fsm/landing_filter.h"
 #include "jump_fsm/stance_feedback.h"
 #include "jump_fsm/stance_retarget.h"
@@ -32,6 +33,7 @@ struct LandingAim {
   double attitude_lead_time = 0.0;     // s, placed for the attitude this far ahead at the measured rate
   double trailing_raise = 0.0;         // m, feet of the legs whose hips rise with the rotation held higher
   double trailing_level_gain = 0.0;    // and by this fraction of their hip's drop below B
+  const LandingShiftBounds* shift_bounds = nullptr;  // per foot, keeps the shifted feet off ground obstacles
 };
 
 class FSM_State_Jump : public FSM_State {
@@ -84,6 +86,7 @@ class FSM_State_Jump : public FSM_State {
   double trailing_level_gain_ = 0; // landing_trailing_feet_level_gain_flips for a flip, else 0
   TakeoffOdometry odometry_;       // stance samples of B's position and velocity from the planted legs
   TakeoffOdometryEstimate odo_;    // its fit at take-off (W of the plan), latched when the flight starts
+  LandingShiftBounds shift_bounds_;             // the landing shift's per-foot range (ground obstacles)
   std::array<Vec3, kNumLegs> start_feet_W_{};  // m, feet measured at the jump's start (W of the plan)
   double plan_from_imu_yaw_ = 0;   // rad, the plan's start yaw minus the IMU's at the jump's start
   double touchdown_at_ = 0;        // s, jump clock of the (detected or assumed) touchdown

@@ -28,3 +28,5 @@ plan left_flip_ground --family left_flip --distance 0.6 --rotation -6.2831853071
   --ground-obstacle 0.30,0.35,0.167 --seed 14491745517218903133 --budget 90000
 plan front_jump_ground_straddle --family front_jump --distance 0.318 --ground-obstacle 0.244,0.28,0.117 \
   --seed 3310951655371883927 --budget 60000
+plan left_jump_ground_straddle --family left_jump --distance 0.24 --ground-obstacle 0.19,0.23,0.083 \
+  --seed 6815197348747909371 --budget 60000

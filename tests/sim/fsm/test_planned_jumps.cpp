@@ -307,6 +307,20 @@ TEST_F(SimPlannedJumps, StraddledGroundObstacleLandsWithTheThighsClear) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
+TEST_F(SimPlannedJumps, SideJumpOverAGroundObstacleShiftsItsLandingFeetNoFurtherThanTheObstacle) {
+  // Left jump 0.24 m straddling an 8.3 cm obstacle [0.19, 0.23] m (tests/sim/data/README.md): the plan's right
+  // feet touch down 6 cm short of it, and the landing's capture shift (about 9 cm at 1.2 m/s sideways) would put
+  // the front-right foot on it; the shift stops short of the obstacle's face (landing_obstacle_clearance).
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/left_jump_ground_straddle.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kLeftJump);
+  task.distance = 0.24;
+  task.num_obstacles = 1;
+  task.obstacles[0] = jump::Obstacle{jump::Obstacle::Kind::kGround, 0.19, 0.23, 0.083};
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
+  EXPECT_TRUE(m.success_tight) << jump::sim::metricsJson(m);
+}
+
 TEST_F(SimPlannedJumps, FrontFlipLandsAsPlannedAndThePushLeanSteersItsTakeOff) {
   // Front flip 0.1 m, +2 pi (tests/sim/data/README.md): as planned it lands on target. The refinement's push_lean
   // (every stance hip reference + p, refinement.h) moves the horizontal take-off speed: -0.03 rad pushes it forward.
