@@ -18,6 +18,7 @@
 #include "jump/library_index.h"
 #include "jump/robot_model.h"
 #include "jump/trajectory.h"
+#include "jump_planner/online_plan.h"
 #include "jump_planner/plan.h"
 #include "jump_planner/planner_config.h"
 
@@ -107,8 +108,7 @@ int runPlanCommand(int argc, char** argv) {
       IndexLoadReport report;
       const LibraryIndex index = readLibraryIndex(warm_start_dir + "/index.yaml", &report);
       for (const auto& e : report.errors) std::fprintf(stderr, "jump_planner plan: warm start: %s\n", e.c_str());
-      const int dim = makeJumpProblem(robot, cfg, task, opt.fitness_mode)->dimension();
-      opt.initial_designs = warmStartDesigns(index, task, dim, warm_start_count);
+      opt.initial_designs = libraryWarmStart(robot, cfg, index, task, opt.fitness_mode, warm_start_count);
       if (!quiet)
         std::fprintf(stderr, "[plan] warm start: %zu designs from %s\n", opt.initial_designs.size(),
                      warm_start_dir.c_str());
