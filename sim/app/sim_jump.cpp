@@ -1,9 +1,10 @@
 // sim_jump: runs stand, jump, land, stand in MuJoCo with the controller in the loop and judges the jump;
 // --certify runs every entry of a library and writes the certification into its index; --refine tunes the
 // uncertified ones. docs/simulation.md lists the flags and the metrics.
+// --online plans a task the library does not hold before running it (docs/library.md, "Online planning").
 // Exit status (README "Command line"): 0 the jump succeeded / every entry run certified; 1 a runtime failure
-// (a file, nothing could run); 2 bad usage; 3 the jump failed the judge, no library entry for the task, or
-// some entry run is not certified.
+// (a file, nothing could run); 2 bad usage; 3 the jump failed the judge, no library entry for the task (or
+// no online plan through the fast checks), or some entry run is not certified.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -30,6 +31,10 @@
 #ifdef JUMP_SIM_HAVE_FSM
 #include "jump_sim/fsm_loop_controller.h"
 #endif
+#ifdef JUMP_SIM_HAVE_PLANNER
+#include "jump_planner/online_plan.h"
+#include "jump_planner/planner_config.h"
+#endif
 
 namespace {
 
@@ -51,6 +56,9 @@ struct Args {
   jump::cli::TaskFlags task;
   bool hop = false, json = false, certify = false, no_write = false, refine = false, allow_uncertified = false;
   bool progress = false, quiet = false;
+  bool online = false;    // with --library: plan the task when no entry matches within the selector's accuracy
+  long online_budget = 0;  // evaluations of that plan (0: the planner config's)
+  std::string planner_config;
   int rollouts = 40;
   std::string render_dir, log_csv, name;
   std::string controller =
@@ -336,11 +344,51 @@ int runRefine(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   return certified == ran ? jump::cli::kExitOk : jump::cli::kExitRefused;
 }
 
+// The selector's answer does not land where asked: refused, or only the nearest entry (outside the accuracy).
+bool selectionMisses(const Selection& s) { return !s.ok || s.rule == SelectionRule::kNearest; }
+
+// sim_jump --online: the task planned from the library's warm start through the fast checks; the closed-loop
+// run that follows is the MuJoCo judge. `*summary` gets what the planner did (the JSON's "online" object).
+Trajectory planOnlineForRun(const Args& a, const RobotModel& robot, const TrajectoryLibrary& library,
+                            const JumpTask& task, Json* summary) {
+#ifdef JUMP_SIM_HAVE_PLANNER
+  using namespace jump::planner;
+  const auto config =
+      loadPlannerConfig(a.planner_config.empty() ? defaultPlannerConfigPath() : a.planner_config);
+  OnlinePlanOptions opt;
+  opt.plan.solver = config->default_solver;
+  opt.plan.fitness_mode = config->mode;
+  opt.plan.budget = a.online_budget;
+  opt.plan.threads = a.threads;
+  LibraryIndex index;
+  index.entries = library.entries();
+  const OnlinePlan p = planOnline(robot, config, index, task, opt);
+  const PlanResult& r = p.result;
+  (*summary)["passed_fast_checks"] = p.passed;
+  (*summary)["feasible"] = r.feasible;
+  (*summary)["evaluations"] = r.evaluations;
+  (*summary)["seconds"] = r.seconds;
+  (*summary)["warm_start_designs"] = p.warm_start_designs;
+  (*summary)["energy_j"] = r.energy_j;
+  (*summary)["resim_position_error_m"] = r.landing_position_error_m;
+  (*summary)["resim_orientation_error_rad"] = r.landing_orientation_error_rad;
+  std::fprintf(stderr, "online: %s, %ld evaluations in %.2f s from %d warm-start designs%s%s\n",
+               p.passed ? "planned" : "not played", r.evaluations, r.seconds, p.warm_start_designs,
+               p.passed ? "" : ": ", p.why.c_str());
+  if (!p.passed) throw Refused("online plan refused: " + p.why);
+  return r.trajectory;
+#else
+  (void)a, (void)robot, (void)library, (void)task, (void)summary;
+  throw UsageError("this build has no planner (JUMP_BUILD_PLANNER): --online is not available");
+#endif
+}
+
 int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
   JumpTask task;
   Trajectory traj;
   std::string name = a.name;
   std::unique_ptr<TrajectoryLibrary> library;
+  Json online;  // the online plan's summary (null: played from the library)
   if (a.hop) {
     // The hop's task is its own: of the task flags only --distance (its forward distance) applies.
     jump::cli::TaskFlags rest = a.task;
@@ -368,17 +416,24 @@ int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
     for (const auto& e : report.errors) std::fprintf(stderr, "library: %s\n", e.c_str());
     SelectorOptions sel;
     const Selection s = library->select(task, sel);
-    if (!s.ok) throw Refused(std::string("no library entry for the task: ") + s.reason);
-    traj = *s.trajectory;
-    if (name.empty()) name = s.entry->id;
-    std::fprintf(stderr, "library: selected %s (rule %s, distance %.3f)\n", s.entry->id.c_str(),
-                 selectionRuleName(s.rule), s.distance);
+    if (a.online && selectionMisses(s)) {
+      std::fprintf(stderr, "library: %s (distance %.3f): planning online\n",
+                   s.ok ? "only the nearest entry, outside the accuracy" : s.reason, s.distance);
+      traj = planOnlineForRun(a, robot, *library, task, &online);
+      if (name.empty()) name = std::string("online_") + familyName(task.family);
+    } else {
+      if (!s.ok) throw Refused(std::string("no library entry for the task: ") + s.reason);
+      traj = *s.trajectory;
+      if (name.empty()) name = s.entry->id;
+      std::fprintf(stderr, "library: selected %s (rule %s, distance %.3f)\n", s.entry->id.c_str(),
+                   selectionRuleName(s.rule), s.distance);
+    }
   } else {
     throw UsageError("give --trajectory FILE, --library DIR or --hop");
   }
   std::unique_ptr<LoopController> controller;
 #ifdef JUMP_SIM_HAVE_FSM
-  if (a.controller == "fsm" && library)
+  if (a.controller == "fsm" && library && online.is_null())
     controller = makeFsmController(robot, a.controller_config, library.get(), a.allow_uncertified);
 #endif
   if (!controller) controller = makeFactory(a, robot)(task, traj);
@@ -406,10 +461,13 @@ int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
       std::fprintf(stderr, "render: %s\n", e.what());
     }
   }
-  if (a.json)
-    jump::cli::printJson(jump::cli::parseJson(metricsJson(m)));
-  else
+  if (a.json) {
+    Json j = jump::cli::parseJson(metricsJson(m));
+    if (!online.is_null()) j["online"] = online;
+    jump::cli::printJson(j);
+  } else {
     printHuman(name + " (" + describeTask(task) + ")", m);
+  }
   return m.success ? jump::cli::kExitOk : jump::cli::kExitRefused;
 }
 
@@ -433,7 +491,7 @@ int main(int argc, char** argv) {
   app.add_option("--rollout", a.rollout, "with --trajectory: run rollout K of --certify --robust for this entry (its id, --seed)")
       ->check(jump::cli::range(0, 9999));
   app.add_flag("--failures", a.failures, "with --certify --robust: list every failed rollout and its perturbation");
-  app.add_option("--threads", a.threads, "with --certify or --refine: runs in parallel")->check(jump::cli::range(1, 16));
+  app.add_option("--threads", a.threads, "with --certify or --refine: runs in parallel; with --online: planner threads")->check(jump::cli::range(1, 16));
   app.add_option("--robust", a.robust,
                  "with --certify: randomized rollouts per entry besides the nominal run (friction, trunk mass and "
                  "CoM, torque constants, latency, landing height, stance, sensor noise; docs/simulation.md); with "
@@ -452,6 +510,14 @@ int main(int argc, char** argv) {
   app.add_option("--sim-config", a.sim_config, "sim YAML (default config/sim/mujoco.yaml)");
   app.add_option("--cone", a.cone, "override the friction cone")->check(jump::cli::oneOf({"elliptic", "pyramidal"}, "cone"));
   app.add_option("--impratio", a.impratio, "override impratio")->check(jump::cli::range(1.0, 1000.0));
+  auto* online = app.add_flag("--online", a.online,
+                              "with --library: plan the task (warm-started from the library, fast checks) when no "
+                              "entry matches it within the selector's accuracy, then run the plan");
+  app.add_option("--online-budget", a.online_budget, "with --online: planner evaluations (default: the planner config's)")
+      ->check(jump::cli::nonNegative())
+      ->needs(online);
+  app.add_option("--planner-config", a.planner_config, "with --online: planner YAML (default config/planner/default.yaml)")
+      ->needs(online);
   app.add_flag("--allow-uncertified", a.allow_uncertified,
                "with --library: let the controller play entries the simulator has not certified");
   app.add_flag("--json", a.json, "print the result as one JSON object on stdout");
@@ -462,6 +528,8 @@ int main(int argc, char** argv) {
   jump::cli::addRenamedOption(app, "--robot", "--robot-config");
   if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
   try {
+    if (a.online && (a.library.empty() || a.refine || a.certify))
+      throw UsageError("--online needs --library DIR and a task (not --certify or --refine)");
     if ((a.refine || a.certify) && a.library.empty())
       throw UsageError(std::string(a.refine ? "--refine" : "--certify") + " needs --library DIR");
     // The robot trusts a certificate: it must come from the robot's own controller, not the sim's tracker.

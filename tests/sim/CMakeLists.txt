@@ -30,3 +30,13 @@ target_link_libraries(sim_fsm_test_stop_during_jump PRIVATE jump_stop_run)
 add_executable(sim_stop_study ${CMAKE_CURRENT_SOURCE_DIR}/fsm/stop_study.cpp)
 target_link_libraries(sim_stop_study PRIVATE jump_stop_run)
 target_compile_definitions(sim_stop_study PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Online planning (docs/library.md, "Online planning"): a two-entry front-jump library (fixture), sim_jump
+# --online on a task between its entries.
+set(JUMP_ONLINE_LIBRARY ${CMAKE_CURRENT_BINARY_DIR}/online/library)
+add_test(NAME sim_online_library
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/build_library.sh $<TARGET_FILE_DIR:jump_planner> ${JUMP_ONLINE_LIBRARY})
+set_tests_properties(sim_online_library PROPERTIES FIXTURES_SETUP online_library TIMEOUT 300)
+add_test(NAME sim_online_sim_jump
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/sim_jump_online.sh $<TARGET_FILE_DIR:sim_jump> ${JUMP_ONLINE_LIBRARY})
+set_tests_properties(sim_online_sim_jump PROPERTIES FIXTURES_REQUIRED online_library TIMEOUT 180)
