@@ -26,6 +26,46 @@ struct JumpController::Impl {
     if (why) *why = reason;
   }
 
+  // Sequence bookkeeping, then the task and the robot: false (refused, with *why) when no jump may start.
+  bool admit(const JumpTask& task, uint32_t sequence, std::string* why) {
+    // Sequence numbers only grow: a stale or repeated one is dropped before anything else is looked at.
+    if (sequence <= last_sequence_seen) {
+      refuse(sequence, "stale or repeated sequence number " + std::to_string(sequence) + " (last " +
+                           std::to_string(last_sequence_seen) + ")", why);
+      return false;
+    }
+    last_sequence_seen = sequence;
+    return ready(task, sequence, why);
+  }
+
+  // The task within the limits, nothing pending or in flight, the robot standing still in BalanceStand.
+  bool ready(const JumpTask& task, uint32_t sequence, std::string* why) {
+    const std::string invalid = checkJumpTask(config, task);
+    if (!invalid.empty()) return refuse(sequence, invalid, why), false;
+    if (data.jump.pending || data.jump.active || fsm.currentStateName() == FsmStateName::kJump)
+      return refuse(sequence, "jump already pending or in progress", why), false;
+    if (fsm.currentStateName() != FsmStateName::kBalanceStand || fsm.operatingMode() != OperatingMode::kNormal)
+      return refuse(sequence, std::string("not standing: state ") + fsmStateName(fsm.currentStateName()), why), false;
+    const double since = data.report.standing_since;
+    if (!data.report.standing || since < 0 || time - since < config.standing_min_time)
+      return refuse(sequence, "not standing still yet (balance_stand check)", why), false;
+    return true;
+  }
+
+  // The FSM enters the jump state with `sel` at the next tick.
+  void start(const JumpTask& task, uint32_t sequence, const Selection& sel) {
+    data.jump.pending = true;
+    data.jump.active = false;
+    data.jump.task = task;
+    data.jump.sequence = sequence;
+    data.jump.selection = sel;
+    data.desiredMode = ControlMode::kJump;
+    accepted_sequence = sequence;
+    selected_entry = sel.entry;
+    selection_distance = sel.distance;
+    ++requests_accepted;
+  }
+
   const RobotModel model;
   const ControllerConfig config;
   const TrajectoryLibrary* library;
@@ -56,6 +96,7 @@ JumpController::~JumpController() = default;
 
 const ControllerConfig& JumpController::config() const { return impl_->config; }
 const RobotModel& JumpController::model() const { return impl_->model; }
+const TrajectoryLibrary* JumpController::library() const { return impl_->library; }
 double JumpController::dt() const { return impl_->data.dt; }
 const ControllerData& JumpController::data() const { return impl_->out; }
 
@@ -107,36 +148,31 @@ bool JumpController::requestControlMode(ControlMode mode, std::string* why) {
 
 bool JumpController::requestJump(const JumpTask& task, uint32_t sequence, std::string* why) {
   Impl& m = *impl_;
-  const ControllerConfig& c = m.config;
-  // Sequence numbers only grow: a stale or repeated one is dropped before anything else is looked at.
-  if (sequence <= m.last_sequence_seen) {
-    m.refuse(sequence, "stale or repeated sequence number " + std::to_string(sequence) + " (last " +
-                           std::to_string(m.last_sequence_seen) + ")", why);
-    return false;
-  }
-  m.last_sequence_seen = sequence;
-  const std::string invalid = checkJumpTask(c, task);
-  if (!invalid.empty()) return m.refuse(sequence, invalid, why), false;
-  if (m.data.jump.pending || m.data.jump.active || m.fsm.currentStateName() == FsmStateName::kJump)
-    return m.refuse(sequence, "jump already pending or in progress", why), false;
-  if (m.fsm.currentStateName() != FsmStateName::kBalanceStand || m.fsm.operatingMode() != OperatingMode::kNormal)
-    return m.refuse(sequence, std::string("not standing: state ") + fsmStateName(m.fsm.currentStateName()), why), false;
-  const double since = m.data.report.standing_since;
-  if (!m.data.report.standing || since < 0 || m.time - since < c.standing_min_time)
-    return m.refuse(sequence, "not standing still yet (balance_stand check)", why), false;
+  if (!m.admit(task, sequence, why)) return false;
   Selection sel;
-  const std::string no_entry = selectJumpEntry(c, m.model, m.library, task, &sel);
+  const std::string no_entry = selectJumpEntry(m.config, m.model, m.library, task, &sel);
   if (!no_entry.empty()) return m.refuse(sequence, no_entry, why), false;
-  m.data.jump.pending = true;
-  m.data.jump.active = false;
-  m.data.jump.task = task;
-  m.data.jump.sequence = sequence;
-  m.data.jump.selection = sel;
-  m.data.desiredMode = ControlMode::kJump;
-  m.accepted_sequence = sequence;
-  m.selected_entry = sel.entry;
-  m.selection_distance = sel.distance;
-  ++m.requests_accepted;
+  m.start(task, sequence, sel);
+  if (why) why->clear();
+  return true;
+}
+
+bool JumpController::admitOnlineJump(const JumpTask& task, uint32_t sequence, std::string* why) {
+  if (!impl_->admit(task, sequence, why)) return false;
+  if (why) why->clear();
+  return true;
+}
+
+bool JumpController::playPlannedJump(const JumpTask& task, uint32_t sequence, const Trajectory* trajectory,
+                                     const LibraryEntry* entry, std::string* why) {
+  Impl& m = *impl_;
+  if (!m.ready(task, sequence, why)) return false;
+  Selection sel;
+  sel.ok = trajectory != nullptr;
+  sel.entry = entry;
+  sel.trajectory = trajectory;
+  if (!sel.ok) return m.refuse(sequence, "no planned trajectory", why), false;
+  m.start(task, sequence, sel);
   if (why) why->clear();
   return true;
 }

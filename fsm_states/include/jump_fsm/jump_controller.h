@@ -74,6 +74,17 @@ class JumpController {
   // Accepted: the FSM enters the jump state at the next tick.
   bool requestJump(const JumpTask& task, uint32_t sequence, std::string* why);
 
+  // Online planning (jump_ctrl online_planning): the checks of requestJump up to the library (sequence, task,
+  // nothing pending, standing still) for a task that will be planned, with the sequence bookkeeping; nothing
+  // starts. True when the task may be planned.
+  bool admitOnlineJump(const JumpTask& task, uint32_t sequence, std::string* why);
+  // Plays `trajectory` for `task` as the jump of command `sequence` (admitted by admitOnlineJump): refused like
+  // requestJump when a jump is pending or in flight or the robot is not standing still. `trajectory` and
+  // `entry` (its id is reported as selected_entry) must outlive the jump and stay valid until the next jump
+  // is accepted.
+  bool playPlannedJump(const JumpTask& task, uint32_t sequence, const Trajectory* trajectory, const LibraryEntry* entry,
+                       std::string* why);
+
   // Records a jump command the caller found malformed before it could become a JumpTask (e.g. an LCM
   // message with a target off the family's axis): the same bookkeeping as a refusal in requestJump (a stale
   // sequence number is reported as such). Always returns false.
@@ -82,6 +93,7 @@ class JumpController {
   JumpStatus status() const;
   const ControllerConfig& config() const;
   const RobotModel& model() const;
+  const TrajectoryLibrary* library() const;  // may be null
   double dt() const;  // s, control period (1 / config.control_rate_hz)
 
   // Read-only views for publishers (leg_control_data/command, state estimate). Valid after runOnce.
