@@ -6,7 +6,9 @@
     arm SECONDS [--seq N]        jumps are accepted for SECONDS (at most 30) of robot time
     disarm [--seq N]
     jump FAMILY [--distance M] [--rotation RAD] [--landing-height M] [--landing-surface-start M]
-                [--ground-obstacle S,E,H]... [--aerial-obstacle S,E,H]... [--seq N]   (jump_cmd's task flags)
+                [--ground-obstacle S,E,H]... [--aerial-obstacle S,E,H]... [--seq N] [--online]
+                                 (jump_cmd's task flags; --online: plan the task when the library misses it,
+                                 wait up to --timeout for the plan)
     status
     wait [--state NAME] [--standing] [--jumps N]
     flood --count N              send N malformed (NaN) jump commands as fast as possible
@@ -49,6 +51,7 @@ UNSIGNED = bytes(MAC_BYTES)
 CHANNELS = {"fsm_command": "fsm_command", "jump_command": "jump_command", "jump_status": "jump_status",
             "leg_control_data": "leg_control_data", "leg_control_command": "leg_control_command",
             "state_estimator": "state_estimator"}
+ONLINE_PLANNING = 1  # jump_status_lcmt.online_state
 
 
 def load_key(path):
@@ -88,10 +91,11 @@ def canonical_fsm(m):
 
 def canonical_jump(m):
     """docs/security.md: the bytes the MAC of a jump_command_lcmt covers."""
-    return (b"jump_command_lcmt/v1\0" + struct.pack(">qii", m.timestamp_us, m.sequence, m.family) +
+    return (b"jump_command_lcmt/v2\0" + struct.pack(">qii", m.timestamp_us, m.sequence, m.family) +
             struct.pack(">3d3dd", *m.target_position, *m.target_rpy, m.landing_surface_start) +
             struct.pack(">i4i", m.num_obstacles, *m.obstacle_kind) +
-            struct.pack(">4d4d4d", *m.obstacle_start, *m.obstacle_end, *m.obstacle_height))
+            struct.pack(">4d4d4d", *m.obstacle_start, *m.obstacle_end, *m.obstacle_height) +
+            struct.pack(">i", m.online))
 
 
 def sign(key, msg):
@@ -210,6 +214,7 @@ def main():
     j.add_argument("--ground-obstacle", action="append", default=[], metavar="START,END,HEIGHT")
     j.add_argument("--aerial-obstacle", action="append", default=[], metavar="START,END,HEIGHT")
     j.add_argument("--seq", type=int)
+    j.add_argument("--online", action="store_true")
     sub.add_parser("status")
     w = sub.add_parser("wait")
     w.add_argument("--state")
@@ -336,14 +341,22 @@ def main():
     msg.num_obstacles = len(obstacles)
     msg.obstacle_kind = kind
     msg.obstacle_start, msg.obstacle_end, msg.obstacle_height = start, end, height
+    msg.online = 1 if a.online else 0
     c.publish("jump_command", sign(key, msg))
     if not c.wait_for(a.timeout, lambda s: s.commands_received > before.commands_received):
         print("jump_cmd.py: no answer", file=sys.stderr)
         return 1
     s = c.latest
+    if a.online and s.online_sequence == msg.sequence and s.online_state == ONLINE_PLANNING:
+        print(f"planning online (sequence {msg.sequence})")
+        c.wait_for(a.timeout, lambda s: s.online_state != ONLINE_PLANNING or s.accepted_sequence == msg.sequence)
+        s = c.latest
     if s.requests_accepted > before.requests_accepted and s.accepted_sequence == msg.sequence:
         print(f"accepted: {a.family} (sequence {msg.sequence}, entry {s.selected_entry})")
         return 0
+    if a.online and s.online_sequence == msg.sequence and s.online_message:
+        print(f"refused: {s.online_message}")
+        return 3
     print(f"refused: {s.auth_refusal if s.auth_refused > before.auth_refused else s.last_refusal}")
     return 3
 

@@ -24,3 +24,6 @@ command_auth:                    # docs/security.md
   key_file: ""                   # HMAC key (jump_cmd keygen FILE), relative to this folder; "" = no key: jump_ctrl
                                  # then accepts only damping from LCM (--key FILE sets one, --insecure accepts all)
   timestamp_window: 0.5          # s, a command whose timestamp differs more from the controller's clock is refused
+# online_planning: true         # plan a task the library misses when jump_cmd asks (--online; docs/library.md
+                                 # "Online planning"); absent: on with --backend sim, off with can and test
+online_planning_budget: 0        # evaluations of an online plan; 0 = the planner config's (solver.budget)

@@ -11,7 +11,8 @@ target_include_directories(jump_command_auth PUBLIC $<BUILD_INTERFACE:${CMAKE_CU
                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(jump_command_auth PUBLIC jump::lcm_types PRIVATE PkgConfig::SODIUM)
 
-add_library(jump_ctrl_process STATIC process_config.cpp lcm_messages.cpp controller_process.cpp arming.cpp realtime.cpp)
+add_library(jump_ctrl_process STATIC process_config.cpp lcm_messages.cpp controller_process.cpp
+            controller_process_online.cpp online_planning.cpp arming.cpp realtime.cpp)
 add_library(jump::ctrl_process ALIAS jump_ctrl_process)
 set_target_properties(jump_ctrl_process PROPERTIES EXPORT_NAME ctrl_process)
 target_include_directories(jump_ctrl_process PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -26,6 +27,15 @@ target_link_libraries(jump_ctrl PRIVATE jump_ctrl_process jump_cli)
 if(JUMP_BUILD_SIM)
   target_link_libraries(jump_ctrl PRIVATE jump::sim)
   target_compile_definitions(jump_ctrl PRIVATE JUMP_CTRL_HAVE_SIM=1)
+endif()
+# Online planning (online_plan_function.cpp): the planner, and with the sim back end the MuJoCo judge.
+if(JUMP_BUILD_PLANNER)
+  target_sources(jump_ctrl PRIVATE online_plan_function.cpp)
+  target_link_libraries(jump_ctrl PRIVATE jump::planner)
+  target_compile_definitions(jump_ctrl PRIVATE JUMP_CTRL_HAVE_PLANNER=1)
+  if(JUMP_BUILD_SIM)
+    target_link_libraries(jump_ctrl PRIVATE jump_sim_fsm)
+  endif()
 endif()
 if(JUMP_BUILD_CAN)
   target_link_libraries(jump_ctrl PRIVATE jump::robot_interface)

@@ -93,7 +93,7 @@ Canonical canonicalBytes(const fsm_command_lcmt& m) {
 Canonical canonicalBytes(const jump_command_lcmt& m) {
   Canonical c;
   Writer w(&c);
-  w.tag("jump_command_lcmt/v1");
+  w.tag("jump_command_lcmt/v2");
   w.i64(m.timestamp_us);
   w.i32(m.sequence);
   w.i32(m.family);
@@ -105,6 +105,7 @@ Canonical canonicalBytes(const jump_command_lcmt& m) {
   for (double v : m.obstacle_start) w.f64(v);
   for (double v : m.obstacle_end) w.f64(v);
   for (double v : m.obstacle_height) w.f64(v);
+  w.i32(m.online);
   return c;
 }
 

@@ -32,6 +32,10 @@ ControllerProcess::ControllerProcess(lcm::LCM& lcm, RobotBridge& bridge, JumpCon
 }
 
 ControllerProcess::~ControllerProcess() {
+  if (online_) {
+    if (online_last_ != online_playing_) online_->retire(online_last_);
+    online_->retire(online_playing_);
+  }
   lcm_.unsubscribe(fsm_sub_);
   lcm_.unsubscribe(jump_sub_);
 }
@@ -137,6 +141,7 @@ void ControllerProcess::onJumpCommand(const lcm::ReceiveBuffer*, const std::stri
     if (!admit(*msg, &why)) return refuseUnauthenticated(why);
     if (!taskFromCommand(*msg, &task, &why)) ctrl_.rejectJump(seq, why, &why);
     else if (!arming_.armed()) ctrl_.rejectJump(seq, "not armed (arm first: fsm_command control_mode 100)", &why);
+    else if (msg->online != 0) handleOnlineJump(task, seq);
     else ctrl_.requestJump(task, seq, &why);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_ctrl: jump command %u: internal error: %s\n", seq, e.what());
@@ -209,6 +214,7 @@ void ControllerProcess::step() {
   bridge_.advance(ctrl_.dt());
   const JumpStatus s = ctrl_.status();
   arming_.update(s);
+  serviceOnline();
   publishStreams(s.time);
 }
 

@@ -5,6 +5,7 @@
 //     disarm [--seq N]
 //     jump [FAMILY] [task flags: --preset, --family, --distance, --rotation, --landing-height,
 //                   --landing-surface-start, --ground-obstacle S,E,H, --aerial-obstacle S,E,H] [--seq N]
+//          [--online]                plan the task when the library misses it; waits up to --timeout for the plan
 //     status [--json]
 //     wait [--state NAME] [--standing] [--jumps N] [--json]
 //     keygen FILE                    a new key file (mode 0600) for jump_ctrl --key and jump_cmd --key
@@ -31,6 +32,7 @@
 #include "jump_cli/json.h"
 #include "jump_cli/task_flags.h"
 #include "jump_ctrl/lcm_messages.h"
+#include "jump_ctrl/online_planning.h"
 #include "jump_ctrl/process_config.h"
 
 namespace {
@@ -77,7 +79,9 @@ class StatusListener {
   X(fsm_command_sequence) X(fsm_command_response) X(fault) X(selected_entry) X(touchdown_detected)              \
   X(touchdown_time) X(planned_touchdown_time) X(robot_time) X(loop_overruns) X(command_auth) X(auth_refused)    \
   X(auth_refusal) X(armed) X(arm_remaining) X(disarm_reason) X(stop_latched) X(loop_ticks_timed)                \
-  X(loop_lateness_p50) X(loop_lateness_p99) X(loop_lateness_max)
+  X(loop_lateness_p50) X(loop_lateness_p99) X(loop_lateness_max) X(online_planning) NAMED(online_state, online_state_name) \
+  X(online_sequence) X(online_evaluations) X(online_feasible) X(online_best_fitness) X(online_seconds)          \
+  X(online_message)
 
 template <class T>
 Json statusValue(const T& v) {
@@ -152,6 +156,10 @@ int main(int argc, char** argv) {
       ->check(jump::cli::oneOf(jump::cli::familyNames(), "family"));
   jump::cli::addTaskFlags(*jump, &task_flags);
   addSeq(jump);
+  bool online = false;
+  jump->add_flag("--online", online,
+                 "plan the task online when no library entry matches it within the selector's accuracy (jump_ctrl "
+                 "online_planning); waits up to --timeout for the plan");
   bool json = false;
   CLI::App* status = app.add_subcommand("status", "print the controller's status");
   status->add_flag("--json", json, "one JSON object");
@@ -279,14 +287,30 @@ int main(int argc, char** argv) {
     const int64_t sequence = seq ? *seq : nextSequence(listener.latest().last_sequence_seen);
     if (sequence < 0) return kExitFailure;
     jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(sequence), wallMicros());
+    m.online = online ? 1 : 0;
     if (key) jump::fsm::auth::sign(*key, &m);
     lcm.publish(pc.channels.jump_command, &m);
     if (!listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
       return std::cerr << "jump_cmd: no answer from jump_ctrl\n", kExitFailure;
+    const auto planning = [&](const jump_status_lcmt& s) {
+      return s.online_sequence == sequence && s.online_state == static_cast<int32_t>(OnlineState::kPlanning);
+    };
+    if (online && planning(listener.latest())) {
+      std::cout << "planning online (sequence " << sequence << ")" << std::endl;
+      if (!listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return !planning(s); }))
+        return std::cerr << "jump_cmd: still planning after " << timeout << " s\n", kExitFailure;
+    }
     const jump_status_lcmt& s = listener.latest();
     if (s.requests_accepted > accepted_before && s.accepted_sequence == sequence) {
       std::cout << "accepted: " << task_name << " (sequence " << sequence << ", entry " << s.selected_entry << ")\n";
+      if (online && s.online_sequence == sequence)
+        std::cout << "online plan: " << s.online_evaluations << " evaluations, " << s.online_seconds << " s; "
+                  << s.online_message << "\n";
       return kExitOk;
+    }
+    if (online && s.online_sequence == sequence && !s.online_message.empty()) {
+      std::cout << "refused: online plan: " << s.online_message << "\n";
+      return kExitRefused;
     }
     std::cout << "refused: " << (s.auth_refused > auth_refused_before ? s.auth_refusal : s.last_refusal) << "\n";
     return kExitRefused;

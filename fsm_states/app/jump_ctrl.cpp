@@ -25,6 +25,9 @@
 #include "jump_sim/mujoco_bridge.h"
 #include "jump_sim/plant_summary.h"
 #endif
+#ifdef JUMP_CTRL_HAVE_PLANNER
+#include "online_plan_function.h"
+#endif
 #ifdef JUMP_CTRL_HAVE_CAN
 #include "jump_can/can_bridge.h"
 #include "jump_can/can_config.h"
@@ -145,6 +148,28 @@ void writeReport(const std::string& path, const jump::fsm::JumpStatus& s, long t
   (void)sim;
 #endif
 }
+// The online planner when the process config asks for it (absent: on with the sim back end, off with can and
+// test), else null. With the sim back end a plan must also land in MuJoCo before it is played.
+std::unique_ptr<jump::fsm::OnlinePlanner> makeOnlinePlanner(const Args& a, const jump::fsm::ProcessConfig& pc,
+                                                            const jump::RobotModel& model,
+                                                            const jump::TrajectoryLibrary* library) {
+  if (!pc.online_planning.enabled.value_or(a.backend == "sim")) return nullptr;
+#ifdef JUMP_CTRL_HAVE_PLANNER
+  jump::fsm::OnlinePlanSetup setup;
+  setup.robot = model;
+  setup.library = library;
+  setup.budget = pc.online_planning.budget;
+  setup.judge = a.backend == "sim";
+  setup.controller_config = a.config;
+  std::cerr << "jump_ctrl: online planning on (" << (setup.judge ? "fast checks and the MuJoCo judge" : "fast checks")
+            << ")\n";
+  return std::make_unique<jump::fsm::OnlinePlanner>(jump::fsm::makeOnlinePlanFunction(setup));
+#else
+  (void)model, (void)library;
+  throw std::runtime_error("online_planning: this jump_ctrl was built without the planner (JUMP_BUILD_PLANNER)");
+#endif
+}
+
 // --insecure, else the key of --key or of the process config, else no key (damping only).
 jump::fsm::CommandPolicy commandPolicy(const Args& a, const jump::fsm::ProcessConfig& pc) {
   using jump::fsm::CommandPolicy;
@@ -199,7 +224,10 @@ int main(int argc, char** argv) {
     SimPlant sim;
     std::unique_ptr<jump::RobotBridge> bridge = makeBridge(a, model, cfg, &sim);
     jump::fsm::JumpController controller(model, cfg, library.get());
+    // Before the real-time setup: the worker keeps normal scheduling and every CPU.
+    const std::unique_ptr<jump::fsm::OnlinePlanner> online = makeOnlinePlanner(a, pc, model, library.get());
     jump::fsm::ControllerProcess process(lcm, *bridge, controller, pc, policy);
+    process.setOnlinePlanner(online.get());
     if (!a.jump_preset.empty()) process.scheduleJump(*jump::showcaseTask(a.jump_preset));
     if (a.stand_up) {
       std::string why;

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "jump_ctrl/online_planning.h"
+
 namespace jump::fsm {
 namespace {
 constexpr double kOffAxis = 1e-9;
@@ -124,6 +126,15 @@ jump_status_lcmt statusMessage(const JumpStatus& s, const ProcessStatus& p, int6
   m.loop_lateness_p50 = p.loop_lateness_p50;
   m.loop_lateness_p99 = p.loop_lateness_p99;
   m.loop_lateness_max = p.loop_lateness_max;
+  m.online_planning = p.online_planning;
+  m.online_state = p.online_state;
+  m.online_state_name = onlineStateName(static_cast<OnlineState>(p.online_state));
+  m.online_sequence = p.online_sequence;
+  m.online_evaluations = p.online_evaluations;
+  m.online_feasible = p.online_feasible;
+  m.online_best_fitness = p.online_best_fitness;
+  m.online_seconds = p.online_seconds;
+  m.online_message = p.online_message;
   return m;
 }
 

@@ -55,6 +55,13 @@ void readCommandAuth(YamlFieldReader& r, const YAML::Node& root, const std::stri
   }
 }
 
+// Both keys are optional: without online_planning the back end decides (jump_ctrl.cpp).
+void readOnlinePlanning(YamlFieldReader& r, const YAML::Node& root, OnlinePlanningConfig* c) {
+  if (r.has(root, "online_planning")) c->enabled = r.flag(root, "online_planning");
+  if (r.has(root, "online_planning_budget"))
+    c->budget = r.integer(root, "online_planning_budget", 0, 100'000'000, c->budget);
+}
+
 }  // namespace
 
 ProcessConfig loadProcessConfig(const std::string& path) {
@@ -72,6 +79,7 @@ ProcessConfig loadProcessConfig(const std::string& path) {
   c.realtime = r.flag(root, "realtime");
   readScheduling(r, root, &c.scheduling);
   readCommandAuth(r, root, path, &c.command_auth);
+  readOnlinePlanning(r, root, &c.online_planning);
   r.rejectUnknownKeys();
   r.finish();
   return c;

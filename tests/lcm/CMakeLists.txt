@@ -10,6 +10,11 @@ add_executable(test_realtime test_realtime.cpp)
 target_link_libraries(test_realtime PRIVATE jump_ctrl_process GTest::gtest_main)
 gtest_discover_tests(test_realtime DISCOVERY_TIMEOUT 60)
 
+# Online planning: the worker -> loop handoff (allocation-free loop side) and the process playing a plan.
+add_executable(test_online_planning test_online_planning.cpp)
+target_link_libraries(test_online_planning PRIVATE jump_ctrl_process jump_test_allocation_counter GTest::gtest_main)
+gtest_discover_tests(test_online_planning DISCOVERY_TIMEOUT 60)
+
 # The PyPI lcm package in a venv under the build tree (scripts/install_python_lcm.sh; needs PyPI once).
 set(JUMP_LCM_VENV ${PROJECT_BINARY_DIR}/venv-lcm)
 add_test(NAME lcm_python_venv COMMAND ${PROJECT_SOURCE_DIR}/scripts/install_python_lcm.sh ${JUMP_LCM_VENV})

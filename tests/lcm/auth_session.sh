@@ -15,17 +15,7 @@ mkdir -p "$work"
 chmod 700 "$work"
 key="$work/key"; wrong="$work/wrong_key"
 pycmd=("$py" "$root/scripts/jump_cmd.py" --types "$types")
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-expect() {  # expect RC COMMAND...: runs COMMAND, prints its output, fails unless it exits with RC.
-  local want="$1"; shift
-  set +e; out="$("$@" 2>&1)"; rc=$?; set -e
-  echo "$ ${*##*/} -> $rc"; echo "$out" | sed 's/^/    /'
-  [ "$rc" -eq "$want" ] || fail "expected exit $want from: $*"
-}
-has() { grep -q -- "$1" <<< "$out" || fail "expected '$1' in the output above"; }
+source "$here/session_helpers.sh"
 
 # --- key files ---------------------------------------------------------------------------------------------
 expect 0 "$bin/jump_cmd" keygen "$key"

@@ -178,7 +178,7 @@ TEST(CommandAuth, CanonicalEncodingMatchesTheDocumentedLayout) {
   const std::vector<uint8_t> want = {0, 1, 2, 3, 4, 5, 6, 7, 8, 1, 2, 3, 4, 0, 0, 0, 100,
                                      0x3f, 0xf0, 0, 0, 0, 0, 0, 0};
   EXPECT_EQ(rest, want);
-  EXPECT_EQ(auth::canonicalBytes(jumpCommand(1)).size, std::string("jump_command_lcmt/v1").size() + 1 + 188);
+  EXPECT_EQ(auth::canonicalBytes(jumpCommand(1)).size, std::string("jump_command_lcmt/v2").size() + 1 + 192);
 }
 
 TEST(CommandAuth, MacMatchesPythonHmac) {

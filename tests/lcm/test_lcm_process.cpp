@@ -10,6 +10,7 @@
 #include "jump_ctrl/controller_process.h"
 #include "jump_fsm/synthetic_jump.h"
 #include "jump_fsm/test_bridge.h"
+#include "process_test_support.h"
 
 namespace jump::fsm {
 namespace {
@@ -39,16 +40,8 @@ class LcmProcess : public ::testing::Test {
         process(lcm, bridge, ctrl, config, CommandPolicy::insecure()) {
     lcm.subscribe(config.channels.jump_status, &StatusSink::on, &sink);
   }
-  static ControllerConfig controllerConfig() {
-    ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
-    c.allow_uncertified = true;  // the synthetic hops are never certified
-    return c;
-  }
-  static ProcessConfig testConfig() {
-    ProcessConfig c = loadProcessConfig(defaultProcessConfigPath());
-    c.realtime = false;
-    return c;
-  }
+  static ControllerConfig controllerConfig() { return testing::uncertifiedControllerConfig(); }
+  static ProcessConfig testConfig() { return testing::unpacedProcessConfig(); }
   void steps(int n) {
     for (int i = 0; i < n; ++i) process.step();
   }

@@ -11,17 +11,7 @@ pycmd=("$py" "$root/scripts/jump_cmd.py" --types "$types")
 mkdir -p "$work"
 log="$work/session.lcmlog"
 rm -f "$log"
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# expect RC COMMAND...: runs COMMAND, prints its output, fails unless it exits with RC.
-expect() {
-  local want="$1"; shift
-  set +e; out="$("$@" 2>&1)"; rc=$?; set -e
-  echo "$ ${*##*/} -> $rc"; echo "$out" | sed 's/^/    /'
-  [ "$rc" -eq "$want" ] || fail "expected exit $want from: $*"
-}
+source "$root/tests/lcm/session_helpers.sh"
 
 lcm-logger -f "$log" > "$work/logger.out" 2>&1 &
 pids+=($!)

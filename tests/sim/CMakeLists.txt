@@ -32,7 +32,8 @@ target_link_libraries(sim_stop_study PRIVATE jump_stop_run)
 target_compile_definitions(sim_stop_study PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Online planning (docs/library.md, "Online planning"): a two-entry front-jump library (fixture), sim_jump
-# --online on a task between its entries.
+# --online on a task between its entries, and jump_ctrl --backend sim driven by jump_cmd --online inside a
+# private network namespace.
 set(JUMP_ONLINE_LIBRARY ${CMAKE_CURRENT_BINARY_DIR}/online/library)
 add_test(NAME sim_online_library
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/build_library.sh $<TARGET_FILE_DIR:jump_planner> ${JUMP_ONLINE_LIBRARY})
@@ -40,3 +41,7 @@ set_tests_properties(sim_online_library PROPERTIES FIXTURES_SETUP online_library
 add_test(NAME sim_online_sim_jump
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/sim_jump_online.sh $<TARGET_FILE_DIR:sim_jump> ${JUMP_ONLINE_LIBRARY})
 set_tests_properties(sim_online_sim_jump PROPERTIES FIXTURES_REQUIRED online_library TIMEOUT 180)
+add_test(NAME sim_online_jump_ctrl
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/lcm/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/online/jump_ctrl_online.sh
+          $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_ONLINE_LIBRARY} ${CMAKE_CURRENT_BINARY_DIR}/online/jump_ctrl)
+set_tests_properties(sim_online_jump_ctrl PROPERTIES FIXTURES_REQUIRED online_library TIMEOUT 300)

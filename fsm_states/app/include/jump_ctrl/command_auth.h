@@ -18,7 +18,7 @@ constexpr size_t kMacBytes = 32;
 using Key = std::array<uint8_t, kKeyBytes>;
 using Mac = std::array<uint8_t, kMacBytes>;
 
-// The bytes the MAC covers: a type tag ("fsm_command_lcmt/v1" or "jump_command_lcmt/v1", then a zero
+// The bytes the MAC covers: a type tag ("fsm_command_lcmt/v1" or "jump_command_lcmt/v2", then a zero
 // byte), then every field but mac in declaration order, big-endian (integers two's complement, doubles their
 // IEEE-754 bits, arrays element by element).
 struct Canonical {

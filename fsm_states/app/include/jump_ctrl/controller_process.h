@@ -15,6 +15,7 @@
 #include "jump/robot_bridge.h"
 #include "jump_fsm/jump_controller.h"
 #include "jump_ctrl/lcm_messages.h"
+#include "jump_ctrl/online_planning.h"
 #include "jump_ctrl/process_config.h"
 #include "jump_ctrl/realtime.h"
 
@@ -51,6 +52,9 @@ class ControllerProcess {
   // The process requests `task` itself at the first tick the controller stands in BALANCE_STAND (retried each
   // tick until accepted), so a jump starts at the same robot time on every back end and every run.
   void scheduleJump(const JumpTask& task) { scheduled_jump_ = task; }
+  // Jump commands with `online` set plan a task the library misses on `planner`'s worker (null: online
+  // planning off, such commands are refused). `planner` must outlive the process.
+  void setOnlinePlanner(OnlinePlanner* planner);
   void publishStatus();
   const ProcessStatus& processStatus() const { return process_; }
   const Arming& arming() const { return arming_; }
@@ -70,6 +74,9 @@ class ControllerProcess {
   void pollCommands();
   void requestScheduledJump();
   void publishStreams(double robot_time);
+  void handleOnlineJump(const JumpTask& task, uint32_t sequence);
+  void serviceOnline();
+  void playOnline(OnlineResult* r);
 
   lcm::LCM& lcm_;
   RobotBridge& bridge_;
@@ -87,6 +94,10 @@ class ControllerProcess {
   long overruns_ = 0;
   LatenessHistogram lateness_;
   std::optional<JumpTask> scheduled_jump_;
+  // Online planning, loop side: the result being played (or last played) and the last one taken.
+  OnlinePlanner* online_ = nullptr;
+  OnlineResult* online_playing_ = nullptr;
+  OnlineResult* online_last_ = nullptr;
 };
 
 }  // namespace jump::fsm

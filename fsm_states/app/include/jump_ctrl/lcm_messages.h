@@ -35,6 +35,15 @@ struct ProcessStatus {
   double loop_lateness_p50 = 0;     // s, wake-up lateness of the loop (tick start - deadline)
   double loop_lateness_p99 = 0;     // s
   double loop_lateness_max = 0;     // s
+  // Online planning (online_planning.h); the message points into the result the process holds.
+  bool online_planning = false;
+  int32_t online_state = 0;         // OnlineState
+  int32_t online_sequence = 0;
+  int64_t online_evaluations = 0;
+  bool online_feasible = false;
+  double online_best_fitness = 0;
+  double online_seconds = 0;
+  const char* online_message = "";
 };
 jump_status_lcmt statusMessage(const JumpStatus& s, const ProcessStatus& p, int64_t timestamp_us);
 leg_control_data_lcmt legDataMessage(const ControllerData& d);

@@ -2,6 +2,7 @@
 // jump_ctrl process settings (config/controller/jump_ctrl.yaml): LCM URL, channel names, publish rates,
 // command bounds, real-time loop, command authentication. Read once, validated (every problem listed, unknown
 // keys included, one ConfigError).
+#include <optional>
 #include <string>
 
 #include "jump_ctrl/realtime.h"
@@ -30,6 +31,13 @@ struct CommandAuthConfig {
   double timestamp_window = 0.5;     // s, |controller wall clock - command timestamp| accepted
 };
 
+// Online planning of a task the library misses (docs/library.md, "Online planning"). `enabled` unset: the
+// back end decides (on for sim, off for can and test).
+struct OnlinePlanningConfig {
+  std::optional<bool> enabled;       // online_planning
+  long budget = 0;                   // online_planning_budget: evaluations, 0 = the planner config's
+};
+
 struct ProcessConfig {
   std::string lcm_url;               // empty = LCM default
   ChannelNames channels;
@@ -40,6 +48,7 @@ struct ProcessConfig {
   bool realtime = true;
   RealtimeOptions scheduling;        // SCHED_FIFO, CPU affinity, mlockall (realtime.h; off by default)
   CommandAuthConfig command_auth;
+  OnlinePlanningConfig online_planning;
 };
 
 ProcessConfig loadProcessConfig(const std::string& path);

@@ -1,0 +1,81 @@
+#pragma once
+// Online planning for jump_ctrl: a worker thread plans a task the library misses while the 1 kHz loop runs
+// on. The loop hands a request over and takes the finished result without allocating, locking or waiting
+// (plan_handoff.h); the worker allocates every result and frees the ones the loop retires. What a plan is
+// (planner, checks, judge) is the injected OnlinePlanFunction (jump_ctrl.cpp wires the planner).
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "jump/jump_task.h"
+#include "jump/library_index.h"
+#include "jump/trajectory.h"
+#include "jump_ctrl/plan_handoff.h"
+
+namespace jump::fsm {
+
+enum class OnlineState : int32_t { kIdle = 0, kPlanning = 1, kReady = 2, kFailed = 3 };
+const char* onlineStateName(OnlineState s);  // "idle", "planning", "ready", "failed"
+
+struct OnlineRequest {
+  JumpTask task;
+  uint32_t sequence = 0;
+};
+
+// A finished plan: played when `passed`, else `message` says why not. Made by the worker.
+struct OnlineResult {
+  OnlineRequest request;
+  bool passed = false;
+  Trajectory trajectory;
+  LibraryEntry entry;    // its id ("online_<sequence>") is reported as the jump's selected_entry
+  std::string message;   // what the plan came to: the checks it passed, or the one it failed
+  double seconds = 0;    // s of wall clock from the request to the result
+};
+
+// The planner's progress, written by the worker, read by the loop (lock-free atomics).
+struct OnlineProgress {
+  std::atomic<long> evaluations{0};
+  std::atomic<double> best_fitness{0};
+  std::atomic<bool> feasible{false};
+  std::atomic<bool> cancel{false};  // set at shutdown: the plan function should give up soon
+};
+
+// Runs on the worker: plans the request, fills a result (passed or why not). May throw: the exception's
+// text becomes a failed result.
+using OnlinePlanFunction = std::function<std::unique_ptr<OnlineResult>(const OnlineRequest&, OnlineProgress*)>;
+
+class OnlinePlanner {
+ public:
+  // Starts the worker: normal (not real-time) scheduling at nice 19, so the loop keeps its deadline.
+  explicit OnlinePlanner(OnlinePlanFunction plan);
+  ~OnlinePlanner();  // cancels a plan in progress, joins the worker, frees every result
+  OnlinePlanner(const OnlinePlanner&) = delete;
+  OnlinePlanner& operator=(const OnlinePlanner&) = delete;
+
+  // Loop side: no allocation, lock or wait.
+  bool request(const OnlineRequest& r);  // false while a plan is being made
+  bool busy() const { return busy_.load(std::memory_order_acquire); }
+  OnlineResult* take() { return done_.take(); }  // the next finished result (the caller owns it) or nullptr
+  void retire(OnlineResult* r);                   // a result the loop is done with, freed by the worker
+  const OnlineProgress& progress() const { return progress_; }
+
+ private:
+  void work();
+  void serve();
+  void flushRetired();
+
+  OnlinePlanFunction plan_;
+  OnlineRequest request_;      // written by the loop while !busy_, read by the worker while busy_
+  std::atomic<bool> busy_{false};
+  std::atomic<bool> stop_{false};
+  OnlineProgress progress_;
+  HandoffSlot<OnlineResult> done_;
+  RetireSlots<OnlineResult, 8> retired_;
+  std::array<OnlineResult*, 8> deferred_{};  // loop-only: retired while every slot was taken
+  std::thread worker_;
+};
+
+}  // namespace jump::fsm
