@@ -117,5 +117,22 @@ TEST(ProcessConfig, ANonNumberIsRefusedNeverZero) {
       {"overrun_warning_interval: 1.0", "overrun_warning_interval: [1.0]", "overrun_warning_interval is not a number"}});
 }
 
+// online_planning and online_planning_budget are optional; without online_planning the back end decides.
+TEST(ProcessConfig, OnlinePlanningKeys) {
+  const ProcessConfig shipped = loadProcessConfig(defaultProcessConfigPath());
+  EXPECT_FALSE(shipped.online_planning.enabled.has_value());
+  EXPECT_EQ(shipped.online_planning.budget, 0);
+  std::ifstream in(defaultProcessConfigPath());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string path = ::testing::TempDir() + "jump_ctrl_online.yaml";
+  std::ofstream(path) << text << "online_planning: true\n";
+  EXPECT_EQ(loadProcessConfig(path).online_planning.enabled, std::optional<bool>(true));
+  std::remove(path.c_str());
+  test::expectRefusals(defaultProcessConfigPath(), loadProcessConfig, {
+      {"# online_planning: true", "online_planning: maybe", "online_planning must be true or false"},
+      {"# online_planning: true", "online_plannning: true", "unknown key online_plannning"},
+      {"online_planning_budget: 0", "online_planning_budget: -1", "online_planning_budget"}});
+}
+
 }  // namespace
 }  // namespace jump::fsm
