@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <type_traits>
 
 #include "jump/jump_task.h"
 #include "jump/library_index.h"
@@ -24,6 +25,7 @@ struct OnlineRequest {
   JumpTask task;
   uint32_t sequence = 0;
 };
+static_assert(std::is_trivially_copyable_v<OnlineRequest>, "the loop copies a request without allocating");
 
 // A finished plan: played when `passed`, else `message` says why not. Made by the worker.
 struct OnlineResult {
