@@ -43,5 +43,6 @@ add_test(NAME sim_online_sim_jump
 set_tests_properties(sim_online_sim_jump PROPERTIES FIXTURES_REQUIRED online_library TIMEOUT 180)
 add_test(NAME sim_online_jump_ctrl
   COMMAND ${PROJECT_SOURCE_DIR}/tests/lcm/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/online/jump_ctrl_online.sh
-          $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_ONLINE_LIBRARY} ${CMAKE_CURRENT_BINARY_DIR}/online/jump_ctrl)
-set_tests_properties(sim_online_jump_ctrl PROPERTIES FIXTURES_REQUIRED online_library TIMEOUT 300)
+          $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_ONLINE_LIBRARY} ${CMAKE_CURRENT_BINARY_DIR}/online/jump_ctrl
+          ${PROJECT_BINARY_DIR}/venv-lcm/bin/python ${JUMP_LCM_PYTHON_DIR})
+set_tests_properties(sim_online_jump_ctrl PROPERTIES FIXTURES_REQUIRED "online_library;lcm_python" TIMEOUT 300)

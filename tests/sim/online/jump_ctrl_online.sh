@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Online planning through the controller process, run INSIDE a private network namespace
 # (tests/lcm/run_in_netns.sh makes it): with online_planning off (the test back end's default) a signed
-# `jump_cmd jump --online` is refused, saying so; then on jump_ctrl --backend sim (online planning on by
+# `jump_cmd jump --online` (and scripts/jump_cmd.py's) is refused, saying so; then on jump_ctrl --backend sim (online planning on by
 # default) a 0.47 m front jump the library misses, planned on the worker from `jump_cmd --online`, passes the
 # fast checks and the MuJoCo judge and lands within 5 cm of the target in the controller's own plant. Two runs
 # of the library's 0.425 m entry stand as long before their jump as the online run planned: one idle, one
@@ -10,9 +10,9 @@
 # swings the counts by a factor of three between runs: the online run's median tick lateness must stay that
 # of an idle loop, and its overruns within a loose bound of the control's (docs/library.md, "Online
 # planning", has measured counts). Every process it starts is bounded (timeout, --duration) and stopped.
-#   jump_ctrl_online.sh BIN_DIR LIBRARY_DIR WORK_DIR
+#   jump_ctrl_online.sh BIN_DIR LIBRARY_DIR WORK_DIR PYTHON TYPES_DIR
 set -euo pipefail
-bin="$1"; lib="$2"; work="$3"
+bin="$1"; lib="$2"; work="$3"; py="$4"; types="$5"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
 rm -rf "$work"
 mkdir -p "$work"
@@ -35,6 +35,8 @@ has "online_planning: false"
 sleep 0.3
 expect 0 "${cmd[@]}" arm 10
 expect 3 "${cmd[@]}" jump front_jump --distance 0.25 --online
+has "online planning is off"
+expect 3 "$py" "$root/scripts/jump_cmd.py" --types "$types" --key "$key" jump front_jump --distance 0.25 --online
 has "online planning is off"
 kill "${pids[-1]}"; wait "${pids[-1]}" || true
 
