@@ -79,9 +79,9 @@ class StatusListener {
   X(fsm_command_sequence) X(fsm_command_response) X(fault) X(selected_entry) X(touchdown_detected)              \
   X(touchdown_time) X(planned_touchdown_time) X(robot_time) X(loop_overruns) X(command_auth) X(auth_refused)    \
   X(auth_refusal) X(armed) X(arm_remaining) X(disarm_reason) X(stop_latched) X(loop_ticks_timed)                \
-  X(loop_lateness_p50) X(loop_lateness_p99) X(loop_lateness_max) X(online_planning) NAMED(online_state, online_state_name) \
-  X(online_sequence) X(online_evaluations) X(online_feasible) X(online_best_fitness) X(online_seconds)          \
-  X(online_message)
+  X(loop_lateness_p50) X(loop_lateness_p99) X(loop_lateness_max) X(online_planning)                            \
+  NAMED(online_state, online_state_name) X(online_sequence) X(online_evaluations) X(online_feasible)            \
+  X(online_best_fitness) X(online_seconds) X(online_message)
 
 template <class T>
 Json statusValue(const T& v) {
