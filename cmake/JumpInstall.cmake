@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 set(JUMP_EXPORTED_TARGETS jump_common jump_fsm jump_lcm_types jump_cheetah_adapter jump_command_auth
                           jump_ctrl_process)
 if(JUMP_BUILD_PLANNER)
-  list(APPEND JUMP_EXPORTED_TARGETS jump_planner_lib)
+  list(APPEND JUMP_EXPORTED_TARGETS jump_planner_lib jump_planner_study)
 endif()
 if(JUMP_BUILD_SIM)
   list(APPEND JUMP_EXPORTED_TARGETS jump_sim jump_sim_render jump_sim_fsm)

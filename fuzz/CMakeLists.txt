@@ -14,8 +14,8 @@ set(JUMP_FUZZ_SLOW_TARGETS fuzz_lcm_command fuzz_bus_manager)
 
 # The two planner and one sim source files whose loaders are fuzzed, without the rest of those libraries
 # (NLopt, MuJoCo).
-add_library(jump_fuzz_planner_parts STATIC ${CMAKE_SOURCE_DIR}/planner/src/planner_config.cpp
-                                           ${CMAKE_SOURCE_DIR}/planner/src/library_spec.cpp)
+add_library(jump_fuzz_planner_parts STATIC ${CMAKE_SOURCE_DIR}/planner/src/formulation/planner_config.cpp
+                                           ${CMAKE_SOURCE_DIR}/planner/src/library/library_spec.cpp)
 target_include_directories(jump_fuzz_planner_parts PUBLIC ${CMAKE_SOURCE_DIR}/planner/include)
 target_link_libraries(jump_fuzz_planner_parts PUBLIC jump::common yaml-cpp)
 add_library(jump_fuzz_sim_parts STATIC ${CMAKE_SOURCE_DIR}/sim/src/sim_config.cpp)

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "jump/robot_model.h"
-#include "jump_problem.h"
+#include "formulation/jump_problem.h"
 
 namespace {
 

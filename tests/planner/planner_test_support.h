@@ -8,7 +8,7 @@
 #include "jump/robot_model.h"
 #include "jump/trajectory.h"
 #include "jump_planner/planner_config.h"
-#include "jump_problem.h"
+#include "formulation/jump_problem.h"
 
 namespace jump::planner::test {
 

@@ -2,7 +2,7 @@
 // over a thin obstacle between two samples is caught.
 #include <gtest/gtest.h>
 
-#include "constraints.h"
+#include "constraints/constraints.h"
 #include "planner_test_support.h"
 
 namespace jump::planner {

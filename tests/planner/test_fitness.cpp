@@ -2,7 +2,7 @@
 // lower ones; feasible plans score their energy; the modes are a switch.
 #include <gtest/gtest.h>
 
-#include "fitness.h"
+#include "formulation/fitness.h"
 #include "planner_test_support.h"
 
 namespace jump::planner {

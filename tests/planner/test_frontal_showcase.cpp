@@ -9,7 +9,7 @@
 #include "jump/leg_kinematics.h"
 #include "jump_planner/plan.h"
 #include "jump_planner/presets.h"
-#include "jump_model.h"
+#include "formulation/jump_model.h"
 #include "planner_test_support.h"
 
 namespace jump::planner {

@@ -2,7 +2,7 @@
 // the geoms' radii plus the clearance margin, clear ones none; a planned front flip keeps the legs apart in 3-D.
 #include <gtest/gtest.h>
 
-#include "constraints.h"
+#include "constraints/constraints.h"
 #include "jump_planner/plan.h"
 #include "planner_test_support.h"
 

@@ -1,6 +1,6 @@
 #include "planner_test_support.h"
 
-#include "constraints.h"
+#include "constraints/constraints.h"
 #include "jump/leg_kinematics.h"
 
 #include <gtest/gtest.h>

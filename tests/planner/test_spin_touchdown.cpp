@@ -4,7 +4,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
-#include "plan_outputs.h"
+#include "formulation/plan_outputs.h"
 #include "planner_test_support.h"
 
 namespace jump::planner {

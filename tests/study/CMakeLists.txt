@@ -1,7 +1,7 @@
 # Solver study: NLopt adapters and the study runner on analytic problems, the study on the real jump
 # problem (small budgets), and the CI quick preset of `jump_planner compare`.
 add_executable(test_study test_nlopt_adapters.cpp test_study_runner.cpp test_study_jump.cpp)
-target_link_libraries(test_study PRIVATE jump::planner GTest::gtest_main Threads::Threads)
+target_link_libraries(test_study PRIVATE jump::planner_study GTest::gtest_main Threads::Threads)
 gtest_discover_tests(test_study DISCOVERY_TIMEOUT 60)
 
 # `jump_planner compare --quick` runs and every solver (the n/a AGS row included) produced a row.

@@ -1,0 +1,129 @@
+// planJump: the task's problem, its optimisation, the final check on the 1 ms grid, the trajectory and
+// the RK4 re-simulation.
+#include "jump_planner/plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "formulation/fitness.h"
+#include "jump_planner/planner_config.h"
+#include "formulation/jump_problem.h"
+#include "formulation/plan_outputs.h"
+
+namespace jump::planner {
+
+long defaultBudget(const PlannerConfig& config, const JumpTask& task) {
+  const bool obstacle_task = task.num_obstacles > 0 || task.landing_height > 0;
+  // Obstacle tasks of every planar family (sagittal and frontal), not the yaw spin.
+  if (!(config.obstacle_swing && obstacle_task && task.family != JumpFamily::kYawSpin))
+    return config.budget;
+  return std::max(1L, std::lround(static_cast<double>(config.budget) * config.obstacle_budget_factor));
+}
+
+PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
+                    const PlanOptions& options) {
+  if (!config) throw std::invalid_argument("planJump: no planner config");
+  if (options.budget < 0) throw std::invalid_argument("budget must be >= 0 evaluations");
+  if (options.threads < 0) throw std::invalid_argument("threads must be >= 0");
+  const std::string why = validateTask(task);
+  if (!why.empty()) throw std::invalid_argument("invalid task: " + why);
+  auto optimizer = makeOptimizer(options.solver.empty() ? config->default_solver : options.solver);
+  JumpProblem problem(robot, config, task, options.fitness_mode);
+
+  OptimizerSettings settings;
+  settings.max_evaluations = options.budget > 0 ? options.budget : defaultBudget(*config, task);
+  settings.seed = options.seed;
+  settings.threads = options.threads;
+  settings.stagnation_evaluations = config->stagnation;
+  settings.progress = options.progress;
+  settings.initial_designs = options.initial_designs;
+
+  PlanResult r;
+  r.solver = optimizer->name();
+  r.seed = options.seed;
+  r.optimizer = optimizer->minimize(problem, settings);
+  r.evaluations = r.optimizer.evaluations;
+  r.seconds = r.optimizer.seconds;
+  r.design = r.optimizer.best_x;
+  if (r.design.size() != static_cast<size_t>(problem.dimension())) {
+    r.violated = {"validity"};
+    return r;
+  }
+
+  // The final answer on the fine grid (the optimisation ran on a coarser one). An optimum pressed against a
+  // limit can fail there by a peak between coarse samples: then an earlier feasible best that passes.
+  const double dt = config->final_dt;
+  DetailedEvaluation fine, first;
+  bool have_first = false;
+  const FinalDesignChoice choice = chooseFinalDesign(r.optimizer, [&](const double* x) {
+    fine = problem.evaluateDetailed(x, dt, dt);
+    if (!have_first) {
+      first = fine;  // best_x's evaluation: what is reported when nothing passes
+      have_first = true;
+    }
+    return fine.score.feasible;
+  });
+  if (!choice.passed) fine = std::move(first);
+  r.design = *choice.design;
+  r.final_check_fallbacks = choice.fallbacks;
+  r.feasible = fine.score.feasible;
+  r.energy_j = fine.score.energy;
+  r.violated = violatedGroups(*config, fine.violations);
+  for (int i = kNumConstraintGroups - 1; i >= 0; --i) {
+    const ConstraintGroup g = config->tiers[i];
+    double sum = 0;
+    for (double f : fine.violations[static_cast<int>(g)]) sum += f;
+    r.group_violation.emplace_back(constraintGroupName(g), sum);
+  }
+  r.phase_durations = Vec3(fine.plan.d1, fine.plan.d2, fine.plan.d3);
+  r.touchdown_position_W = bodyPosition(problem.setup(), fine.plan.s3);
+  const Resimulation sim = resimulate(problem.setup(), fine.plan);
+  r.landing_position_error_m = sim.landing_position_error_m;
+  r.landing_orientation_error_rad = sim.landing_orientation_error_rad;
+  if (r.feasible || (options.keep_infeasible_trajectory && fine.plan.ok))
+    r.trajectory = buildTrajectory(problem.setup(), fine.plan);
+  return r;
+}
+
+FinalDesignChoice chooseFinalDesign(const OptimizerResult& run, const std::function<bool(const double* x)>& passes) {
+  FinalDesignChoice c;
+  if (run.best_x.empty()) return c;
+  c.design = &run.best_x;
+  if ((c.passed = passes(run.best_x.data()))) return c;
+  const auto& trail = run.feasible_trail;
+  const int candidates = static_cast<int>(trail.size()) - 1;  // the last entry is best_x, already checked
+  const int checks = std::min(candidates, kMaxFinalFallbacks);
+  for (int k = 0; k < checks; ++k) {
+    // Newest first; with more candidates than checks, evenly spread back to the first feasible design.
+    const int idx = candidates - 1 - static_cast<int>(static_cast<long>(k) * candidates / checks);
+    ++c.fallbacks;
+    if (passes(trail[idx].data())) {
+      c.design = &trail[idx];
+      c.passed = true;
+      return c;
+    }
+  }
+  return c;
+}
+
+LibraryEntry PlanResult::toLibraryEntry(const JumpTask& task, const std::string& id, const std::string& file) const {
+  LibraryEntry e;
+  e.id = id;
+  e.task = task;
+  e.file = file;
+  e.feasible = feasible;
+  e.violated = violated;
+  e.rpy_d = task.targetRpy();
+  e.optimal_energy_cost = energy_j;
+  e.optimal_design = design;
+  e.optimal_3phase_time = phase_durations;
+  e.solver = solver;
+  e.seed = seed;
+  e.evaluations = evaluations;
+  e.seconds = seconds;
+  e.pos_d = touchdown_position_W;
+  return e;
+}
+
+}  // namespace jump::planner

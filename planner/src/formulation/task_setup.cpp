@@ -1,0 +1,236 @@
+// The task's constants: plane, mirror sign, pushing pair, stance feet, landing and tuck postures, the
+// touchdown pose, obstacles in the plane and the design bounds.
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "jump/composite_inertia.h"
+#include "formulation/jump_model.h"
+
+namespace jump::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double mirrorSign(const JumpTask& t) {
+  switch (t.family) {
+    case JumpFamily::kRearJump:
+    case JumpFamily::kRightJump:
+    case JumpFamily::kFrontFlip:
+    case JumpFamily::kRightFlip: return -1.0;
+    case JumpFamily::kYawSpin: return t.rotation < 0 ? -1.0 : 1.0;
+    default: return 1.0;
+  }
+}
+
+// Hip angle that puts the foot straight under the hip for a given knee angle (L1 sin h + L2 sin(h+k) = 0).
+double hipUnderFoot(double l1, double l2, double knee) {
+  return -std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
+}
+
+}  // namespace
+
+TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTask& t)
+    : robot(r), config(&cfg), geom(r), task(t), mass_model(r) {
+  const std::string why = validateTask(t);
+  if (!why.empty()) throw std::invalid_argument("invalid task: " + why);
+  kind = t.family == JumpFamily::kYawSpin ? ModelKind::kYaw
+         : isFrontal(t.family)            ? ModelKind::kFrontal
+                                          : ModelKind::kSagittal;
+  sigma = mirrorSign(t);
+  kappa = kind == ModelKind::kFrontal ? -1.0 : 1.0;
+  axis_u_W = kind == ModelKind::kFrontal ? Vec3::UnitY() : Vec3::UnitX();
+  normal_W = kind == ModelKind::kSagittal ? Vec3::UnitY() : kind == ModelKind::kFrontal ? Vec3::UnitX() : Vec3::UnitZ();
+  const FamilyConfig& fc = cfg.family(t.family);
+  push_leg = fc.push_last == PushPair::kLeg0 ? kFR : kRL;
+  lift_leg = push_leg == kFR ? kRL : kFR;
+  mass = r.mass;
+  gravity = r.gravity;
+  inertia = kind == ModelKind::kSagittal ? r.body_inertia_B.y()
+            : kind == ModelKind::kFrontal ? r.body_inertia_B.x()
+                                          : r.body_inertia_B.z();
+  stand_z = r.standHeight();
+
+  // Stance feet where the stand puts them.
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegPoints p;
+    geom.compute(leg, r.standJointAngles(leg), &p);
+    foot_W[leg] = Vec3(0, 0, stand_z) + p.foot;
+  }
+
+  lifts_at_T1.fill(false);
+  if (kind != ModelKind::kYaw) {
+    lifts_at_T1[lift_leg] = true;
+    lifts_at_T1[kind == ModelKind::kSagittal ? (lift_leg == kFR ? kFL : kRR) : (lift_leg == kFR ? kRR : kFL)] = true;
+  }
+  pair_share.fill(0.5);
+  if (kind == ModelKind::kFrontal) {
+    const double xf = foot_W[kFR].x(), xr = foot_W[kRR].x();
+    for (int leg = 0; leg < kNumLegs; ++leg) pair_share[leg] = frontSign(leg) > 0 ? -xr / (xf - xr) : xf / (xf - xr);
+  }
+
+  stance_inertia = {inertia, inertia};
+  calibrate_stance_rotation = kind == ModelKind::kFrontal && cfg.frontal_effective_stance_inertia;
+  multibody_stance2 = kind == ModelKind::kSagittal && cfg.multibody_stance2[static_cast<int>(t.family)];
+  if (calibrate_stance_rotation) {
+    std::array<bool, kNumLegs> planted;
+    planted.fill(true);
+    stance_inertia[0] = plantedInertia(*this, planted);
+    for (int leg = 0; leg < kNumLegs; ++leg) planted[leg] = !lifts_at_T1[leg];
+    stance_inertia[1] = plantedInertia(*this, planted);
+  }
+
+  // Landing posture: knees straighter than the stand, feet ahead of the hips in the direction of travel
+  // (flips: spread front/rear or right/left), docs/formulation.md.
+  const double l1 = r.thigh_link_length, l2 = r.shank_link_length;
+  const bool flip = isFlip(t.family);
+  const bool obstacle_task = cfg.obstacle_swing && kind == ModelKind::kSagittal && (t.num_obstacles > 0 || t.landing_height > 0);
+  // Jumps over obstacles (not onto a desk, not flips) have their own landing posture, swing and bounds: a
+  // ground obstacle the whole robot passes, lying beyond the leading toes at the start and short of the
+  // trailing feet standing at the target (the window). Obstacles the trailing feet land short of keep the
+  // obstacle tasks' swing.
+  over_obstacle = false;
+  straddle_obstacle = false;
+  // Front jumps only: the tuck-hip bounds are set for the front pair leading (a rear jump would need them mirrored;
+  // not done, rear jumps keep the obstacle swing).
+  if (obstacle_task && (cfg.over_enabled || cfg.straddle_enabled) && !flip && t.landing_height <= 0 && sigma > 0) {
+    double lead_foot = -kInf, trail_foot = kInf;  // canonical (sigma) x of the stand feet
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      lead_foot = std::max(lead_foot, sigma * foot_W[leg].x());
+      trail_foot = std::min(trail_foot, sigma * foot_W[leg].x());
+    }
+    const double target = sigma * t.targetPosition(r).x();
+    for (int i = 0; i < t.num_obstacles; ++i) {
+      const Obstacle& o = t.obstacles[i];
+      const double a = std::min(sigma * o.start, sigma * o.end), b = std::max(sigma * o.start, sigma * o.end);
+      if (o.kind == Obstacle::Kind::kGround && a >= lead_foot && b <= target + trail_foot)
+        over_obstacle = cfg.over_enabled;
+      // Straddled: the front pair lands beyond it, the rear pair short of it.
+      if (o.kind == Obstacle::Kind::kGround && a >= target + trail_foot && b <= target + lead_foot)
+        straddle_obstacle = cfg.straddle_enabled;
+    }
+    if (over_obstacle) straddle_obstacle = false;
+  }
+  const double knee = over_obstacle ? cfg.over_landing_knee : cfg.landing_knee;
+  const double hip0 = hipUnderFoot(l1, l2, knee);
+  // Obstacle jumps land with the feet further ahead (the touchdown is aimed shorter by the larger lead).
+  const double hip_forward = over_obstacle                ? cfg.over_landing_hip_forward
+                             : straddle_obstacle        ? cfg.straddle_landing_hip_forward
+                             : obstacle_task && !flip ? cfg.obstacle_landing_hip_forward
+                                                      : cfg.landing_hip_forward;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Vec3 q(0.0, hip0, knee);
+    if (kind == ModelKind::kSagittal) {
+      q[1] += flip ? frontSign(leg) * cfg.landing_hip_forward : sigma * hip_forward;
+    } else if (kind == ModelKind::kFrontal) {
+      q[0] = flip ? sideSign(leg) * cfg.landing_abad_outward : sigma * cfg.landing_abad_outward;
+    }
+    q_land[leg] = q;
+    // Full tuck.
+    Vec3 tq = kind == ModelKind::kFrontal ? cfg.tuck_side : (frontSign(leg) > 0 ? cfg.tuck_front : cfg.tuck_rear);
+    tq[0] *= sideSign(leg);  // ab/ad given as for a left leg
+    q_tuck[leg] = tq;
+  }
+
+  // Touchdown pose: target along the axis and rotation; CoM height so that the lowest landing foot
+  // touches the landing surface.
+  const Vec3 target = t.targetPosition(r);
+  u3 = kind == ModelKind::kFrontal ? target.y() : kind == ModelKind::kSagittal ? target.x() : 0.0;
+  const double target_u = u3;
+  theta3 = t.rotation;
+  const Mat3 R3 = rotation(theta3);
+  double lowest = kInf;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    LegPoints p;
+    geom.compute(leg, q_land[leg], &p);
+    lowest = std::min(lowest, (R3 * p.foot).z());
+  }
+  z3 = t.landing_height + r.foot_radius - lowest;
+  // Aim the touchdown short of the target by the landing posture's mean foot lead along the axis: the
+  // landing controller settles the body over the feet, so the robot stands at the target (sim finding).
+  if (kind != ModelKind::kYaw) {
+    double lead = 0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      LegPoints pl, ps;
+      geom.compute(leg, q_land[leg], &pl);
+      geom.compute(leg, r.standJointAngles(leg), &ps);
+      lead += ((R3 * pl.foot).dot(axis_u_W) - ps.foot.dot(axis_u_W)) / kNumLegs;
+    }
+    foot_lead = lead;
+    u3 -= lead;
+  }
+
+  // Obstacles in the plane, enlarged by the safety margin (paper Fig. 5).
+  const double m = cfg.obstacle_margin;
+  for (int i = 0; i < t.num_obstacles; ++i) {
+    const Obstacle& o = t.obstacles[i];
+    Rect2 rect = o.kind == Obstacle::Kind::kGround ? Rect2{o.start - m, o.end + m, -kInf, o.height + m}
+                                                   : Rect2{o.start - m, o.end + m, o.height - m, kInf};
+    obstacles_nonfoot.push_back(rect);
+    obstacles_foot.push_back(rect);
+  }
+  if (t.landing_height > 0) {
+    has_desk = true;
+    desk_height = t.landing_height;
+    desk_start = t.landing_surface_start;
+    desk_dir = u3 >= 0 ? 1.0 : -1.0;
+    const Rect2 body = desk_dir > 0 ? Rect2{desk_start - m, kInf, -kInf, desk_height + m}
+                                    : Rect2{-kInf, desk_start + m, -kInf, desk_height + m};
+    Rect2 feet = body;
+    feet.z_hi = desk_height;  // feet land on the top
+    obstacles_nonfoot.push_back(body);
+    obstacles_foot.push_back(feet);
+    if (desk_dir * (target_u - desk_start) < 0.25)
+      throw std::invalid_argument("the landing point must lie at least 0.25 m onto the raised surface");
+  }
+
+  stance_dt = kind == ModelKind::kFrontal && t.num_obstacles > 0 ? cfg.frontal_obstacle_stance_dt : cfg.stance_dt;
+
+  // Design bounds (canonical orientation).
+  obstacle_swing = obstacle_task;
+  const DesignBounds& b = cfg.boundsFor(t.family, obstacle_swing, over_obstacle);
+  design_dim = planar() ? (obstacle_swing ? 23 : 18) : 10;
+  lower.clear();
+  upper.clear();
+  auto push = [&](const Bound& bd) {
+    lower.push_back(bd[0]);
+    upper.push_back(bd[1]);
+  };
+  for (const auto& bd : b.d) push(bd);
+  for (const auto& bd : b.s1) push(bd);
+  for (const auto& bd : b.touchdown) push(bd);
+  push(b.tuck);
+  if (planar())
+    for (int i = 0; i < 4; ++i) push(b.shape);  // phase-1 and phase-2 force shapes (u, z)
+  if (planar()) push(b.shape_rotation);         // phase-1 moment shape
+  if (obstacle_swing) {
+    push(b.tuck);                                 // rear pair's tuck depth
+    push(over_obstacle ? cfg.over_tuck_hip_front : cfg.obstacle_tuck_hip_front);  // full-tuck hip angles
+    push(over_obstacle ? cfg.over_tuck_hip_rear : cfg.obstacle_tuck_hip_rear);    // (physical, sagittal)
+    const Bound& lead = over_obstacle ? cfg.over_untuck_lead : cfg.obstacle_untuck_lead;
+    push(lead);                                   // untuck leads, front and rear pair
+    push(lead);
+  }
+  if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
+  landed_rest = landedRest(*this);
+}
+
+double plantedInertia(const TaskSetup& s, const std::array<bool, kNumLegs>& planted) {
+  std::array<Vec3, kNumLegs> q{}, qd{};
+  PlanarState turning;
+  turning.z = s.stand_z;
+  turning.dtheta = 1.0;  // rad/s about the normal, CoM at rest
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    q[leg] = s.robot.standJointAngles(leg);
+    qd[leg].setZero();
+    if (!planted[leg]) continue;
+    LegPoints pts;
+    double excess;
+    stanceLeg(s, turning, leg, &q[leg], &qd[leg], &pts, &excess);
+  }
+  double I, h;
+  compositeAboutNormal(s, q, qd, &I, &h);
+  return I + h / turning.dtheta;
+}
+
+}  // namespace jump::planner
