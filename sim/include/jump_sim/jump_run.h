@@ -1,6 +1,7 @@
 #pragma once
 // One closed-loop jump in MuJoCo: stand, jump, land, stand, with a controller behind the RobotBridge seam,
-// and the metrics that judge it (sim_jump, certification, tests).
+// and the metrics that judge it (sim_jump, certification, tests). The events come from the physics
+// (jump_events.h), the decision from the judge (jump_judge.h).
 //
 // Success (issue 7): lands within position_tolerance (10 cm, horizontal, of B = the trunk frame origin vs
 // JumpTask::targetPosition) and orientation_tolerance (10 deg, geodesic angle to the target attitude, the
