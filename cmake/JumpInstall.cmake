@@ -14,6 +14,9 @@ endif()
 if(JUMP_BUILD_CAN)
   list(APPEND JUMP_EXPORTED_TARGETS jump_robot_interface)
 endif()
+if(JUMP_BUILD_SIM AND JUMP_BUILD_CAN)
+  list(APPEND JUMP_EXPORTED_TARGETS jump_sim_can)
+endif()
 
 install(TARGETS ${JUMP_EXPORTED_TARGETS}
         EXPORT quadruped_jump_targets

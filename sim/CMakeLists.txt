@@ -28,6 +28,15 @@ add_library(jump::sim_fsm ALIAS jump_sim_fsm)
 set_target_properties(jump_sim_fsm PROPERTIES EXPORT_NAME sim_fsm)
 target_link_libraries(jump_sim_fsm PUBLIC jump::sim jump::fsm)
 target_compile_definitions(jump_sim_fsm PUBLIC JUMP_SIM_HAVE_FSM=1)
+# The adapter to the CAN motor emulator (jump::can::JointPlant, robot_interface/): the MuJoCo plant behind
+# jump_motor_emulator.
+if(JUMP_BUILD_CAN)
+  add_library(jump_sim_can ${CMAKE_CURRENT_SOURCE_DIR}/can/mujoco_joint_plant.cpp)
+  add_library(jump::sim_can ALIAS jump_sim_can)
+  set_target_properties(jump_sim_can PROPERTIES EXPORT_NAME sim_can)
+  target_link_libraries(jump_sim_can PUBLIC jump::sim jump::robot_interface)
+endif()
+
 file(GLOB JUMP_SIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 set(JUMP_SIM_APPS)
 foreach(app_source ${JUMP_SIM_APP_SOURCES})

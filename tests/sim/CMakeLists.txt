@@ -22,6 +22,14 @@ foreach(test_source ${JUMP_SIM_FSM_TEST_SOURCES})
   gtest_discover_tests(sim_fsm_${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# The MuJoCo plant behind the CAN motor emulator (jump_sim_can: sim + robot_interface).
+if(JUMP_BUILD_CAN)
+  add_executable(sim_can_test_mujoco_joint_plant ${CMAKE_CURRENT_SOURCE_DIR}/can/test_mujoco_joint_plant.cpp)
+  target_link_libraries(sim_can_test_mujoco_joint_plant PRIVATE jump_test_mujoco_warning_guard jump_sim_can
+                        GTest::gtest_main)
+  gtest_discover_tests(sim_can_test_mujoco_joint_plant DISCOVERY_TIMEOUT 60)
+endif()
+
 # Stops during a jump (docs/controller.md): the runner drives the controller process (fsm_states/app) over an
 # in-process LCM; the test and the study program sim_stop_study share it.
 add_library(jump_stop_run STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fsm/stop_run.cpp)
