@@ -201,6 +201,32 @@ void TrajectoryLibrary::buildFeatures() {
   }
 }
 
+namespace {
+
+std::array<double, kNumTaskFeatures> inverseScales(const SelectorOptions& o) {
+  return perFeature(1.0 / o.distance_scale_m, 1.0 / o.rotation_scale_rad, 1.0 / o.height_scale_m,
+                    1.0 / o.position_scale_m);
+}
+
+// Per feature, how far an entry may lie from the task and still count as accurate (kSameValue included).
+std::array<double, kNumTaskFeatures> accuracyBand(const SelectorOptions& o) {
+  std::array<double, kNumTaskFeatures> accuracy =
+      perFeature(o.accuracy_distance_m, o.accuracy_rotation_rad, o.accuracy_height_m, o.accuracy_position_m);
+  for (double& a : accuracy) a += kSameValue;
+  return accuracy;
+}
+
+// Why no entry was selected, the first reason that applies.
+const char* refusalReason(bool any_within, bool any_clears, bool certified_below_rate, bool only_uncertified) {
+  if (!any_within) return "too far: nearest entry beyond tolerance";
+  if (!any_clears) return "no entry within tolerance clears the task's obstacles";
+  if (certified_below_rate) return "no certified entry within tolerance reaches min_success_rate";
+  if (only_uncertified) return "no certified entry within tolerance";
+  return "every entry within tolerance failed certification";
+}
+
+}  // namespace
+
 const char* selectionRuleName(SelectionRule rule) {
   switch (rule) {
     case SelectionRule::kExact: return "exact";
@@ -231,37 +257,37 @@ struct TrajectoryLibrary::Candidates {
   }
 };
 
-Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions& options) const {
-  Selection out;
+const TrajectoryLibrary::LayoutBucket* TrajectoryLibrary::bucketFor(const JumpTask& task, const SelectorOptions& options,
+                                                                    TaskFeatures* tf, const char** reason) const {
   const int fam = static_cast<int>(task.family);
   if (fam < 0 || fam >= kNumFamilies) {
-    out.reason = "unknown family";
-    return out;
+    *reason = "unknown family";
+    return nullptr;
   }
   const int begin = family_begin_[fam], end = family_begin_[fam + 1];
   if (begin == end) {
-    out.reason = "no entry for family";
-    return out;
+    *reason = "no entry for family";
+    return nullptr;
   }
   if (!validOptions(options)) {
-    out.reason = "invalid selector options (tolerance < 0, a scale <= 0, an accuracy < 0 or min_success_rate "
-                 "outside [0, 1])";
-    return out;
+    *reason = "invalid selector options (tolerance < 0, a scale <= 0, an accuracy < 0 or min_success_rate "
+              "outside [0, 1])";
+    return nullptr;
   }
-  const TaskFeatures tf = taskFeatures(task);
+  *tf = taskFeatures(task);
   const LayoutBucket* bucket = nullptr;
   for (int b = begin; b < end; ++b)
-    if (buckets_[b].layout == tf.layout) bucket = &buckets_[b];
-  if (!bucket) {
-    out.reason = "no entry with this obstacle layout (desk, ground and aerial obstacle counts)";
-    return out;
-  }
-  const std::array<double, kNumTaskFeatures> inv_scale =
-      perFeature(1.0 / options.distance_scale_m, 1.0 / options.rotation_scale_rad, 1.0 / options.height_scale_m,
-                 1.0 / options.position_scale_m);
-  std::array<double, kNumTaskFeatures> accuracy = perFeature(
-      options.accuracy_distance_m, options.accuracy_rotation_rad, options.accuracy_height_m, options.accuracy_position_m);
-  for (double& a : accuracy) a += kSameValue;
+    if (buckets_[b].layout == tf->layout) bucket = &buckets_[b];
+  if (!bucket) *reason = "no entry with this obstacle layout (desk, ground and aerial obstacle counts)";
+  return bucket;
+}
+
+Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions& options) const {
+  Selection out;
+  TaskFeatures tf;
+  const LayoutBucket* bucket = bucketFor(task, options, &tf, &out.reason);
+  if (!bucket) return out;
+  const std::array<double, kNumTaskFeatures> inv_scale = inverseScales(options), accuracy = accuracyBand(options);
   const double slack = options.obstacle_height_slack_m + 1e-9;
 
   // Sweep outwards from the task's value of the bucket's sort feature, always taking the side with the
@@ -330,12 +356,8 @@ Selection TrajectoryLibrary::select(const JumpTask& task, const SelectorOptions&
   if (!chosen && !options.require_certified && unknown.any()) chosen = &unknown;
   if (chosen) return choose(*chosen);
   out.distance = std::sqrt(nearest2);
-  if (!any_within) out.reason = "too far: nearest entry beyond tolerance";
-  else if (!any_clears) out.reason = "no entry within tolerance clears the task's obstacles";
-  else if (options.require_certified && any_below_rate)
-    out.reason = "no certified entry within tolerance reaches min_success_rate";
-  else if (options.require_certified && unknown.any()) out.reason = "no certified entry within tolerance";
-  else out.reason = "every entry within tolerance failed certification";
+  out.reason = refusalReason(any_within, any_clears, options.require_certified && any_below_rate,
+                             options.require_certified && unknown.any());
   return out;
 }
 

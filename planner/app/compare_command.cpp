@@ -244,6 +244,143 @@ int mergeOnly(const std::string& out, const std::vector<std::string>& dirs) {
   return summarizeOnly(out);
 }
 
+// A resumed study must have been run with the same budget and input files (`meta`); then the runs it holds
+// are skipped. Returns an exit code on refusal, -1 to go on.
+int resumeStudy(const CompareOptions& options, const std::string& meta, StoredStudy* previous, StudyPlan* plan) {
+  if (!options.resume || !(std::filesystem::exists(options.out + "/runs.partial.csv") ||
+                           std::filesystem::exists(options.out + "/runs.csv")))
+    return -1;
+  const std::string meta_path = options.out + "/study-meta.txt";
+  std::ifstream meta_in(meta_path);
+  std::stringstream old_meta;
+  old_meta << meta_in.rdbuf();
+  if (!meta_in || old_meta.str() != meta) {
+    std::fprintf(stderr,
+                 "jump_planner compare --resume: %s was run with another budget or other suite, robot or planner "
+                 "files (%s differs or is missing); use a new --out\n",
+                 options.out.c_str(), meta_path.c_str());
+    return 2;
+  }
+  try {
+    *previous = loadStoredStudy(options.out);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "jump_planner compare --resume: %s\n", e.what());
+    return 2;
+  }
+  plan->skip = [previous](const std::string& task, const StudyArm& arm, uint64_t seed) {
+    return previous->keys.count(studyRunKey(task, arm.solver, arm.mode, seed)) > 0;
+  };
+  return -1;
+}
+
+// One line per finished run: "[done/all] task solver:mode seed S: outcome, evaluations, times (stop reason)".
+std::string runLine(const StudyRun& r, size_t done, size_t all) {
+  const auto& res = r.result;
+  char best[64];
+  if (res.best.feasible && !res.best_x.empty())
+    std::snprintf(best, sizeof best, "feasible E=%.2f J", res.best.energy);
+  else
+    std::snprintf(best, sizeof best, "infeasible (worst tier %d)", res.best.worst_tier);
+  char final_check[64] = "";
+  if (r.final_feasible == 1)
+    std::snprintf(final_check, sizeof final_check, ", 1 ms check feasible E=%.2f J", r.final_energy_j);
+  else if (r.final_feasible == 0)
+    std::snprintf(final_check, sizeof final_check, ", 1 ms check infeasible");
+  char line[512];
+  std::snprintf(line, sizeof line, "[%zu/%zu] %s %s:%s seed %llu: %s%s, %ld evals, first feasible %ld, %.2f s wall %.2f s CPU (%s)",
+                done, all, r.task.c_str(), r.solver.c_str(), r.mode.c_str(), static_cast<unsigned long long>(r.seed), best, final_check,
+                res.evaluations, res.evaluations_to_first_feasible, res.seconds, r.cpu_seconds, res.stop_reason.c_str());
+  return line;
+}
+
+// Finished runs are appended as they come (in completion order) so an interrupted study loses nothing:
+// a run's convergence rows first, then its run line (a run without its line is redone on resume). Each run's
+// line goes above the progress bar (jump/progress_bar.h) on a terminal or with --progress, else to stderr.
+class RunJournal {
+ public:
+  RunJournal(const CompareOptions& options, const StoredStudy& previous)
+      : partial_path_(options.out + "/runs.partial.csv"),
+        convergence_path_(options.out + "/convergence.partial.csv"),
+        bar_wanted_(!options.quiet && (options.progress || ProgressBar::isTerminal(stderr))) {
+    writeText(partial_path_, previous.runs.empty() ? runsCsvHeader() : previous.runs_csv);
+    writeText(convergence_path_, previous.runs.empty()
+                                     ? std::string("task,solver,mode,seed,evaluations,best_fitness,best_tier,seconds\n")
+                                     : previous.convergence_csv);
+    partial_.open(partial_path_, std::ios::app);
+    partial_convergence_.open(convergence_path_, std::ios::app);
+  }
+
+  void runDone(const StudyRun& r, size_t done, size_t all) {
+    std::string rows = convergenceCsv({r});
+    rows.erase(0, rows.find('\n') + 1);
+    partial_convergence_ << rows << std::flush;
+    partial_ << runCsvLine(r) << std::flush;
+    const bool feasible = r.result.best.feasible && !r.result.best_x.empty();
+    const std::string line = runLine(r, done, all);
+    (feasible ? feasible_runs_ : infeasible_runs_)++;
+    if (!bar_wanted_) {
+      std::fprintf(stderr, "%s\n", line.c_str());
+      return;
+    }
+    if (!bar_) {
+      ProgressStyle style;
+      style.title = "compare";
+      style.items = "run(s) to do";
+      style.scroll = true;
+      bar_ = std::make_unique<ProgressBar>(stderr, static_cast<long>(all), -1, style);
+      ticker_ = std::make_unique<ProgressTicker>(bar_.get());
+    }
+    bar_->taskDone(static_cast<long>(done), feasible_runs_, infeasible_runs_, line);
+  }
+
+  // Ends the bar and closes the partial files.
+  void finish() {
+    ticker_.reset();
+    if (bar_) bar_->finish();
+    partial_.close();
+    partial_convergence_.close();
+  }
+  // Every run's rows, previous ones included (the partial file holds them all, in completion order).
+  void publishConvergence(const std::string& out) { std::filesystem::rename(convergence_path_, out + "/convergence.csv"); }
+  // Once runs.csv and the summary are written the partial run lines are redundant.
+  void removePartial() { std::filesystem::remove(partial_path_); }
+
+ private:
+  std::string partial_path_, convergence_path_;
+  bool bar_wanted_;
+  std::ofstream partial_, partial_convergence_;
+  std::unique_ptr<ProgressBar> bar_;
+  std::unique_ptr<ProgressTicker> ticker_;
+  long feasible_runs_ = 0, infeasible_runs_ = 0;
+};
+
+void printStudyStart(const StudyPlan& plan, const CompareOptions& options, const StoredStudy& previous) {
+  const size_t total = plan.tasks.size() * plan.arms.size() * static_cast<size_t>(plan.seeds);
+  std::fprintf(stderr, "compare: %zu tasks x %zu arms x %d seeds = %zu runs of %ld evaluations, %d in parallel -> %s\n",
+               plan.tasks.size(), plan.arms.size(), plan.seeds, total, plan.budget, plan.workers, options.out.c_str());
+  if (plan.shard_count > 1)
+    std::fprintf(stderr, "compare: shard %d of %d (every %d-th run)\n", plan.shard_index + 1, plan.shard_count,
+                 plan.shard_count);
+  if (!previous.runs.empty()) std::fprintf(stderr, "compare: resuming, %zu runs already done\n", previous.runs.size());
+}
+
+// OUT/summary.md over every run, previous ones included.
+void writeSummary(const std::string& out, const StudySuite& suite, const StudyPlan& plan,
+                  const std::vector<StudyRun>& all_runs, const StoredStudy& previous, const std::string& command,
+                  double wall) {
+  StudyReportHeader header;
+  header.title = "Solver study: " + suite.name;
+  header.command = command;
+  header.machine = describeMachine();
+  header.budget = plan.budget;
+  header.seeds = plan.seeds;
+  header.workers = plan.workers;
+  header.wall_seconds = wall;
+  if (!previous.runs.empty())
+    header.command += " (resumed: " + std::to_string(previous.runs.size()) + " runs from earlier invocations)";
+  writeText(out + "/summary.md", studyMarkdown(summarizeStudy(all_runs), header));
+}
+
 }  // namespace
 
 int runCompareCommand(int argc, char** argv) {
@@ -273,92 +410,13 @@ int runCompareCommand(int argc, char** argv) {
 
   // What the runs depend on; a resumed study must not mix runs of another budget or other input files.
   const std::string meta = studyMeta(plan.budget, options.suite, robot_path, planner_path);
-  const std::string meta_path = options.out + "/study-meta.txt";
   StoredStudy previous;
-  if (options.resume && (std::filesystem::exists(options.out + "/runs.partial.csv") ||
-                         std::filesystem::exists(options.out + "/runs.csv"))) {
-    std::ifstream meta_in(meta_path);
-    std::stringstream old_meta;
-    old_meta << meta_in.rdbuf();
-    if (!meta_in || old_meta.str() != meta) {
-      std::fprintf(stderr,
-                   "jump_planner compare --resume: %s was run with another budget or other suite, robot or planner "
-                   "files (%s differs or is missing); use a new --out\n",
-                   options.out.c_str(), meta_path.c_str());
-      return 2;
-    }
-    try {
-      previous = loadStoredStudy(options.out);
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "jump_planner compare --resume: %s\n", e.what());
-      return 2;
-    }
-    plan.skip = [&previous](const std::string& task, const StudyArm& arm, uint64_t seed) {
-      return previous.keys.count(studyRunKey(task, arm.solver, arm.mode, seed)) > 0;
-    };
-  }
-  writeText(meta_path, meta);
+  if (const int rc = resumeStudy(options, meta, &previous, &plan); rc >= 0) return rc;
+  writeText(options.out + "/study-meta.txt", meta);
+  printStudyStart(plan, options, previous);
 
-  const size_t total = plan.tasks.size() * plan.arms.size() * static_cast<size_t>(plan.seeds);
-  std::fprintf(stderr, "compare: %zu tasks x %zu arms x %d seeds = %zu runs of %ld evaluations, %d in parallel -> %s\n",
-               plan.tasks.size(), plan.arms.size(), plan.seeds, total, plan.budget, plan.workers, options.out.c_str());
-  if (plan.shard_count > 1)
-    std::fprintf(stderr, "compare: shard %d of %d (every %d-th run)\n", plan.shard_index + 1, plan.shard_count,
-                 plan.shard_count);
-  if (!previous.runs.empty()) std::fprintf(stderr, "compare: resuming, %zu runs already done\n", previous.runs.size());
-
-  // Finished runs are appended as they come (in completion order) so an interrupted study loses nothing:
-  // a run's convergence rows first, then its run line (a run without its line is redone on resume).
-  const std::string partial_path = options.out + "/runs.partial.csv";
-  const std::string partial_convergence_path = options.out + "/convergence.partial.csv";
-  writeText(partial_path, previous.runs.empty() ? runsCsvHeader() : previous.runs_csv);
-  writeText(partial_convergence_path, previous.runs.empty() ? std::string("task,solver,mode,seed,evaluations,best_fitness,best_tier,seconds\n")
-                                                            : previous.convergence_csv);
-  std::ofstream partial(partial_path, std::ios::app);
-  std::ofstream partial_convergence(partial_convergence_path, std::ios::app);
+  RunJournal journal(options, previous);
   const auto start = std::chrono::steady_clock::now();
-  // The bar (jump/progress_bar.h) on a terminal or with --progress: each run's line scrolls above it. Without
-  // it, one plain line per run.
-  const bool bar_wanted = !options.quiet && (options.progress || ProgressBar::isTerminal(stderr));
-  std::unique_ptr<ProgressBar> bar;
-  std::unique_ptr<ProgressTicker> ticker;
-  long feasible_runs = 0, infeasible_runs = 0;
-  auto onRunDone = [&](const StudyRun& r, size_t done, size_t all) {
-    std::string rows = convergenceCsv({r});
-    rows.erase(0, rows.find('\n') + 1);
-    partial_convergence << rows << std::flush;
-    partial << runCsvLine(r) << std::flush;
-    const auto& res = r.result;
-    const bool feasible = res.best.feasible && !res.best_x.empty();
-    char best[64];
-    if (feasible)
-      std::snprintf(best, sizeof best, "feasible E=%.2f J", res.best.energy);
-    else
-      std::snprintf(best, sizeof best, "infeasible (worst tier %d)", res.best.worst_tier);
-    char final_check[64] = "";
-    if (r.final_feasible == 1)
-      std::snprintf(final_check, sizeof final_check, ", 1 ms check feasible E=%.2f J", r.final_energy_j);
-    else if (r.final_feasible == 0)
-      std::snprintf(final_check, sizeof final_check, ", 1 ms check infeasible");
-    char line[512];
-    std::snprintf(line, sizeof line, "[%zu/%zu] %s %s:%s seed %llu: %s%s, %ld evals, first feasible %ld, %.2f s wall %.2f s CPU (%s)",
-                  done, all, r.task.c_str(), r.solver.c_str(), r.mode.c_str(), static_cast<unsigned long long>(r.seed), best, final_check,
-                  res.evaluations, res.evaluations_to_first_feasible, res.seconds, r.cpu_seconds, res.stop_reason.c_str());
-    (feasible ? feasible_runs : infeasible_runs)++;
-    if (bar_wanted) {
-      if (!bar) {
-        ProgressStyle style;
-        style.title = "compare";
-        style.items = "run(s) to do";
-        style.scroll = true;
-        bar = std::make_unique<ProgressBar>(stderr, static_cast<long>(all), -1, style);
-        ticker = std::make_unique<ProgressTicker>(bar.get());
-      }
-      bar->taskDone(static_cast<long>(done), feasible_runs, infeasible_runs, line);
-    } else {
-      std::fprintf(stderr, "%s\n", line);
-    }
-  };
   auto makeProblem = [&](const StudyTask& t, const std::string& mode) {
     const auto variant = std::make_shared<const PlannerConfig>(configForMode(*config, suite, mode));
     return makeJumpProblem(robot, variant, t.task, fitnessModeFromName(splitModeVariant(mode).first));
@@ -378,37 +436,24 @@ int runCompareCommand(int argc, char** argv) {
       *energy = c->energy_j;
       return c->feasible;
     };
-    runs = runStudy(plan, makeProblem, makeSolver, onRunDone, finalCheck);
+    runs = runStudy(
+        plan, makeProblem, makeSolver,
+        [&journal](const StudyRun& r, size_t done, size_t all) { journal.runDone(r, done, all); }, finalCheck);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "jump_planner compare: %s (known: ", e.what());
     for (const auto& n : optimizerNames()) std::fprintf(stderr, "%s ", n.c_str());
     std::fprintf(stderr, ")\n");
     return 2;
   }
-  ticker.reset();
-  if (bar) bar->finish();
+  journal.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  partial.close();
-  partial_convergence.close();
   std::vector<StudyRun> all_runs = previous.runs;
   all_runs.insert(all_runs.end(), runs.begin(), runs.end());
   sortRunsInPlanOrder(plan, &all_runs);
   writeText(options.out + "/runs.csv", runsCsv(all_runs));
-  // Every run's rows, previous ones included (the partial file holds them all, in completion order).
-  std::filesystem::rename(partial_convergence_path, options.out + "/convergence.csv");
-  StudyReportHeader header;
-  header.title = "Solver study: " + suite.name;
-  header.command = commandLine(argc, argv);
-  header.machine = describeMachine();
-  header.budget = plan.budget;
-  header.seeds = plan.seeds;
-  header.workers = plan.workers;
-  header.wall_seconds = wall;
-  if (!previous.runs.empty())
-    header.command += " (resumed: " + std::to_string(previous.runs.size()) + " runs from earlier invocations)";
-  writeText(options.out + "/summary.md", studyMarkdown(summarizeStudy(all_runs), header));
-  std::filesystem::remove(partial_path);
+  journal.publishConvergence(options.out);
+  writeSummary(options.out, suite, plan, all_runs, previous, commandLine(argc, argv), wall);
+  journal.removePartial();
   std::fprintf(stderr, "compare: %zu runs in %.1f s (%zu in all); wrote %s/{runs.csv,convergence.csv,summary.md}\n",
                runs.size(), wall, all_runs.size(),
                options.out.c_str());

@@ -64,6 +64,50 @@ void printFrame(const struct can_frame& f, const MotorRanges& r, uint32_t master
   std::fflush(stdout);
 }
 
+void sendCommand(const std::string& interface, uint32_t id, const MotorCommand& c, const MotorRanges& ranges) {
+  CanSocket socket(interface, CanSocketOptions{});
+  int clamped = 0;
+  const CommandPayload p = encodeCommand(c, ranges, &clamped);
+  if (!socket.send(id, p.data(), kCommandLength)) throw CanError("transmit queue full");
+  std::printf("sent id=0x%03X data=%s clamped_fields=%d\n", id, hexBytes(p.data(), kCommandLength).c_str(), clamped);
+}
+
+void sendSpecial(const std::string& interface, uint32_t id, const std::string& which) {
+  CanSocket socket(interface, CanSocketOptions{});
+  const SpecialFrame s = which == "enter" ? SpecialFrame::kEnterMotorMode
+                         : which == "exit" ? SpecialFrame::kExitMotorMode
+                                           : SpecialFrame::kSetZero;
+  const CommandPayload p = specialFramePayload(s);
+  if (!socket.send(id, p.data(), kCommandLength)) throw CanError("transmit queue full");
+  std::printf("sent id=0x%03X data=%s\n", id, hexBytes(p.data(), kCommandLength).c_str());
+}
+
+// Prints `count` frames; exit code 1 when they do not arrive within timeout_s.
+int listenFrames(const std::string& interface, int count, double timeout_s, const MotorRanges& ranges,
+                 uint32_t master_id) {
+  CanSocket socket(interface, CanSocketOptions{});
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                          std::chrono::duration<double>(timeout_s));
+  int seen = 0;
+  // Ready marker for scripts that start a listener before sending.
+  std::printf("listening on %s\n", interface.c_str());
+  std::fflush(stdout);
+  while (seen < count) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= end) {
+      std::fprintf(stderr, "jump_can_tool: timeout after %d of %d frames\n", seen, count);
+      return jump::cli::kExitFailure;
+    }
+    if (!socket.waitReadable(end - now)) continue;
+    struct can_frame f;
+    while (seen < count && socket.receive(&f)) {
+      printFrame(f, ranges, master_id);
+      ++seen;
+    }
+  }
+  return jump::cli::kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,43 +150,9 @@ int main(int argc, char** argv) {
     const auto it = config.motor_models.find(model);
     if (it == config.motor_models.end()) throw jump::ConfigError("unknown motor model '" + model + "'");
     const MotorRanges& ranges = it->second;
-    if (*send) {
-      CanSocket socket(interface, CanSocketOptions{});
-      int clamped = 0;
-      const CommandPayload p = encodeCommand(c, ranges, &clamped);
-      if (!socket.send(id, p.data(), kCommandLength)) throw CanError("transmit queue full");
-      std::printf("sent id=0x%03X data=%s clamped_fields=%d\n", id, hexBytes(p.data(), kCommandLength).c_str(),
-                  clamped);
-    } else if (*special) {
-      CanSocket socket(interface, CanSocketOptions{});
-      const SpecialFrame s = which == "enter" ? SpecialFrame::kEnterMotorMode
-                             : which == "exit" ? SpecialFrame::kExitMotorMode
-                                               : SpecialFrame::kSetZero;
-      const CommandPayload p = specialFramePayload(s);
-      if (!socket.send(id, p.data(), kCommandLength)) throw CanError("transmit queue full");
-      std::printf("sent id=0x%03X data=%s\n", id, hexBytes(p.data(), kCommandLength).c_str());
-    } else if (*listen) {
-      CanSocket socket(interface, CanSocketOptions{});
-      const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                              std::chrono::duration<double>(timeout_s));
-      int seen = 0;
-      // Ready marker for scripts that start a listener before sending.
-      std::printf("listening on %s\n", interface.c_str());
-      std::fflush(stdout);
-      while (seen < count) {
-        const auto now = std::chrono::steady_clock::now();
-        if (now >= end) {
-          std::fprintf(stderr, "jump_can_tool: timeout after %d of %d frames\n", seen, count);
-          return jump::cli::kExitFailure;
-        }
-        if (!socket.waitReadable(end - now)) continue;
-        struct can_frame f;
-        while (seen < count && socket.receive(&f)) {
-          printFrame(f, ranges, config.master_id);
-          ++seen;
-        }
-      }
-    }
+    if (*send) sendCommand(interface, id, c, ranges);
+    else if (*special) sendSpecial(interface, id, which);
+    else if (*listen) return listenFrames(interface, count, timeout_s, ranges, config.master_id);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "jump_can_tool: %s\n", e.what());
     return jump::cli::kExitFailure;

@@ -205,6 +205,143 @@ CertifySummary certifyLibrary(const std::string& dir, const RobotModel& robot, c
   return summary;
 }
 
+namespace {
+
+// Feasible entries not yet certified (matching options.only); counts the certified ones.
+std::vector<size_t> refineCandidates(const LibraryIndex& index, const RefineLibraryOptions& options,
+                                     RefineLibrarySummary* summary) {
+  std::vector<size_t> candidates;
+  for (size_t i = 0; i < index.entries.size(); ++i) {
+    const LibraryEntry& e = index.entries[i];
+    if (e.has_certification && e.certification.certified) ++summary->certified_before;
+    if (!e.feasible || (e.has_certification && e.certification.certified)) continue;
+    if (!options.only.empty() && e.id.find(options.only) == std::string::npos) continue;
+    candidates.push_back(i);
+  }
+  return candidates;
+}
+
+std::string refineLine(const LibraryEntry& e, const RefineResult& r) {
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "%-40s %s -> %s after %d rollouts (push %+.3f, last pair %+.3f, take-off %+.3f s, landing hip "
+                "%+.2f rad, lean %+.3f rad; pos %.3f -> %.3f m, ori %.3f -> %.3f rad)",
+                e.id.c_str(), r.before.success ? "PASS" : "FAIL", r.after.success ? "PASS" : "FAIL", r.rollouts,
+                r.params.push_scale, r.params.last_pair_scale, r.params.takeoff_shift, r.params.landing_hip,
+                r.params.push_lean,
+                r.before.landing_position_error_m, r.after.landing_position_error_m,
+                r.before.landing_orientation_error_rad, r.after.landing_orientation_error_rad);
+  return line;
+}
+
+// Refines the candidates in parallel, each entry by one worker; shared results guarded by one mutex.
+class RefineWorkers {
+ public:
+  RefineWorkers(const std::string& dir, const RobotModel& robot, const SimConfig& config,
+                const ControllerFactory& factory, const RefineLibraryOptions& options,
+                const std::vector<size_t>& candidates, LibraryIndex* index, RefineLibrarySummary* summary)
+      : dir_(dir), robot_(robot), config_(config), factory_(factory), options_(options), candidates_(candidates),
+        index_(*index), summary_(*summary), lines_(candidates.size()), changed_(candidates.size(), 0),
+        results_(candidates.size()) {}
+
+  void run() {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < std::max(1, options_.jobs); ++j) threads.emplace_back([this] { work(); });
+    for (auto& t : threads) t.join();
+    summary_.lines = lines_;
+    summary_.results = results_;
+  }
+  bool changed(size_t c) const { return changed_[c] != 0; }
+
+ private:
+  void work() {
+    for (;;) {
+      const size_t c = next_++;
+      if (c >= candidates_.size()) return;
+      refine(c, &index_.entries[candidates_[c]]);
+    }
+  }
+
+  void refine(size_t c, LibraryEntry* entry) {
+    LibraryEntry& e = *entry;
+    RefineCandidateResult& res = results_[c];
+    res.id = e.id;
+    Trajectory plan;
+    try {
+      plan = readTrajectory(dir_ + "/" + e.file);
+    } catch (const std::exception& ex) {
+      problem(e.id + ": " + ex.what());
+      reportProgress(e.id + ": " + ex.what(), false);
+      return;
+    }
+    RefineOptions ro;
+    ro.max_rollouts = options_.max_rollouts;
+    const RefineResult r = refineTrajectory(robot_, config_, e.task, plan, factory_, ro);
+    lines_[c] = refineLine(e, r);
+    res.ran = true;
+    res.before_success = r.before.success;
+    res.after_success = r.after.success;
+    res.rollouts = r.rollouts;
+    res.before = r.before;
+    res.after = r.after;
+    if (r.after.success && !r.before.success) {
+      adopt(c, r, &e);
+    } else {
+      recordNominal(r.before.success ? r.before : r.after, options_.judge_crc, &e);
+      changed_[c] = 1;
+    }
+    res.certified = e.has_certification && e.certification.certified;
+    reportProgress(e.id + (res.certified ? ": certified" : ": not certified") + " after " + std::to_string(r.rollouts) +
+                       " rollouts",
+                   res.certified);
+  }
+
+  // The refined trajectory replaces the entry's, certified afresh: the nominal run and new randomized
+  // rollouts of the refined file, not the search.
+  void adopt(size_t c, const RefineResult& r, LibraryEntry* e) {
+    const std::string file = e->id + "_refined.traj";
+    try {
+      writeTrajectory(dir_ + "/" + file, r.trajectory);
+      adoptRefinedTrajectory(file, r.trajectory, e);
+      e->certification = certifyEntry(robot_, config_, *e, r.trajectory, factory_, RunOptions{}, options_.robust,
+                                      options_.seed, options_.judge_crc);
+      e->has_certification = true;
+      changed_[c] = 1;
+      results_[c].refined = true;
+    } catch (const std::exception& ex) {
+      problem(e->id + ": " + ex.what());
+    }
+  }
+
+  void problem(const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    summary_.problems.push_back(text);
+  }
+
+  void reportProgress(const std::string& label, bool success) {
+    if (!options_.progress) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    options_.progress(++finished_, candidates_.size(), success, label);
+  }
+
+  const std::string& dir_;
+  const RobotModel& robot_;
+  const SimConfig& config_;
+  const ControllerFactory& factory_;
+  const RefineLibraryOptions& options_;
+  const std::vector<size_t>& candidates_;
+  LibraryIndex& index_;
+  RefineLibrarySummary& summary_;
+  std::vector<std::string> lines_;
+  std::vector<char> changed_;  // not vector<bool>: workers write their own elements concurrently
+  std::vector<RefineCandidateResult> results_;
+  std::atomic<size_t> next_{0};
+  std::mutex mutex_;
+  size_t finished_ = 0;
+};
+
+}  // namespace
+
 RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& robot, const SimConfig& config,
                                    const ControllerFactory& factory, const RefineLibraryOptions& options) {
   RefineLibrarySummary summary;
@@ -212,97 +349,14 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
   IndexLoadReport report;
   LibraryIndex index = readLibraryIndex(index_path, &report, dir);
   summary.problems = report.errors;
-  std::vector<size_t> candidates;
-  for (size_t i = 0; i < index.entries.size(); ++i) {
-    const LibraryEntry& e = index.entries[i];
-    if (e.has_certification && e.certification.certified) ++summary.certified_before;
-    if (!e.feasible || (e.has_certification && e.certification.certified)) continue;
-    if (!options.only.empty() && e.id.find(options.only) == std::string::npos) continue;
-    candidates.push_back(i);
-  }
+  const std::vector<size_t> candidates = refineCandidates(index, options, &summary);
   summary.candidates = static_cast<int>(candidates.size());
-  std::vector<std::string> lines(candidates.size());
-  std::vector<bool> changed(candidates.size(), false);
-  std::vector<RefineCandidateResult> results(candidates.size());
-  std::atomic<size_t> next{0};
-  std::mutex mutex;
-  size_t finished = 0;
-  auto reportProgress = [&](const std::string& label, bool success) {
-    if (!options.progress) return;
-    std::lock_guard<std::mutex> lock(mutex);
-    options.progress(++finished, candidates.size(), success, label);
-  };
-  auto worker = [&] {
-    for (;;) {
-      const size_t c = next++;
-      if (c >= candidates.size()) return;
-      LibraryEntry& e = index.entries[candidates[c]];
-      RefineCandidateResult& res = results[c];
-      res.id = e.id;
-      Trajectory plan;
-      try {
-        plan = readTrajectory(dir + "/" + e.file);
-      } catch (const std::exception& ex) {
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          summary.problems.push_back(e.id + ": " + ex.what());
-        }
-        reportProgress(e.id + ": " + ex.what(), false);
-        continue;
-      }
-      RefineOptions ro;
-      ro.max_rollouts = options.max_rollouts;
-      const RefineResult r = refineTrajectory(robot, config, e.task, plan, factory, ro);
-      char line[512];
-      std::snprintf(line, sizeof(line),
-                    "%-40s %s -> %s after %d rollouts (push %+.3f, last pair %+.3f, take-off %+.3f s, landing hip "
-                    "%+.2f rad, lean %+.3f rad; pos %.3f -> %.3f m, ori %.3f -> %.3f rad)",
-                    e.id.c_str(), r.before.success ? "PASS" : "FAIL", r.after.success ? "PASS" : "FAIL", r.rollouts,
-                    r.params.push_scale, r.params.last_pair_scale, r.params.takeoff_shift, r.params.landing_hip,
-                    r.params.push_lean,
-                    r.before.landing_position_error_m, r.after.landing_position_error_m,
-                    r.before.landing_orientation_error_rad, r.after.landing_orientation_error_rad);
-      lines[c] = line;
-      res.ran = true;
-      res.before_success = r.before.success;
-      res.after_success = r.after.success;
-      res.rollouts = r.rollouts;
-      res.before = r.before;
-      res.after = r.after;
-      if (r.after.success && !r.before.success) {
-        const std::string file = e.id + "_refined.traj";
-        try {
-          writeTrajectory(dir + "/" + file, r.trajectory);
-          adoptRefinedTrajectory(file, r.trajectory, &e);
-          // Certified afresh: the nominal run and new randomized rollouts of the refined file, not the search.
-          e.certification = certifyEntry(robot, config, e, r.trajectory, factory, RunOptions{}, options.robust,
-                                         options.seed, options.judge_crc);
-          e.has_certification = true;
-          changed[c] = true;
-          res.refined = true;
-        } catch (const std::exception& ex) {
-          std::lock_guard<std::mutex> lock(mutex);
-          summary.problems.push_back(e.id + ": " + ex.what());
-        }
-      } else {
-        recordNominal(r.before.success ? r.before : r.after, options.judge_crc, &e);
-        changed[c] = true;
-      }
-      res.certified = e.has_certification && e.certification.certified;
-      reportProgress(e.id + (res.certified ? ": certified" : ": not certified") + " after " + std::to_string(r.rollouts) +
-                 " rollouts",
-             res.certified);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, options.jobs); ++j) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  summary.lines = lines;
-  summary.results = results;
+  RefineWorkers workers(dir, robot, config, factory, options, candidates, &index, &summary);
+  workers.run();
   for (const auto& e : index.entries)
     if (e.has_certification && e.certification.certified) ++summary.certified_after;
   for (size_t c = 0; c < candidates.size(); ++c)
-    if (changed[c] && index.entries[candidates[c]].certification.certified) ++summary.refined_passing;
+    if (workers.changed(c) && index.entries[candidates[c]].certification.certified) ++summary.refined_passing;
   if (report.errors.empty()) {
     index.sortByEnergy();  // refined entries carry their own energy now
     writeLibraryIndex(index_path, index);

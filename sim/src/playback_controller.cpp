@@ -62,86 +62,92 @@ class PlaybackController final : public LoopController {
     }
     switch (sub_) {
       case Sub::kStand:
-      case Sub::kLanded: {
-        setGains(cmd, c_.stand_kp, c_.stand_kd);
-        cmd->q_des = stand_;
-        cmd->qd_des.fill(0);
-        cmd->tau_ff.fill(0);
-        double max_qd = 0;
-        for (double v : s.qd) max_qd = std::max(max_qd, std::abs(v));
-        quiet_time_ = max_qd < 0.5 ? quiet_time_ + c_.dt : 0.0;
-        if (pending_ && sub_ == Sub::kStand) {
-          pending_ = false;
-          sub_ = Sub::kBlend;
-          t0_ = time_;
-          q_blend_start_ = s.q;
-        }
-        break;
-      }
-      case Sub::kBlend: {
-        const double a = smoothstep((time_ - t0_) / c_.blend_duration);
-        const TrajectoryFrame& f0 = traj_->frames.front();
-        setGains(cmd, c_.stance_kp, c_.stance_kd);
-        for (int i = 0; i < kNumJoints; ++i) {
-          cmd->q_des[i] = lerp(q_blend_start_[i], f0.q[i], a);
-          cmd->qd_des[i] = 0;
-          cmd->tau_ff[i] = a * f0.tau_ff[i];
-        }
-        if (time_ - t0_ >= c_.blend_duration) {
-          sub_ = Sub::kPush;
-          t0_ = time_;
-          plan_start_ = time_;
-        }
-        break;
-      }
+      case Sub::kLanded: standTick(s, cmd); break;
+      case Sub::kBlend: blendTick(cmd); break;
       case Sub::kPush:
-      case Sub::kFlight: {
-        const double t = time_ - t0_;
-        traj_->sample(t, &frame_);
-        if (sub_ == Sub::kPush && t >= traj_->info.takeoff_time) {
-          sub_ = Sub::kFlight;
-          q_takeoff_ = s.q;
-        }
-        if (sub_ == Sub::kPush) {
-          setGains(cmd, c_.stance_kp, c_.stance_kd);
-          cmd->q_des = frame_.q;
-          cmd->qd_des = frame_.qd;
-          cmd->tau_ff = frame_.tau_ff;
-          break;
-        }
-        flightCommand(t, cmd);
-        // Armed late in the flight: swinging legs load the joints too.
-        const double armed = std::max(traj_->info.takeoff_time + c_.min_flight_time,
-                                      traj_->info.touchdown_time - c_.touchdown_arm_lead);
-        if (t > armed && touchdown(s)) {
-          sub_ = Sub::kLanding;
-          touchdown_time_ = t;
-          t_land_ = time_;
-          q_land_start_ = s.q;
-          q_filtered_ = s.q;
-        }
-        break;
-      }
-      case Sub::kLanding: {
-        const double tl = time_ - t_land_;
-        const double b = smoothstep(tl / c_.landing_blend_duration);
-        const double alpha = std::exp(-c_.dt / c_.landing_time_constant);  // Eq. 16
-        for (int i = 0; i < kNumJoints; ++i) {
-          const double target = lerp(q_land_start_[i], stand_[i], b);
-          q_filtered_[i] = alpha * q_filtered_[i] + (1 - alpha) * target;
-          cmd->q_des[i] = q_filtered_[i];
-          cmd->qd_des[i] = 0;
-          cmd->tau_ff[i] = 0;
-        }
-        setGains(cmd, c_.landing_kp, c_.landing_kd);
-        if (tl > c_.landing_blend_duration + 0.3) sub_ = Sub::kLanded;
-        break;
-      }
+      case Sub::kFlight: playTick(s, cmd); break;
+      case Sub::kLanding: landingTick(cmd); break;
       case Sub::kDamping: break;
     }
   }
 
  private:
+  // Holds the stand; a pending jump starts the blend into the first frame.
+  void standTick(const RobotSensors& s, JointCommands* cmd) {
+    setGains(cmd, c_.stand_kp, c_.stand_kd);
+    cmd->q_des = stand_;
+    cmd->qd_des.fill(0);
+    cmd->tau_ff.fill(0);
+    double max_qd = 0;
+    for (double v : s.qd) max_qd = std::max(max_qd, std::abs(v));
+    quiet_time_ = max_qd < 0.5 ? quiet_time_ + c_.dt : 0.0;
+    if (pending_ && sub_ == Sub::kStand) {
+      pending_ = false;
+      sub_ = Sub::kBlend;
+      t0_ = time_;
+      q_blend_start_ = s.q;
+    }
+  }
+
+  void blendTick(JointCommands* cmd) {
+    const double a = smoothstep((time_ - t0_) / c_.blend_duration);
+    const TrajectoryFrame& f0 = traj_->frames.front();
+    setGains(cmd, c_.stance_kp, c_.stance_kd);
+    for (int i = 0; i < kNumJoints; ++i) {
+      cmd->q_des[i] = lerp(q_blend_start_[i], f0.q[i], a);
+      cmd->qd_des[i] = 0;
+      cmd->tau_ff[i] = a * f0.tau_ff[i];
+    }
+    if (time_ - t0_ >= c_.blend_duration) {
+      sub_ = Sub::kPush;
+      t0_ = time_;
+      plan_start_ = time_;
+    }
+  }
+
+  // The push plays the frames; the flight follows them until touchdown is detected.
+  void playTick(const RobotSensors& s, JointCommands* cmd) {
+    const double t = time_ - t0_;
+    traj_->sample(t, &frame_);
+    if (sub_ == Sub::kPush && t >= traj_->info.takeoff_time) {
+      sub_ = Sub::kFlight;
+      q_takeoff_ = s.q;
+    }
+    if (sub_ == Sub::kPush) {
+      setGains(cmd, c_.stance_kp, c_.stance_kd);
+      cmd->q_des = frame_.q;
+      cmd->qd_des = frame_.qd;
+      cmd->tau_ff = frame_.tau_ff;
+      return;
+    }
+    flightCommand(t, cmd);
+    // Armed late in the flight: swinging legs load the joints too.
+    const double armed = std::max(traj_->info.takeoff_time + c_.min_flight_time,
+                                  traj_->info.touchdown_time - c_.touchdown_arm_lead);
+    if (t > armed && touchdown(s)) {
+      sub_ = Sub::kLanding;
+      touchdown_time_ = t;
+      t_land_ = time_;
+      q_land_start_ = s.q;
+      q_filtered_ = s.q;
+    }
+  }
+
+  void landingTick(JointCommands* cmd) {
+    const double tl = time_ - t_land_;
+    const double b = smoothstep(tl / c_.landing_blend_duration);
+    const double alpha = std::exp(-c_.dt / c_.landing_time_constant);  // Eq. 16
+    for (int i = 0; i < kNumJoints; ++i) {
+      const double target = lerp(q_land_start_[i], stand_[i], b);
+      q_filtered_[i] = alpha * q_filtered_[i] + (1 - alpha) * target;
+      cmd->q_des[i] = q_filtered_[i];
+      cmd->qd_des[i] = 0;
+      cmd->tau_ff[i] = 0;
+    }
+    setGains(cmd, c_.landing_kp, c_.landing_kd);
+    if (tl > c_.landing_blend_duration + 0.3) sub_ = Sub::kLanded;
+  }
+
   void setGains(JointCommands* cmd, const Vec3& kp, const Vec3& kd) const {
     for (int i = 0; i < kNumJoints; ++i) {
       cmd->kp[i] = kp[i % 3];

@@ -113,6 +113,9 @@ class TrajectoryLibrary {
   std::array<int, kNumFamilies + 1> family_begin_{};  // buckets of family f: [family_begin_[f], family_begin_[f+1])
   void buildFeatures();
   static TrajectoryLibrary loadChecked(const std::string& dir, const RobotModel* model, IndexLoadReport* report);
+  // The bucket select() sweeps for `task` (its features into `tf`), or null with the refusal in `reason`.
+  const LayoutBucket* bucketFor(const JumpTask& task, const SelectorOptions& options, TaskFeatures* tf,
+                                const char** reason) const;
   struct Candidates;
   Selection choose(const Candidates& c) const;
 };

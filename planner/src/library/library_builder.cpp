@@ -146,43 +146,166 @@ void appendBuildLog(const BuildOptions& opt, const std::string& started, const B
   ::close(fd);
 }
 
+void checkOptions(const BuildOptions& opt) {
+  if (opt.out_dir.empty()) throw std::invalid_argument("library: an output directory is required");
+  if (opt.threads < 1) throw std::invalid_argument("library: threads must be >= 1");
+  if (opt.shard_count < 1 || opt.shard_index < 0 || opt.shard_index >= opt.shard_count)
+    throw std::invalid_argument("library: bad shard");
+  if (!(opt.budget_scale > 0)) throw std::invalid_argument("library: budget scale must be > 0");
+}
+
+// This shard's tasks still to plan; finished ones (record present, matching, trajectory verified) go into
+// `st` as resumed.
+std::vector<const LibraryTaskSpec*> tasksToPlan(const LibrarySpec& spec, const BuildOptions& opt, BuildReport* report,
+                                                BuildState* st) {
+  std::vector<const LibraryTaskSpec*> todo;
+  for (size_t i = 0; i < spec.tasks.size(); ++i) {
+    if (static_cast<int>(i % static_cast<size_t>(opt.shard_count)) != opt.shard_index) continue;
+    const LibraryTaskSpec& t = spec.tasks[i];
+    ++report->shard_tasks;
+    LibraryEntry e;
+    std::string why;
+    const bool finished = readFinishedTask(opt.out_dir, t, scaledBudget(t.budget, opt.budget_scale), &e, &why);
+    if (finished && !e.feasible && opt.retry_infeasible) why = "retrying an infeasible task";
+    if (finished && (e.feasible || !opt.retry_infeasible)) {
+      (e.feasible ? st->feasible : st->infeasible)++;
+      st->finished.emplace(t.id, std::move(e));
+      ++report->resumed;
+    } else {
+      if (why != "no record" && why != "retrying an infeasible task" && opt.progress) std::fprintf(opt.progress, "library: replanning %s: %s\n", t.id.c_str(), why.c_str());
+      todo.push_back(&t);
+    }
+  }
+  return todo;
+}
+
+// Plans one task and writes its trajectory (feasible) and record, each atomically, the record last: once it
+// exists the task is finished. Returns the progress label; throws when the task failed.
+std::string planTask(const LibrarySpec& spec, const BuildOptions& opt, const TaskPlanner& planner,
+                     const LibraryTaskSpec& t, int threads, LibraryEntry* entry) {
+  const long budget = scaledBudget(t.budget, opt.budget_scale);
+  TaskPlanOutcome out = planner(t, budget, threads);
+  *entry = std::move(out.entry);
+  entry->id = t.id;
+  entry->task = t.task;
+  entry->seed = t.seed;
+  if (entry->feasible) {
+    if (out.trajectory.frames.empty()) throw std::runtime_error("planner reported feasible but gave no frames");
+    entry->file = trajectoryFileName(t.id);
+    writeTrajectory(opt.out_dir + "/" + entry->file, out.trajectory);  // atomic, before the record
+  } else {
+    entry->file = recordFileName(t.id);
+  }
+  writeTaskRecord(opt.out_dir, *entry, t, budget, spec.name);  // atomic: the task is now finished
+  char buf[160];
+  if (entry->feasible) std::snprintf(buf, sizeof buf, "%s %.1f J", t.id.c_str(), entry->optimal_energy_cost);
+  else std::snprintf(buf, sizeof buf, "%s infeasible (%zu group(s) violated)", t.id.c_str(), entry->violated.size());
+  return buf;
+}
+
+// The workers share the task list: each takes the next task until none is left or the build stops.
+class TaskPool {
+ public:
+  TaskPool(const LibrarySpec& spec, const BuildOptions& opt, const TaskPlanner& planner,
+           const std::vector<const LibraryTaskSpec*>& todo, const std::string& robot, BuildState* st,
+           ProgressBar* bar)
+      : spec_(spec), opt_(opt), planner_(planner), todo_(todo), robot_(robot), st_(*st), bar_(*bar) {}
+
+  // Parallel across tasks; spare threads go to each task's population evaluation. Results do not depend on
+  // the split (the planner is deterministic in its seed).
+  void run() {
+    const int workers =
+        static_cast<int>(std::min<size_t>(static_cast<size_t>(opt_.threads), std::max<size_t>(todo_.size(), 1)));
+    per_task_threads_ = std::max(1, opt_.threads / workers);
+    std::vector<std::thread> pool;
+    for (int w = 0; w < workers && !todo_.empty(); ++w) pool.emplace_back([this] { work(); });
+    {
+      // Redraw the bar once a second (terminal only) until the workers are done.
+      std::unique_lock<std::mutex> lock(st_.mu);
+      while (!(next_.load() >= todo_.size() && st_.running == 0) && !(st_.stop && st_.running == 0)) {
+        st_.cv.wait_for(lock, std::chrono::seconds(1));
+        bar_.tick(st_.planned + static_cast<long>(st_.errors.size()), st_.feasible, st_.infeasible);
+      }
+    }
+    for (auto& th : pool) th.join();
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> lock(st_.mu);
+        if (st_.stop) return;
+        ++st_.running;
+      }
+      const size_t k = next_++;
+      if (k >= todo_.size()) {
+        std::lock_guard<std::mutex> lock(st_.mu);
+        --st_.running;
+        st_.cv.notify_all();
+        return;
+      }
+      const LibraryTaskSpec& t = *todo_[k];
+      std::string label;
+      bool ok = false;
+      LibraryEntry entry;
+      try {
+        label = planTask(spec_, opt_, planner_, t, per_task_threads_, &entry);
+        ok = true;
+      } catch (const std::exception& ex) {
+        label = t.id + " FAILED: " + ex.what();
+      }
+      finished(t, ok, std::move(entry), label);
+    }
+  }
+
+  // Counts a finished task and rewrites the partial index.
+  void finished(const LibraryTaskSpec& t, bool ok, LibraryEntry entry, const std::string& label) {
+    std::lock_guard<std::mutex> lock(st_.mu);
+    --st_.running;
+    if (ok) {
+      (entry.feasible ? st_.feasible : st_.infeasible)++;
+      st_.finished[t.id] = std::move(entry);
+      ++st_.planned;
+      try {
+        writeIndex(opt_.out_dir, robot_, st_.finished, false);
+      } catch (const std::exception& ex) {
+        st_.errors.push_back(std::string("index: ") + ex.what());
+      }
+      if (opt_.stop_after >= 0 && st_.planned >= opt_.stop_after) st_.stop = true;
+    } else {
+      st_.errors.push_back(label);
+    }
+    bar_.taskDone(st_.planned + static_cast<long>(st_.errors.size()), st_.feasible, st_.infeasible, label);
+    st_.cv.notify_all();
+  }
+
+  const LibrarySpec& spec_;
+  const BuildOptions& opt_;
+  const TaskPlanner& planner_;
+  const std::vector<const LibraryTaskSpec*>& todo_;
+  const std::string& robot_;
+  BuildState& st_;
+  ProgressBar& bar_;
+  int per_task_threads_ = 1;
+  std::atomic<size_t> next_{0};
+};
+
 }  // namespace
 
 BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const TaskPlanner& planner) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = processCpuSeconds();
   const std::string started = utcNow();
-  if (opt.out_dir.empty()) throw std::invalid_argument("library: an output directory is required");
-  if (opt.threads < 1) throw std::invalid_argument("library: threads must be >= 1");
-  if (opt.shard_count < 1 || opt.shard_index < 0 || opt.shard_index >= opt.shard_count)
-    throw std::invalid_argument("library: bad shard");
-  if (!(opt.budget_scale > 0)) throw std::invalid_argument("library: budget scale must be > 0");
+  checkOptions(opt);
   fs::create_directories(opt.out_dir + "/tasks");
   const DirectoryLock lock(opt.out_dir);
   removeStaleTemporaries(opt.out_dir);
   const std::string robot = loadRobotModel(spec.robot_path).name;
 
-  // This shard's tasks; finished ones (record present, matching, trajectory verified) are skipped.
   BuildReport report;
   BuildState st;
-  std::vector<const LibraryTaskSpec*> todo;
-  for (size_t i = 0; i < spec.tasks.size(); ++i) {
-    if (static_cast<int>(i % static_cast<size_t>(opt.shard_count)) != opt.shard_index) continue;
-    const LibraryTaskSpec& t = spec.tasks[i];
-    ++report.shard_tasks;
-    LibraryEntry e;
-    std::string why;
-    const bool finished = readFinishedTask(opt.out_dir, t, scaledBudget(t.budget, opt.budget_scale), &e, &why);
-    if (finished && !e.feasible && opt.retry_infeasible) why = "retrying an infeasible task";
-    if (finished && (e.feasible || !opt.retry_infeasible)) {
-      (e.feasible ? st.feasible : st.infeasible)++;
-      st.finished.emplace(t.id, std::move(e));
-      ++report.resumed;
-    } else {
-      if (why != "no record" && why != "retrying an infeasible task" && opt.progress) std::fprintf(opt.progress, "library: replanning %s: %s\n", t.id.c_str(), why.c_str());
-      todo.push_back(&t);
-    }
-  }
+  const std::vector<const LibraryTaskSpec*> todo = tasksToPlan(spec, opt, &report, &st);
   // Resumed entries are indexed at once (the index may be missing or older than the records). A rerun that
   // changes nothing still rewrites index.yaml (same content).
   if (!todo.empty()) {
@@ -191,83 +314,8 @@ BuildReport buildLibrary(const LibrarySpec& spec, const BuildOptions& opt, const
   }
   writeIndex(opt.out_dir, robot, st.finished, todo.empty());
 
-  // Parallel across tasks; spare threads go to each task's population evaluation. Results do not depend on
-  // the split (the planner is deterministic in its seed).
-  const int workers = static_cast<int>(std::min<size_t>(static_cast<size_t>(opt.threads), std::max<size_t>(todo.size(), 1)));
-  const int per_task_threads = std::max(1, opt.threads / workers);
   ProgressBar bar(opt.progress, static_cast<long>(todo.size()), report.resumed);
-  std::atomic<size_t> next{0};
-  auto worker = [&]() {
-    for (;;) {
-      {
-        std::lock_guard<std::mutex> lock(st.mu);
-        if (st.stop) return;
-        ++st.running;
-      }
-      const size_t k = next++;
-      if (k >= todo.size()) {
-        std::lock_guard<std::mutex> lock(st.mu);
-        --st.running;
-        st.cv.notify_all();
-        return;
-      }
-      const LibraryTaskSpec& t = *todo[k];
-      const long budget = scaledBudget(t.budget, opt.budget_scale);
-      std::string label;
-      bool ok = false;
-      LibraryEntry entry;
-      try {
-        TaskPlanOutcome out = planner(t, budget, per_task_threads);
-        entry = std::move(out.entry);
-        entry.id = t.id;
-        entry.task = t.task;
-        entry.seed = t.seed;
-        if (entry.feasible) {
-          if (out.trajectory.frames.empty()) throw std::runtime_error("planner reported feasible but gave no frames");
-          entry.file = trajectoryFileName(t.id);
-          writeTrajectory(opt.out_dir + "/" + entry.file, out.trajectory);  // atomic, before the record
-        } else {
-          entry.file = recordFileName(t.id);
-        }
-        writeTaskRecord(opt.out_dir, entry, t, budget, spec.name);  // atomic: the task is now finished
-        char buf[160];
-        if (entry.feasible) std::snprintf(buf, sizeof buf, "%s %.1f J", t.id.c_str(), entry.optimal_energy_cost);
-        else std::snprintf(buf, sizeof buf, "%s infeasible (%zu group(s) violated)", t.id.c_str(), entry.violated.size());
-        label = buf;
-        ok = true;
-      } catch (const std::exception& ex) {
-        label = t.id + " FAILED: " + ex.what();
-      }
-      std::lock_guard<std::mutex> lock(st.mu);
-      --st.running;
-      if (ok) {
-        (entry.feasible ? st.feasible : st.infeasible)++;
-        st.finished[t.id] = std::move(entry);
-        ++st.planned;
-        try {
-          writeIndex(opt.out_dir, robot, st.finished, false);
-        } catch (const std::exception& ex) {
-          st.errors.push_back(std::string("index: ") + ex.what());
-        }
-        if (opt.stop_after >= 0 && st.planned >= opt.stop_after) st.stop = true;
-      } else {
-        st.errors.push_back(label);
-      }
-      bar.taskDone(st.planned + static_cast<long>(st.errors.size()), st.feasible, st.infeasible, label);
-      st.cv.notify_all();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers && !todo.empty(); ++w) pool.emplace_back(worker);
-  {
-    // Redraw the bar once a second (terminal only) until the workers are done.
-    std::unique_lock<std::mutex> lock(st.mu);
-    while (!(next.load() >= todo.size() && st.running == 0) && !(st.stop && st.running == 0)) {
-      st.cv.wait_for(lock, std::chrono::seconds(1));
-      bar.tick(st.planned + static_cast<long>(st.errors.size()), st.feasible, st.infeasible);
-    }
-  }
-  for (auto& th : pool) th.join();
+  TaskPool(spec, opt, planner, todo, robot, &st, &bar).run();
   bar.finish(st.planned + static_cast<long>(st.errors.size()), st.feasible, st.infeasible);
 
   report.planned = st.planned;

@@ -256,8 +256,11 @@ std::string convergenceCsv(const std::vector<StudyRun>& runs) {
   return os.str();
 }
 
-std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReportHeader& h) {
-  std::ostringstream os;
+namespace {
+
+using ArmKey = std::pair<std::string, std::string>;  // solver, mode
+
+void writeReportHeader(std::ostringstream& os, const StudyReportHeader& h) {
   os << "# " << h.title << "\n\n";
   os << "- command: `" << h.command << "`\n";
   os << "- machine: " << h.machine << "\n";
@@ -272,15 +275,17 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
   os << "- energies (of the final check) over the feasible runs; medians of evaluations / seconds to the first "
         "feasible design over all runs, a never-feasible run counting as never (so \"never\" when fewer than half "
         "the runs got feasible)\n\n";
+}
 
-  // Overall: per solver and mode across tasks.
+// Overall: per solver and mode across tasks. Returns the arms in their order of first appearance.
+std::vector<ArmKey> writeAllTasksTable(std::ostringstream& os, const std::vector<ArmSummary>& arms) {
   struct Total {
     int tasks = 0, tasks_solved = 0, runs = 0, feasible = 0, tasks_na = 0;
     bool na = true;
     std::string note;
   };
-  std::vector<std::pair<std::string, std::string>> order;
-  std::map<std::pair<std::string, std::string>, Total> totals;
+  std::vector<ArmKey> order;
+  std::map<ArmKey, Total> totals;
   for (const auto& a : arms) {
     const auto key = std::make_pair(a.solver, a.mode);
     if (!totals.count(key)) order.push_back(key);
@@ -305,8 +310,11 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
        << (t.tasks_na ? "n/a on " + std::to_string(t.tasks_na) + " task(s): " + mdEscape(t.note) : "") << " |\n";
   }
   os << "\n";
+  return order;
+}
 
-  // Pivot: one row per arm, one column per task: feasible runs and median energy.
+// Pivot: one row per arm, one column per task: feasible runs and median energy.
+void writePivotTable(std::ostringstream& os, const std::vector<ArmSummary>& arms, const std::vector<ArmKey>& order) {
   std::vector<std::string> tasks;
   std::map<std::tuple<std::string, std::string, std::string>, const ArmSummary*> by_key;
   for (const auto& a : arms) {
@@ -335,7 +343,10 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
     os << "\n";
   }
   os << "\n";
+}
 
+// One table per task, one row per arm.
+void writeTaskTables(std::ostringstream& os, const std::vector<ArmSummary>& arms) {
   std::string task;
   for (const auto& a : arms) {
     if (a.task != task) {
@@ -360,6 +371,16 @@ std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReport
     // Blank line after the last arm of a task is added by the next header or the end.
   }
   os << "\n";
+}
+
+}  // namespace
+
+std::string studyMarkdown(const std::vector<ArmSummary>& arms, const StudyReportHeader& h) {
+  std::ostringstream os;
+  writeReportHeader(os, h);
+  const std::vector<ArmKey> order = writeAllTasksTable(os, arms);
+  writePivotTable(os, arms, order);
+  writeTaskTables(os, arms);
   std::string s = os.str();
   // Separate task tables with a blank line.
   std::string out;
