@@ -72,6 +72,16 @@ groups:
 # The paper's showcase tasks (section V, Fig. 1, 7-9) with the planner's preset geometry
 # (planner/include/jump_planner/presets.h).
 tasks:
+  # Each family's default task (what `sim_jump --family F` and `jump_cmd jump F` ask for without a distance or
+  # rotation; common/src/jump_task.cpp), held exactly. The yaw spin's (pi) is yaw_spin_ccw_001 (3.142 rad, within
+  # the selector's accuracy) and the back flip's (in place) showcase_back_flip.
+  - {id: default_front_jump, family: front_jump, distance: 0.4, budget_factor: 2}
+  - {id: default_rear_jump, family: rear_jump, distance: -0.3}
+  - {id: default_left_jump, family: left_jump, distance: 0.3}
+  - {id: default_right_jump, family: right_jump, distance: -0.3}
+  - {id: default_front_flip, family: front_flip, distance: 0.0, rotation: 6.283185307179586, budget_factor: 2}
+  - {id: default_left_flip, family: left_flip, distance: 0.3, rotation: -6.283185307179586, budget_factor: 2}
+  - {id: default_right_flip, family: right_flip, distance: -0.3, rotation: 6.283185307179586, budget_factor: 2}
   - {id: showcase_back_flip, preset: back_flip, budget_factor: 2}
   - {id: showcase_left_flip_over_27cm, preset: left_flip_over_27cm, budget_factor: 4}
   - {id: showcase_window_30cm, preset: window_30cm, budget_factor: 4}

@@ -2,6 +2,8 @@
 // specs are refused with every problem listed.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <array>
 #include <map>
 #include <set>
@@ -39,6 +41,21 @@ TEST(LibrarySpec, SmallSpecCoversEveryFamilyAndTheShowcases) {
   EXPECT_EQ(by_id["showcase_window_30cm"]->task.num_obstacles, 2);
   ASSERT_TRUE(by_id.count("showcase_desk_27cm"));
   EXPECT_DOUBLE_EQ(by_id["showcase_desk_27cm"]->task.landing_height, 0.27);
+}
+
+TEST(LibrarySpec, SmallSpecHoldsEveryFamilysDefaultTaskWithinTheSelectorsAccuracy) {
+  // `sim_jump --family F` and `jump_cmd jump F` ask for the family's default task: the small library holds it
+  // within the controller's selector accuracy (config/controller: 2 cm, 2 deg; the yaw spin's pi is 3.142).
+  const LibrarySpec spec = loadLibrarySpec(kConfig + "/library/small.yaml");
+  for (int f = 0; f < kNumFamilies; ++f) {
+    const JumpTask want = defaultTask(static_cast<JumpFamily>(f));
+    bool held = false;
+    for (const auto& t : spec.tasks)
+      held = held || (t.task.family == want.family && std::abs(t.task.distance - want.distance) < 0.02 &&
+                      std::abs(t.task.rotation - want.rotation) < 0.0349 && t.task.num_obstacles == 0 &&
+                      t.task.landing_height == 0);
+    EXPECT_TRUE(held) << describeTask(want);
+  }
 }
 
 TEST(LibrarySpec, FullSpecHasAboutAThousandTasksWithGroundObstaclesFiveToThirtyFiveCm) {
@@ -151,7 +168,7 @@ TEST(LibrarySpec, AMisspeltKeyIsRefusedByItsPath) {
       {"window: {height: [0.05, 0.15], opening", "window: {height: [0.05, 0.15], openin: 1, opening",
        "unknown key groups[14].window.openin"},
       {"{id: showcase_back_flip, preset: back_flip,", "{id: showcase_back_flip, preset: back_flip, seed: 3,",
-       "unknown key tasks[0].seed"}});
+       "unknown key tasks[7].seed"}});
 }
 
 TEST(LibrarySpec, ANonNumberIsRefusedNeverZero) {
