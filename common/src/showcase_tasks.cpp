@@ -24,8 +24,8 @@ std::optional<JumpTask> showcaseTask(const std::string& name) {
   } else if (name == "window_30cm") {
     // Front jump through a window: a 30 cm wall 5 cm thick with a lintel 0.75 m up at the same place,
     // 0.28 m ahead (8 cm beyond the front toe); landing 0.80 m ahead puts the standing rear knees 0.46 m
-    // ahead, 13 cm beyond the wall's far face. (Session 2 had 0.75 m: the rear knee of the landing posture
-    // then passed the far margin only in the last ~10 ms before touchdown; docs/planner.md.)
+    // ahead, 13 cm beyond the wall's far face. (At 0.75 m the rear knee of the landing posture passes the far
+    // margin only just before touchdown; docs/planner.md, "Why the geometry is what it is".)
     t = defaultTask(JumpFamily::kFrontJump);
     t.distance = 0.80;
     t.addObstacle(Obstacle{Obstacle::Kind::kGround, 0.28, 0.33, 0.30});

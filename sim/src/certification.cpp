@@ -358,7 +358,7 @@ RefineLibrarySummary refineLibrary(const std::string& dir, const RobotModel& rob
   for (size_t c = 0; c < candidates.size(); ++c)
     if (workers.changed(c) && index.entries[candidates[c]].certification.certified) ++summary.refined_passing;
   if (report.errors.empty()) {
-    index.sortByEnergy();  // refined entries carry their own energy now
+    index.sortByEnergy();  // refined entries carry their own energy
     writeLibraryIndex(index_path, index);
     summary.index_written = true;
   } else {

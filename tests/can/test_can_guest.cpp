@@ -621,8 +621,8 @@ TEST_F(CanGuest, ControllerOverCanDampsAndDisablesTheOtherBusesWhenABusGoesDown)
   {
     InterfaceDown down(config_.bus_interfaces[kRR]);
     ASSERT_TRUE(down.ok());
-    // Before the bus manager latched socket errors, the ENETDOWN of the first write left the loop as an
-    // exception: no damping, and the destructor's exit-motor-mode stopped at the first failing motor.
+    // Unless the bus manager latches socket errors, the ENETDOWN of the first write leaves the loop as an
+    // exception: no damping, and the destructor's exit-motor-mode stops at the first failing motor.
     ASSERT_NO_THROW(fsm::runControlLoop(*c.bridge, c.ctrl, c.ctrl.dt(), 20));
     expectDampingOnEveryJoint(c.ctrl);
     c.bridge.reset();  // exit-motor-mode while the bus is still down

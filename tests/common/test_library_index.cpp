@@ -163,9 +163,9 @@ TEST(LibraryIndex, BadEntriesAreRefusedAndTheRestKept) {
   EXPECT_NE(report.errors[3].find("names missing file 'missingfile.traj'"), std::string::npos) << report.errors[3];
 }
 
-// Found by fuzz_library_index: an id with bytes that are not UTF-8 was accepted, and the writer wrote it back
-// changed (U+FFFD), so a library rewritten by merge or certification would rename the entry. Ids and file
-// names are now what the builder makes (letters, digits, '_', '-', '.'); a refused id is quoted printable.
+// A fuzz_library_index finding: an id with bytes that are not UTF-8, if accepted, is written back changed
+// (U+FFFD), so a library rewritten by merge or certification would rename the entry. Ids and file names must
+// be what the builder makes (letters, digits, '_', '-', '.'); a refused id is quoted printable.
 TEST(LibraryIndex, IdsAndFileNamesOutsideThePlainAlphabetAreRefused) {
   LibraryIndex idx;
   idx.robot = "mini_cheetah";
@@ -228,7 +228,7 @@ TEST(LibraryIndex, NotAnIndexThrows) {
   EXPECT_THROW(decodeLibraryIndex("just: text", &report), ConfigError);
   EXPECT_THROW(decodeLibraryIndex("{{{", &report), ConfigError);
   EXPECT_THROW(readLibraryIndex("/nonexistent/index.yaml", &report), ConfigError);
-  // A header scalar of the wrong type is a ConfigError too (it was a bare yaml-cpp conversion error).
+  // A header scalar of the wrong type is a ConfigError too, not a bare yaml-cpp conversion error.
   EXPECT_THROW(decodeLibraryIndex("format: jump_library_index\nversion: abc\nentries: []\n", &report), ConfigError);
   EXPECT_THROW(decodeLibraryIndex("format: [x]\nversion: 1\nentries: []\n", &report), ConfigError);
 }

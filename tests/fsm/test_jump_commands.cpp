@@ -111,7 +111,7 @@ TEST_F(JumpCommands, RequestInFlightIsRefusedAndChangesNothing) {
 
 TEST_F(JumpCommands, BalanceStandRequestCancelsAnAcceptedJumpAndTheNextOneIsAccepted) {
   // A jump and a (retried) balance_stand handled in one LCM poll: the stand wins, the jump is cancelled, and
-  // it leaves nothing behind (a pending flag left set used to refuse every later jump as "already pending").
+  // it leaves nothing behind (a pending flag left set would refuse every later jump as "already pending").
   std::string why;
   ASSERT_TRUE(ctrl.requestJump(frontJump(0.2), 1, &why)) << why;
   ASSERT_TRUE(ctrl.requestControlMode(ControlMode::kBalanceStand, &why)) << why;

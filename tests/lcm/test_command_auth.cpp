@@ -285,8 +285,8 @@ TEST_F(KeyFile, ProcessConfigResolvesTheKeyPathAndRefusesUnknownKeys) {
   EXPECT_NE(refusal("").find("missing section 'command_auth'"), std::string::npos);
 }
 
-// Found by fuzz_config_process (UBSan): a count of -.inf or 1e300 was converted to int before the range check
-// refused the file.
+// A fuzz_config_process finding (UBSan): a count of -.inf or 1e300 must be refused by the range check before
+// any conversion to int (converting it is undefined behaviour).
 TEST_F(KeyFile, ProcessConfigCountsOutOfRangeAreRefusedWithoutConversion) {
   std::ifstream in(defaultProcessConfigPath());
   const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -63,8 +63,8 @@ TEST_F(SimPlannedJumps, FrontJumpAimedShortLandsOnTarget) {
 }
 
 TEST_F(SimPlannedJumps, RightJumpLandsSidewaysWithoutRollingOver) {
-  // right_jump -0.3 m (feasibility_rules, seed 1): touches down at -0.96 m/s sideways. The session-1 landing
-  // rolled over its right legs (roll 1.2 rad); the capture-point placement sideways and the body landing stop it.
+  // right_jump -0.3 m (feasibility_rules, seed 1): touches down at -0.96 m/s sideways, enough to roll over its
+  // right legs; the capture-point placement sideways and the body landing keep it upright.
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/right_jump_0p3.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kRightJump);
   task.distance = -0.3;
@@ -181,8 +181,8 @@ TEST_F(SimPlannedJumps, LeftFlipOverAGroundObstacleLandsWithoutMotionCapture) {
   // Small library left_flip_ground_000 (left flip 0.6 m, -2 pi, over a 16.7 cm obstacle at y 0.30-0.35 m) with
   // the controller given no body position or velocity, as on CAN without motion capture. Its untuck towards the
   // plan's touchdown velocity is fast enough that the knees lag their command by 0.26 rad while extending, and the
-  // flip's rotation keeps the IMU above the impact threshold: read as a touchdown, that started the landing 70 ms
-  // early in the air and it landed 1.24 rad short. The knee cue now needs the knee being bent (fsm_state_jump.cpp).
+  // flip's rotation keeps the IMU above the impact threshold: read as a touchdown, that lag would start the landing
+  // early in the air and land the flip short. So the knee cue needs the knee being bent (fsm_state_jump.cpp).
   config.body_state_to_controller = false;
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/left_flip_ground.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kLeftFlip);
