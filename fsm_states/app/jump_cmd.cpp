@@ -114,206 +114,290 @@ std::vector<std::string> sendableModes() {
   return names;
 }
 
-}  // namespace
+using jump::cli::kExitFailure;
+using jump::cli::kExitOk;
+using jump::cli::kExitRefused;
+using jump::cli::kExitUsage;
 
-int main(int argc, char** argv) {
-  using jump::cli::kExitFailure;
-  using jump::cli::kExitOk;
-  using jump::cli::kExitRefused;
-  using jump::cli::kExitUsage;
-  CLI::App app{"Talk to jump_ctrl over LCM: control modes, arming, jumps, status (docs/lcm-channels.md).", "jump_cmd"};
-  app.require_subcommand(1);
-  app.fallthrough();  // the options above are taken after the command too
+// Everything the command line sets; the sub-command pointers say which one was given.
+struct Options {
   std::string url, process_config, key_path;
   double timeout = 3.0;
-  app.add_option("--lcm-url", url, "LCM URL (default: the process config's)");
-  app.add_option("--process-config", process_config, "jump_ctrl's process YAML (default: config/process/jump_ctrl.yaml)");
-  app.add_option("--key", key_path, "key file to sign commands with (default: command_auth.key_file of the process config)");
-  app.add_option("--timeout", timeout, "seconds to wait for jump_ctrl's status and answer (default 3)")
-      ->check(jump::cli::positive());
-
   std::optional<int64_t> seq;
-  auto addSeq = [&](CLI::App* sub) {
-    sub->add_option("--seq", seq, "sequence number (default: the controller's last + 1)")
-        ->check(jump::cli::range(0, std::numeric_limits<int32_t>::max()));
-  };
-  CLI::App* mode = app.add_subcommand("mode", "request a control mode");
   std::string mode_name;
-  mode->add_option("NAME", mode_name, jump::cli::joinNames(sendableModes()))
-      ->required()
-      ->check(jump::cli::oneOf(sendableModes(), "mode"));
-  addSeq(mode);
-  CLI::App* arm = app.add_subcommand("arm", "accept jumps for SECONDS of robot time (at most 30)");
   double arm_seconds = 0;
-  arm->add_option("SECONDS", arm_seconds, "s")->required()->check(jump::cli::positive());
-  addSeq(arm);
-  CLI::App* disarm = app.add_subcommand("disarm", "stop accepting jumps");
-  addSeq(disarm);
-  CLI::App* jump = app.add_subcommand("jump", "request a jump: FAMILY or the task flags");
   std::string family;
   jump::cli::TaskFlags task_flags;
-  jump->add_option("FAMILY", family, "motion family (the same as --family)")
-      ->check(jump::cli::oneOf(jump::cli::familyNames(), "family"));
-  jump::cli::addTaskFlags(*jump, &task_flags);
-  addSeq(jump);
   bool online = false;
-  jump->add_flag("--online", online,
-                 "plan the task online when no library entry matches it within the selector's accuracy (jump_ctrl "
-                 "online_planning); waits up to --timeout for the plan");
   bool json = false;
-  CLI::App* status = app.add_subcommand("status", "print the controller's status");
-  status->add_flag("--json", json, "one JSON object");
-  CLI::App* wait = app.add_subcommand("wait", "wait (up to --timeout) until the status meets every condition");
   std::string state;
   bool standing = false;
   std::optional<int> jumps;
-  wait->add_option("--state", state, "FSM state: " + jump::cli::joinNames(fsmStateNames()))
-      ->check(jump::cli::oneOf(fsmStateNames(), "state"));
-  wait->add_flag("--standing", standing, "the standing check holds");
-  wait->add_option("--jumps", jumps, "at least N jumps completed")->check(jump::cli::nonNegative());
-  wait->add_flag("--json", json, "print the last status as one JSON object");
-  CLI::App* keygen = app.add_subcommand("keygen", "write a new key file (mode 0600) for jump_ctrl --key and jump_cmd --key");
   std::string key_file;
-  keygen->add_option("FILE", key_file, "the key file (must not exist)")->required();
-  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
+  CLI::App *mode = nullptr, *arm = nullptr, *disarm = nullptr, *jump = nullptr;
+  CLI::App *status = nullptr, *wait = nullptr, *keygen = nullptr;
+};
 
-  // The task, before anything goes out: a bad one is bad usage and nothing is sent.
-  jump::JumpTask task;
-  std::string task_name;
-  if (*jump) {
-    if (!family.empty()) {
-      if (!task_flags.family.empty() || !task_flags.preset.empty()) {
-        std::cerr << "jump_cmd: give the family once (FAMILY, --family or --preset)\n";
-        return kExitUsage;
-      }
-      task_flags.family = family;
-    }
-    try {
-      task = jump::cli::taskFromFlags(task_flags);
-    } catch (const jump::cli::UsageError& e) {
-      std::cerr << "jump_cmd jump: " << e.what() << "\n";
+void addGlobalOptions(CLI::App& app, Options* o) {
+  app.require_subcommand(1);
+  app.fallthrough();  // the options above are taken after the command too
+  app.add_option("--lcm-url", o->url, "LCM URL (default: the process config's)");
+  app.add_option("--process-config", o->process_config, "jump_ctrl's process YAML (default: config/process/jump_ctrl.yaml)");
+  app.add_option("--key", o->key_path, "key file to sign commands with (default: command_auth.key_file of the process config)");
+  app.add_option("--timeout", o->timeout, "seconds to wait for jump_ctrl's status and answer (default 3)")
+      ->check(jump::cli::positive());
+}
+
+void addSeq(CLI::App* sub, Options* o) {
+  sub->add_option("--seq", o->seq, "sequence number (default: the controller's last + 1)")
+      ->check(jump::cli::range(0, std::numeric_limits<int32_t>::max()));
+}
+
+// mode, arm, disarm: the fsm_command channel.
+void addFsmCommands(CLI::App& app, Options* o) {
+  o->mode = app.add_subcommand("mode", "request a control mode");
+  o->mode->add_option("NAME", o->mode_name, jump::cli::joinNames(sendableModes()))
+      ->required()
+      ->check(jump::cli::oneOf(sendableModes(), "mode"));
+  addSeq(o->mode, o);
+  o->arm = app.add_subcommand("arm", "accept jumps for SECONDS of robot time (at most 30)");
+  o->arm->add_option("SECONDS", o->arm_seconds, "s")->required()->check(jump::cli::positive());
+  addSeq(o->arm, o);
+  o->disarm = app.add_subcommand("disarm", "stop accepting jumps");
+  addSeq(o->disarm, o);
+}
+
+void addJumpCommand(CLI::App& app, Options* o) {
+  o->jump = app.add_subcommand("jump", "request a jump: FAMILY or the task flags");
+  o->jump->add_option("FAMILY", o->family, "motion family (the same as --family)")
+      ->check(jump::cli::oneOf(jump::cli::familyNames(), "family"));
+  jump::cli::addTaskFlags(*o->jump, &o->task_flags);
+  addSeq(o->jump, o);
+  o->jump->add_flag("--online", o->online,
+                    "plan the task online when no library entry matches it within the selector's accuracy (jump_ctrl "
+                    "online_planning); waits up to --timeout for the plan");
+}
+
+// status, wait, keygen: nothing goes to the controller.
+void addQueryCommands(CLI::App& app, Options* o) {
+  o->status = app.add_subcommand("status", "print the controller's status");
+  o->status->add_flag("--json", o->json, "one JSON object");
+  o->wait = app.add_subcommand("wait", "wait (up to --timeout) until the status meets every condition");
+  o->wait->add_option("--state", o->state, "FSM state: " + jump::cli::joinNames(fsmStateNames()))
+      ->check(jump::cli::oneOf(fsmStateNames(), "state"));
+  o->wait->add_flag("--standing", o->standing, "the standing check holds");
+  o->wait->add_option("--jumps", o->jumps, "at least N jumps completed")->check(jump::cli::nonNegative());
+  o->wait->add_flag("--json", o->json, "print the last status as one JSON object");
+  o->keygen = app.add_subcommand("keygen", "write a new key file (mode 0600) for jump_ctrl --key and jump_cmd --key");
+  o->keygen->add_option("FILE", o->key_file, "the key file (must not exist)")->required();
+}
+
+// The jump's task, before anything goes out: a bad one is bad usage and nothing is sent. Returns kExitUsage or -1.
+int resolveTask(Options* o, jump::JumpTask* task, std::string* task_name) {
+  if (!o->family.empty()) {
+    if (!o->task_flags.family.empty() || !o->task_flags.preset.empty()) {
+      std::cerr << "jump_cmd: give the family once (FAMILY, --family or --preset)\n";
       return kExitUsage;
     }
-    task_name = task_flags.preset.empty() ? task_flags.family : task_flags.preset;
+    o->task_flags.family = o->family;
   }
-
   try {
-    if (*keygen) {
-      jump::fsm::auth::writeNewKeyFile(key_file);
-      std::cout << "wrote a new key to " << key_file << " (mode 0600)\n";
-      return kExitOk;
-    }
-    ProcessConfig pc = loadProcessConfig(process_config.empty() ? defaultProcessConfigPath() : process_config);
-    if (!url.empty()) pc.lcm_url = url;
-    if (key_path.empty()) key_path = pc.command_auth.key_file;
-    std::optional<jump::fsm::auth::Key> key;
-    if (!key_path.empty()) key = jump::fsm::auth::loadKeyFile(key_path);
-    lcm::LCM lcm(pc.lcm_url);
-    if (!lcm.good()) throw std::runtime_error("cannot open LCM");
-    StatusListener listener(lcm, pc.channels.jump_status);
-    const auto anyStatus = [](const jump_status_lcmt&) { return true; };
+    *task = jump::cli::taskFromFlags(o->task_flags);
+  } catch (const jump::cli::UsageError& e) {
+    std::cerr << "jump_cmd jump: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  *task_name = o->task_flags.preset.empty() ? o->task_flags.family : o->task_flags.preset;
+  return -1;
+}
 
-    if (*status) {
-      if (!listener.waitFor(timeout, anyStatus)) return std::cerr << "jump_cmd: no status from jump_ctrl\n", kExitFailure;
-      printStatus(listener.latest(), json);
-      return kExitOk;
-    }
-    if (*wait) {
-      const bool met = listener.waitFor(timeout, [&](const jump_status_lcmt& s) {
-        return (state.empty() || s.fsm_state_name == state) && (!standing || s.standing) &&
-               (!jumps || s.jumps_completed >= *jumps);
-      });
-      if (listener.have()) printStatus(listener.latest(), json);
-      if (!met) std::cerr << "jump_cmd: condition not met within " << timeout << " s\n";
-      return met ? kExitOk : kExitFailure;
-    }
+bool anyStatus(const jump_status_lcmt&) { return true; }
 
-    // Commands: learn the sequence numbers and the message count from the controller's status first. A stop
-    // (mode damping or passive) goes out even without a status: the controller takes it whatever its sequence.
-    const bool stop_mode = *mode && (mode_name == controlModeName(ControlMode::kDamping) ||
-                                     mode_name == controlModeName(ControlMode::kPassive));
-    const bool have_status = listener.waitFor(stop_mode ? std::min(timeout, 0.2) : timeout, anyStatus);
-    if (!have_status && !stop_mode) return std::cerr << "jump_cmd: no status from jump_ctrl\n", kExitFailure;
-    const int received_before = have_status ? listener.latest().commands_received : 0;
-    const int accepted_before = have_status ? listener.latest().requests_accepted : 0;
-    const int auth_refused_before = have_status ? listener.latest().auth_refused : 0;
-    // Sequence numbers are int32 on the wire: the next one after INT32_MAX does not exist.
-    auto nextSequence = [&](int64_t last) -> int64_t {
-      if (last < std::numeric_limits<int32_t>::max()) return last + 1;
-      if (stop_mode) return 0;  // stops are never stale
-      std::cerr << "jump_cmd: the controller has seen sequence " << last << " (INT32_MAX); restart jump_ctrl\n";
-      return -1;
-    };
-    if (*mode || *arm || *disarm) {
-      std::string name;
-      int32_t control_mode = -1;
-      double arm_duration = 0;
-      if (*arm) {
-        name = "arm";
-        arm_duration = arm_seconds;
-        control_mode = kArmCommand;
-      } else if (*disarm) {
-        name = "disarm";
-        control_mode = kDisarmCommand;
-      } else {
-        name = mode_name;
-        control_mode = static_cast<int32_t>(*controlModeFromName(mode_name));  // checked by the parser
-      }
-      int64_t sequence = seq ? *seq : have_status ? nextSequence(listener.latest().fsm_command_sequence) : 0;
-      if (sequence < 0) return kExitFailure;
-      fsm_command_lcmt m{};
-      m.timestamp_us = wallMicros();
-      m.sequence = static_cast<int32_t>(sequence);
-      m.control_mode = control_mode;
-      m.arm_duration = arm_duration;
-      if (key) jump::fsm::auth::sign(*key, &m);
-      lcm.publish(pc.channels.fsm_command, &m);
-      if (!have_status) {
-        std::cerr << "jump_cmd: sent mode " << name << " without a status from jump_ctrl: not confirmed\n";
-        return kExitFailure;
-      }
-      if (!listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
-        return std::cerr << "jump_cmd: no answer from jump_ctrl\n", kExitFailure;
-      const jump_status_lcmt& s = listener.latest();
-      if ((s.fsm_command_sequence == sequence || stop_mode) && s.fsm_command_response.empty()) {
-        if (*arm) std::cout << "accepted: armed for " << s.arm_remaining << " s (sequence " << sequence << ")\n";
-        else std::cout << "accepted: " << (*mode ? "mode " : "") << name << " (sequence " << sequence << ")\n";
-        return kExitOk;
-      }
-      std::cout << "refused: " << s.fsm_command_response << "\n";
-      return kExitRefused;
-    }
-    // jump
-    const int64_t sequence = seq ? *seq : nextSequence(listener.latest().last_sequence_seen);
-    if (sequence < 0) return kExitFailure;
-    jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(sequence), wallMicros());
-    m.online = online ? 1 : 0;
-    if (key) jump::fsm::auth::sign(*key, &m);
-    lcm.publish(pc.channels.jump_command, &m);
-    if (!listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return s.commands_received > received_before; }))
-      return std::cerr << "jump_cmd: no answer from jump_ctrl\n", kExitFailure;
-    const auto planning = [&](const jump_status_lcmt& s) {
-      return s.online_sequence == sequence && s.online_state == static_cast<int32_t>(OnlineState::kPlanning);
-    };
-    if (online && planning(listener.latest())) {
-      std::cout << "planning online (sequence " << sequence << ")" << std::endl;
-      if (!listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return !planning(s); }))
-        return std::cerr << "jump_cmd: still planning after " << timeout << " s\n", kExitFailure;
-    }
-    const jump_status_lcmt& s = listener.latest();
-    if (s.requests_accepted > accepted_before && s.accepted_sequence == sequence) {
-      std::cout << "accepted: " << task_name << " (sequence " << sequence << ", entry " << s.selected_entry << ")\n";
-      if (online && s.online_sequence == sequence)
-        std::cout << "online plan: " << s.online_evaluations << " evaluations, " << s.online_seconds << " s; "
-                  << s.online_message << "\n";
-      return kExitOk;
-    }
-    if (online && s.online_sequence == sequence && !s.online_message.empty()) {
-      std::cout << "refused: online plan: " << s.online_message << "\n";
-      return kExitRefused;
-    }
-    std::cout << "refused: " << (s.auth_refused > auth_refused_before ? s.auth_refusal : s.last_refusal) << "\n";
+// An open LCM link to jump_ctrl with the status listener and the signing key.
+struct Link {
+  const Options& o;
+  const ProcessConfig& pc;
+  const std::optional<jump::fsm::auth::Key>& key;
+  lcm::LCM& lcm;
+  StatusListener& listener;
+};
+
+int runStatus(Link& l) {
+  if (!l.listener.waitFor(l.o.timeout, anyStatus)) return std::cerr << "jump_cmd: no status from jump_ctrl\n", kExitFailure;
+  printStatus(l.listener.latest(), l.o.json);
+  return kExitOk;
+}
+
+int runWait(Link& l) {
+  const Options& o = l.o;
+  const bool met = l.listener.waitFor(o.timeout, [&](const jump_status_lcmt& s) {
+    return (o.state.empty() || s.fsm_state_name == o.state) && (!o.standing || s.standing) &&
+           (!o.jumps || s.jumps_completed >= *o.jumps);
+  });
+  if (l.listener.have()) printStatus(l.listener.latest(), o.json);
+  if (!met) std::cerr << "jump_cmd: condition not met within " << o.timeout << " s\n";
+  return met ? kExitOk : kExitFailure;
+}
+
+// What a command learns from the controller's status before it goes out.
+struct Before {
+  bool stop_mode = false;  // mode damping or passive: goes out even without a status
+  bool have_status = false;
+  int received = 0, accepted = 0, auth_refused = 0;
+};
+
+// Commands learn the sequence numbers and the message count from the controller's status first. A stop
+// (mode damping or passive) goes out even without a status: the controller takes it whatever its sequence.
+Before learnBefore(Link& l) {
+  Before b;
+  b.stop_mode = *l.o.mode && (l.o.mode_name == controlModeName(ControlMode::kDamping) ||
+                              l.o.mode_name == controlModeName(ControlMode::kPassive));
+  b.have_status = l.listener.waitFor(b.stop_mode ? std::min(l.o.timeout, 0.2) : l.o.timeout, anyStatus);
+  if (b.have_status) {
+    b.received = l.listener.latest().commands_received;
+    b.accepted = l.listener.latest().requests_accepted;
+    b.auth_refused = l.listener.latest().auth_refused;
+  }
+  return b;
+}
+
+// Sequence numbers are int32 on the wire: the next one after INT32_MAX does not exist (-1).
+int64_t nextSequence(int64_t last, bool stop_mode) {
+  if (last < std::numeric_limits<int32_t>::max()) return last + 1;
+  if (stop_mode) return 0;  // stops are never stale
+  std::cerr << "jump_cmd: the controller has seen sequence " << last << " (INT32_MAX); restart jump_ctrl\n";
+  return -1;
+}
+
+bool waitForAnswer(Link& l, const Before& b) {
+  if (l.listener.waitFor(l.o.timeout, [&](const jump_status_lcmt& s) { return s.commands_received > b.received; }))
+    return true;
+  std::cerr << "jump_cmd: no answer from jump_ctrl\n";
+  return false;
+}
+
+// mode, arm, disarm.
+int runFsmCommand(Link& l, const Before& b) {
+  const Options& o = l.o;
+  std::string name = o.mode_name;
+  int32_t control_mode = -1;
+  double arm_duration = 0;
+  if (*o.arm) {
+    name = "arm";
+    arm_duration = o.arm_seconds;
+    control_mode = kArmCommand;
+  } else if (*o.disarm) {
+    name = "disarm";
+    control_mode = kDisarmCommand;
+  } else {
+    control_mode = static_cast<int32_t>(*controlModeFromName(o.mode_name));  // checked by the parser
+  }
+  const int64_t sequence =
+      o.seq ? *o.seq : b.have_status ? nextSequence(l.listener.latest().fsm_command_sequence, b.stop_mode) : 0;
+  if (sequence < 0) return kExitFailure;
+  fsm_command_lcmt m{};
+  m.timestamp_us = wallMicros();
+  m.sequence = static_cast<int32_t>(sequence);
+  m.control_mode = control_mode;
+  m.arm_duration = arm_duration;
+  if (l.key) jump::fsm::auth::sign(*l.key, &m);
+  l.lcm.publish(l.pc.channels.fsm_command, &m);
+  if (!b.have_status) {
+    std::cerr << "jump_cmd: sent mode " << name << " without a status from jump_ctrl: not confirmed\n";
+    return kExitFailure;
+  }
+  if (!waitForAnswer(l, b)) return kExitFailure;
+  const jump_status_lcmt& s = l.listener.latest();
+  if ((s.fsm_command_sequence == sequence || b.stop_mode) && s.fsm_command_response.empty()) {
+    if (*o.arm) std::cout << "accepted: armed for " << s.arm_remaining << " s (sequence " << sequence << ")\n";
+    else std::cout << "accepted: " << (*o.mode ? "mode " : "") << name << " (sequence " << sequence << ")\n";
+    return kExitOk;
+  }
+  std::cout << "refused: " << s.fsm_command_response << "\n";
+  return kExitRefused;
+}
+
+// The answer to an accepted jump command: accepted (with the online plan), or why it was refused.
+int reportJump(Link& l, const Before& b, int64_t sequence, const std::string& task_name) {
+  const bool online = l.o.online;
+  const jump_status_lcmt& s = l.listener.latest();
+  if (s.requests_accepted > b.accepted && s.accepted_sequence == sequence) {
+    std::cout << "accepted: " << task_name << " (sequence " << sequence << ", entry " << s.selected_entry << ")\n";
+    if (online && s.online_sequence == sequence)
+      std::cout << "online plan: " << s.online_evaluations << " evaluations, " << s.online_seconds << " s; "
+                << s.online_message << "\n";
+    return kExitOk;
+  }
+  if (online && s.online_sequence == sequence && !s.online_message.empty()) {
+    std::cout << "refused: online plan: " << s.online_message << "\n";
     return kExitRefused;
+  }
+  std::cout << "refused: " << (s.auth_refused > b.auth_refused ? s.auth_refusal : s.last_refusal) << "\n";
+  return kExitRefused;
+}
+
+int runJump(Link& l, const Before& b, const jump::JumpTask& task, const std::string& task_name) {
+  const double timeout = l.o.timeout;
+  const int64_t sequence = l.o.seq ? *l.o.seq : nextSequence(l.listener.latest().last_sequence_seen, b.stop_mode);
+  if (sequence < 0) return kExitFailure;
+  jump_command_lcmt m = commandFromTask(task, static_cast<int32_t>(sequence), wallMicros());
+  m.online = l.o.online ? 1 : 0;
+  if (l.key) jump::fsm::auth::sign(*l.key, &m);
+  l.lcm.publish(l.pc.channels.jump_command, &m);
+  if (!waitForAnswer(l, b)) return kExitFailure;
+  const auto planning = [&](const jump_status_lcmt& s) {
+    return s.online_sequence == sequence && s.online_state == static_cast<int32_t>(OnlineState::kPlanning);
+  };
+  if (l.o.online && planning(l.listener.latest())) {
+    std::cout << "planning online (sequence " << sequence << ")" << std::endl;
+    if (!l.listener.waitFor(timeout, [&](const jump_status_lcmt& s) { return !planning(s); }))
+      return std::cerr << "jump_cmd: still planning after " << timeout << " s\n", kExitFailure;
+  }
+  return reportJump(l, b, sequence, task_name);
+}
+
+// Everything after the command line: keygen, or open the link and run the sub-command.
+int run(Options& o, const jump::JumpTask& task, const std::string& task_name) {
+  if (*o.keygen) {
+    jump::fsm::auth::writeNewKeyFile(o.key_file);
+    std::cout << "wrote a new key to " << o.key_file << " (mode 0600)\n";
+    return kExitOk;
+  }
+  ProcessConfig pc = loadProcessConfig(o.process_config.empty() ? defaultProcessConfigPath() : o.process_config);
+  if (!o.url.empty()) pc.lcm_url = o.url;
+  if (o.key_path.empty()) o.key_path = pc.command_auth.key_file;
+  std::optional<jump::fsm::auth::Key> key;
+  if (!o.key_path.empty()) key = jump::fsm::auth::loadKeyFile(o.key_path);
+  lcm::LCM lcm(pc.lcm_url);
+  if (!lcm.good()) throw std::runtime_error("cannot open LCM");
+  StatusListener listener(lcm, pc.channels.jump_status);
+  Link l{o, pc, key, lcm, listener};
+  if (*o.status) return runStatus(l);
+  if (*o.wait) return runWait(l);
+  const Before b = learnBefore(l);
+  if (!b.have_status && !b.stop_mode) return std::cerr << "jump_cmd: no status from jump_ctrl\n", kExitFailure;
+  if (*o.mode || *o.arm || *o.disarm) return runFsmCommand(l, b);
+  return runJump(l, b, task, task_name);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Talk to jump_ctrl over LCM: control modes, arming, jumps, status (docs/lcm-channels.md).", "jump_cmd"};
+  Options o;
+  addGlobalOptions(app, &o);
+  addFsmCommands(app, &o);
+  addJumpCommand(app, &o);
+  addQueryCommands(app, &o);
+  if (const int rc = jump::cli::parse(app, argc, argv); rc >= 0) return rc;
+
+  jump::JumpTask task;
+  std::string task_name;
+  if (*o.jump) {
+    if (const int rc = resolveTask(&o, &task, &task_name); rc >= 0) return rc;
+  }
+  try {
+    return run(o, task, task_name);
   } catch (const std::exception& e) {
     std::cerr << "jump_cmd: " << e.what() << "\n";
     return kExitFailure;
