@@ -383,90 +383,117 @@ Trajectory planOnlineForRun(const Args& a, const RobotModel& robot, const Trajec
 #endif
 }
 
-int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
+// What a run plays: the task, its trajectory and the run's name; the library it came from, if any, and the
+// online plan's summary (null: not planned online).
+struct Play {
   JumpTask task;
   Trajectory traj;
-  std::string name = a.name;
+  std::string name;
   std::unique_ptr<TrajectoryLibrary> library;
-  Json online;  // the online plan's summary (null: played from the library)
+  Json online;
+};
+
+// --library: the selector's entry for the task, or (--online, when the selector misses) an online plan.
+void playFromLibrary(const Args& a, const RobotModel& robot, Play* p) {
+  if (!taskGiven(a)) throw UsageError("--library needs task flags (--preset or --family ...)");
+  IndexLoadReport report;
+  p->library = std::make_unique<TrajectoryLibrary>(TrajectoryLibrary::load(a.library, &report));
+  for (const auto& e : report.errors) std::fprintf(stderr, "library: %s\n", e.c_str());
+  SelectorOptions sel;
+  const Selection s = p->library->select(p->task, sel);
+  if (a.online && selectionMisses(s)) {
+    std::fprintf(stderr, "library: %s (distance %.3f): planning online\n",
+                 s.ok ? "only the nearest entry, outside the accuracy" : s.reason, s.distance);
+    p->traj = planOnlineForRun(a, robot, *p->library, p->task, &p->online);
+    if (p->name.empty()) p->name = std::string("online_") + familyName(p->task.family);
+    return;
+  }
+  if (!s.ok) throw Refused(std::string("no library entry for the task: ") + s.reason);
+  p->traj = *s.trajectory;
+  if (p->name.empty()) p->name = s.entry->id;
+  std::fprintf(stderr, "library: selected %s (rule %s, distance %.3f)\n", s.entry->id.c_str(),
+               selectionRuleName(s.rule), s.distance);
+}
+
+// The play of --hop, --trajectory or --library.
+Play choosePlay(const Args& a, const RobotModel& robot) {
+  Play p;
+  p.name = a.name;
   if (a.hop) {
     // The hop's task is its own: of the task flags only --distance (its forward distance) applies.
     jump::cli::TaskFlags rest = a.task;
     rest.distance.reset();
     if (rest.any()) throw UsageError("--hop takes no task flag but --distance");
-  } else if (taskGiven(a)) {
-    task = jump::cli::taskFromFlags(a.task);
-  }
-  if (a.hop) {
     HopSpec spec;
     if (a.task.distance) spec.distance = *a.task.distance;
-    traj = makeHopTrajectory(robot, spec);
-    task = hopTask(spec);
-    if (name.empty()) name = "hop";
-  } else if (!a.trajectory.empty()) {
-    traj = readTrajectory(a.trajectory);
+    p.traj = makeHopTrajectory(robot, spec);
+    p.task = hopTask(spec);
+    if (p.name.empty()) p.name = "hop";
+    return p;
+  }
+  if (taskGiven(a)) p.task = jump::cli::taskFromFlags(a.task);
+  if (!a.trajectory.empty()) {
+    p.traj = readTrajectory(a.trajectory);
     std::string id;
-    if (!taskGiven(a) && !taskFromIndex(a.trajectory, &task, &id))
+    if (!taskGiven(a) && !taskFromIndex(a.trajectory, &p.task, &id))
       throw UsageError("--trajectory needs task flags (--preset or --family ...) or an index.yaml next to it");
-    if (name.empty()) name = id.empty() ? fs::path(a.trajectory).stem().string() : id;
+    if (p.name.empty()) p.name = id.empty() ? fs::path(a.trajectory).stem().string() : id;
   } else if (!a.library.empty()) {
-    if (!taskGiven(a)) throw UsageError("--library needs task flags (--preset or --family ...)");
-    IndexLoadReport report;
-    library = std::make_unique<TrajectoryLibrary>(TrajectoryLibrary::load(a.library, &report));
-    for (const auto& e : report.errors) std::fprintf(stderr, "library: %s\n", e.c_str());
-    SelectorOptions sel;
-    const Selection s = library->select(task, sel);
-    if (a.online && selectionMisses(s)) {
-      std::fprintf(stderr, "library: %s (distance %.3f): planning online\n",
-                   s.ok ? "only the nearest entry, outside the accuracy" : s.reason, s.distance);
-      traj = planOnlineForRun(a, robot, *library, task, &online);
-      if (name.empty()) name = std::string("online_") + familyName(task.family);
-    } else {
-      if (!s.ok) throw Refused(std::string("no library entry for the task: ") + s.reason);
-      traj = *s.trajectory;
-      if (name.empty()) name = s.entry->id;
-      std::fprintf(stderr, "library: selected %s (rule %s, distance %.3f)\n", s.entry->id.c_str(),
-                   selectionRuleName(s.rule), s.distance);
-    }
+    playFromLibrary(a, robot, &p);
   } else {
     throw UsageError("give --trajectory FILE, --library DIR or --hop");
   }
+  return p;
+}
+
+// --log and --render: the run's CSV and its snapshot strip (a failed render is reported, not fatal).
+void writeRunOutputs(const Args& a, const RobotModel& robot, const SimConfig& cfg, const Play& p, const RunLog& log) {
+  if (!a.log_csv.empty()) writeRunCsv(a.log_csv, log, &p.traj);
+  if (a.render_dir.empty()) return;
+  fs::create_directories(a.render_dir);
+  writeRunCsv(a.render_dir + "/" + p.name + "_run.csv", log, &p.traj);
+  try {
+    renderSnapshotStrip(robot, cfg, p.task, log, p.traj.info.touchdown_time, StripOptions{},
+                        a.render_dir + "/" + p.name + "_strip.png");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render: %s\n", e.what());
+  }
+}
+
+// The closed-loop run of the play with its controller, on the nominal judge or rollout --rollout's.
+JumpMetrics runPlay(const Args& a, const RobotModel& robot, const SimConfig& cfg, Play& p) {
   std::unique_ptr<LoopController> controller;
 #ifdef JUMP_SIM_HAVE_FSM
-  if (a.controller == "fsm" && library && online.is_null())
-    controller = makeFsmController(robot, a.controller_config, library.get(), a.allow_uncertified);
+  if (a.controller == "fsm" && p.library && p.online.is_null())
+    controller = makeFsmController(robot, a.controller_config, p.library.get(), a.allow_uncertified);
 #endif
-  if (!controller) controller = makeFactory(a, robot)(task, traj);
+  if (!controller) controller = makeFactory(a, robot)(p.task, p.traj);
 
   // Rollout k of the randomized certification: the same perturbation as --certify --robust draws for this
   // entry id (--name or the index's id) and --seed.
   const Perturbation perturbation =
-      a.rollout < 0 ? nominalPerturbation(cfg) : samplePerturbation(cfg.randomization, a.seed, name, a.rollout);
-  MujocoPlant plant(robot, a.rollout < 0 ? cfg : perturbedConfig(cfg, perturbation), &task);
+      a.rollout < 0 ? nominalPerturbation(cfg) : samplePerturbation(cfg.randomization, a.seed, p.name, a.rollout);
+  MujocoPlant plant(robot, a.rollout < 0 ? cfg : perturbedConfig(cfg, perturbation), &p.task);
   if (a.rollout >= 0) applyPerturbation(perturbation, &plant);
   RunOptions opt;
-  opt.plan = &traj;
+  opt.plan = &p.traj;
   const bool pictures = !a.render_dir.empty() || !a.log_csv.empty();
   if (pictures) opt.record_rate_hz = 200;
   RunLog log;
-  const JumpMetrics m = runClosedLoop(plant, *controller, task, opt, pictures ? &log : nullptr);
-  if (!a.log_csv.empty()) writeRunCsv(a.log_csv, log, &traj);
-  if (!a.render_dir.empty()) {
-    fs::create_directories(a.render_dir);
-    writeRunCsv(a.render_dir + "/" + name + "_run.csv", log, &traj);
-    try {
-      renderSnapshotStrip(robot, cfg, task, log, traj.info.touchdown_time, StripOptions{},
-                          a.render_dir + "/" + name + "_strip.png");
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "render: %s\n", e.what());
-    }
-  }
+  const JumpMetrics m = runClosedLoop(plant, *controller, p.task, opt, pictures ? &log : nullptr);
+  writeRunOutputs(a, robot, cfg, p, log);
+  return m;
+}
+
+int runOne(const Args& a, const RobotModel& robot, const SimConfig& cfg) {
+  Play p = choosePlay(a, robot);
+  const JumpMetrics m = runPlay(a, robot, cfg, p);
   if (a.json) {
     Json j = jump::cli::parseJson(metricsJson(m));
-    if (!online.is_null()) j["online"] = online;
+    if (!p.online.is_null()) j["online"] = p.online;
     jump::cli::printJson(j);
   } else {
-    printHuman(name + " (" + describeTask(task) + ")", m);
+    printHuman(p.name + " (" + describeTask(p.task) + ")", m);
   }
   return m.success ? jump::cli::kExitOk : jump::cli::kExitRefused;
 }
