@@ -135,11 +135,12 @@ PairSwing pairSwing(const TaskSetup& setup, const double* x, int leg, double dep
   p.depth = depth;
   p.q_tuck_full = setup.q_tuck[leg];
   p.lead = c.untuck_lead;
+  const DesignLayout& ix = setup.layout;
   if (setup.obstacle_swing) {
     const bool front = frontSign(leg) > 0;
-    if (!front) p.depth = x[18];
-    p.q_tuck_full[1] = front ? x[19] : x[20];
-    p.lead = front ? x[21] : x[22];
+    if (!front) p.depth = x[ix.tuck_rear];
+    p.q_tuck_full[1] = front ? x[ix.hip_tuck_front] : x[ix.hip_tuck_rear];
+    p.lead = front ? x[ix.lead_front] : x[ix.lead_rear];
     p.hip_as_given = p.ramp_whole_lead = setup.over_obstacle;
   }
   return p;
@@ -204,22 +205,23 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
                sg = setup.sigma;
   P.stance_inertia2 = Is2;
   const bool planar = setup.planar();
-  P.d1 = x[0];
-  P.d2 = x[1];
-  P.d3 = x[2];
+  const DesignLayout& ix = setup.layout;
+  P.d1 = x[ix.d1];
+  P.d2 = x[ix.d2];
+  P.d3 = x[ix.d3];
   P.T1 = P.d1;
   P.T2 = P.d1 + P.d2;
   P.T3 = P.T2 + P.d3;
   if (planar) {
-    P.s1 = PlanarState{sg * x[3], setup.stand_z + x[4], sg * x[5], sg * x[6], x[7], sg * x[8]};
-    P.s3 = PlanarState{setup.u3, setup.z3, setup.theta3, sg * x[9], x[10], sg * x[11]};
-    P.tuck_depth = x[12];
+    P.s1 = PlanarState{sg * x[ix.u1], setup.stand_z + x[ix.z1], sg * x[ix.th1], sg * x[ix.du1], x[ix.dz1], sg * x[ix.dth1]};
+    P.s3 = PlanarState{setup.u3, setup.z3, setup.theta3, sg * x[ix.du3], x[ix.dz3], sg * x[ix.dth3]};
+    P.tuck_depth = x[ix.tuck];
   } else {
-    P.s1 = PlanarState{0.0, setup.stand_z + x[3], sg * x[4], 0.0, x[5], sg * x[6]};
+    P.s1 = PlanarState{0.0, setup.stand_z + x[ix.z1], sg * x[ix.th1], 0.0, x[ix.dz1], sg * x[ix.dth1]};
     // The yaw spin touches down short of the target by the yaw it turns on after touchdown (measured, by rate).
-    const double rate3 = sg * x[8];
-    P.s3 = PlanarState{0.0, setup.z3, setup.theta3 - spinOvershoot(*setup.config, rate3), 0.0, x[7], rate3};
-    P.tuck_depth = x[9];
+    const double rate3 = sg * x[ix.dth3];
+    P.s3 = PlanarState{0.0, setup.z3, setup.theta3 - spinOvershoot(*setup.config, rate3), 0.0, x[ix.dz3], rate3};
+    P.tuck_depth = x[ix.tuck];
   }
   const PlanarState& s1 = P.s1;
 
@@ -227,12 +229,12 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
   P.p1u = phase1Axis(0.0, s1.u, s1.du, P.d1);
   P.p1z = phase1Axis(setup.stand_z, s1.z, s1.dz, P.d1);
   double b2u = 0, b2z = 0;
-  if (planar && setup.design_dim >= 17) {
+  if (planar && ix.hasShapes()) {
     const Poly psi = phase1Shape(P.d1);
-    P.p1u = motion(P.p1u.x0, 0.0, P.p1u.acc + sg * x[13] * psi);
-    P.p1z = motion(P.p1z.x0, 0.0, P.p1z.acc + x[14] * psi);
-    b2u = sg * x[15];
-    b2z = x[16];
+    P.p1u = motion(P.p1u.x0, 0.0, P.p1u.acc + sg * x[ix.a1u] * psi);
+    P.p1z = motion(P.p1z.x0, 0.0, P.p1z.acc + x[ix.a1z] * psi);
+    b2u = sg * x[ix.a2u];
+    b2z = x[ix.a2z];
   }
   const double Fu1 = m * P.p1u.accel(P.d1), Fz1 = m * (P.p1z.accel(P.d1) + g);
   if (planar) {
@@ -241,10 +243,10 @@ void decodeDesign(const TaskSetup& setup, const double* x, DecodedPlan* plan, in
     const Vec2 r = p - Vec2(s1.u, s1.z);
     const double M_end = setup.kappa * (r.y() * Fu1 - r.x() * Fz1);
     P.p1th = phase1Rotation(s1.theta, s1.dtheta, M_end / Is1, P.d1);
-    if (setup.design_dim >= 18) {
+    if (ix.hasMomentShape()) {
       // Moment shape: zero at both ends, zero angular impulse and first moment (the phase-2 null shape).
       const Poly phi = phase2Shape(P.d1);
-      P.p1th = motion(0.0, 0.0, P.p1th.acc + (sg * x[17] / 0.0125) * phi);  // 0.0125: peak of phi
+      P.p1th = motion(0.0, 0.0, P.p1th.acc + (sg * x[ix.a1th] / 0.0125) * phi);  // 0.0125: peak of phi
     }
   } else {
     P.p1th = phase1Free(s1.theta, s1.dtheta, P.d1);

@@ -11,6 +11,7 @@
 #include "jump/srb_dynamics.h"
 #include "jump/trajectory.h"
 #include "jump_planner/planner_config.h"
+#include "formulation/design_layout.h"
 #include "formulation/leg_geometry.h"
 #include "formulation/polynomial.h"
 
@@ -81,8 +82,8 @@ struct TaskSetup {
   bool has_desk = false;
   double desk_height = 0, desk_start = 0, desk_dir = 1;  // surface at z = height for dir*(u - start) >= 0
   LegMassModel mass_model;  // the legs' links (jump/composite_inertia.h)
-  // Sagittal obstacle task with the obstacle-swing design extension (config obstacle_swing): design entries
-  // 18..22 = rear pair's tuck depth, full-tuck hip of the front and rear pair, untuck lead of each pair.
+  // Sagittal obstacle task with the obstacle-swing design extension (config obstacle_swing): the layout adds
+  // the rear pair's tuck depth, the full-tuck hip of the front and rear pair and the untuck lead of each pair.
   bool obstacle_swing = false;
   // Optimiser's stance grid for this task (s): sampling.stance_dt, or frontal_obstacle.stance_dt for a frontal
   // task with obstacles.
@@ -94,8 +95,8 @@ struct TaskSetup {
   // obstacle_swing.straddle): it lands with the front pair beyond the obstacle and the rear pair short of it, in
   // the straddle landing posture (docs/planner.md, "Straddled ground obstacles").
   bool straddle_obstacle = false;
-  int design_dim = 0;  // set by the constructor: 10 spatial, 18 planar, 23 planar with the obstacle swing
-  std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
+  DesignLayout layout;  // set by the constructor: 10 yaw, 18 planar, 23 planar with the obstacle swing
+  std::vector<double> lower, upper;  // design bounds by layout index (physical signs applied at decode)
   // The landing posture at rest (its part of RestPostures), computed once at construction from q_land.
   RestPostures landed_rest;
 

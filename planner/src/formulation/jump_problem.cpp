@@ -19,8 +19,8 @@ Evaluation JumpProblem::evaluate(const double* x) const {
   thread_local std::vector<Sample> samples;
   thread_local std::vector<double> times;
   thread_local std::vector<double> xc;
-  xc.assign(x, x + setup_.design_dim);
-  for (int i = 0; i < setup_.design_dim; ++i)
+  xc.assign(x, x + setup_.layout.dim);
+  for (int i = 0; i < setup_.layout.dim; ++i)
     xc[i] = std::min(setup_.upper[i], std::max(setup_.lower[i], std::isfinite(xc[i]) ? xc[i] : setup_.lower[i]));
   decodeDesign(setup_, xc.data(), &plan);
   sampleTimes(plan, setup_.stance_dt, config_->flight_dt, &times);

@@ -21,7 +21,7 @@ class JumpProblem : public Problem {
  public:
   JumpProblem(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
               FitnessMode mode);
-  int dimension() const override { return setup_.design_dim; }
+  int dimension() const override { return setup_.layout.dim; }
   const std::vector<double>& lowerBounds() const override { return setup_.lower; }
   const std::vector<double>& upperBounds() const override { return setup_.upper; }
   Evaluation evaluate(const double* x) const override;

@@ -28,6 +28,41 @@ double hipUnderFoot(double l1, double l2, double knee) {
   return -std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
 }
 
+// Bounds of every layout entry; each must be set exactly once.
+void designBounds(const DesignBounds& b, const PlannerConfig& cfg, const DesignLayout& ix, bool over,
+                  std::vector<double>* lower, std::vector<double>* upper) {
+  lower->assign(ix.dim, 0.0);
+  upper->assign(ix.dim, 0.0);
+  std::vector<bool> set(ix.dim, false);
+  auto put = [&](int i, const Bound& bd) {
+    if (!DesignLayout::has(i) || i >= ix.dim || set[i]) throw std::logic_error("design bounds layout mismatch");
+    set[i] = true;
+    (*lower)[i] = bd[0];
+    (*upper)[i] = bd[1];
+  };
+  const int durations[3] = {ix.d1, ix.d2, ix.d3};
+  for (size_t k = 0; k < b.d.size(); ++k) put(durations[k], b.d[k]);
+  const std::vector<int> s1 = ix.state1(), td = ix.touchdown();
+  if (s1.size() != b.s1.size() || td.size() != b.touchdown.size())
+    throw std::logic_error("design bounds layout mismatch");
+  for (size_t k = 0; k < s1.size(); ++k) put(s1[k], b.s1[k]);
+  for (size_t k = 0; k < td.size(); ++k) put(td[k], b.touchdown[k]);
+  put(ix.tuck, b.tuck);
+  if (ix.hasShapes())
+    for (int i : {ix.a1u, ix.a1z, ix.a2u, ix.a2z}) put(i, b.shape);
+  if (ix.hasMomentShape()) put(ix.a1th, b.shape_rotation);
+  if (ix.hasObstacleSwing()) {
+    put(ix.tuck_rear, b.tuck);
+    put(ix.hip_tuck_front, over ? cfg.over_tuck_hip_front : cfg.obstacle_tuck_hip_front);  // physical, sagittal
+    put(ix.hip_tuck_rear, over ? cfg.over_tuck_hip_rear : cfg.obstacle_tuck_hip_rear);
+    const Bound& lead = over ? cfg.over_untuck_lead : cfg.obstacle_untuck_lead;
+    put(ix.lead_front, lead);
+    put(ix.lead_rear, lead);
+  }
+  for (bool done : set)
+    if (!done) throw std::logic_error("design bounds layout mismatch");
+}
+
 }  // namespace
 
 TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTask& t)
@@ -188,30 +223,8 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
 
   // Design bounds (canonical orientation).
   obstacle_swing = obstacle_task;
-  const DesignBounds& b = cfg.boundsFor(t.family, obstacle_swing, over_obstacle);
-  design_dim = planar() ? (obstacle_swing ? 23 : 18) : 10;
-  lower.clear();
-  upper.clear();
-  auto push = [&](const Bound& bd) {
-    lower.push_back(bd[0]);
-    upper.push_back(bd[1]);
-  };
-  for (const auto& bd : b.d) push(bd);
-  for (const auto& bd : b.s1) push(bd);
-  for (const auto& bd : b.touchdown) push(bd);
-  push(b.tuck);
-  if (planar())
-    for (int i = 0; i < 4; ++i) push(b.shape);  // phase-1 and phase-2 force shapes (u, z)
-  if (planar()) push(b.shape_rotation);         // phase-1 moment shape
-  if (obstacle_swing) {
-    push(b.tuck);                                 // rear pair's tuck depth
-    push(over_obstacle ? cfg.over_tuck_hip_front : cfg.obstacle_tuck_hip_front);  // full-tuck hip angles
-    push(over_obstacle ? cfg.over_tuck_hip_rear : cfg.obstacle_tuck_hip_rear);    // (physical, sagittal)
-    const Bound& lead = over_obstacle ? cfg.over_untuck_lead : cfg.obstacle_untuck_lead;
-    push(lead);                                   // untuck leads, front and rear pair
-    push(lead);
-  }
-  if (static_cast<int>(lower.size()) != design_dim) throw std::logic_error("design bounds layout mismatch");
+  layout = planar() ? DesignLayout::planar(obstacle_swing) : DesignLayout::yaw();
+  designBounds(cfg.boundsFor(t.family, obstacle_swing, over_obstacle), cfg, layout, over_obstacle, &lower, &upper);
   landed_rest = landedRest(*this);
 }
 
