@@ -62,10 +62,10 @@ struct TaskSetup {
   // Stance inertia about normal_W in phase 1 (four feet) and phase 2 (the pushing pair): the stand's, or for
   // frontal families the effective inertia with those feet planted (config stance.frontal_roll_inertia).
   std::array<double, 2> stance_inertia{};
-  // The phase-2 inertia is then calibrated to the flight's angular momentum (design_decoder.cpp).
+  // The phase-2 inertia is then calibrated to the flight's angular momentum (phase2_solve.cpp).
   bool calibrate_stance_rotation = false;
   // Sagittal flips (config stance.sagittal_pitch_inertia: multibody): phase 2 turns the trunk as the multibody
-  // robot does under the planned joint motion (momentum about the whole-robot CoM, design_decoder.cpp).
+  // robot does under the planned joint motion (momentum about the whole-robot CoM, phase2_solve.cpp).
   bool multibody_stance2 = false;
   double stand_z = 0;                            // CoM height standing
   std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
