@@ -115,136 +115,150 @@ void sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt, std::
     for (size_t j = i; j > 0 && t[j] < t[j - 1]; --j) std::swap(t[j], t[j - 1]);
 }
 
-void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>& times, std::vector<Sample>* out) {
-  out->resize(times.size());
-  const double m = s.mass, g = s.gravity;
-  const bool planar = s.planar();
-  const int reps[2] = {kFR, kRL};
-  // Flight rotation state (trapezoid from T2).
-  double fl_t = p.T2, fl_theta = p.s2.theta, fl_rate = p.s2.dtheta;
-  size_t first_flight = times.size();
+namespace {
 
-  for (size_t k = 0; k < times.size(); ++k) {
-    Sample& o = (*out)[k];
-    const double t = times[k];
-    // Reset what every branch does not overwrite (a full Sample() costs more than the physics).
-    o.t = t;
-    o.contact.fill(0);
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      o.force_W[leg].setZero();
-      o.tau[leg].setZero();
-    }
-    o.reach_excess = 0;
-    o.min_leg_drop = 1.0;
-    o.force_rate = 0;
-    const bool ph1 = t <= p.T1, ph2 = !ph1 && t <= p.T2;
-    o.phase = ph1 ? JumpPhase::kFourFeet : ph2 ? JumpPhase::kTwoFeet : JumpPhase::kFlight;
+// A net planar force below this (N) has no friction ratio to share between the phase-1 feet.
+constexpr double kMinNetForce = 1e-9;
+// The last sample counts as touchdown when within this of T3 (s).
+constexpr double kTouchdownTimeTol = 1e-12;
 
-    if (ph1 || ph2) {
-      const double tau = ph1 ? t : t - p.T1;
-      const AxisMotion& mu = ph1 ? p.p1u : p.p2u;
-      const AxisMotion& mz = ph1 ? p.p1z : p.p2z;
-      const AxisMotion& mt = ph1 ? p.p1th : p.p2th;
-      o.body = PlanarState{mu.pos(tau), mz.pos(tau), mt.pos(tau), mu.vel(tau), mz.vel(tau), mt.vel(tau)};
-      o.cth = std::cos(o.body.theta);
-      o.sth = std::sin(o.body.theta);
-      const Mat3 R = s.rotation(o.cth, o.sth);
-      const double Fu = m * mu.accel(tau), Fz = m * (mz.accel(tau) + g), M = (ph1 ? s.stance_inertia[0] : p.stance_inertia2) * mt.accel(tau);
-      const Vec3 c = bodyPosition(s, o.body);
-      if (planar) {
-        // Net wrench over the stance pairs: equal friction ratio at both feet; the vertical split
-        // balances the moment (both feet at the same height).
-        std::array<double, kNumLegs> fz{}, fu{};
-        if (ph1) {
-          const int a = s.push_leg, b = s.lift_leg;
-          const double ra = (s.foot_W[a] - c).dot(s.axis_u_W), rb = (s.foot_W[b] - c).dot(s.axis_u_W);
-          const double rz = s.foot_W[a].z() - c.z();
-          const double S = rz * Fu - s.kappa * M;
-          fz[a] = (S - rb * Fz) / (ra - rb);
-          fz[b] = Fz - fz[a];
-          const double ratio = std::abs(Fz) > 1e-9 ? Fu / Fz : 0.0;
-          fu[a] = std::abs(Fz) > 1e-9 ? ratio * fz[a] : 0.5 * Fu;
-          fu[b] = Fu - fu[a];
-        } else {
-          fz[s.push_leg] = Fz;
-          fu[s.push_leg] = Fu;
-        }
-        for (int leg : reps) {
-          const bool stance = ph1 || leg == s.push_leg;
-          if (stance) {
-            o.contact[leg] = 1;
-            o.force_W[leg] = s.pair_share[leg] * (fu[leg] * s.axis_u_W + Vec3(0, 0, fz[leg]));
-            stanceJoints(s, R, leg, &o);
-          } else {
-            const SwingSegment seg = p.swing[leg].eval(t, &o.q[leg], &o.qd[leg]);
-            const RestPostures& r = p.rest;
-            if (seg == SwingSegment::kTucked && r.has_tucked && o.q[leg] == r.q_tucked[leg]) o.pts[leg] = r.tucked[leg];
-            else if (seg == SwingSegment::kLanded && r.has_landed && o.q[leg] == r.q_landed[leg]) o.pts[leg] = r.landed[leg];
-            else s.geom.compute(leg, o.q[leg], &o.pts[leg], &o.qd[leg]);
-          }
-          copyToPartner(s, leg, &o);
-        }
-      } else {
-        // Yaw spin: four feet, vertical split balancing pitch, equal tangential forces for the yaw torque.
-        const double xf = s.foot_W[kFR].x() - c.x(), xr = s.foot_W[kRL].x() - c.x();
-        // Tangential magnitudes: front a, rear b with zero net horizontal force (a xf / rho_f = b |xr| /
-        // rho_r) and yaw moment 2 a rho_f + 2 b rho_r = M; within 3 % of equal ("all four GRFs equal").
-        const double rf = (s.foot_W[kFR] - c).head<2>().norm(), rr = (s.foot_W[kRL] - c).head<2>().norm();
-        const double b_over_a = (xf / rf) / (-xr / rr);
-        const double fa = M / (2 * rf + 2 * rr * b_over_a), fb = b_over_a * fa;
-        for (int leg = 0; leg < kNumLegs; ++leg) {
-          const Vec3 r = s.foot_W[leg] - c;
-          const double rho = r.head<2>().norm();
-          const double fzl = frontSign(leg) > 0 ? -xr * Fz / (2 * (xf - xr)) : xf * Fz / (2 * (xf - xr));
-          o.contact[leg] = 1;
-          const double ft = frontSign(leg) > 0 ? fa : fb;
-          o.force_W[leg] = Vec3(-r.y() / rho * ft, r.x() / rho * ft, fzl);
-          stanceJoints(s, R, leg, &o);
-        }
-      }
+// Reset what every branch does not overwrite (a full Sample() costs more than the physics).
+void resetSample(const DecodedPlan& p, double t, Sample* o) {
+  o->t = t;
+  o->contact.fill(0);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    o->force_W[leg].setZero();
+    o->tau[leg].setZero();
+  }
+  o->reach_excess = 0;
+  o->min_leg_drop = 1.0;
+  o->force_rate = 0;
+  const bool ph1 = t <= p.T1, ph2 = !ph1 && t <= p.T2;
+  o->phase = ph1 ? JumpPhase::kFourFeet : ph2 ? JumpPhase::kTwoFeet : JumpPhase::kFlight;
+}
+
+// The stance phases' net wrench (Fu, Fz, M) of a planar model shared over its stance feet: in phase 1 an equal
+// friction ratio at both feet and the vertical split balancing the moment (both feet at the same height); the
+// lifting pair swings in phase 2.
+void planarStance(const TaskSetup& s, const DecodedPlan& p, double t, bool ph1, double Fu, double Fz, double M,
+                  const Vec3& c, const Mat3& R, Sample* o) {
+  std::array<double, kNumLegs> fz{}, fu{};
+  if (ph1) {
+    const int a = s.push_leg, b = s.lift_leg;
+    const double ra = (s.foot_W[a] - c).dot(s.axis_u_W), rb = (s.foot_W[b] - c).dot(s.axis_u_W);
+    const double rz = s.foot_W[a].z() - c.z();
+    const double S = rz * Fu - s.kappa * M;
+    fz[a] = (S - rb * Fz) / (ra - rb);
+    fz[b] = Fz - fz[a];
+    const double ratio = std::abs(Fz) > kMinNetForce ? Fu / Fz : 0.0;
+    fu[a] = std::abs(Fz) > kMinNetForce ? ratio * fz[a] : 0.5 * Fu;
+    fu[b] = Fu - fu[a];
+  } else {
+    fz[s.push_leg] = Fz;
+    fu[s.push_leg] = Fu;
+  }
+  for (int leg : {kFR, kRL}) {
+    const bool stance = ph1 || leg == s.push_leg;
+    if (stance) {
+      o->contact[leg] = 1;
+      o->force_W[leg] = s.pair_share[leg] * (fu[leg] * s.axis_u_W + Vec3(0, 0, fz[leg]));
+      stanceJoints(s, R, leg, o);
     } else {
-      // Flight: ballistic whole-robot CoM, composite-model rotation, legs on their swings; B (body) is set
-      // from the CoM once the rotation is final (below).
-      if (first_flight == times.size()) first_flight = k;
-      std::array<Vec3, kNumLegs> q{}, qd{};
-      double Ic, h;
-      flightComposite(s, p, t, &q, &qd, &Ic, &h, &o.pts, &o.com_B, &o.com_vel_B);
-      const double rate = (p.flight_L - h) / Ic;
-      fl_theta += 0.5 * (rate + fl_rate) * (t - fl_t);
-      fl_t = t;
-      fl_rate = rate;
-      o.body.theta = fl_theta;
-      o.body.dtheta = rate;
-      for (int leg = 0; leg < kNumLegs; ++leg) {
-        if (planar && leg != kFR && leg != kRL) continue;
-        o.q[leg] = q[leg];
-        o.qd[leg] = qd[leg];
-        if (planar) copyToPartner(s, leg, &o);
-      }
+      const SwingSegment seg = p.swing[leg].eval(t, &o->q[leg], &o->qd[leg]);
+      const RestPostures& r = p.rest;
+      if (seg == SwingSegment::kTucked && r.has_tucked && o->q[leg] == r.q_tucked[leg])
+        o->pts[leg] = r.tucked[leg];
+      else if (seg == SwingSegment::kLanded && r.has_landed && o->q[leg] == r.q_landed[leg])
+        o->pts[leg] = r.landed[leg];
+      else
+        s.geom.compute(leg, o->q[leg], &o->pts[leg], &o->qd[leg]);
     }
+    copyToPartner(s, leg, o);
   }
-  // Close the flight rotation exactly on the touchdown orientation: the trapezoid's tiny quadrature
-  // error against the decoder's Simpson integral is spread linearly over the flight.
-  if (first_flight < times.size() && std::abs(times.back() - p.T3) < 1e-12 && p.d3 > 0) {
-    const double err = p.s3.theta - (*out).back().body.theta;
-    for (size_t k = first_flight; k < times.size(); ++k) (*out)[k].body.theta += err * (times[k] - p.T2) / p.d3;
+}
+
+// Yaw spin: four feet, vertical split balancing pitch, equal tangential forces for the yaw torque.
+void yawStance(const TaskSetup& s, double Fz, double M, const Vec3& c, const Mat3& R, Sample* o) {
+  const double xf = s.foot_W[kFR].x() - c.x(), xr = s.foot_W[kRL].x() - c.x();
+  // Tangential magnitudes: front a, rear b with zero net horizontal force (a xf / rho_f = b |xr| /
+  // rho_r) and yaw moment 2 a rho_f + 2 b rho_r = M; within 3 % of equal ("all four GRFs equal").
+  const double rf = (s.foot_W[kFR] - c).head<2>().norm(), rr = (s.foot_W[kRL] - c).head<2>().norm();
+  const double b_over_a = (xf / rf) / (-xr / rr);
+  const double fa = M / (2 * rf + 2 * rr * b_over_a), fb = b_over_a * fa;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vec3 r = s.foot_W[leg] - c;
+    const double rho = r.head<2>().norm();
+    const double fzl = frontSign(leg) > 0 ? -xr * Fz / (2 * (xf - xr)) : xf * Fz / (2 * (xf - xr));
+    o->contact[leg] = 1;
+    const double ft = frontSign(leg) > 0 ? fa : fb;
+    o->force_W[leg] = Vec3(-r.y() / rho * ft, r.x() / rho * ft, fzl);
+    stanceJoints(s, R, leg, o);
   }
-  for (size_t k = first_flight; k < times.size(); ++k) {
-    Sample& o = (*out)[k];
-    o.cth = std::cos(o.body.theta);
-    o.sth = std::sin(o.body.theta);
-    // B = c - R o, B' = c' - theta' x R o - R o' (o: the composite CoM from B).
-    const double tau = o.t - p.T2;
-    const Vec2 c(p.com2.x() + p.com_vel2.x() * tau, p.com2.y() + p.com_vel2.y() * tau - 0.5 * g * tau * tau);
-    const Vec2 cv(p.com_vel2.x(), p.com_vel2.y() - g * tau);
-    const Vec2 b = c - s.toPlane(o.com_B, 0.0, 0.0, o.cth, o.sth);
-    const Vec2 bv = cv - s.planeVelocity(o.com_B, o.com_vel_B, o.cth, o.sth, o.body.dtheta);
-    o.body.u = b.x();
-    o.body.z = b.y();
-    o.body.du = bv.x();
-    o.body.dz = bv.y();
+}
+
+// A stance sample (phase 1 or 2): the body on the phase's polynomials, the GRFs of its wrench, the stance joints.
+void stanceSample(const TaskSetup& s, const DecodedPlan& p, double t, Sample* o) {
+  const double m = s.mass, g = s.gravity;
+  const bool ph1 = t <= p.T1;
+  const double tau = ph1 ? t : t - p.T1;
+  const AxisMotion& mu = ph1 ? p.p1u : p.p2u;
+  const AxisMotion& mz = ph1 ? p.p1z : p.p2z;
+  const AxisMotion& mt = ph1 ? p.p1th : p.p2th;
+  o->body = PlanarState{mu.pos(tau), mz.pos(tau), mt.pos(tau), mu.vel(tau), mz.vel(tau), mt.vel(tau)};
+  o->cth = std::cos(o->body.theta);
+  o->sth = std::sin(o->body.theta);
+  const Mat3 R = s.rotation(o->cth, o->sth);
+  const double Fu = m * mu.accel(tau), Fz = m * (mz.accel(tau) + g),
+               M = (ph1 ? s.stance_inertia[0] : p.stance_inertia2) * mt.accel(tau);
+  const Vec3 c = bodyPosition(s, o->body);
+  if (s.planar()) planarStance(s, p, t, ph1, Fu, Fz, M, c, R, o);
+  else yawStance(s, Fz, M, c, R, o);
+}
+
+// The flight rotation by the trapezoid from T2.
+struct FlightRotation {
+  double t, theta, rate;
+};
+
+// A flight sample: composite-model rotation, legs on their swings; B (body) is set from the ballistic CoM once
+// the rotation is final (flightBody).
+void flightSample(const TaskSetup& s, const DecodedPlan& p, double t, FlightRotation* fl, Sample* o) {
+  const bool planar = s.planar();
+  std::array<Vec3, kNumLegs> q{}, qd{};
+  double Ic, h;
+  flightComposite(s, p, t, &q, &qd, &Ic, &h, &o->pts, &o->com_B, &o->com_vel_B);
+  const double rate = (p.flight_L - h) / Ic;
+  fl->theta += 0.5 * (rate + fl->rate) * (t - fl->t);
+  fl->t = t;
+  fl->rate = rate;
+  o->body.theta = fl->theta;
+  o->body.dtheta = rate;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (planar && leg != kFR && leg != kRL) continue;
+    o->q[leg] = q[leg];
+    o->qd[leg] = qd[leg];
+    if (planar) copyToPartner(s, leg, o);
   }
-  // Force rates of each physical foot between samples.
+}
+
+// B = c - R o, B' = c' - theta' x R o - R o' (o: the composite CoM from B) on the ballistic CoM.
+void flightBody(const TaskSetup& s, const DecodedPlan& p, Sample* o) {
+  const double g = s.gravity;
+  o->cth = std::cos(o->body.theta);
+  o->sth = std::sin(o->body.theta);
+  const double tau = o->t - p.T2;
+  const Vec2 c(p.com2.x() + p.com_vel2.x() * tau, p.com2.y() + p.com_vel2.y() * tau - 0.5 * g * tau * tau);
+  const Vec2 cv(p.com_vel2.x(), p.com_vel2.y() - g * tau);
+  const Vec2 b = c - s.toPlane(o->com_B, 0.0, 0.0, o->cth, o->sth);
+  const Vec2 bv = cv - s.planeVelocity(o->com_B, o->com_vel_B, o->cth, o->sth, o->body.dtheta);
+  o->body.u = b.x();
+  o->body.z = b.y();
+  o->body.du = bv.x();
+  o->body.dz = bv.y();
+}
+
+// Force rates of each physical foot between samples.
+void forceRates(std::vector<Sample>* out) {
   for (size_t k = 1; k < out->size(); ++k) {
     Sample& o = (*out)[k];
     const Sample& prev = (*out)[k - 1];
@@ -255,6 +269,32 @@ void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>
     for (int leg = 0; leg < kNumLegs; ++leg) m2 = std::max(m2, (o.force_W[leg] - prev.force_W[leg]).squaredNorm());
     o.force_rate = std::sqrt(m2) / dt;
   }
+}
+
+}  // namespace
+
+void rollout(const TaskSetup& s, const DecodedPlan& p, const std::vector<double>& times, std::vector<Sample>* out) {
+  out->resize(times.size());
+  FlightRotation fl{p.T2, p.s2.theta, p.s2.dtheta};
+  size_t first_flight = times.size();
+  for (size_t k = 0; k < times.size(); ++k) {
+    Sample& o = (*out)[k];
+    resetSample(p, times[k], &o);
+    if (o.phase != JumpPhase::kFlight) {
+      stanceSample(s, p, times[k], &o);
+    } else {
+      if (first_flight == times.size()) first_flight = k;
+      flightSample(s, p, times[k], &fl, &o);
+    }
+  }
+  // Close the flight rotation exactly on the touchdown orientation: the trapezoid's tiny quadrature
+  // error against the decoder's Simpson integral is spread linearly over the flight.
+  if (first_flight < times.size() && std::abs(times.back() - p.T3) < kTouchdownTimeTol && p.d3 > 0) {
+    const double err = p.s3.theta - (*out).back().body.theta;
+    for (size_t k = first_flight; k < times.size(); ++k) (*out)[k].body.theta += err * (times[k] - p.T2) / p.d3;
+  }
+  for (size_t k = first_flight; k < times.size(); ++k) flightBody(s, p, &(*out)[k]);
+  forceRates(out);
 }
 
 }  // namespace jump::planner
