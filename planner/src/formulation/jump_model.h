@@ -11,6 +11,7 @@
 #include "jump/srb_dynamics.h"
 #include "jump/trajectory.h"
 #include "jump_planner/planner_config.h"
+#include "formulation/design_layout.h"
 #include "formulation/leg_geometry.h"
 #include "formulation/polynomial.h"
 
@@ -61,10 +62,10 @@ struct TaskSetup {
   // Stance inertia about normal_W in phase 1 (four feet) and phase 2 (the pushing pair): the stand's, or for
   // frontal families the effective inertia with those feet planted (config stance.frontal_roll_inertia).
   std::array<double, 2> stance_inertia{};
-  // The phase-2 inertia is then calibrated to the flight's angular momentum (design_decoder.cpp).
+  // The phase-2 inertia is then calibrated to the flight's angular momentum (phase2_solve.cpp).
   bool calibrate_stance_rotation = false;
   // Sagittal flips (config stance.sagittal_pitch_inertia: multibody): phase 2 turns the trunk as the multibody
-  // robot does under the planned joint motion (momentum about the whole-robot CoM, design_decoder.cpp).
+  // robot does under the planned joint motion (momentum about the whole-robot CoM, phase2_solve.cpp).
   bool multibody_stance2 = false;
   double stand_z = 0;                            // CoM height standing
   std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
@@ -81,8 +82,8 @@ struct TaskSetup {
   bool has_desk = false;
   double desk_height = 0, desk_start = 0, desk_dir = 1;  // surface at z = height for dir*(u - start) >= 0
   LegMassModel mass_model;  // the legs' links (jump/composite_inertia.h)
-  // Sagittal obstacle task with the obstacle-swing design extension (config obstacle_swing): design entries
-  // 18..22 = rear pair's tuck depth, full-tuck hip of the front and rear pair, untuck lead of each pair.
+  // Sagittal obstacle task with the obstacle-swing design extension (config obstacle_swing): the layout adds
+  // the rear pair's tuck depth, the full-tuck hip of the front and rear pair and the untuck lead of each pair.
   bool obstacle_swing = false;
   // Optimiser's stance grid for this task (s): sampling.stance_dt, or frontal_obstacle.stance_dt for a frontal
   // task with obstacles.
@@ -94,8 +95,8 @@ struct TaskSetup {
   // obstacle_swing.straddle): it lands with the front pair beyond the obstacle and the rear pair short of it, in
   // the straddle landing posture (docs/planner.md, "Straddled ground obstacles").
   bool straddle_obstacle = false;
-  int design_dim = 0;  // set by the constructor: 10 spatial, 18 planar, 23 planar with the obstacle swing
-  std::vector<double> lower, upper;  // design bounds (physical signs applied at decode)
+  DesignLayout layout;  // set by the constructor: 10 yaw, 18 planar, 23 planar with the obstacle swing
+  std::vector<double> lower, upper;  // design bounds by layout index (physical signs applied at decode)
   // The landing posture at rest (its part of RestPostures), computed once at construction from q_land.
   RestPostures landed_rest;
 
