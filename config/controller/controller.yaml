@@ -101,6 +101,9 @@ landing_trailing_feet_raise_flips: 0.03
 # ... plus this fraction of their hip's drop below B at the attitude predicted for contact, at most another
 # landing_trailing_feet_raise_flips: an under-rotated flip has those hips low (docs/controller.md, "Untuck").
 landing_trailing_feet_level_gain_flips: 0.5
+# Jumps under a bar onto the ground (aerial obstacle only): a short flat flight touching down pitched nose-up
+# puts the rear feet down first; held this much higher like a flip's trailing legs (docs/controller.md, "Untuck").
+landing_trailing_feet_raise_aerial_jumps: 0.03
 landing_attitude_lead_time_flips: 0.03  # s, flips: posture placed for the attitude this far ahead at the measured rate (flips)
 # Body impedance landing: after touchdown the feet stay where they landed and the joint targets are the IK of
 # a body trajectory that starts at the measured touchdown state (velocity, attitude, rotation rate) and settles

@@ -96,6 +96,7 @@ void readLandingPosture(YamlFieldReader& r, const YAML::Node& root, ControllerCo
   c.landing_feet_at_stand_footprint = r.flag(root, "landing_feet_at_stand_footprint");
   c.landing_foot_extension = r.scalar(root, "landing_foot_extension", 0, 0.15);
   c.landing_trailing_feet_raise_flips = r.scalar(root, "landing_trailing_feet_raise_flips", 0, 0.15);
+  c.landing_trailing_feet_raise_aerial_jumps = r.scalar(root, "landing_trailing_feet_raise_aerial_jumps", 0, 0.15);
   c.landing_trailing_feet_level_gain_flips = r.scalar(root, "landing_trailing_feet_level_gain_flips", 0, 1);
   c.landing_attitude_lead_time_flips = r.scalar(root, "landing_attitude_lead_time_flips", 0, 0.2);
   c.landing_body_tracking = r.flag(root, "landing_body_tracking");

@@ -104,6 +104,37 @@ void FSM_State_Jump::refuse(const char* why) {
   data_->desiredMode = ControlMode::kBalanceStand;
 }
 
+void FSM_State_Jump::chooseTaskProfile() {
+  // What the task's class changes in the flight and the landing (docs/controller.md, "The jump state").
+  const ControllerConfig& c = config();
+  const JumpTask& task = data_->jump.task;
+  const bool flip = isFlip(task.family);
+  bool ground_obstacle = false, aerial_obstacle = false;
+  for (int i = 0; i < task.num_obstacles && i < kMaxObstacles; ++i) {
+    ground_obstacle = ground_obstacle || task.obstacles[i].kind == Obstacle::Kind::kGround;
+    aerial_obstacle = aerial_obstacle || task.obstacles[i].kind == Obstacle::Kind::kAerial;
+  }
+  // Jumps under a bar onto the ground (no ground obstacle, no desk, not flips): a short flat flight that
+  // touches down pitched, its trailing legs first.
+  const bool aerial_jump = !flip && aerial_obstacle && !ground_obstacle && task.landing_height <= 0;
+  use_plan_flight_ = flip ? c.use_plan_flight_for_flips : c.use_plan_flight_for_jumps;
+  attitude_lead_ = flip ? c.landing_attitude_lead_time_flips : 0.0;
+  trailing_raise_ = flip ? c.landing_trailing_feet_raise_flips
+                         : aerial_jump ? c.landing_trailing_feet_raise_aerial_jumps : 0.0;
+  trailing_level_gain_ = flip ? c.landing_trailing_feet_level_gain_flips : 0.0;
+  use_plan_landing_ = flip ? c.landing_posture_from_plan_for_flips : c.landing_posture_from_plan_for_jumps;
+  // Landing on a desk or behind a ground obstacle: the plan's touchdown posture was checked against it (all
+  // four feet on the desk, legs clear of the obstacle); the stand footprint may put the rear feet before the edge.
+  if (c.landing_posture_from_plan_for_obstacle_tasks && (task.landing_height > 0 || ground_obstacle))
+    use_plan_landing_ = true;
+  // Front and rear jumps over a ground obstacle onto the ground (not flips, not side jumps, not a desk).
+  const bool sagittal_jump = task.family == JumpFamily::kFrontJump || task.family == JumpFamily::kRearJump;
+  const bool obstacle_jump = sagittal_jump && ground_obstacle && task.landing_height <= 0;
+  flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump;
+  // Only when the flight follows the plan's swing: the hold continues it to touchdown.
+  untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump && use_plan_flight_;
+}
+
 void FSM_State_Jump::onEnter() {
   markEntered();
   refused_ = false;
@@ -134,30 +165,12 @@ void FSM_State_Jump::onEnter() {
   const TrajectoryFrame& first = traj_->frames.front();
   planned_rotation_ = (last.body_rpy - first.body_rpy).cwiseAbs().maxCoeff() > kPlannedRotationThreshold ||
                       isFlip(data_->jump.task.family) || data_->jump.task.family == JumpFamily::kYawSpin;
-  const bool flip = isFlip(data_->jump.task.family);
-  use_plan_flight_ = flip ? c.use_plan_flight_for_flips : c.use_plan_flight_for_jumps;
-  attitude_lead_ = flip ? c.landing_attitude_lead_time_flips : 0.0;
-  trailing_raise_ = flip ? c.landing_trailing_feet_raise_flips : 0.0;
-  trailing_level_gain_ = flip ? c.landing_trailing_feet_level_gain_flips : 0.0;
   // Planned final attitude (continuous rpy, e.g. pitch -2 pi, is the same rotation as 0).
   R_final_ = rotationFromRpy(last.body_rpy);
   traj_->sample(traj_->info.touchdown_time, &ref_);
   planned_touchdown_vel_W_ = ref_.body_vel_W;
-  // The plan's own touchdown posture, when the config prefers it to the configured one.
-  plan_landing_q_ = ref_.q;
-  use_plan_landing_ = flip ? c.landing_posture_from_plan_for_flips : c.landing_posture_from_plan_for_jumps;
-  // Landing on a desk or behind a ground obstacle: the plan's touchdown posture was checked against it (all
-  // four feet on the desk, legs clear of the obstacle); the stand footprint may put the rear feet before the edge.
-  const JumpTask& task = data_->jump.task;
-  bool ground_obstacle = false;
-  for (int i = 0; i < task.num_obstacles && i < kMaxObstacles; ++i)
-    ground_obstacle = ground_obstacle || task.obstacles[i].kind == Obstacle::Kind::kGround;
-  if (c.landing_posture_from_plan_for_obstacle_tasks && (task.landing_height > 0 || ground_obstacle))
-    use_plan_landing_ = true;
-  // Front and rear jumps over a ground obstacle onto the ground (not flips, not side jumps, not a desk).
-  const bool sagittal_jump = task.family == JumpFamily::kFrontJump || task.family == JumpFamily::kRearJump;
-  const bool obstacle_jump = sagittal_jump && ground_obstacle && task.landing_height <= 0;
-  flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump;
+  plan_landing_q_ = ref_.q;  // the plan's own touchdown posture
+  chooseTaskProfile();
   odometry_.configure(c.leg_odometry_fit_window);
   odometry_.reset();
   odo_ = TakeoffOdometryEstimate{};
@@ -166,9 +179,8 @@ void FSM_State_Jump::onEnter() {
   const Mat3 R_touchdown = rotationFromRpy(ref_.body_rpy);
   for (int leg = 0; leg < kNumLegs; ++leg)
     planned_feet_W[leg] = ref_.body_pos_W + R_touchdown * legs().kinematics().footInBody(leg, legJoints(ref_.q, leg));
-  shift_bounds_ = landingShiftBounds(task, planned_feet_W, data_->model->foot_radius + c.landing_obstacle_clearance);
-  // Only when the flight follows the plan's swing: the hold below continues it to touchdown.
-  untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump && use_plan_flight_;
+  shift_bounds_ = landingShiftBounds(data_->jump.task, planned_feet_W,
+                                     data_->model->foot_radius + c.landing_obstacle_clearance);
   if (untuck_from_plan_) untuck_start_ = touchdown_;
   flight_clock_ = 0;
   ref_ = traj_->frames.front();

@@ -104,6 +104,9 @@ struct ControllerConfig {
   // ... plus this fraction of their hip's drop below B at the predicted attitude (an under-rotated flip), at most
   // another landing_trailing_feet_raise_flips.
   double landing_trailing_feet_level_gain_flips = 0.0;
+  // Jumps under a bar (aerial obstacle, no ground obstacle, no desk, not flips): the trailing legs' feet held this
+  // much higher.
+  double landing_trailing_feet_raise_aerial_jumps = 0.0;
   // Body impedance landing: after touchdown the feet stay where they landed (world) and the joint targets come
   // from the IK of a body trajectory that starts at the touchdown state (position, velocity, attitude,
   // rotation rate) and settles critically damped onto the stand over the landed footprint, level. false: the

@@ -59,6 +59,8 @@ class FSM_State_Jump : public FSM_State {
   bool legOdometry(Vec3* position_W, Vec3* velocity_W) const;
   void addStanceFeedback(const Vec3& p, const Vec3& v, JointVector* tau_ff) const;
   LandingAim landingAim() const;
+  // The flight and landing choices of the task's class (flip, jump under a bar, over a ground obstacle, desk).
+  void chooseTaskProfile();
   void startLanding(double tj, bool detected);
   void startBodyLanding(const JointVector& q_meas);
   void bodyLandingTargets(double since, JointVector* q_target);
@@ -82,7 +84,7 @@ class FSM_State_Jump : public FSM_State {
   bool untuck_from_plan_ = false;  // plan's swing to touchdown, then its touchdown joints held (obstacle tasks)
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
-  double trailing_raise_ = 0;      // m, landing_trailing_feet_raise_flips for a flip, else 0
+  double trailing_raise_ = 0;      // m, landing_trailing_feet_raise_flips / _aerial_jumps by the task's class
   double trailing_level_gain_ = 0; // landing_trailing_feet_level_gain_flips for a flip, else 0
   TakeoffOdometry odometry_;       // stance samples of B's position and velocity from the planted legs
   TakeoffOdometryEstimate odo_;    // its fit at take-off (W of the plan), latched when the flight starts

@@ -30,3 +30,5 @@ plan front_jump_ground_straddle --family front_jump --distance 0.318 --ground-ob
   --seed 3310951655371883927 --budget 60000
 plan left_jump_ground_straddle --family left_jump --distance 0.24 --ground-obstacle 0.19,0.23,0.083 \
   --seed 6815197348747909371 --budget 60000
+plan front_jump_under_bar --family front_jump --distance 0.363 --aerial-obstacle 0.082,0.282,0.633 \
+  --seed 13399840239307416588 --budget 60000

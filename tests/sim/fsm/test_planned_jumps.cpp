@@ -321,6 +321,20 @@ TEST_F(SimPlannedJumps, SideJumpOverAGroundObstacleShiftsItsLandingFeetNoFurther
   EXPECT_TRUE(m.success_tight) << jump::sim::metricsJson(m);
 }
 
+TEST_F(SimPlannedJumps, JumpUnderABarTouchesDownOnItsLeadingFeet) {
+  // Front jump 0.363 m under a bar at 0.633 m (tests/sim/data/README.md): a 0.12 s flat flight that touches down
+  // pitched nose-up. With the rear feet level they land first, 0.06 s early, and the robot ends 10.9 cm off;
+  // held higher (landing_trailing_feet_raise_aerial_jumps) the front feet take the touchdown.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_under_bar.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
+  task.distance = 0.363;
+  task.num_obstacles = 1;
+  task.obstacles[0] = jump::Obstacle{jump::Obstacle::Kind::kAerial, 0.082, 0.282, 0.633};
+  const jump::sim::JumpMetrics m = run(task, traj);
+  EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
+  EXPECT_LT(m.landing_position_error_m, 0.09) << jump::sim::metricsJson(m);
+}
+
 TEST_F(SimPlannedJumps, FrontFlipLandsAsPlannedAndThePushLeanSteersItsTakeOff) {
   // Front flip 0.1 m, +2 pi (tests/sim/data/README.md): as planned it lands on target. The refinement's push_lean
   // (every stance hip reference + p, refinement.h) moves the horizontal take-off speed: -0.03 rad pushes it forward.
