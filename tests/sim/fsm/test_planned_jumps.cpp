@@ -307,16 +307,22 @@ TEST_F(SimPlannedJumps, StraddledGroundObstacleLandsWithTheThighsClear) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
 }
 
+// A family's task of `distance` m past one obstacle.
+jump::JumpTask taskPastOneObstacle(jump::JumpFamily family, double distance, const jump::Obstacle& obstacle) {
+  jump::JumpTask task = jump::defaultTask(family);
+  task.distance = distance;
+  task.num_obstacles = 1;
+  task.obstacles[0] = obstacle;
+  return task;
+}
+
 TEST_F(SimPlannedJumps, SideJumpOverAGroundObstacleShiftsItsLandingFeetNoFurtherThanTheObstacle) {
   // Left jump 0.24 m straddling an 8.3 cm obstacle [0.19, 0.23] m (tests/sim/data/README.md): the plan's right
   // feet touch down 6 cm short of it, and the landing's capture shift (about 9 cm at 1.2 m/s sideways) would put
   // the front-right foot on it; the shift stops short of the obstacle's face (landing_obstacle_clearance).
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/left_jump_ground_straddle.traj");
-  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kLeftJump);
-  task.distance = 0.24;
-  task.num_obstacles = 1;
-  task.obstacles[0] = jump::Obstacle{jump::Obstacle::Kind::kGround, 0.19, 0.23, 0.083};
-  const jump::sim::JumpMetrics m = run(task, traj);
+  const jump::sim::JumpMetrics m = run(
+      taskPastOneObstacle(jump::JumpFamily::kLeftJump, 0.24, {jump::Obstacle::Kind::kGround, 0.19, 0.23, 0.083}), traj);
   EXPECT_EQ(m.non_foot_contacts, 0) << jump::sim::metricsJson(m);
   EXPECT_TRUE(m.success_tight) << jump::sim::metricsJson(m);
 }
@@ -326,11 +332,9 @@ TEST_F(SimPlannedJumps, JumpUnderABarTouchesDownOnItsLeadingFeet) {
   // pitched nose-up. With the rear feet level they land first, 0.06 s early, and the robot ends 10.9 cm off;
   // held higher (landing_trailing_feet_raise_aerial_jumps) the front feet take the touchdown.
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_under_bar.traj");
-  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
-  task.distance = 0.363;
-  task.num_obstacles = 1;
-  task.obstacles[0] = jump::Obstacle{jump::Obstacle::Kind::kAerial, 0.082, 0.282, 0.633};
-  const jump::sim::JumpMetrics m = run(task, traj);
+  const jump::sim::JumpMetrics m = run(
+      taskPastOneObstacle(jump::JumpFamily::kFrontJump, 0.363, {jump::Obstacle::Kind::kAerial, 0.082, 0.282, 0.633}),
+      traj);
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
   EXPECT_LT(m.landing_position_error_m, 0.09) << jump::sim::metricsJson(m);
 }
