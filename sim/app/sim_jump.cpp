@@ -399,16 +399,25 @@ void playFromLibrary(const Args& a, const RobotModel& robot, Play* p) {
   IndexLoadReport report;
   p->library = std::make_unique<TrajectoryLibrary>(TrajectoryLibrary::load(a.library, &report));
   for (const auto& e : report.errors) std::fprintf(stderr, "library: %s\n", e.c_str());
-  SelectorOptions sel;
-  const Selection s = p->library->select(p->task, sel);
-  if (a.online && selectionMisses(s)) {
-    std::fprintf(stderr, "library: %s (distance %.3f): planning online\n",
-                 s.ok ? "only the nearest entry, outside the accuracy" : s.reason, s.distance);
+  // The entry the controller will play: with the project's controller, its own selection and gates (a report
+  // naming another entry would mislead); with the playback tracker, the selector's defaults.
+  Selection s;
+  std::string refused;
+#ifdef JUMP_SIM_HAVE_FSM
+  if (a.controller == "fsm")
+    refused = selectAsTheController(robot, a.controller_config, *p->library, p->task, a.allow_uncertified, &s);
+  else
+#endif
+    s = p->library->select(p->task, SelectorOptions{});
+  if (refused.empty() && !s.ok) refused = std::string("no library entry for the task: ") + s.reason;
+  if (a.online && (!refused.empty() || selectionMisses(s))) {
+    std::fprintf(stderr, "library: %s: planning online\n",
+                 refused.empty() ? "only the nearest entry, outside the accuracy" : refused.c_str());
     p->traj = planOnlineForRun(a, robot, *p->library, p->task, &p->online);
     if (p->name.empty()) p->name = std::string("online_") + familyName(p->task.family);
     return;
   }
-  if (!s.ok) throw Refused(std::string("no library entry for the task: ") + s.reason);
+  if (!refused.empty()) throw Refused(refused);
   p->traj = *s.trajectory;
   if (p->name.empty()) p->name = s.entry->id;
   std::fprintf(stderr, "library: selected %s (rule %s, distance %.3f)\n", s.entry->id.c_str(),

@@ -2,6 +2,7 @@
 
 #include "jump_fsm/controller_config.h"
 #include "jump_fsm/jump_controller.h"
+#include "jump_fsm/jump_request.h"
 
 namespace jump::sim {
 namespace {
@@ -89,6 +90,15 @@ class OwningFsmController final : public LoopController {
   std::unique_ptr<LoopController> inner_;
 };
 }  // namespace
+
+std::string selectAsTheController(const RobotModel& robot, const std::string& controller_config_path,
+                                  const TrajectoryLibrary& library, const JumpTask& task, bool allow_uncertified,
+                                  Selection* selection) {
+  fsm::ControllerConfig config = fsm::loadControllerConfig(
+      controller_config_path.empty() ? fsm::defaultControllerConfigPath() : controller_config_path);
+  if (allow_uncertified) config.allow_uncertified = true;
+  return fsm::selectJumpEntry(config, robot, &library, task, selection);
+}
 
 std::unique_ptr<LoopController> makeFsmControllerForTrajectory(const RobotModel& robot, const std::string& path,
                                                                const JumpTask& task, const Trajectory& trajectory,

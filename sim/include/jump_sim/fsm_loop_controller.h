@@ -25,6 +25,11 @@ std::unique_ptr<LoopController> makeFsmControllerForTrajectory(const RobotModel&
                                                                const std::string& controller_config_path,
                                                                const JumpTask& task, const Trajectory& trajectory,
                                                                const ControllerConfigEdit& edit = {});
+// The entry the controller of `controller_config_path` plays for `task` from `library` (its selector accuracy,
+// certificate and min_success_rate gates, plausibility): empty on success, else why it refuses.
+std::string selectAsTheController(const RobotModel& robot, const std::string& controller_config_path,
+                                  const TrajectoryLibrary& library, const JumpTask& task, bool allow_uncertified,
+                                  Selection* selection);
 // A one-entry library for a single trajectory file played for `task` (sim_jump --trajectory).
 TrajectoryLibrary singleEntryLibrary(const JumpTask& task, const Trajectory& trajectory, const RobotModel& robot,
                                      const std::string& id = "trajectory");

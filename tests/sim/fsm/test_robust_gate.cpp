@@ -51,6 +51,19 @@ TEST_F(SimFsmRobustGate, AnEntryBelowMinSuccessRateIsRefusedAndOneAtItIsPlayed) 
   EXPECT_TRUE(played.jumped) << played.failure;
 }
 
+TEST_F(SimFsmRobustGate, SimJumpNamesTheEntryTheControllerPlays) {
+  // selectAsTheController (sim_jump --library's report) applies the controller's gates: the shipped config
+  // (min_success_rate 0.95) refuses an entry at 0.90 unless uncertified entries are allowed.
+  const jump::TrajectoryLibrary lib = library(0.90);
+  jump::Selection s;
+  const std::string why = jump::sim::selectAsTheController(robot, "", lib, jump::sim::hopTask(spec), false, &s);
+  EXPECT_NE(why.find("min_success_rate"), std::string::npos) << why;
+  EXPECT_EQ(jump::sim::selectAsTheController(robot, "", lib, jump::sim::hopTask(spec), true, &s), "");
+  ASSERT_NE(s.entry, nullptr);
+  EXPECT_EQ(s.entry->id, "hop");
+  EXPECT_EQ(jump::sim::selectAsTheController(robot, "", library(0.95), jump::sim::hopTask(spec), false, &s), "");
+}
+
 TEST_F(SimFsmRobustGate, TheShippedConfigAsksForNinetyFivePercentAndRefusesARateOutsideZeroOne) {
   const std::string shipped = jump::fsm::defaultControllerConfigPath();
   EXPECT_EQ(jump::fsm::loadControllerConfig(shipped).min_success_rate, 0.95);
