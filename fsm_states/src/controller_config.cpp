@@ -65,15 +65,11 @@ void readFlight(YamlFieldReader& r, const YAML::Node& root, ControllerConfig* cf
   c.flight_gains = readGains(r, root, "flight_gains", kBig, kBig);
   c.landing_gains = readGains(r, root, "landing_gains", kBig, kBig);
   c.landing_gains_scale = r.scalar(root, "landing_gains_scale", 0.01, 100);
-  c.use_plan_flight_for_jumps = r.flag(root, "use_plan_flight_for_jumps");
-  c.use_plan_flight_for_flips = r.flag(root, "use_plan_flight_for_flips");
   c.tuck_ramp_duration = r.scalar(root, "tuck_ramp_duration", 0.001, 1);
   c.tuck_front_q = r.vec3(root, "tuck_front_q", -2 * M_PI, 2 * M_PI);
   c.tuck_rear_q = r.vec3(root, "tuck_rear_q", -2 * M_PI, 2 * M_PI);
   c.untuck_lead_time = r.scalar(root, "untuck_lead_time", 0, 1);
   c.untuck_duration = r.scalar(root, "untuck_duration", 0.001, 1);
-  c.flight_clock_from_measured_fall_for_obstacle_tasks = r.flag(root, "flight_clock_from_measured_fall_for_obstacle_tasks");
-  c.untuck_from_plan_for_obstacle_tasks = r.flag(root, "untuck_from_plan_for_obstacle_tasks");
   c.flight_clock_from_leg_odometry_only = r.flag(root, "flight_clock_from_leg_odometry_only");
   c.leg_odometry_fit_window = r.scalar(root, "leg_odometry_fit_window", 0, 0.1);
 }
@@ -84,9 +80,6 @@ void readLandingPosture(YamlFieldReader& r, const YAML::Node& root, ControllerCo
   c.landing_front_hip_offset = r.scalar(root, "landing_front_hip_offset", -1.5, 1.5);
   c.landing_rear_hip_offset = r.scalar(root, "landing_rear_hip_offset", -1.5, 1.5);
   c.landing_knee = r.scalar(root, "landing_knee", 0, 3);
-  c.landing_posture_from_plan_for_jumps = r.flag(root, "landing_posture_from_plan_for_jumps");
-  c.landing_posture_from_plan_for_flips = r.flag(root, "landing_posture_from_plan_for_flips");
-  c.landing_posture_from_plan_for_obstacle_tasks = r.flag(root, "landing_posture_from_plan_for_obstacle_tasks");
   c.landing_capture_gain = r.scalar(root, "landing_capture_gain", 0, 3);
   c.landing_capture_reach_factor = r.scalar(root, "landing_capture_reach_factor", 0.5, 3);
   c.landing_velocity_gain = r.scalar(root, "landing_velocity_gain", 0, 1);
@@ -95,14 +88,27 @@ void readLandingPosture(YamlFieldReader& r, const YAML::Node& root, ControllerCo
   c.landing_max_attitude_compensation = r.scalar(root, "landing_max_attitude_compensation", 0, 1.5);
   c.landing_feet_at_stand_footprint = r.flag(root, "landing_feet_at_stand_footprint");
   c.landing_foot_extension = r.scalar(root, "landing_foot_extension", 0, 0.15);
-  c.landing_trailing_feet_raise_flips = r.scalar(root, "landing_trailing_feet_raise_flips", 0, 0.15);
-  c.landing_trailing_feet_raise_aerial_jumps = r.scalar(root, "landing_trailing_feet_raise_aerial_jumps", 0, 0.15);
-  c.landing_trailing_feet_level_gain_flips = r.scalar(root, "landing_trailing_feet_level_gain_flips", 0, 1);
-  c.landing_attitude_lead_time_flips = r.scalar(root, "landing_attitude_lead_time_flips", 0, 0.2);
   c.landing_body_tracking = r.flag(root, "landing_body_tracking");
   c.landing_body_settle_rate = r.scalar(root, "landing_body_settle_rate", 0.5, 100);
   c.landing_body_settle_rate_z = r.scalar(root, "landing_body_settle_rate_z", 0.5, 100);
   c.landing_rotation_settle_rate = r.scalar(root, "landing_rotation_settle_rate", 0.5, 100);
+}
+
+// task_profiles: one map per task class (every class required; rejectUnknownKeys refuses other names), each
+// with every field of TaskProfile.
+void readTaskProfiles(YamlFieldReader& r, const YAML::Node& root, ControllerConfig* cfg) {
+  const YAML::Node profiles = r.section(root, "task_profiles");
+  for (int i = 0; i < kNumTaskClasses; ++i) {
+    const YAML::Node n = r.section(profiles, taskClassName(static_cast<TaskClass>(i)));
+    TaskProfile& p = cfg->task_profiles[i];
+    p.use_plan_flight = r.flag(n, "use_plan_flight");
+    p.attitude_lead_time = r.scalar(n, "attitude_lead_time", 0, 0.2);
+    p.trailing_feet_raise = r.scalar(n, "trailing_feet_raise", 0, 0.15);
+    p.trailing_feet_level_gain = r.scalar(n, "trailing_feet_level_gain", 0, 1);
+    p.landing_posture_from_plan = r.flag(n, "landing_posture_from_plan");
+    p.flight_clock_from_measured_fall = r.flag(n, "flight_clock_from_measured_fall");
+    p.untuck_from_plan = r.flag(n, "untuck_from_plan");
+  }
 }
 
 // Touchdown detection, the landing's filter and stiffness ramp, the settle.
@@ -199,6 +205,13 @@ std::string validateControllerConfig(const ControllerConfig& c) {
                              c.selector_accuracy_position};
   for (double a : accuracy)
     if (!(a >= 0)) e.push_back("selector_accuracy_* must be >= 0");
+  for (int i = 0; i < kNumTaskClasses; ++i) {
+    const TaskProfile& p = c.task_profiles[i];
+    // The held touchdown joints continue the plan's swing; after the configured tuck they would be a jump.
+    if (p.untuck_from_plan && !p.use_plan_flight)
+      e.push_back(std::string("task_profiles.") + taskClassName(static_cast<TaskClass>(i)) +
+                  ": untuck_from_plan needs use_plan_flight");
+  }
   if (!(c.damping_kd >= 0) || c.damping_kd > c.max_kd.minCoeff()) e.push_back("damping_kd outside [0, min(max_kd)]");
   std::string out;
   for (const auto& s : e) out += (out.empty() ? "" : "; ") + s;
@@ -213,6 +226,7 @@ ControllerConfig loadControllerConfig(const std::string& path) {
   readStance(r, root, &c);
   readFlight(r, root, &c);
   readLandingPosture(r, root, &c);
+  readTaskProfiles(r, root, &c);
   readTouchdownAndSettle(r, root, &c);
   readSelectorAndSafety(r, root, &c);
   r.rejectUnknownKeys();

@@ -105,34 +105,8 @@ void FSM_State_Jump::refuse(const char* why) {
 }
 
 void FSM_State_Jump::chooseTaskProfile() {
-  // What the task's class changes in the flight and the landing (docs/controller.md, "The jump state").
-  const ControllerConfig& c = config();
-  const JumpTask& task = data_->jump.task;
-  const bool flip = isFlip(task.family);
-  bool ground_obstacle = false, aerial_obstacle = false;
-  for (int i = 0; i < task.num_obstacles && i < kMaxObstacles; ++i) {
-    ground_obstacle = ground_obstacle || task.obstacles[i].kind == Obstacle::Kind::kGround;
-    aerial_obstacle = aerial_obstacle || task.obstacles[i].kind == Obstacle::Kind::kAerial;
-  }
-  // Jumps under a bar onto the ground (no ground obstacle, no desk, not flips): a short flat flight that
-  // touches down pitched, its trailing legs first.
-  const bool aerial_jump = !flip && aerial_obstacle && !ground_obstacle && task.landing_height <= 0;
-  use_plan_flight_ = flip ? c.use_plan_flight_for_flips : c.use_plan_flight_for_jumps;
-  attitude_lead_ = flip ? c.landing_attitude_lead_time_flips : 0.0;
-  trailing_raise_ = flip ? c.landing_trailing_feet_raise_flips
-                         : aerial_jump ? c.landing_trailing_feet_raise_aerial_jumps : 0.0;
-  trailing_level_gain_ = flip ? c.landing_trailing_feet_level_gain_flips : 0.0;
-  use_plan_landing_ = flip ? c.landing_posture_from_plan_for_flips : c.landing_posture_from_plan_for_jumps;
-  // Landing on a desk or behind a ground obstacle: the plan's touchdown posture was checked against it (all
-  // four feet on the desk, legs clear of the obstacle); the stand footprint may put the rear feet before the edge.
-  if (c.landing_posture_from_plan_for_obstacle_tasks && (task.landing_height > 0 || ground_obstacle))
-    use_plan_landing_ = true;
-  // Front and rear jumps over a ground obstacle onto the ground (not flips, not side jumps, not a desk).
-  const bool sagittal_jump = task.family == JumpFamily::kFrontJump || task.family == JumpFamily::kRearJump;
-  const bool obstacle_jump = sagittal_jump && ground_obstacle && task.landing_height <= 0;
-  flight_clock_measured_ = c.flight_clock_from_measured_fall_for_obstacle_tasks && obstacle_jump;
-  // Only when the flight follows the plan's swing: the hold continues it to touchdown.
-  untuck_from_plan_ = c.untuck_from_plan_for_obstacle_tasks && obstacle_jump && use_plan_flight_;
+  // What the task's class changes in the flight and the landing (task_profile.h, docs/controller.md).
+  profile_ = config().profile(classifyTask(data_->jump.task));
 }
 
 void FSM_State_Jump::onEnter() {
@@ -181,7 +155,7 @@ void FSM_State_Jump::onEnter() {
     planned_feet_W[leg] = ref_.body_pos_W + R_touchdown * legs().kinematics().footInBody(leg, legJoints(ref_.q, leg));
   shift_bounds_ = landingShiftBounds(data_->jump.task, planned_feet_W,
                                      data_->model->foot_radius + c.landing_obstacle_clearance);
-  if (untuck_from_plan_) untuck_start_ = touchdown_;
+  if (profile_.untuck_from_plan) untuck_start_ = touchdown_;
   flight_clock_ = 0;
   ref_ = traj_->frames.front();
 
@@ -258,7 +232,7 @@ void FSM_State_Jump::runStance(double tau) {
 
 void FSM_State_Jump::runFlight(double tau) {
   const ControllerConfig& c = config();
-  if (use_plan_flight_) {
+  if (profile_.use_plan_flight) {
     writeJointTargets(ref_.q, ref_.qd, ref_.tau_ff, c.flight_gains);
     return;
   }
@@ -275,13 +249,13 @@ void FSM_State_Jump::runFlight(double tau) {
 
 void FSM_State_Jump::runUntuck(double tau) {
   const ControllerConfig& c = config();
-  if (untuck_from_plan_) {
+  if (profile_.untuck_from_plan) {
     // The plan's swing has ended in its touchdown posture: hold it until contact (and land from it).
     q_landing_ = plan_landing_q_;
     writeJointTargets(plan_landing_q_, zeros_, zeros_, c.flight_gains);
     return;
   }
-  landingPosture(*data_, landingAim(), &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
+  landingPosture(*data_, landingAim(), &q_landing_, profile_.landing_posture_from_plan ? &plan_landing_q_ : nullptr);
   const double s = smootherstep((tau - untuck_start_) / c.untuck_duration);
   JointVector q{};
   for (int i = 0; i < kNumJoints; ++i) q[i] = lerp(q_phase_start_[i], q_landing_[i], s);
@@ -292,9 +266,9 @@ LandingAim FSM_State_Jump::landingAim() const {
   LandingAim aim;
   // Velocity: measured, else the plan's.
   aim.velocity_W = data_->stateEstimator->hasBodyPosition() ? estimate().vWorld : planned_touchdown_vel_W_;
-  aim.attitude_lead_time = attitude_lead_;
-  aim.trailing_raise = trailing_raise_;
-  aim.trailing_level_gain = trailing_level_gain_;
+  aim.attitude_lead_time = profile_.attitude_lead_time;
+  aim.trailing_raise = profile_.trailing_feet_raise;
+  aim.trailing_level_gain = profile_.trailing_feet_level_gain;
   aim.shift_bounds = &shift_bounds_;
   return aim;
 }
@@ -311,7 +285,7 @@ void FSM_State_Jump::startLanding(double tj, bool detected) {
   filter_.reset(q_meas);
   // The landing target starts at the current landing posture (or, if the untuck never ran, the command).
   if (r.stage != JumpStage::kUntuck)
-    landingPosture(*data_, landingAim(), &q_landing_, use_plan_landing_ ? &plan_landing_q_ : nullptr);
+    landingPosture(*data_, landingAim(), &q_landing_, profile_.landing_posture_from_plan ? &plan_landing_q_ : nullptr);
   if (config().landing_body_tracking) startBodyLanding(q_meas);
 }
 
@@ -436,7 +410,7 @@ void FSM_State_Jump::advanceFlightClock(double tau) {
   // Planned clock unless the flight clock follows the measured fall (flightClockRate, flight_clock.h). The
   // height source is chosen every tick: the estimator's body position while it has one, else (or when the
   // config says so) the planted legs' odometry at take-off, propagated ballistically.
-  if (!flight_clock_measured_) {
+  if (!profile_.flight_clock_from_measured_fall) {
     flight_clock_ = tau;
     return;
   }
@@ -469,7 +443,7 @@ void FSM_State_Jump::detectTouchdown(double tau, double tj) {
   // Armed (latched) when the untuck ramp is over and the legs have caught up with it (every joint slower than
   // touchdown_arm_joint_speed), or at the latest touchdown_arm_timeout after the ramp.
   if (!armed_) {
-    const double since = tau - (untuck_start_ + (untuck_from_plan_ ? 0.0 : c.untuck_duration));
+    const double since = tau - (untuck_start_ + (profile_.untuck_from_plan ? 0.0 : c.untuck_duration));
     double fastest = 0;
     for (int leg = 0; leg < kNumLegs; ++leg) fastest = std::max(fastest, legs().datas[leg].qd.cwiseAbs().maxCoeff());
     armed_ = since >= 0 && (fastest < c.touchdown_arm_joint_speed || since >= c.touchdown_arm_timeout);

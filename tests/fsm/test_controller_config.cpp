@@ -1,5 +1,5 @@
 // The controller config: the shipped file loads and holds the paper's landing gains; a broken file fails
-// once with every problem listed.
+// once with every problem listed. The task classes (classifyTask) and their profiles.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +8,9 @@
 
 #include "../support/config_edit.h"
 #include "fsm_test_support.h"
+#include "jump/showcase_tasks.h"
 #include "jump_fsm/leg_controller.h"
+#include "jump_fsm/task_profile.h"
 
 namespace jump::fsm {
 namespace {
@@ -130,6 +132,104 @@ TEST(ControllerConfig, TheGainClampIsPerJoint) {
     EXPECT_DOUBLE_EQ(out.kp[leg * 3 + kHip], 500.0);
     EXPECT_DOUBLE_EQ(out.kp[leg * 3 + kKnee], 1209.0);
   }
+}
+
+JumpTask withObstacle(JumpTask task, Obstacle::Kind kind, double start, double end, double height) {
+  Obstacle o;
+  o.kind = kind;
+  o.start = start;
+  o.end = end;
+  o.height = height;
+  EXPECT_TRUE(task.addObstacle(o));
+  return task;
+}
+
+JumpTask onDesk(JumpTask task, double height, double edge) {
+  task.landing_height = height;
+  task.landing_surface_start = edge;
+  return task;
+}
+
+TEST(TaskClass, RepresentativeTasksTakeOneClassEach) {
+  using K = Obstacle::Kind;
+  const JumpTask front = defaultTask(JumpFamily::kFrontJump), left = defaultTask(JumpFamily::kLeftJump);
+  const JumpTask back_flip = defaultTask(JumpFamily::kBackFlip), left_flip = defaultTask(JumpFamily::kLeftFlip);
+  EXPECT_EQ(classifyTask(front), TaskClass::kJump);
+  EXPECT_EQ(classifyTask(defaultTask(JumpFamily::kYawSpin)), TaskClass::kJump);
+  EXPECT_EQ(classifyTask(defaultTask(JumpFamily::kRearJump)), TaskClass::kJump);
+  EXPECT_EQ(classifyTask(withObstacle(front, K::kAerial, 0.08, 0.28, 0.63)), TaskClass::kJumpUnderBar);
+  EXPECT_EQ(classifyTask(withObstacle(left, K::kAerial, 0.08, 0.28, 0.63)), TaskClass::kJumpUnderBar);
+  EXPECT_EQ(classifyTask(withObstacle(front, K::kGround, 0.1, 0.2, 0.1)), TaskClass::kJumpOverObstacle);
+  // The window: a bar above a wall; the wall decides.
+  const JumpTask window = withObstacle(withObstacle(front, K::kGround, 0.3, 0.35, 0.2), K::kAerial, 0.3, 0.35, 0.5);
+  EXPECT_EQ(classifyTask(window), TaskClass::kJumpOverObstacle);
+  EXPECT_EQ(classifyTask(withObstacle(left, K::kGround, 0.19, 0.23, 0.08)), TaskClass::kSideJumpOverObstacle);
+  // A desk decides over every obstacle.
+  EXPECT_EQ(classifyTask(onDesk(front, 0.27, 0.3)), TaskClass::kJumpOntoDesk);
+  EXPECT_EQ(classifyTask(onDesk(withObstacle(front, K::kGround, 0.1, 0.2, 0.1), 0.2, 0.3)), TaskClass::kJumpOntoDesk);
+  EXPECT_EQ(classifyTask(back_flip), TaskClass::kFlip);
+  EXPECT_EQ(classifyTask(withObstacle(back_flip, K::kAerial, -0.3, -0.1, 0.8)), TaskClass::kFlip);
+  EXPECT_EQ(classifyTask(withObstacle(left_flip, K::kGround, 0.1, 0.2, 0.1)), TaskClass::kFlipOverObstacle);
+  EXPECT_EQ(classifyTask(withObstacle(defaultTask(JumpFamily::kFrontFlip), K::kGround, 0.1, 0.2, 0.1)),
+            TaskClass::kFlipOverObstacle);
+  EXPECT_EQ(classifyTask(onDesk(withObstacle(left_flip, K::kGround, 0.1, 0.2, 0.1), 0.2, 0.3)),
+            TaskClass::kFlipOntoDesk);
+}
+
+TEST(TaskClass, ShowcaseTasksAndEveryFamily) {
+  EXPECT_EQ(classifyTask(*showcaseTask("back_flip")), TaskClass::kFlip);
+  EXPECT_EQ(classifyTask(*showcaseTask("left_flip_over_27cm")), TaskClass::kFlipOverObstacle);
+  EXPECT_EQ(classifyTask(*showcaseTask("window_30cm")), TaskClass::kJumpOverObstacle);
+  EXPECT_EQ(classifyTask(*showcaseTask("desk_27cm")), TaskClass::kJumpOntoDesk);
+  for (int f = 0; f < kNumFamilies; ++f) {
+    const JumpTask t = defaultTask(static_cast<JumpFamily>(f));
+    EXPECT_EQ(classifyTask(t), isFlip(t.family) ? TaskClass::kFlip : TaskClass::kJump) << familyName(t.family);
+  }
+}
+
+TEST(ControllerConfig, ShippedTaskProfilesRaiseTheTrailingFeetOfFlipsAndJumpsUnderABarOnly) {
+  const ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
+  for (int i = 0; i < kNumTaskClasses; ++i) {
+    const TaskClass k = static_cast<TaskClass>(i);
+    const TaskProfile& p = c.profile(k);
+    const bool flip = k == TaskClass::kFlip || k == TaskClass::kFlipOverObstacle || k == TaskClass::kFlipOntoDesk;
+    EXPECT_TRUE(p.use_plan_flight) << taskClassName(k);
+    EXPECT_EQ(p.trailing_feet_raise > 0, flip || k == TaskClass::kJumpUnderBar) << taskClassName(k);
+    EXPECT_EQ(p.attitude_lead_time > 0, flip) << taskClassName(k);
+    EXPECT_EQ(p.landing_posture_from_plan, k != TaskClass::kFlip && k != TaskClass::kJumpUnderBar &&
+                                               k != TaskClass::kJump) << taskClassName(k);
+    EXPECT_EQ(p.flight_clock_from_measured_fall, k == TaskClass::kJumpOverObstacle) << taskClassName(k);
+    EXPECT_EQ(p.untuck_from_plan, k == TaskClass::kJumpOverObstacle) << taskClassName(k);
+  }
+}
+
+TEST(ControllerConfig, TaskProfilesNeedEveryClassAndEveryFieldAndNothingElse) {
+  const auto load = [](const std::string& p) { loadControllerConfig(p); };
+  const std::string shipped = defaultControllerConfigPath();
+  const std::string plain_jump =
+      "  jump:\n    use_plan_flight: true\n    attitude_lead_time: 0.0\n    trailing_feet_raise: 0.0\n"
+      "    trailing_feet_level_gain: 0.0\n    landing_posture_from_plan: false\n"
+      "    flight_clock_from_measured_fall: false\n    untuck_from_plan: false\n";
+  std::string m = test::refusalAfterEdit(shipped, plain_jump, "", load);
+  EXPECT_NE(m.find("missing section 'task_profiles.jump'"), std::string::npos) << m;
+  m = test::refusalAfterEdit(shipped, "  jump_under_bar:", "  jump_below_bar:", load);
+  EXPECT_NE(m.find("missing section 'task_profiles.jump_under_bar'"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown key task_profiles.jump_below_bar"), std::string::npos) << m;
+  m = test::refusalAfterEdit(shipped, "    untuck_from_plan: true",
+                             "    untuck_from_plan: true\n    untuck_early: true", load);
+  EXPECT_NE(m.find("unknown key task_profiles.jump_over_obstacle.untuck_early"), std::string::npos) << m;
+  m = test::refusalAfterEdit(shipped, "    trailing_feet_level_gain: 0.5", "    trailing_feet_level_gian: 0.5", load);
+  EXPECT_NE(m.find("missing field 'task_profiles.flip_onto_desk.trailing_feet_level_gain'"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown key task_profiles.flip_onto_desk.trailing_feet_level_gian"), std::string::npos) << m;
+  m = test::refusalAfterEdit(shipped, "    attitude_lead_time: 0.03", "    attitude_lead_time: 0.5", load);
+  EXPECT_NE(m.find("task_profiles.flip_onto_desk.attitude_lead_time = 0.5 outside"), std::string::npos) << m;
+}
+
+TEST(ControllerConfig, UntuckFromPlanWithoutThePlansFlightIsRefused) {
+  ControllerConfig c = loadControllerConfig(defaultControllerConfigPath());
+  c.profile(TaskClass::kJumpOverObstacle).use_plan_flight = false;
+  const std::string v = validateControllerConfig(c);
+  EXPECT_NE(v.find("task_profiles.jump_over_obstacle: untuck_from_plan needs use_plan_flight"), std::string::npos) << v;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The obstacle-jump flags (flight_clock_from_measured_fall_for_obstacle_tasks, untuck_from_plan_for_obstacle_tasks,
-// flight_clock_from_leg_odometry_only) on the test back end, without MuJoCo. The plan is the synthetic hop with
+// The jump_over_obstacle profile's flight_clock_from_measured_fall and untuck_from_plan, and
+// flight_clock_from_leg_odometry_only, on the test back end, without MuJoCo. The plan is the synthetic hop with
 // its flight told 1.5 x longer than the physics flies it (the window's take-off error, exaggerated), the legs
 // swinging from take-off to the stand over the whole planned flight. The flight reference must reach the plan's
 // touchdown posture when the body really lands (measured fall; also from leg odometry alone); on the planned
@@ -81,10 +81,12 @@ Landing jumpOnce(const std::function<void(ControllerConfig*)>& edit) {
   e.pos_d = task.targetPosition(robot());
   e.optimal_3phase_time = Vec3(plan.info.takeoff_time, 0.0, plan.info.touchdown_time - plan.info.takeoff_time);
   const TrajectoryLibrary library = TrajectoryLibrary::fromEntries({e}, {plan});
+  EXPECT_EQ(classifyTask(task), TaskClass::kJumpOverObstacle);
   ControllerConfig cfg = defaultConfig();
-  cfg.flight_clock_from_measured_fall_for_obstacle_tasks = true;
-  cfg.untuck_from_plan_for_obstacle_tasks = true;
-  cfg.use_plan_flight_for_jumps = true;
+  TaskProfile& profile = cfg.profile(TaskClass::kJumpOverObstacle);
+  profile.flight_clock_from_measured_fall = true;
+  profile.untuck_from_plan = true;
+  profile.use_plan_flight = true;
   edit(&cfg);
   TestRobotBridge bridge(robot());
   JumpController ctrl(robot(), cfg, &library);
@@ -135,7 +137,9 @@ TEST(ObstacleFlightClock, LegOdometryAloneGivesTheSameClock) {
 }
 
 TEST(ObstacleFlightClock, OnThePlannedClockTheLegsAreMidSwingAtContactAndDetectionWaits) {
-  const Landing r = jumpOnce([](ControllerConfig* c) { c->flight_clock_from_measured_fall_for_obstacle_tasks = false; });
+  const Landing r = jumpOnce([](ControllerConfig* c) {
+    c->profile(TaskClass::kJumpOverObstacle).flight_clock_from_measured_fall = false;
+  });
   ASSERT_TRUE(r.landed);
   EXPECT_GT(r.max_joint_gap, 0.08) << "the scenario does not separate the clocks";
   EXPECT_GT(r.detection_delay, 0.05);

@@ -6,6 +6,7 @@
 
 #include "jump/types.h"
 #include "jump_fsm/stance_feedback.h"
+#include "jump_fsm/task_profile.h"
 
 namespace jump::fsm {
 
@@ -48,42 +49,24 @@ struct ControllerConfig {
   PdGains flight_gains;                    // tuck and untuck
   PdGains landing_gains;                   // after touchdown (paper IV-C: kp diag(25,45,45), kd diag(1.5,2.5,2.5))
   double landing_gains_scale = 1.0;        // multiplies landing_gains (docs/controller.md)
-  bool use_plan_flight_for_jumps = true;   // true: follow the plan's flight joint references
-  bool use_plan_flight_for_flips = false;  // flips: the plan's swing (true) or the configured tuck
   double tuck_ramp_duration = 0.08;        // s, take-off posture -> tuck
-  // Tuck per joint type, front and rear legs (ab/ad as for a left leg), used when !use_plan_flight.
+  // Tuck per joint type, front and rear legs (ab/ad as for a left leg), for the profiles without use_plan_flight.
   Vec3 tuck_front_q = Vec3(0.0, -1.2, 2.6);
   Vec3 tuck_rear_q = Vec3(0.0, 0.4, 2.6);
   double untuck_lead_time = 0.15;          // s before the planned touchdown
   double untuck_duration = 0.08;           // s, tuck -> landing posture
-  // Front and rear jumps over ground obstacles (no desk, flip or side jump), back ends that measure B's height:
-  // the flight reference (swing, untuck, touchdown arming and fallback) runs on a clock that reaches the
-  // planned touchdown when the measured ballistic fall reaches the planned touchdown height, instead of the
-  // planned flight time (a steeper take-off than planned flies longer; the legs unfold where the plan unfolds
-  // them, relative to the obstacle).
-  bool flight_clock_from_measured_fall_for_obstacle_tasks = false;
-  // Height and vertical speed for that clock: the back end's body position when it has one, else (or always,
-  // with this flag) leg odometry: B's height and velocity from the planted legs (joint angles and speeds, IMU
-  // attitude and rate) at the take-off, propagated ballistically.
+  // Height and vertical speed for the measured-fall flight clock (TaskProfile::flight_clock_from_measured_fall):
+  // the back end's body position when it has one, else (or always, with this flag) leg odometry: B's height and
+  // velocity from the planted legs (joint angles and speeds, IMU attitude and rate) at the take-off, propagated
+  // ballistically.
   bool flight_clock_from_leg_odometry_only = false;
   // s: the odometry's take-off estimate is the plan plus a line fitted through the measured-minus-planned
   // residuals of the push's last leg_odometry_fit_window (takeoff_odometry.h); 0: the last raw sample.
   double leg_odometry_fit_window = 0.03;
-  // The same tasks: the plan's swing all the way to the planned touchdown (its untuck was checked against the
-  // obstacle), then its touchdown joints held as they are until contact, instead of the untuck into the landing
-  // posture re-placed by attitude and velocity untuck_lead_time before touchdown (that one swept the rear thighs
-  // through the window's wall or, placed ahead for the speed, put them on the ground).
-  bool untuck_from_plan_for_obstacle_tasks = false;
   // Landing posture: hips relative to the stand, knee angle, foot placement from measured velocity.
   double landing_front_hip_offset = 0.3;   // rad added to the stand hip (positive: foot forward)
   double landing_rear_hip_offset = -0.2;   // rad
   double landing_knee = 1.2;               // rad (straighter than the stand's 1.6)
-  // Use the plan's touchdown joints instead of the three numbers above (still re-placed by attitude and
-  // velocity).
-  bool landing_posture_from_plan_for_jumps = false;
-  bool landing_posture_from_plan_for_flips = false;
-  // Tasks with a raised landing surface (desk) or a ground obstacle land in the plan's touchdown posture.
-  bool landing_posture_from_plan_for_obstacle_tasks = false;
   double landing_capture_gain = 1.0;       // x sqrt(h/g): capture-point reach the footprint must cover (0 = off)
   double landing_capture_reach_factor = 1.0;  // the footprint's reach counts this much (leg compliance adds reach)
   double landing_velocity_gain = 0.0;      // m of foot shift per m/s of body velocity (direction of travel)
@@ -96,17 +79,12 @@ struct ControllerConfig {
   // landing_foot_extension), instead of the hip offsets and knee above: a footprint that the stand after the
   // landing keeps, so no foot has to slide to reach the stand.
   bool landing_feet_at_stand_footprint = false;
-  double landing_attitude_lead_time_flips = 0.0;  // s, flips: the posture is placed for the attitude this far ahead (at the
-                                            // measured rotation rate)
   double landing_foot_extension = 0.04;    // m the feet reach below the stand's foot height (stroke to absorb)
-  // Flips: the feet of the trailing legs (hips rising with the rotation) held this much higher (m, world z).
-  double landing_trailing_feet_raise_flips = 0.0;
-  // ... plus this fraction of their hip's drop below B at the predicted attitude (an under-rotated flip), at most
-  // another landing_trailing_feet_raise_flips.
-  double landing_trailing_feet_level_gain_flips = 0.0;
-  // Jumps under a bar (aerial obstacle, no ground obstacle, no desk, not flips): the trailing legs' feet held this
-  // much higher.
-  double landing_trailing_feet_raise_aerial_jumps = 0.0;
+  // The flight and landing choices per task class (task_profile.h), indexed by TaskClass. Defaults: every
+  // class the plain jump's profile, the flips without the plan's flight.
+  TaskProfiles task_profiles = defaultTaskProfiles();
+  const TaskProfile& profile(TaskClass task_class) const { return task_profiles[static_cast<int>(task_class)]; }
+  TaskProfile& profile(TaskClass task_class) { return task_profiles[static_cast<int>(task_class)]; }
   // Body impedance landing: after touchdown the feet stay where they landed (world) and the joint targets come
   // from the IK of a body trajectory that starts at the touchdown state (position, velocity, attitude,
   // rotation rate) and settles critically damped onto the stand over the landed footprint, level. false: the

@@ -8,9 +8,8 @@
 //   Flight  after the planned take-off: the plan's swing, or a ramp into the configured tuck (flips)
 //   Untuck  untuck_lead_time before the planned touchdown: into the landing posture, placed every tick from
 //           the measured attitude and velocity (feet ahead of the hips along the travel, knees straighter)
-//   (front/rear jumps over ground obstacles: the flight clock follows the measured fall, the plan's swing runs
-//    to the planned touchdown and its touchdown joints are held until contact; see the config keys
-//    flight_clock_from_measured_fall_for_obstacle_tasks, untuck_from_plan_for_obstacle_tasks)
+//   (by the task's class, task_profile.h: e.g. a front or rear jump over a ground obstacle runs the flight
+//    clock on the measured fall, the plan's swing to the planned touchdown, then holds its touchdown joints)
 //   Landing first detected foot contact (measured leg state; the planned time only as a late fallback):
 //           landing gains, Eq. 16 low-pass from the measured joints toward the landing posture decaying to
 //           the stand
@@ -59,7 +58,7 @@ class FSM_State_Jump : public FSM_State {
   bool legOdometry(Vec3* position_W, Vec3* velocity_W) const;
   void addStanceFeedback(const Vec3& p, const Vec3& v, JointVector* tau_ff) const;
   LandingAim landingAim() const;
-  // The flight and landing choices of the task's class (flip, jump under a bar, over a ground obstacle, desk).
+  // The profile of the task's class (classifyTask, ControllerConfig::task_profiles).
   void chooseTaskProfile();
   void startLanding(double tj, bool detected);
   void startBodyLanding(const JointVector& q_meas);
@@ -72,20 +71,14 @@ class FSM_State_Jump : public FSM_State {
   bool refused_ = false;
   bool done_ = false;
   bool planned_rotation_ = false;  // the plan turns more than ~30 deg: no attitude check in flight
-  bool use_plan_flight_ = true;
-  double attitude_lead_ = 0;       // s, landing posture placed for the attitude this far ahead (flips)
-  bool use_plan_landing_ = false;  // landing posture from the plan's touchdown frame
+  TaskProfile profile_;            // the task class's flight and landing choices (chooseTaskProfile)
   JointVector plan_landing_q_{};
   double t_first_ = 0;             // s, time of the first frame
   double takeoff_ = 0;             // s, planned take-off, trajectory clock
   double touchdown_ = 0;           // s, planned touchdown, trajectory clock
   double untuck_start_ = 0;        // s, trajectory clock
-  bool flight_clock_measured_ = false;  // flight clock from the measured fall (obstacle tasks, B height known)
-  bool untuck_from_plan_ = false;  // plan's swing to touchdown, then its touchdown joints held (obstacle tasks)
   double flight_clock_ = 0;        // s, trajectory clock of the flight reference (= tau unless measured)
   double planned_touchdown_z_ = 0; // m, B's planned height at touchdown (W)
-  double trailing_raise_ = 0;      // m, landing_trailing_feet_raise_flips / _aerial_jumps by the task's class
-  double trailing_level_gain_ = 0; // landing_trailing_feet_level_gain_flips for a flip, else 0
   TakeoffOdometry odometry_;       // stance samples of B's position and velocity from the planted legs
   TakeoffOdometryEstimate odo_;    // its fit at take-off (W of the plan), latched when the flight starts
   LandingShiftBounds shift_bounds_;             // the landing shift's per-foot range (ground obstacles)

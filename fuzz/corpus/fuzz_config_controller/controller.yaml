@@ -25,48 +25,45 @@ standing_min_time: 0.2           # s in BalanceStand before a jump is accepted
 blend_duration: 0.3              # s, stand -> first trajectory frame
 # Stiff stance gains track the planned push (docs/controller.md, "Gains and timings").
 jump_stance_gains: {kp: [100, 100, 100], kd: [2.5, 2.5, 2.5]}
+# Planted legs' joints from the IK of the planned body pose to the feet measured at the jump's start (a robot
+# set down off the plan's footprint pushes off with the planned body path); the correction fades with this
+# time constant after each foot's planned lift-off.
+stance_from_measured_feet: true
+stance_offset_release_time: 0.05  # s
+# Trunk feedback during the push (docs/controller.md, "Trunk feedback in the push"): a wrench on the trunk
+# dF = m (kp e_p + kv e_v), dM = I (kR e_R + kw e_w) from the IMU and the planted legs' odometry, shared by the
+# planted feet (least squares), bounded per foot, added to their feed-forward. All gains 0 = off.
+stance_feedback:
+  position_gain: 50.0   # 1/s^2
+  velocity_gain: 10.0   # 1/s
+  attitude_gain: 100.0  # 1/s^2
+  rate_gain: 20.0       # 1/s
+  max_foot_force: 40.0  # N per foot
 flight_gains: {kp: [60, 60, 60], kd: [1.5, 1.5, 1.5]}
 # Paper IV-C landing gains kp diag(25,45,45), kd diag(1.5,2.5,2.5); landing_gains_scale multiplies both. Hip kd
 # 1.65, not 2.5: x3 = 4.95 is within the hip motor's KD_MAX 5 (the firmware would clamp 7.5 to 5).
 landing_gains: {kp: [25, 45, 45], kd: [1.5, 1.65, 2.5]}
 landing_gains_scale: 3.0
-# Flight reference: the plan's swing (the planner plans the tuck and untuck with the posture's composite
-# inertia), or the configured tuck below (for plans without a tuck; it changes the flight inertia the plan's
-# rotation assumes).
-use_plan_flight_for_jumps: true
-use_plan_flight_for_flips: true
+# The configured tuck (task profiles without use_plan_flight, below; for plans without a tuck: it changes the
+# flight inertia the plan's rotation assumes).
 tuck_ramp_duration: 0.08         # s, take-off posture -> tuck
 tuck_front_q: [0.0, -1.2, 2.6]   # rad, front legs (ab/ad as for a left leg)
 tuck_rear_q: [0.0, 0.4, 2.6]     # rad, rear legs
 untuck_lead_time: 0.15           # s before the planned touchdown
 untuck_duration: 0.08            # s, tuck -> landing posture
-# Front and rear jumps over ground obstacles (no desk, flip or side jump), back ends that measure B's height:
-# the flight reference runs on a clock that reaches the planned touchdown when the measured ballistic fall
-# reaches the planned touchdown height (a take-off steeper than planned flies longer; on the planned clock the
-# legs would unfold that much early). docs/controller.md.
-flight_clock_from_measured_fall_for_obstacle_tasks: true
-# Height and vertical speed for that clock: the back end's body position if it has one, else leg odometry
-# (B's height and velocity from the planted legs at take-off, propagated ballistically); true: odometry always.
+# Height and vertical speed for the measured-fall flight clock (task profiles, below): the back end's body
+# position if it has one, else leg odometry (B's height and velocity from the planted legs at take-off,
+# propagated ballistically); true: odometry always.
 flight_clock_from_leg_odometry_only: false
 # s: the odometry's take-off height and vertical speed are the plan's plus a line fitted through the
 # measured-minus-planned residuals over the push's last leg_odometry_fit_window (one raw J(q) qd sample carries
 # the encoders' velocity noise into the whole flight); 0: the last raw sample. At most 127 control periods.
 leg_odometry_fit_window: 0.03
-# The same tasks: the plan's swing all the way to the planned touchdown (the planner checked its untuck against
-# the obstacle), then its touchdown joints held until contact, instead of the untuck above into the landing
-# posture re-placed by attitude and speed (which can sweep the window's rear thighs through the wall or, placed
-# ahead for the speed, put them on the ground).
-untuck_from_plan_for_obstacle_tasks: true
 # Landing posture: feet ahead of the hips in the direction of travel, knees straighter than the stand, the
 # whole posture re-expressed through the measured attitude so the legs reach along gravity.
 landing_front_hip_offset: 0.3    # rad added to the stand hip angle of the front legs (+: foot forward)
 landing_rear_hip_offset: -0.2    # rad, rear legs
 landing_knee: 1.2                # rad (stand 1.6)
-landing_posture_from_plan_for_jumps: false  # true: the plan's touchdown joints instead of the three above
-landing_posture_from_plan_for_flips: false
-# A desk or a ground obstacle: the plan's touchdown joints (the planner checked them against it: all feet on the
-# desk; on the 27 cm desk the stand footprint would put the rear feet short of the edge).
-landing_posture_from_plan_for_obstacle_tasks: true
 landing_capture_gain: 1.0        # feet shifted so the footprint reaches the capture point v sqrt(h/g) along the
                                  # travel (x sqrt(h/g); 0 = off): sideways mostly, the stance is narrow
 landing_capture_reach_factor: 1.6 # the footprint's reach (feet around the CoM) counts this much (compliance);
@@ -74,12 +71,109 @@ landing_capture_reach_factor: 1.6 # the footprint's reach (feet around the CoM) 
 landing_velocity_gain: 0.06       # m extra foot shift per m/s of horizontal velocity (measured, else planned);
                                  # less lets a 1.5 m/s front-jump landing vault (MuJoCo)
 landing_max_foot_shift: 0.12     # m
+landing_obstacle_clearance: 0.04 # m beyond the foot radius: a shifted foot stops this far short of the face of a
+                                 # ground obstacle it was planned beside (the plan checked its own feet, not the shift)
 landing_max_attitude_compensation: 0.7  # rad, largest tilt the posture is rotated for
 # Feet at the stand footprint for the landing (under the hips, landing_foot_extension lower), instead of the
 # three numbers above: the stand after the landing keeps that footprint, so no foot slides to reach it.
 landing_feet_at_stand_footprint: true
 landing_foot_extension: 0.04     # m below the stand's foot height: the stroke that absorbs the impact
-landing_attitude_lead_time_flips: 0.03  # s, flips: posture placed for the attitude this far ahead at the measured rate (flips)
+# Task profiles: what a task's class changes in the flight and the landing (docs/controller.md, "Task classes").
+# A task belongs to the first class it fits, in this order ("desk": landing height > 0; "bar": an aerial
+# obstacle; classifyTask in fsm_states/include/jump_fsm/task_profile.h):
+#   flip_onto_desk           a flip onto a desk
+#   flip_over_obstacle       a flip over a ground obstacle (a bar allowed)
+#   flip                     any other flip (a bar allowed)
+#   jump_onto_desk           any other task onto a desk
+#   jump_over_obstacle       a front or rear jump over a ground obstacle (a bar allowed)
+#   side_jump_over_obstacle  any other task over a ground obstacle: left and right jumps (a bar allowed)
+#   jump_under_bar           any other task with a bar
+#   jump                     the rest: no obstacle, onto the ground (plain jumps, yaw spins)
+# Every class is required, with every field:
+#   use_plan_flight: the plan's swing in flight (the planner plans the tuck and untuck with the posture's
+#     composite inertia); false: the configured tuck above.
+#   attitude_lead_time: s, the landing posture placed for the attitude this far ahead at the measured rate (a
+#     flip still turns 10-12 rad/s when its feet reach the ground).
+#   trailing_feet_raise: m (world z), the feet of the trailing legs (hips rising with the rotation) held this
+#     much higher: an under-rotated flip, or a short flat flight under a bar touching down nose-up, would put
+#     them down first, and their push would add to the rotation.
+#   trailing_feet_level_gain: plus this fraction of their hip's drop below B at the attitude predicted for
+#     contact, at most another trailing_feet_raise (an under-rotated flip has those hips low).
+#   landing_posture_from_plan: the plan's touchdown joints as the landing posture, instead of the one above (the
+#     planner checked them against the desk or obstacle: on the 27 cm desk the stand footprint would put the
+#     rear feet short of the edge).
+#   flight_clock_from_measured_fall: the flight reference on a clock that reaches the planned touchdown when the
+#     measured ballistic fall reaches the planned touchdown height (a take-off steeper than planned flies
+#     longer; on the planned clock the legs would unfold that much early).
+#   untuck_from_plan: the plan's swing all the way to the planned touchdown (the planner checked its untuck
+#     against the obstacle), then its touchdown joints held until contact, instead of the untuck into the
+#     landing posture re-placed by attitude and speed (which can sweep the window's rear thighs through the
+#     wall or, placed ahead for the speed, put them on the ground). Needs use_plan_flight.
+task_profiles:
+  flip_onto_desk:
+    use_plan_flight: true
+    attitude_lead_time: 0.03
+    trailing_feet_raise: 0.03
+    trailing_feet_level_gain: 0.5
+    landing_posture_from_plan: true
+    flight_clock_from_measured_fall: false
+    untuck_from_plan: false
+  flip_over_obstacle:
+    use_plan_flight: true
+    attitude_lead_time: 0.03
+    trailing_feet_raise: 0.03
+    trailing_feet_level_gain: 0.5
+    landing_posture_from_plan: true
+    flight_clock_from_measured_fall: false
+    untuck_from_plan: false
+  flip:
+    use_plan_flight: true
+    attitude_lead_time: 0.03
+    trailing_feet_raise: 0.03
+    trailing_feet_level_gain: 0.5
+    landing_posture_from_plan: false
+    flight_clock_from_measured_fall: false
+    untuck_from_plan: false
+  jump_onto_desk:
+    use_plan_flight: true
+    attitude_lead_time: 0.0
+    trailing_feet_raise: 0.0
+    trailing_feet_level_gain: 0.0
+    landing_posture_from_plan: true
+    flight_clock_from_measured_fall: false
+    untuck_from_plan: false
+  jump_over_obstacle:
+    use_plan_flight: true
+    attitude_lead_time: 0.0
+    trailing_feet_raise: 0.0
+    trailing_feet_level_gain: 0.0
+    landing_posture_from_plan: true
+    flight_clock_from_measured_fall: true
+    untuck_from_plan: true
+  side_jump_over_obstacle:
+    use_plan_flight: true
+    attitude_lead_time: 0.0
+    trailing_feet_raise: 0.0
+    trailing_feet_level_gain: 0.0
+    landing_posture_from_plan: true
+    flight_clock_from_measured_fall: false
+    untuck_from_plan: false
+  jump_under_bar:
+    use_plan_flight: true
+    attitude_lead_time: 0.0
+    trailing_feet_raise: 0.03
+    trailing_feet_level_gain: 0.0
+    landing_posture_from_plan: false
+    flight_clock_from_measured_fall: false
+    untuck_from_plan: false
+  jump:
+    use_plan_flight: true
+    attitude_lead_time: 0.0
+    trailing_feet_raise: 0.0
+    trailing_feet_level_gain: 0.0
+    landing_posture_from_plan: false
+    flight_clock_from_measured_fall: false
+    untuck_from_plan: false
 # Body impedance landing: after touchdown the feet stay where they landed and the joint targets are the IK of
 # a body trajectory that starts at the measured touchdown state (velocity, attitude, rotation rate) and settles
 # critically damped onto the stand above the landed footprint, level (false: joint-space posture -> stand).
@@ -97,7 +191,7 @@ touchdown_min_specific_force: 4.0  # m/s^2 (0 = back end without accelerometer)
 touchdown_arm_joint_speed: 4.0   # rad/s: the cues arm after the untuck once every joint is slower than this
 touchdown_arm_timeout: 0.0       # s after the untuck ramp: arm anyway. 0 = arm at the ramp end; the planned flights
                                  # need no wait, and waiting delays an early contact. The configured tuck
-                                 # (use_plan_flight_*: false) swings harder: 0.04 keeps its untuck from reading as contact
+                                 # (use_plan_flight: false) swings harder: 0.04 keeps its untuck from reading as contact
 touchdown_min_flight_time: 0.05  # s after take-off
 touchdown_confirm_time: 0.002    # s a cue must persist
 touchdown_late_timeout: 0.25     # s after the planned touchdown without contact: land anyway

@@ -107,11 +107,13 @@ TEST_F(SimPlannedJumps, YawSpinTurnsNinetyDegreesAndLands) {
 TEST_F(SimPlannedJumps, FrontFlipRotatesAsPlannedWithThePlansTuck) {
   // The planner models its own tuck (composite inertia): followed, the flip turns 2 pi as planned and the robot
   // stands after. It touches down at 12 rad/s; the landing posture placed for the attitude 30 ms ahead
-  // (landing_attitude_lead_time_flips) and the body landing land it on target.
+  // (task_profiles.flip.attitude_lead_time) and the body landing land it on target.
   const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_flip_0p2.traj");
   jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontFlip);
   task.distance = 0.2;
-  auto plan_flight = [](jump::fsm::ControllerConfig* c) { c->use_plan_flight_for_flips = true; };
+  auto plan_flight = [](jump::fsm::ControllerConfig* c) {
+    c->profile(jump::fsm::TaskClass::kFlip).use_plan_flight = true;
+  };
   const jump::sim::JumpMetrics m = run(task, plan, plan_flight);
   EXPECT_NEAR(m.touchdown_rotation, 2 * M_PI, 0.15) << jump::sim::metricsJson(m);
   EXPECT_LT(m.landing_orientation_error_rad, 0.17);
@@ -130,7 +132,7 @@ TEST_F(SimPlannedJumps, DeskShowcaseLandsOnTheDeskInThePlansPosture) {
   EXPECT_TRUE(m.success) << jump::sim::metricsJson(m);
   EXPECT_NEAR(m.final_pos_W.z(), robot.standHeight() + 0.27, 0.03) << "standing on the desk";
   auto stand_footprint = [](jump::fsm::ControllerConfig* c) {
-    c->landing_posture_from_plan_for_obstacle_tasks = false;
+    c->profile(jump::fsm::TaskClass::kJumpOntoDesk).landing_posture_from_plan = false;
   };
   const jump::sim::JumpMetrics off = run(task, traj, stand_footprint);
   EXPECT_FALSE(off.success) << "the desk needs the plan's posture: " << jump::sim::metricsJson(off);
@@ -226,7 +228,9 @@ TEST_F(SimPlannedJumps, BackFlipTurnsTwoPiBackwardAndLandsUpright) {
   // The showcase back flip: rotation as planned at touchdown, upright, standing, no non-foot contact, on target.
   const jump::Trajectory plan = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/back_flip.traj");
   const jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kBackFlip);
-  auto plan_flight = [](jump::fsm::ControllerConfig* c) { c->use_plan_flight_for_flips = true; };
+  auto plan_flight = [](jump::fsm::ControllerConfig* c) {
+    c->profile(jump::fsm::TaskClass::kFlip).use_plan_flight = true;
+  };
   const jump::sim::JumpMetrics m = run(task, plan, plan_flight);
   EXPECT_NEAR(m.touchdown_rotation, -2 * M_PI, 0.15) << jump::sim::metricsJson(m);
   EXPECT_LT(m.landing_orientation_error_rad, 0.17);
@@ -330,7 +334,7 @@ TEST_F(SimPlannedJumps, SideJumpOverAGroundObstacleShiftsItsLandingFeetNoFurther
 TEST_F(SimPlannedJumps, JumpUnderABarTouchesDownOnItsLeadingFeet) {
   // Front jump 0.363 m under a bar at 0.633 m (tests/sim/data/README.md): a 0.12 s flat flight that touches down
   // pitched nose-up. With the rear feet level they land first, 0.06 s early, and the robot ends 10.9 cm off;
-  // held higher (landing_trailing_feet_raise_aerial_jumps) the front feet take the touchdown.
+  // held higher (task_profiles.jump_under_bar.trailing_feet_raise) the front feet take the touchdown.
   const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_under_bar.traj");
   const jump::sim::JumpMetrics m = run(
       taskPastOneObstacle(jump::JumpFamily::kFrontJump, 0.363, {jump::Obstacle::Kind::kAerial, 0.082, 0.282, 0.633}),
