@@ -27,7 +27,7 @@ if [ ! -f "$library/index.yaml" ]; then
   nice -n 10 "$bin/jump_planner" library --spec "$root/config/library/small.yaml" --out "$library" \
     --budget-scale "${JUMP_BUDGET_SCALE:-1}" || echo "demo: the library build failed" >&2
 fi
-# Certification (issue 7): every feasible entry run closed loop in MuJoCo, the result written into the index;
+# Certification: every feasible entry run closed loop in MuJoCo, the result written into the index;
 # the controller then prefers certified entries. Entries that fail are refined once (closed-loop patch).
 if [ -f "$library/index.yaml" ] && ! grep -q "certification:" "$library/index.yaml"; then
   echo "demo: certifying the library in MuJoCo (sim_jump --certify, then --refine for the failures)"

@@ -1,5 +1,5 @@
-// Time to a plan per family on 2 threads (issue 3: "median time to first feasible and to the final result
-// per family on 2 threads"): planJump at the default budget and solver for seeds 1-3, wall time.
+// Time to a plan per family on 2 threads (median time to the first feasible design and to the final result):
+// planJump at the default budget and solver for seeds 1-3, wall time.
 // Counters (medians over the seeds): first_feasible_s (optimiser's coarse grid, as --json reports it),
 // final_s (the whole planJump call: optimisation, final 1 ms check, trajectory, re-simulation),
 // final_cpu_s (CPU seconds of the process, both threads, for the same call: wall = CPU / 2 on an idle machine),

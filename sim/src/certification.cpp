@@ -186,7 +186,7 @@ CertifySummary certifyLibrary(const std::string& dir, const RobotModel& robot, c
     r.ran = r.attempted && r.skipped_reason.empty() && errors[i].empty();
     if (!errors[i].empty()) r.skipped_reason = errors[i];
     if (!r.ran) {
-      // Its file no longer reads or a run threw: an old certificate must not outlive that.
+      // Its file does not read or a run threw: an old certificate must not outlive that.
       if (r.attempted) e.has_certification = false;
       continue;
     }

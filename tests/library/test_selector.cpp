@@ -124,7 +124,7 @@ TEST(Selector, AnExactMatchWinsOverACheaperEntryInTheBand) {
 }
 
 // The small library's demo case: the back flip in place against back_flip_001 (planned 0.1 m forward, 0.17 J
-// cheaper), which the old least-energy-within-tolerance rule chose and which landed 8.4 cm off.
+// cheaper), which a least-energy-within-tolerance rule would choose although it lands 0.1 m from the target.
 TEST(Selector, TheInPlaceBackFlipBeatsACheaperNeighbourATenthOfAMetreOff) {
   Builder b;
   JumpTask forward = defaultTask(JumpFamily::kBackFlip);

@@ -191,7 +191,7 @@ struct CheetahReferencePlans : ::testing::Test {
   }
 };
 
-// What holds on today's judge: the back flip turns fully (over-rotated by about 0.54 rad at touchdown), lands on
+// What holds on the shipped judge: the back flip turns fully (over-rotated by about 0.54 rad at touchdown), lands on
 // its feet and stands (docs/simulation.md lists why the judge still fails it: the front thighs graze the ground in
 // the push, the rear thighs in the over-rotated landing).
 TEST_F(CheetahReferencePlans, BackFlipTurnsFullyAndStandsAfter) {
@@ -204,8 +204,8 @@ TEST_F(CheetahReferencePlans, BackFlipTurnsFullyAndStandsAfter) {
   EXPECT_TRUE(r.metrics.stood_after) << r.metrics.failure;
 }
 
-// The acceptance checks of issue 16 ("Cheetah-Software's back flip and front jump land on the shipped judge with
-// their own controller laws"). Disabled while they fail (docs/simulation.md, the diagnosis);
+// The acceptance checks: Cheetah-Software's back flip and front jump land on the shipped judge with their own
+// controller laws. Disabled while they fail (docs/simulation.md, the diagnosis);
 // run with --gtest_also_run_disabled_tests.
 TEST_F(CheetahReferencePlans, DISABLED_BackFlipLandsOnTheShippedJudge) {
   if (planPath("mc_flip.dat").empty()) GTEST_SKIP() << "mc_flip.dat not found (set JUMP_CHEETAH_SOFTWARE_DIR)";

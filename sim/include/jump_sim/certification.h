@@ -1,5 +1,5 @@
 #pragma once
-// Closed-loop certification of a trajectory library (paper III-E + issue 7): every feasible entry is played
+// Closed-loop certification of a trajectory library (paper III-E): every feasible entry is played
 // in MuJoCo with the controller in the loop for its own task; the result goes into the index as
 // `certification` (jump::CertificationRecord), written atomically with jump::writeLibraryIndex.
 // An index with refused entries is not rewritten (that would drop them): the problems are reported instead.

@@ -3,7 +3,7 @@
 // and the metrics that judge it (sim_jump, certification, tests). The events come from the physics
 // (jump_events.h), the decision from the judge (jump_judge.h).
 //
-// Success (issue 7): lands within position_tolerance (10 cm, horizontal, of B = the trunk frame origin vs
+// Success: lands within position_tolerance (10 cm, horizontal, of B = the trunk frame origin vs
 // JumpTask::targetPosition) and orientation_tolerance (10 deg, geodesic angle to the target attitude, the
 // rotation about the family's axis counted continuously so a missing flip is not "identity = upright"),
 // no robot geom but the feet touches ground, obstacle or desk at any time, and the robot stands after

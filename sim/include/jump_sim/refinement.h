@@ -1,5 +1,5 @@
 #pragma once
-// Closed-loop refinement of a planned trajectory (issue 7): a few plan parameters are tuned with the
+// Closed-loop refinement of a planned trajectory: a few plan parameters are tuned with the
 // MuJoCo rollout (controller in the loop) as the fitness, for entries whose SRB-feasible plan does not
 // land in the multibody simulation. The refined trajectory is a new file; the planner's stays untouched.
 //
