@@ -57,20 +57,23 @@ if(JUMP_BUILD_TESTS)
   enable_testing()
 endif()
 
-# One library target per top-level folder; dependencies are explicit:
-# common <- planner, fsm_states, sim, robot_interface.
+# One library folder per part, each added after the folders it links: common <- planner, fsm_states,
+# robot_interface, sim (sim's adapters jump::sim_fsm and jump::sim_can also link fsm_states and
+# robot_interface). The programs that combine several folders (jump_ctrl, sim_jump, jump_motor_emulator) are
+# composition roots in apps/, added after every library folder.
 add_subdirectory(lcm-types)
 add_subdirectory(common)
 add_subdirectory(fsm_states)
 if(JUMP_BUILD_PLANNER)
   add_subdirectory(planner)
 endif()
-if(JUMP_BUILD_SIM)
-  add_subdirectory(sim)
-endif()
 if(JUMP_BUILD_CAN)
   add_subdirectory(robot_interface)
 endif()
+if(JUMP_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+add_subdirectory(apps)
 if(JUMP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -1,7 +1,8 @@
-# fsm_states: the jump controller (Cheetah-Software-style ControlFSM with FSM_State_Jump), its LCM process
-# jump_ctrl and the command tool jump_cmd, and the Cheetah-Software adapter (cheetah_software_adapter/,
-# docs/plugin.md). The library depends on jump::common only; the apps add LCM and the back ends the options
-# enable (JUMP_BUILD_SIM, JUMP_BUILD_CAN).
+# fsm_states: the jump controller (Cheetah-Software-style ControlFSM with FSM_State_Jump, jump::fsm), the
+# controller process libraries around it (process/: jump::ctrl_process, jump::command_auth, over LCM), the
+# command tool jump_cmd (app/) and the Cheetah-Software adapter (cheetah_software_adapter/, docs/plugin.md).
+# Everything here depends on jump::common and LCM only; the program jump_ctrl, which adds the back ends the
+# options enable (sim, CAN, planner), is a composition root in apps/jump_ctrl/.
 file(GLOB JUMP_FSM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(jump_fsm ${JUMP_FSM_SOURCES})
 add_library(jump::fsm ALIAS jump_fsm)
@@ -12,5 +13,6 @@ target_include_directories(jump_fsm PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
 target_link_libraries(jump_fsm PUBLIC jump::common)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
+add_subdirectory(process)
 add_subdirectory(app)
 add_subdirectory(cheetah_software_adapter)

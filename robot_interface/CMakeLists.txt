@@ -1,6 +1,7 @@
 # robot_interface: SocketCAN MIT motor drivers, the CAN robot bridge, a motor emulator and a CAN tool
-# (docs/can-wiring.md). Library jump_robot_interface (jump::robot_interface) depends on jump::common only;
-# the emulator program adds the MuJoCo plant (jump::sim_can, sim/can/) when JUMP_BUILD_SIM is on.
+# (docs/can-wiring.md). Library jump_robot_interface (jump::robot_interface) depends on jump::common only.
+# The program jump_motor_emulator, which adds the MuJoCo plant (jump::sim_can, sim/can/) when JUMP_BUILD_SIM
+# is on, is a composition root in apps/jump_motor_emulator/.
 file(GLOB JUMP_CAN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(jump_robot_interface ${JUMP_CAN_SOURCES})
 add_library(jump::robot_interface ALIAS jump_robot_interface)
@@ -13,11 +14,4 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_executable(jump_can_tool app/jump_can_tool.cpp)
 target_link_libraries(jump_can_tool PRIVATE jump::robot_interface jump_cli)
-
-add_executable(jump_motor_emulator app/jump_motor_emulator.cpp)
-target_link_libraries(jump_motor_emulator PRIVATE jump::robot_interface jump_cli)
-if(JUMP_BUILD_SIM)
-  target_link_libraries(jump_motor_emulator PRIVATE jump::sim_can)
-  target_compile_definitions(jump_motor_emulator PRIVATE JUMP_HAVE_SIM=1)
-endif()
-install(TARGETS jump_can_tool jump_motor_emulator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS jump_can_tool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

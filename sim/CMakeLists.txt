@@ -21,7 +21,7 @@ add_library(jump::sim_render ALIAS jump_sim_render)
 set_target_properties(jump_sim_render PROPERTIES EXPORT_NAME sim_render)
 target_link_libraries(jump_sim_render PUBLIC jump::sim PRIVATE OpenGL::EGL OpenGL::OpenGL ZLIB::ZLIB)
 
-# The adapter to the project's controller (jump::fsm) and the apps. The closed-loop tests with the controller
+# The adapter to the project's controller (jump::fsm), for sim_jump, jump_ctrl and the tests. The closed-loop tests with the controller
 # are in tests/sim/CMakeLists.txt.
 add_library(jump_sim_fsm ${CMAKE_CURRENT_SOURCE_DIR}/fsm/fsm_loop_controller.cpp)
 add_library(jump::sim_fsm ALIAS jump_sim_fsm)
@@ -37,17 +37,14 @@ if(JUMP_BUILD_CAN)
   target_link_libraries(jump_sim_can PUBLIC jump::sim jump::robot_interface)
 endif()
 
+# sim/app/*.cpp: the programs on jump::sim alone (sim_reference, sim_contact_study). sim_jump, which adds the
+# controller and the planner, is a composition root in apps/sim_jump/.
 file(GLOB JUMP_SIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 set(JUMP_SIM_APPS)
 foreach(app_source ${JUMP_SIM_APP_SOURCES})
   get_filename_component(app_name ${app_source} NAME_WE)
   add_executable(${app_name} ${app_source})
-  target_link_libraries(${app_name} PRIVATE jump::sim jump_sim_fsm jump_sim_render jump_cli yaml-cpp)
+  target_link_libraries(${app_name} PRIVATE jump::sim jump_cli)
   list(APPEND JUMP_SIM_APPS ${app_name})
 endforeach()
-# sim_jump --online plans a task the library does not hold (jump_planner/online_plan.h).
-if(JUMP_BUILD_PLANNER)
-  target_link_libraries(sim_jump PRIVATE jump::planner)
-  target_compile_definitions(sim_jump PRIVATE JUMP_SIM_HAVE_PLANNER=1)
-endif()
 install(TARGETS ${JUMP_SIM_APPS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,7 +2,7 @@
 // Online planning for jump_ctrl: a worker thread plans a task the library misses while the 1 kHz loop runs
 // on. The loop hands a request over and takes the finished result without allocating, locking or waiting
 // (plan_handoff.h); the worker allocates every result and frees the ones the loop retires. What a plan is
-// (planner, checks, judge) is the injected OnlinePlanFunction (jump_ctrl.cpp wires the planner).
+// (planner, checks, judge) is the injected OnlinePlanFunction (apps/jump_ctrl/ wires the planner).
 #include <atomic>
 #include <cstdint>
 #include <functional>

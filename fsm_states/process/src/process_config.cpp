@@ -55,7 +55,7 @@ void readCommandAuth(YamlFieldReader& r, const YAML::Node& root, const std::stri
   }
 }
 
-// Both keys are optional: without online_planning the back end decides (jump_ctrl.cpp).
+// Both keys are optional: without online_planning the back end decides (apps/jump_ctrl/jump_ctrl.cpp).
 void readOnlinePlanning(YamlFieldReader& r, const YAML::Node& root, OnlinePlanningConfig* c) {
   if (r.has(root, "online_planning")) c->enabled = r.flag(root, "online_planning");
   if (r.has(root, "online_planning_budget"))
