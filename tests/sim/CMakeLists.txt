@@ -30,7 +30,7 @@ if(JUMP_BUILD_CAN)
   gtest_discover_tests(sim_can_test_mujoco_joint_plant DISCOVERY_TIMEOUT 60)
 endif()
 
-# Stops during a jump (docs/controller.md): the runner drives the controller process (fsm_states/app) over an
+# Stops during a jump (docs/controller.md): the runner drives the controller process (fsm_states/process) over an
 # in-process LCM; the test and the study program sim_stop_study share it.
 add_library(jump_stop_run STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fsm/stop_run.cpp)
 target_link_libraries(jump_stop_run PUBLIC jump_sim_fsm jump_ctrl_process)
@@ -41,16 +41,18 @@ target_compile_definitions(sim_stop_study PRIVATE JUMP_SIM_TEST_DATA="${CMAKE_CU
 
 # Online planning (docs/library.md, "Online planning"): a two-entry front-jump library (fixture), sim_jump
 # --online on a task between its entries, and jump_ctrl --backend sim driven by jump_cmd --online inside a
-# private network namespace.
-set(JUMP_ONLINE_LIBRARY ${CMAKE_CURRENT_BINARY_DIR}/online/library)
-add_test(NAME sim_online_library
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/build_library.sh $<TARGET_FILE_DIR:jump_planner> ${JUMP_ONLINE_LIBRARY})
-set_tests_properties(sim_online_library PROPERTIES FIXTURES_SETUP online_library TIMEOUT 300)
-add_test(NAME sim_online_sim_jump
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/sim_jump_online.sh $<TARGET_FILE_DIR:sim_jump> ${JUMP_ONLINE_LIBRARY})
-set_tests_properties(sim_online_sim_jump PROPERTIES FIXTURES_REQUIRED online_library TIMEOUT 180)
-add_test(NAME sim_online_jump_ctrl
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/lcm/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/online/jump_ctrl_online.sh
-          $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_ONLINE_LIBRARY} ${CMAKE_CURRENT_BINARY_DIR}/online/jump_ctrl
-          ${PROJECT_BINARY_DIR}/venv-lcm/bin/python ${JUMP_LCM_PYTHON_DIR})
-set_tests_properties(sim_online_jump_ctrl PROPERTIES FIXTURES_REQUIRED "online_library;lcm_python" TIMEOUT 300)
+# private network namespace. The fixture is built with jump_planner, so these need the planner.
+if(JUMP_BUILD_PLANNER)
+  set(JUMP_ONLINE_LIBRARY ${CMAKE_CURRENT_BINARY_DIR}/online/library)
+  add_test(NAME sim_online_library
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/build_library.sh $<TARGET_FILE_DIR:jump_planner> ${JUMP_ONLINE_LIBRARY})
+  set_tests_properties(sim_online_library PROPERTIES FIXTURES_SETUP online_library TIMEOUT 300)
+  add_test(NAME sim_online_sim_jump
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/online/sim_jump_online.sh $<TARGET_FILE_DIR:sim_jump> ${JUMP_ONLINE_LIBRARY})
+  set_tests_properties(sim_online_sim_jump PROPERTIES FIXTURES_REQUIRED online_library TIMEOUT 180)
+  add_test(NAME sim_online_jump_ctrl
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/lcm/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/online/jump_ctrl_online.sh
+            $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_ONLINE_LIBRARY} ${CMAKE_CURRENT_BINARY_DIR}/online/jump_ctrl
+            ${PROJECT_BINARY_DIR}/venv-lcm/bin/python ${JUMP_LCM_PYTHON_DIR})
+  set_tests_properties(sim_online_jump_ctrl PROPERTIES FIXTURES_REQUIRED "online_library;lcm_python" TIMEOUT 300)
+endif()
