@@ -50,7 +50,6 @@ session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_
   pids+=($ctrl)
   expect 0 "${cmd[@]}" --timeout 20 wait --state BALANCE_STAND --standing
   sleep 0.5
-  expect 0 "${cmd[@]}" arm 30
   if [ "$pause" = work ]; then
     timeout 120 chrt -i 0 "$bin/sim_jump" --library "$lib" --family front_jump --distance 0.47 --online \
       --online-budget 30000 --json > "$work/control_work.json" 2> "$work/control_work.err" \
@@ -58,6 +57,8 @@ session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_
   else
     sleep "$pause"
   fi
+  # Armed after the pause: on a loaded machine the pause can outlast the longest arm (30 s).
+  expect 0 "${cmd[@]}" arm 30
   local start; start=$(date +%s%N)
   expect 0 "${cmd[@]}" --timeout 90 jump front_jump --distance "$distance" "$@"
   answer_ms=$(( ($(date +%s%N) - start) / 1000000 ))
