@@ -69,6 +69,8 @@ struct TaskSetup {
   bool multibody_stance2 = false;
   double stand_z = 0;                            // CoM height standing
   std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
+  // Every leg's points in the stand posture at zero joint speed, B: where an out-of-reach stance leg is put.
+  std::array<LegPoints, kNumLegs> stand_points{};
   // Share of its pair's force each physical leg carries: 1/2 in the sagittal plane (pairs symmetric about
   // the CoM); frontal pairs (front + rear leg of a side) split so that they exert no pitch moment.
   std::array<double, kNumLegs> pair_share{};

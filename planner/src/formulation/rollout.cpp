@@ -57,7 +57,7 @@ bool stanceLegR(const TaskSetup& s, const PlanarState& body, const Mat3& R, int 
   if (!s.geom.inverse(leg, foot_B, q, pts, excess)) {
     *q = s.robot.standJointAngles(leg);
     *qd = Vec3::Zero();
-    s.geom.compute(leg, *q, pts, qd);
+    *pts = s.stand_points[leg];
     return false;
   }
   // The foot is fixed in W: d/dt foot_B = -R^T (omega x (p - c) + c').

@@ -90,10 +90,12 @@ void setFrame(const RobotModel& r, const PlannerConfig& cfg, const JumpTask& t, 
 
 // Stance feet where the stand puts them, the pair that lifts at T1 and each leg's share of its pair's force.
 void setStanceFeet(const RobotModel& r, TaskSetup* s) {
+  const Vec3 at_rest = Vec3::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegPoints p;
     s->geom.compute(leg, r.standJointAngles(leg), &p);
     s->foot_W[leg] = Vec3(0, 0, s->stand_z) + p.foot;
+    s->geom.compute(leg, r.standJointAngles(leg), &s->stand_points[leg], &at_rest);
   }
   const ModelKind kind = s->kind;
   const int lift_leg = s->lift_leg;
