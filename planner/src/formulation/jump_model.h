@@ -227,6 +227,9 @@ void rollout(const TaskSetup& setup, const DecodedPlan& plan, const std::vector<
 // `body`; false (and *excess > 0) when the foot is out of reach.
 bool stanceLeg(const TaskSetup& setup, const PlanarState& body, int leg, Vec3* q, Vec3* qd, LegPoints* pts,
                double* excess);
+// Same with R = setup.rotation(body.theta) given (a caller that also needs cos, sin of body.theta).
+bool stanceLeg(const TaskSetup& setup, const PlanarState& body, const Mat3& R, int leg, Vec3* q, Vec3* qd,
+               LegPoints* pts, double* excess);
 // Body position and angular velocity in W for a planar state.
 Vec3 bodyPosition(const TaskSetup& setup, const PlanarState& body);
 // Effective inertia about the normal axis of the robot at the stand turning with its `planted` feet fixed in W

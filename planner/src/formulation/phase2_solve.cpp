@@ -31,21 +31,30 @@ struct Phase2Rotation {
   DecodedPlan& P;
   Poly fu, fz, phi, Phi, cu, cz, minus_g;
   Vec2 p;  // the pushing foot in the plane
+  // Set by prepare(), the same for every solve: the foot from the particular CoM (p - c), Phi fz, -(Phi fu).
+  Poly foot_u, foot_z, Phi_fz, minus_Phi_fu;
+
+  void prepare() {
+    foot_u = Poly::constant(p.x()) - cu;
+    foot_z = Poly::constant(p.y()) - cz;
+    Phi_fz = Phi * fz;
+    minus_Phi_fu = -1.0 * (Phi * fu);
+  }
 
   // Solves for the shape amplitudes alpha and sets P.p2u, p2z, p2th; false if the system is singular.
   bool solve(double I, const Poly& ou, const Poly& oz) const {
     const PlanarState &s1 = P.s1, &s2 = P.s2;
-    const Poly ru = Poly::constant(p.x()) - cu - ou, rz = Poly::constant(p.y()) - cz - oz;
+    const Poly ru = foot_u - ou, rz = foot_z - oz;
     const double k = setup.kappa * setup.mass / I;
     const Poly G0 = k * (rz * fu - ru * fz);
-    const Poly Gu = k * (rz * phi + Phi * fz);
-    const Poly Gz = k * (-1.0 * (Phi * fu) - ru * phi);
+    const Poly Gu = k * (rz * phi + Phi_fz);
+    const Poly Gz = k * (minus_Phi_fu - ru * phi);
     // int_0^d G and int_0^d (d - tau) G = (double integral)(d).
-    auto I1 = [&](const Poly& G) { return integrate(G)(P.d2); };
-    auto I2 = [&](const Poly& G) { return integrate(integrate(G))(P.d2); };
+    const Poly iG0 = integrate(G0), iGu = integrate(Gu), iGz = integrate(Gz);
     Eigen::Matrix2d A;
-    A << I1(Gu), I1(Gz), I2(Gu), I2(Gz);
-    const Eigen::Vector2d b(s2.dtheta - s1.dtheta - I1(G0), s2.theta - s1.theta - s1.dtheta * P.d2 - I2(G0));
+    A << iGu(P.d2), iGz(P.d2), integrate(iGu)(P.d2), integrate(iGz)(P.d2);
+    const Eigen::Vector2d b(s2.dtheta - s1.dtheta - iG0(P.d2),
+                            s2.theta - s1.theta - s1.dtheta * P.d2 - integrate(iG0)(P.d2));
     const double det = A.determinant();
     const double scale = A.cwiseAbs().maxCoeff();
     const bool ok = std::abs(det) > kSingularDeterminant * scale * scale && std::isfinite(det);
@@ -74,47 +83,94 @@ void calibrateStanceInertia(const TaskSetup& setup, DecodedPlan* plan) {
   }
 }
 
-// One node of the multibody pass at phase fraction sn: the effective inertia I(q) + h_w and the composite CoM's
-// offset o from B in the plane, along the motion last solved.
-void multibodyNode(const TaskSetup& setup, const DecodedPlan& P, double sn, double* Ie, Vec2* o) {
-  const double tau = sn * P.d2;
+// The multibody pass's nodes: phase fractions (Chebyshev-spaced) and the QR factorisation of the cubic's
+// least-squares matrix over them, the same for every design.
+struct MultibodyNodes {
+  std::array<double, kMultibodyNodes> s{};
+  Eigen::ColPivHouseholderQR<Eigen::Matrix<double, kMultibodyNodes, 4>> cubic_fit;
+};
+
+const MultibodyNodes& multibodyNodes() {
+  static const MultibodyNodes nodes = [] {
+    MultibodyNodes n;
+    Eigen::Matrix<double, kMultibodyNodes, 4> Ao;
+    for (int j = 0; j < kMultibodyNodes; ++j) {
+      // libm's cosine at run time, not the compiler's constant folding (correctly rounded; libm need not be).
+      volatile double angle = kPi * j / (kMultibodyNodes - 1);
+      const double sn = 0.5 * (1.0 - std::cos(angle));
+      n.s[j] = sn;
+      Ao.row(j) << 1.0, sn, sn * sn, sn * sn * sn;
+    }
+    n.cubic_fit = Ao.colPivHouseholderQr();
+    return n;
+  }();
+  return nodes;
+}
+
+// The lifting leg's terms at the nodes: its swing (fixed through phase 2) at the same times in every pass.
+struct LiftTermsAtNodes {
+  std::array<bool, kMultibodyNodes> known{};
+  std::array<LegInertiaTerms, kMultibodyNodes> terms;
+};
+
+// The lifting leg's terms at node j (at the time tau after T1, joint speed zero as the planted leg's h_w): the
+// cached tuck when it rests there, else computed once per node.
+const LegInertiaTerms* liftTermsAt(const TaskSetup& setup, const DecodedPlan& P, int j, double tau,
+                                   LiftTermsAtNodes* memo) {
+  if (memo->known[j]) return &memo->terms[j];
+  const int lift = setup.lift_leg;
+  Vec3 q, qd;
+  const SwingSegment seg = P.swing[lift].eval(P.T1 + tau, &q, &qd);
+  if (seg == SwingSegment::kTucked && P.rest.has_tucked && q == P.rest.q_tucked[lift])
+    return &P.rest.tucked_terms[lift];
+  const Vec3 at_rest = Vec3::Zero();
+  LegPoints pts;
+  setup.geom.compute(lift, q, &pts, &at_rest);
+  legInertiaTerms(setup, lift, pts, at_rest, &memo->terms[j]);
+  memo->known[j] = true;
+  return &memo->terms[j];
+}
+
+// One node j of the multibody pass: the effective inertia I(q) + h_w and the composite CoM's offset o from B in
+// the plane, along the motion last solved.
+void multibodyNode(const TaskSetup& setup, const DecodedPlan& P, int j, LiftTermsAtNodes* lift_memo, double* Ie,
+                   Vec2* o) {
+  const double tau = multibodyNodes().s[j] * P.d2;
   const PlanarState b{P.p2u.pos(tau), P.p2z.pos(tau), P.p2th.pos(tau),
                       P.p2u.vel(tau), P.p2z.vel(tau), P.p2th.vel(tau)};
-  // h_w: the planted legs' joint speeds per unit trunk rate (body translation held still).
-  std::array<Vec3, kNumLegs> q{}, qd{}, qdw{};  // qd: swing speeds (unused here)
+  // h_w: the planted leg's joint speeds per unit trunk rate (body translation held still).
+  const int push = setup.push_leg;
+  Vec3 q_push, qdw_push;
   LegPoints pts;
   double excess;
   PlanarState turning = b;
   turning.du = turning.dz = 0;
   turning.dtheta = 1.0;
-  stanceLeg(setup, turning, setup.push_leg, &q[setup.push_leg], &qdw[setup.push_leg], &pts, &excess);
-  const int lift = setup.lift_leg;
-  const SwingSegment seg = P.swing[lift].eval(P.T1 + tau, &q[lift], &qd[lift]);
-  // A lifting leg resting in its tuck (at zero speed here, as qdw) has the cached points and terms.
-  std::array<const LegPoints*, kNumLegs> known{};
-  std::array<const LegInertiaTerms*, kNumLegs> known_terms{};
-  if (seg == SwingSegment::kTucked && P.rest.has_tucked && q[lift] == P.rest.q_tucked[lift]) {
-    known[lift] = &P.rest.tucked[lift];
-    known_terms[lift] = &P.rest.tucked_terms[lift];
-  }
+  const double c = std::cos(b.theta), sn = std::sin(b.theta);
+  stanceLeg(setup, turning, setup.rotation(c, sn), push, &q_push, &qdw_push, &pts, &excess);
+  // The composite of the planted leg (points recomputed from its angles) and the lifting leg at rest.
+  LegPoints push_pts;
+  LegInertiaTerms push_terms;
+  setup.geom.compute(push, q_push, &push_pts, &qdw_push);
+  legInertiaTerms(setup, push, push_pts, qdw_push, &push_terms);
+  std::array<const LegInertiaTerms*, kNumLegs> terms{};
+  terms[push] = &push_terms;
+  terms[setup.lift_leg] = liftTermsAt(setup, P, j, tau, lift_memo);
   double Ic, hw;
   Vec3 com_B;
-  compositeAboutNormal(setup, q, qdw, &Ic, &hw, nullptr, &known, &com_B, nullptr, &known_terms);
-  *o = setup.toPlane(com_B, 0.0, 0.0, b.theta);
+  compositeFromTerms(setup, terms, &Ic, &hw, &com_B, nullptr);
+  *o = setup.toPlane(com_B, 0.0, 0.0, c, sn);
   *Ie = Ic + hw;
 }
 
 // o(s) a cubic by least squares through the nodes, into P.p2_ou, p2_oz (tau = t - T1).
-void fitOffset(const double* sj, const double* ouj, const double* ozj, DecodedPlan* P) {
-  Eigen::Matrix<double, kMultibodyNodes, 4> Ao;
+void fitOffset(const double* ouj, const double* ozj, DecodedPlan* P) {
   Eigen::Matrix<double, kMultibodyNodes, 1> bu, bz;
   for (int j = 0; j < kMultibodyNodes; ++j) {
-    const double sn = sj[j];
-    Ao.row(j) << 1.0, sn, sn * sn, sn * sn * sn;
     bu[j] = ouj[j];
     bz[j] = ozj[j];
   }
-  const auto qr = Ao.colPivHouseholderQr();
+  const auto& qr = multibodyNodes().cubic_fit;
   const Eigen::Vector4d cu4 = qr.solve(bu), cz4 = qr.solve(bz);
   const double us[4] = {cu4[0], cu4[1], cu4[2], cu4[3]}, zs[4] = {cz4[0], cz4[1], cz4[2], cz4[3]};
   P->p2_ou = fromScaled(us, 4, P->d2);
@@ -133,14 +189,13 @@ bool multibodyPass(const TaskSetup& setup, const Phase2Rotation& rot, DecodedPla
   DecodedPlan& P = *plan;
   const double Is2 = setup.stance_inertia[1];
   bool solved = true;
+  LiftTermsAtNodes lift_memo;
   for (int pass = 0; pass < kMultibodyPasses && solved; ++pass) {
-    double sj[kMultibodyNodes], Iej[kMultibodyNodes], ouj[kMultibodyNodes], ozj[kMultibodyNodes];
+    double Iej[kMultibodyNodes], ouj[kMultibodyNodes], ozj[kMultibodyNodes];
     double lw = 0, ww = 0;
     for (int j = 0; j < kMultibodyNodes; ++j) {
-      const double sn = 0.5 * (1.0 - std::cos(kPi * j / (kMultibodyNodes - 1)));
       Vec2 o;
-      multibodyNode(setup, P, sn, &Iej[j], &o);
-      sj[j] = sn;
+      multibodyNode(setup, P, j, &lift_memo, &Iej[j], &o);
       ouj[j] = o.x();
       ozj[j] = o.y();
       const double wt = (j == 0 || j == kMultibodyNodes - 1) ? 0.5 : 1.0;  // trapezoid weights
@@ -148,7 +203,7 @@ bool multibodyPass(const TaskSetup& setup, const Phase2Rotation& rot, DecodedPla
       ww += wt;
     }
     const double Ie = std::min(kEffectiveInertiaMax * Is2, std::max(kEffectiveInertiaMin * Is2, lw / ww));
-    fitOffset(sj, ouj, ozj, &P);
+    fitOffset(ouj, ozj, &P);
     P.stance_inertia2 = Ie;
     P.p2_multibody = true;
     solved = rot.solve(Ie, P.p2_ou, P.p2_oz);
@@ -161,7 +216,8 @@ void solvePlanarPhase2(const TaskSetup& setup, const Poly& fu, const Poly& fz, c
                        DecodedPlan* plan) {
   DecodedPlan& P = *plan;
   const PlanarState& s1 = P.s1;
-  Phase2Rotation rot{setup, P, fu, fz, phase2Shape(P.d2), Poly(), Poly(), Poly(), minus_g, Vec2::Zero()};
+  Phase2Rotation rot{setup,  P,      fu,           fz,     phase2Shape(P.d2), Poly(), Poly(), Poly(),
+                     minus_g, Vec2::Zero(), Poly(), Poly(), Poly(),            Poly()};
   // CoM for the particular forces and the shape's displacement.
   rot.cu = integrate(integrate(fu));
   rot.cz = integrate(integrate(fz + minus_g));
@@ -171,6 +227,7 @@ void solvePlanarPhase2(const TaskSetup& setup, const Poly& fu, const Poly& fz, c
   rot.cz.c[1] += s1.dz;
   rot.Phi = integrate(integrate(rot.phi));
   rot.p = planeOf(setup, setup.foot_W[setup.push_leg]);
+  rot.prepare();
   if (setup.calibrate_stance_rotation) calibrateStanceInertia(setup, &P);
   bool solved = rot.solve(P.stance_inertia2, Poly(), Poly());
   if (setup.multibody_stance2 && solved) solved = multibodyPass(setup, rot, &P);

@@ -85,6 +85,11 @@ bool stanceLeg(const TaskSetup& s, const PlanarState& body, int leg, Vec3* q, Ve
   return stanceLegR(s, body, s.rotation(body.theta), leg, q, qd, pts, excess);
 }
 
+bool stanceLeg(const TaskSetup& s, const PlanarState& body, const Mat3& R, int leg, Vec3* q, Vec3* qd,
+               LegPoints* pts, double* excess) {
+  return stanceLegR(s, body, R, leg, q, qd, pts, excess);
+}
+
 std::vector<double> sampleTimes(const DecodedPlan& p, double stance_dt, double flight_dt) {
   std::vector<double> t;
   sampleTimes(p, stance_dt, flight_dt, &t);
