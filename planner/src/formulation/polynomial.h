@@ -85,6 +85,25 @@ struct AxisMotion {
   double pos(double t) const { return x0 + v0 * t + pos_part(t); }
   double vel(double t) const { return v0 + vel_part(t); }
   double accel(double t) const { return acc(t); }
+  // pos, vel and accel of a finalized motion at once: their Horner recurrences side by side, each with the
+  // operations of its own (pos_part has at least as many coefficients as vel_part, vel_part as acc).
+  void state(double t, double* x, double* v, double* a) const {
+    double p = 0, w = 0, q = 0;
+    int k = pos_part.n - 1;
+    for (; k >= vel_part.n; --k) p = p * t + pos_part.c[k];
+    for (; k >= acc.n; --k) {
+      p = p * t + pos_part.c[k];
+      w = w * t + vel_part.c[k];
+    }
+    for (; k >= 0; --k) {
+      p = p * t + pos_part.c[k];
+      w = w * t + vel_part.c[k];
+      q = q * t + acc.c[k];
+    }
+    *x = x0 + v0 * t + p;
+    *v = v0 + w;
+    *a = q;
+  }
 };
 
 }  // namespace jump::planner

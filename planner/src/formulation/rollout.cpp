@@ -209,12 +209,15 @@ void stanceSample(const TaskSetup& s, const DecodedPlan& p, double t, Sample* o)
   const AxisMotion& mu = ph1 ? p.p1u : p.p2u;
   const AxisMotion& mz = ph1 ? p.p1z : p.p2z;
   const AxisMotion& mt = ph1 ? p.p1th : p.p2th;
-  o->body = PlanarState{mu.pos(tau), mz.pos(tau), mt.pos(tau), mu.vel(tau), mz.vel(tau), mt.vel(tau)};
-  o->cth = std::cos(o->body.theta);
-  o->sth = std::sin(o->body.theta);
+  PlanarState& b = o->body;
+  double au, az, ath;
+  mu.state(tau, &b.u, &b.du, &au);
+  mz.state(tau, &b.z, &b.dz, &az);
+  mt.state(tau, &b.theta, &b.dtheta, &ath);
+  o->cth = std::cos(b.theta);
+  o->sth = std::sin(b.theta);
   const Mat3 R = s.rotation(o->cth, o->sth);
-  const double Fu = m * mu.accel(tau), Fz = m * (mz.accel(tau) + g),
-               M = (ph1 ? s.stance_inertia[0] : p.stance_inertia2) * mt.accel(tau);
+  const double Fu = m * au, Fz = m * (az + g), M = (ph1 ? s.stance_inertia[0] : p.stance_inertia2) * ath;
   const Vec3 c = bodyPosition(s, o->body);
   if (s.planar()) planarStance(s, p, t, ph1, Fu, Fz, M, c, R, o);
   else yawStance(s, Fz, M, c, R, o);
