@@ -13,6 +13,8 @@ class ContactForce : public Constraint {
   void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
     const PlannerConfig& cfg = *c.setup.config;
     const double weight = c.setup.mass * c.setup.gravity;
+    // The sums in registers (added to in the same order as into *v).
+    double force = (*v)[0], rate = (*v)[1];
     for (const Sample& s : c.samples) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
         if (!s.contact[leg]) continue;
@@ -21,10 +23,12 @@ class ContactForce : public Constraint {
         // On the coarse grid 100 * tighten N more (3 N): dips between its samples stay above f_zmin.
         const double fz_floor = cfg.f_zmin + 100.0 * c.tighten;
         const double fmin = fz_floor * (cfg.f_zmin_fade > 0 ? std::min(1.0, to_liftoff / cfg.f_zmin_fade) : 1.0);
-        (*v)[0] += std::max(0.0, fmin - s.force_W[leg].z()) / weight;
+        force += std::max(0.0, fmin - s.force_W[leg].z()) / weight;
       }
-      (*v)[1] += std::max(0.0, s.force_rate - cfg.max_force_rate) / cfg.max_force_rate;
+      rate += std::max(0.0, s.force_rate - cfg.max_force_rate) / cfg.max_force_rate;
     }
+    (*v)[0] = force;
+    (*v)[1] = rate;
   }
 };
 

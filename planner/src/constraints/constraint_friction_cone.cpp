@@ -12,12 +12,14 @@ class FrictionCone : public Constraint {
   ConstraintGroup group() const override { return ConstraintGroup::kFrictionCone; }
   void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
     const double mu = c.setup.config->mu_plan * (1.0 - c.tighten), weight = c.setup.mass * c.setup.gravity;
+    double sum = (*v)[0];  // in a register, added to in the same order as into *v
     for (const Sample& s : c.samples)
       for (int leg = 0; leg < kNumLegs; ++leg) {
         if (!s.contact[leg]) continue;
         const Vec3& f = s.force_W[leg];
-        (*v)[0] += std::max(0.0, f.head<2>().norm() - mu * f.z()) / weight;
+        sum += std::max(0.0, f.head<2>().norm() - mu * f.z()) / weight;
       }
+    (*v)[0] = sum;
   }
 };
 

@@ -35,6 +35,8 @@ class JointLimit : public Constraint {
         scale[j] = r.tau_max[j];
       }
     }
+    // The sums in registers (added to in the same order as into *v).
+    double sum[kJointsPerLeg] = {(*v)[0], (*v)[1], (*v)[2]};
     for (const Sample& s : c.samples)
       for (int leg = 0; leg < kNumLegs; ++leg) {
         const Vec3& x = kLimit == Limit::kAngle ? s.q[leg] : kLimit == Limit::kSpeed ? s.qd[leg] : s.tau[leg];
@@ -42,14 +44,15 @@ class JointLimit : public Constraint {
           if (kLimit == Limit::kAngle) {
             // ab/ad limits are given for a left leg; a right leg mirrors them.
             const double q = j == kAbad ? sideSign(leg) * x[j] : x[j];
-            (*v)[j] += std::max(std::max(0.0, q - hi[j]), lo[j] - q);
+            sum[j] += std::max(std::max(0.0, q - hi[j]), lo[j] - q);
           } else {
             // max(0, excess) / scale, added only when positive (adding +0 leaves the sum as it is).
             const double excess = std::abs(x[j]) - hi[j];
-            if (excess > 0.0) (*v)[j] += excess / scale[j];
+            if (excess > 0.0) sum[j] += excess / scale[j];
           }
         }
       }
+    for (int j = 0; j < kJointsPerLeg; ++j) (*v)[j] = sum[j];
   }
 };
 

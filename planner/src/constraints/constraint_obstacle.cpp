@@ -29,18 +29,20 @@ class ObstacleAvoidance : public Constraint {
     // final 1 ms check (left_flip_over_27cm: coarse-feasible plans missed it by 0.2-1 mm otherwise). The same for
     // sagittal jumps over obstacles (the window: curved flight paths between the coarse flight samples).
     const double grow = frontal || su.over_obstacle ? 0.1 * c.tighten : 0.0;
-    auto grown = [grow](const std::vector<Rect2>& in) {
-      std::vector<Rect2> out = in;
-      for (Rect2& r : out) r = Rect2{r.u_lo - grow, r.u_hi + grow, r.z_lo - grow, r.z_hi + grow};
-      return out;
+    auto grown = [grow](const std::vector<Rect2>& in, std::vector<Rect2>* out) {
+      out->assign(in.begin(), in.end());
+      for (Rect2& r : *out) r = Rect2{r.u_lo - grow, r.u_hi + grow, r.z_lo - grow, r.z_hi + grow};
     };
-    std::vector<Rect2> grown_nonfoot, grown_foot;  // only filled (allocated) when grow > 0
+    // Per-thread scratch (no allocation in steady state), filled only when grow > 0.
+    thread_local std::vector<Rect2> grown_nonfoot, grown_foot;
     if (grow > 0) {
-      grown_nonfoot = grown(su.obstacles_nonfoot);
-      grown_foot = grown(su.obstacles_foot);
+      grown(su.obstacles_nonfoot, &grown_nonfoot);
+      grown(su.obstacles_foot, &grown_foot);
     }
     const std::vector<Rect2>& obstacles_nonfoot = grow > 0 ? grown_nonfoot : su.obstacles_nonfoot;
     const std::vector<Rect2>& obstacles_foot = grow > 0 ? grown_foot : su.obstacles_foot;
+    // The sums in registers (added to in the same order as into *v).
+    double paths = (*v)[0], links = (*v)[1], trunk = (*v)[2];
     Tracked prev;
     for (size_t k = 0; k < c.samples.size(); ++k) {
       const Sample& s = c.samples[k];
@@ -65,21 +67,24 @@ class ObstacleAvoidance : public Constraint {
           const Rect2& r = foot ? obstacles_foot[o] : obstacles_nonfoot[o];
           // Stance feet stand on the take-off ground: only flight paths count for them.
           if (foot && s.contact[su.checkedLeg(idx / 4)]) continue;
-          if (k > 0) (*v)[0] += segmentDepth(r, prev.p[idx], cur.p[idx]);
-          else (*v)[0] += std::max(0.0, pointDepth(r, cur.p[idx]));
+          if (k > 0) paths += segmentDepth(r, prev.p[idx], cur.p[idx]);
+          else paths += std::max(0.0, pointDepth(r, cur.p[idx]));
         }
         const Rect2& r = obstacles_nonfoot[o];
         for (int i = 0; i < 2; ++i) {
           const int b0 = 4 * i;
-          (*v)[1] += segmentDepth(r, cur.p[b0], cur.p[b0 + 1]) + segmentDepth(r, cur.p[b0 + 1], cur.p[b0 + 2]);
+          links += segmentDepth(r, cur.p[b0], cur.p[b0 + 1]) + segmentDepth(r, cur.p[b0 + 1], cur.p[b0 + 2]);
           // The shank ends in the foot: it is held to the feet's rectangle, which for a raised landing surface
           // lets the foot end reach the top it lands on (the same rectangle for other obstacles).
-          if (!s.contact[su.checkedLeg(i)]) (*v)[1] += segmentDepth(obstacles_foot[o], cur.p[b0 + 2], cur.p[b0 + 3]);
+          if (!s.contact[su.checkedLeg(i)]) links += segmentDepth(obstacles_foot[o], cur.p[b0 + 2], cur.p[b0 + 3]);
         }
-        (*v)[2] += boxDepth(r, centre, ea, ez, ha, hz);
+        trunk += boxDepth(r, centre, ea, ez, ha, hz);
       }
       prev = cur;
     }
+    (*v)[0] = paths;
+    (*v)[1] = links;
+    (*v)[2] = trunk;
   }
 };
 

@@ -21,26 +21,31 @@ class Validity : public Constraint {
   void evaluate(const ConstraintContext& c, GroupViolations* v) const override {
     const PlannerConfig& cfg = *c.setup.config;
     const RobotModel& r = c.setup.robot;
-    if (!c.plan.ok || c.plan.residual > 1e-6) (*v)[0] += std::min(1e3, 1.0 + c.plan.residual);
+    // The sums in registers (added to in the same order as into *v).
+    double decode = (*v)[0], reach = (*v)[1], speeds = (*v)[2];
+    if (!c.plan.ok || c.plan.residual > 1e-6) decode += std::min(1e3, 1.0 + c.plan.residual);
     for (const Sample& s : c.samples) {
-      (*v)[1] += s.reach_excess * 10.0;
+      reach += s.reach_excess * 10.0;
       // Ab/ad singularity: the stance leg along the body (6 cm, 3 mm more on the coarse grid).
-      (*v)[1] += 10.0 * std::max(0.0, 0.06 + 0.1 * c.tighten - s.min_leg_drop);
-      (*v)[1] += std::max(0.0, c.setup.surfaceHeight(s.body.u) + kMinComHeight - s.body.z);
+      reach += 10.0 * std::max(0.0, 0.06 + 0.1 * c.tighten - s.min_leg_drop);
+      reach += std::max(0.0, c.setup.surfaceHeight(s.body.u) + kMinComHeight - s.body.z);
       const double speed = std::sqrt(s.body.du * s.body.du + s.body.dz * s.body.dz);
-      (*v)[2] += std::max(0.0, speed - cfg.max_body_speed) + std::max(0.0, std::abs(s.body.dtheta) - cfg.max_body_rate);
+      speeds += std::max(0.0, speed - cfg.max_body_speed) + std::max(0.0, std::abs(s.body.dtheta) - cfg.max_body_rate);
       for (int i = 0; i < c.setup.numCheckedLegs(); ++i) {
         const int leg = c.setup.checkedLeg(i);
         for (int j = 0; j < kJointsPerLeg; ++j) {
           // max(0, excess) / qd_max, added only when positive (adding +0 leaves the sum as it is).
           const double excess = std::abs(s.qd[leg][j]) - cfg.absurd_joint_speed_factor * r.qd_max[j];
-          if (excess > 0.0) (*v)[2] += excess / r.qd_max[j];
+          if (excess > 0.0) speeds += excess / r.qd_max[j];
           const double q = j == kAbad ? sideSign(leg) * s.q[leg][j] : s.q[leg][j];
-          (*v)[1] += std::max({0.0, q - (r.q_max[j] + kAbsurdAngle), (r.q_min[j] - kAbsurdAngle) - q});
+          reach += std::max({0.0, q - (r.q_max[j] + kAbsurdAngle), (r.q_min[j] - kAbsurdAngle) - q});
         }
       }
-      if (!std::isfinite(s.body.z) || !std::isfinite(s.body.theta)) (*v)[0] += 1e3;
+      if (!std::isfinite(s.body.z) || !std::isfinite(s.body.theta)) decode += 1e3;
     }
+    (*v)[0] = decode;
+    (*v)[1] = reach;
+    (*v)[2] = speeds;
   }
 };
 
