@@ -1,12 +1,30 @@
 #include "formulation/fitness.h"
 
+#include <array>
 #include <cmath>
 
 namespace jump::planner {
 
 double squashViolation(double f, double beta) { return 7.0 * beta * f / (f + beta); }
 
+namespace {
+// 10^k for every k_ij, computed once by libm's pow at run time (a per-evaluation pow call otherwise; the
+// compiler's constant folding, correctly rounded, need not match libm).
+const std::array<double, kNumConstraintGroups * kConstraintsPerGroup>& powersOfTen() {
+  static const auto table = [] {
+    std::array<double, kNumConstraintGroups * kConstraintsPerGroup> t{};
+    for (int k = 0; k < static_cast<int>(t.size()); ++k) {
+      volatile int exponent = k;
+      t[k] = std::pow(10.0, exponent);
+    }
+    return t;
+  }();
+  return table;
+}
+}  // namespace
+
 Evaluation scoreViolations(const PlannerConfig& cfg, FitnessMode mode, const AllViolations& v, double energy) {
+  const auto& pow10 = powersOfTen();
   Evaluation e;
   e.energy = energy;
   double priority = 0, flat = 0, total = 0;
@@ -17,7 +35,7 @@ Evaluation scoreViolations(const PlannerConfig& cfg, FitnessMode mode, const All
       const double f = std::isfinite(v[g][j]) ? v[g][j] : 1e12;
       if (f <= kViolationTolerance) continue;
       const int k = tier * kConstraintsPerGroup + j;  // k_ij = i max(j) + j
-      priority += std::pow(10.0, k) * (cfg.beta + squashViolation(f, cfg.beta));
+      priority += pow10[k] * (cfg.beta + squashViolation(f, cfg.beta));
       flat += cfg.flat_weights[g] * f;
       total += f;
       worst = std::max(worst, tier);
