@@ -69,6 +69,8 @@ struct TaskSetup {
   bool multibody_stance2 = false;
   double stand_z = 0;                            // CoM height standing
   std::array<Vec3, kNumLegs> foot_W{};           // stance foot points (shank tip), world
+  // Every leg's points in the stand posture at zero joint speed, B: where an out-of-reach stance leg is put.
+  std::array<LegPoints, kNumLegs> stand_points{};
   // Share of its pair's force each physical leg carries: 1/2 in the sagittal plane (pairs symmetric about
   // the CoM); frontal pairs (front + rear leg of a side) split so that they exert no pitch moment.
   std::array<double, kNumLegs> pair_share{};
@@ -225,6 +227,9 @@ void rollout(const TaskSetup& setup, const DecodedPlan& plan, const std::vector<
 // `body`; false (and *excess > 0) when the foot is out of reach.
 bool stanceLeg(const TaskSetup& setup, const PlanarState& body, int leg, Vec3* q, Vec3* qd, LegPoints* pts,
                double* excess);
+// Same with R = setup.rotation(body.theta) given (a caller that also needs cos, sin of body.theta).
+bool stanceLeg(const TaskSetup& setup, const PlanarState& body, const Mat3& R, int leg, Vec3* q, Vec3* qd,
+               LegPoints* pts, double* excess);
 // Body position and angular velocity in W for a planar state.
 Vec3 bodyPosition(const TaskSetup& setup, const PlanarState& body);
 // Effective inertia about the normal axis of the robot at the stand turning with its `planted` feet fixed in W
