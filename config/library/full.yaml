@@ -10,6 +10,7 @@ planner_config: planner/default.yaml
 solver: lshade
 budget: 60000                       # evaluations per task, times budget_factor and --budget-scale
 seed: 20220725
+restarts: 2                         # an infeasible search is planned again from up to 2 further seeds (docs/library.md)
 
 groups:
   # Plain jumps (even grids over the distance) within the reach under the touchdown bounds (docs/library.md,

@@ -10,6 +10,7 @@ planner_config: planner/default.yaml
 solver: lshade
 budget: 30000                       # evaluations per task, times the group's budget_factor and --budget-scale
 seed: 20220725                      # a task's seed = splitmix64(seed ^ FNV-1a(id)): ids decide seeds
+restarts: 2                         # an infeasible search is planned again from up to 2 further seeds (docs/library.md)
 
 groups:
   # Plain jumps: one sampled parameter -> an even grid including both ends.

@@ -264,6 +264,39 @@ TEST(LibraryBuild, RetryInfeasibleReplansOnlyInfeasibleTasks) {
   EXPECT_EQ(again.resumed, first.feasible);
 }
 
+// An infeasible search is restarted from the spec's further seeds; the entry records the seed whose plan it
+// keeps, and feasible tasks keep their own seed and plan.
+TEST(LibraryBuild, InfeasibleTasksAreRestartedFromFurtherSeeds) {
+  LibrarySpec spec = tinySpec();
+  const std::string plain_dir = freshDir("restarts_off"), restart_dir = freshDir("restarts_on");
+  const BuildReport plain = buildLibrary(spec, quiet(plain_dir), fakePlanner());
+  ASSERT_GT(plain.infeasible, 0);
+  spec.restarts = 2;
+  const BuildReport restarted = buildLibrary(spec, quiet(restart_dir), fakePlanner());
+  EXPECT_LT(restarted.infeasible, plain.infeasible);
+  IndexLoadReport report;
+  const LibraryIndex a = readLibraryIndex(plain_dir + "/index.yaml", &report, plain_dir);
+  const LibraryIndex b = readLibraryIndex(restart_dir + "/index.yaml", &report, restart_dir);
+  auto byId = [](const LibraryIndex& idx, const std::string& id) -> const LibraryEntry* {
+    for (const LibraryEntry& e : idx.entries)
+      if (e.id == id) return &e;
+    return nullptr;
+  };
+  for (const LibraryTaskSpec& t : spec.tasks) {
+    const LibraryEntry* before = byId(a, t.id);
+    const LibraryEntry* after = byId(b, t.id);
+    ASSERT_TRUE(before && after) << t.id;
+    if (before->feasible) {
+      EXPECT_EQ(after->seed, t.seed) << t.id;
+      EXPECT_EQ(after->optimal_energy_cost, before->optimal_energy_cost) << t.id;
+    } else if (after->feasible) {
+      EXPECT_TRUE(after->seed == restartSeed(t.seed, 1) || after->seed == restartSeed(t.seed, 2)) << t.id;
+    }
+  }
+  // A rerun resumes every restarted task.
+  EXPECT_EQ(buildLibrary(spec, quiet(restart_dir), fakePlanner()).resumed, static_cast<long>(spec.tasks.size()));
+}
+
 TEST(LibraryBuild, TwoBuildersOnOneDirectoryAreRefused) {
   const LibrarySpec spec = tinySpec();
   const std::string dir = freshDir("locked");

@@ -26,6 +26,9 @@ struct LibrarySpec {
   std::string solver;
   long budget = 0;
   uint64_t seed = 0;
+  // A task whose search ends infeasible is planned again from up to this many further seeds (restartSeed), as
+  // a user would rerun it; the first feasible plan is kept. Feasible tasks are never replanned.
+  int restarts = 0;
   std::vector<LibraryTaskSpec> tasks;  // groups in spec order, then the listed tasks
 };
 
@@ -38,6 +41,8 @@ LibrarySpec parseLibrarySpec(const std::string& yaml_text, const std::string& wh
 
 // Deterministic per-task seed: splitmix64 of the spec seed mixed with FNV-1a of the id.
 uint64_t taskSeed(uint64_t spec_seed, const std::string& id);
+// The seed of restart k >= 1 of a task whose own seed is task_seed (restart 0 is task_seed itself).
+uint64_t restartSeed(uint64_t task_seed, int k);
 
 // Low-discrepancy point i (0-based) of the Halton sequence in `dims` dimensions (bases 2, 3, 5, ...), in
 // [0, 1). Used to sample groups with two or more sampled parameters.

@@ -184,11 +184,17 @@ std::vector<const LibraryTaskSpec*> tasksToPlan(const LibrarySpec& spec, const B
 std::string planTask(const LibrarySpec& spec, const BuildOptions& opt, const TaskPlanner& planner,
                      const LibraryTaskSpec& t, int threads, LibraryEntry* entry) {
   const long budget = scaledBudget(t.budget, opt.budget_scale);
-  TaskPlanOutcome out = planner(t, budget, threads);
+  // The task's own seed first; an infeasible search is restarted from the spec's further seeds.
+  LibraryTaskSpec attempt = t;
+  TaskPlanOutcome out = planner(attempt, budget, threads);
+  for (int k = 1; k <= spec.restarts && !out.entry.feasible; ++k) {
+    attempt.seed = restartSeed(t.seed, k);
+    out = planner(attempt, budget, threads);
+  }
   *entry = std::move(out.entry);
   entry->id = t.id;
   entry->task = t.task;
-  entry->seed = t.seed;
+  entry->seed = attempt.seed;  // the seed whose search gave this plan: `jump_planner plan --seed` reproduces it
   if (entry->feasible) {
     if (out.trajectory.frames.empty()) throw std::runtime_error("planner reported feasible but gave no frames");
     entry->file = trajectoryFileName(t.id);

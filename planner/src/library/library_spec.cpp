@@ -246,6 +246,10 @@ uint64_t taskSeed(uint64_t spec_seed, const std::string& id) {
   return z == 0 ? 1 : z;
 }
 
+uint64_t restartSeed(uint64_t task_seed, int k) {
+  return k == 0 ? task_seed : taskSeed(task_seed, "restart " + std::to_string(k));
+}
+
 double haltonCoordinate(long index, int dim) {
   static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61};
   const int base = kPrimes[dim % static_cast<int>(sizeof kPrimes / sizeof kPrimes[0])];
@@ -274,6 +278,7 @@ void readSpecFields(YamlFieldReader& r, const YAML::Node& root, LibrarySpec* spe
   spec->budget = static_cast<long>(r.integer(root, "budget", 1, 1000000000000LL, 0));
   if (r.has(root, "seed")) spec->seed = r.unsignedInteger(root, "seed", UINT64_MAX, 1);
   else spec->seed = 1;
+  if (r.has(root, "restarts")) spec->restarts = static_cast<int>(r.integer(root, "restarts", 0, 10));
 }
 
 // Groups in spec order (expanded while the spec has no problem), then the listed tasks.
