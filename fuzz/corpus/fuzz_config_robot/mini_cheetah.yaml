@@ -16,7 +16,7 @@ hip_offset: [0.19, 0.049, 0.0]      # m; signs per leg: x + front / - rear, y + 
 foot_radius: 0.02                   # m, sphere at the shank tip
 
 # Joint limits per joint type [ab/ad, hip, knee]. The paper gives none; chosen from the leg geometry:
-# ab/ad: beyond +-0.8 rad the thigh meets the trunk side (also the range the side-flip prototype used);
+# ab/ad: beyond +-0.8 rad the thigh meets the trunk side;
 # hip: -2.0 rad points the thigh about 25 deg above forward horizontal (tucked flip), +1.6 rad the thigh
 # backward near horizontal before the knee meets the trunk; knee: 0.3 rad is short of full extension (the
 # knee's hard stop), 2.75 rad folds the shank against the thigh.
