@@ -28,6 +28,9 @@ void recordSample(const PlantState& st, const JointCommands& cmd, double rotatio
   s.tau = st.tau;
   s.q_des = cmd.q_des;
   s.contact = st.foot_contact;
+  s.foot_force_W = st.foot_force_W;
+  s.foot_pos_W = st.foot_pos_W;
+  s.com_W = st.com_W;
   s.stage = static_cast<int>(stage);
   log->samples.push_back(s);
 }

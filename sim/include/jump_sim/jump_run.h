@@ -40,6 +40,9 @@ struct RunSample {
   double rotation = 0;            // rad, continuous rotation about the family's axis
   JointVector q{}, qd{}, tau{}, q_des{};
   std::array<bool, kNumLegs> contact{};
+  std::array<Vec3, kNumLegs> foot_force_W{};  // N, ground on foot, world
+  std::array<Vec3, kNumLegs> foot_pos_W{};    // m, foot sphere centres, world
+  Vec3 com_W = Vec3::Zero();      // m, whole-robot CoM, world
   int stage = 0;                  // LoopStage
 };
 

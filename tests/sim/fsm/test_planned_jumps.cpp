@@ -3,11 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "jump/showcase_tasks.h"
 #include "jump_sim/fsm_loop_controller.h"
 #include "jump_sim/jump_run.h"
 #include "jump_sim/refinement.h"
+#include "jump_sim/run_log_io.h"
 
 #ifndef JUMP_SIM_TEST_DATA
 #define JUMP_SIM_TEST_DATA "tests/sim/data"
@@ -49,6 +54,59 @@ TEST_F(SimPlannedJumps, FrontJumpTracksThePushAndTheFeetStayWhereTheyLand) {
   EXPECT_LT(m.landing_orientation_error_rad, 0.05);
   const double lead = shipped.landing_velocity_gain * m.touchdown_com_vel_W.x();
   EXPECT_NEAR(m.final_pos_W.x(), m.touchdown_pos_W.x() + lead, 0.04) << jump::sim::metricsJson(m);
+}
+
+TEST_F(SimPlannedJumps, TheRunLogRecordsTheGroundForcesBesideThePlans) {
+  // The log (sim_jump --log) is how a plan's forces are checked against MuJoCo's: ground on foot, W, +z up, with
+  // the plan's force of the same foot and instant, the foot centres and the whole-robot CoM beside it.
+  const jump::Trajectory traj = jump::readTrajectory(std::string(JUMP_SIM_TEST_DATA) + "/front_jump_0p4.traj");
+  jump::JumpTask task = jump::defaultTask(jump::JumpFamily::kFrontJump);
+  task.distance = 0.4;
+  auto ctrl = jump::sim::makeFsmControllerForTrajectory(robot, "", task, traj);
+  jump::sim::MujocoPlant plant(robot, config, &task);
+  jump::sim::RunOptions opt;
+  opt.plan = &traj;
+  opt.record_rate_hz = 200;
+  jump::sim::RunLog log;
+  jump::sim::runClosedLoop(plant, *ctrl, task, opt, &log);
+  const std::string path = (std::filesystem::temp_directory_path() / "run_log_forces_test.csv").string();
+  jump::sim::writeRunCsv(path, log, &traj);
+  std::ifstream in(path);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  std::map<std::string, int> col;
+  {
+    std::stringstream ss(line);
+    std::string name;
+    for (int i = 0; std::getline(ss, name, ','); ++i) col[name] = i;
+  }
+  for (const char* name : {"f_W_FR_z", "f_plan_W_RL_x", "foot_W_FL_y", "com_W_z"}) ASSERT_TRUE(col.count(name)) << name;
+  const double weight = robot.mass * robot.gravity;
+  int push_rows = 0, flight_rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) v.push_back(std::stod(x));
+    const double t = v[col["t"]];
+    double fz = 0, plan_fz = 0;
+    for (const char* leg : {"FR", "FL", "RR", "RL"}) {
+      fz += v[col[std::string("f_W_") + leg + "_z"]];
+      plan_fz += v[col[std::string("f_plan_W_") + leg + "_z"]];
+    }
+    if (t >= 0 && t < 0.03) {  // the push's first frames: near the stand's load, as planned
+      ++push_rows;
+      EXPECT_NEAR(fz, plan_fz, 0.15 * weight) << "t " << t;
+      EXPECT_NEAR(fz, weight, 0.3 * weight) << "t " << t;
+      EXPECT_GT(v[col["com_W_z"]], 0.2);
+    }
+    if (t > traj.info.takeoff_time + 0.05 && t < traj.info.touchdown_time - 0.05) {  // ballistic
+      ++flight_rows;
+      EXPECT_EQ(fz, 0.0) << "t " << t;
+    }
+  }
+  EXPECT_GT(push_rows, 3);
+  EXPECT_GT(flight_rows, 3);
+  std::filesystem::remove(path);
 }
 
 TEST_F(SimPlannedJumps, FrontJumpAimedShortLandsOnTarget) {
