@@ -50,12 +50,13 @@ sampling:
 # multibody = the trunk turns as the multibody robot does under the planned joint motion (effective inertia
 # with the planted pair, 0.20-0.23 on back flips, GRF moment about the whole-robot CoM; docs/formulation.md
 # "stance rotation"); rigid_body = Table I's Iyy about B. Chosen per family by the MuJoCo landings: with rigid_body
-# the back flip's trunk pitches ahead of the plan and lands short; front flips land as planned with rigid_body
-# and pitch ahead with multibody (unexplained). Front jumps: multibody lands the 27 cm desk, rigid_body the aerial
-# obstacles (docs/formulation.md); rigid_body is shipped.
+# the back flip's trunk pitches ahead of the plan and lands short, and the rear jump's front pair pushes 12 %
+# harder backward than planned (friction ratio 0.54 where the plan has 0.47: it slides below mu 0.52); front
+# flips land as planned with rigid_body and pitch ahead with multibody (unexplained). Front jumps: multibody lands
+# the 27 cm desk, rigid_body the aerial obstacles (docs/formulation.md); rigid_body is shipped.
 stance:
   frontal_roll_inertia: effective
-  sagittal_pitch_inertia: {front_jump: rigid_body, rear_jump: rigid_body, back_flip: multibody, front_flip: rigid_body}
+  sagittal_pitch_inertia: {front_jump: rigid_body, rear_jump: multibody, back_flip: multibody, front_flip: rigid_body}
 
 # Flight posture schedule per planar leg (q = ab/ad, hip, knee of the representative leg; ab/ad of a left leg).
 swing:
