@@ -229,9 +229,9 @@ void printFailedRollouts(const CertifyResult& r, const SimConfig& cfg, uint64_t 
 }
 
 // A pass over the library (certifyLibrary or refineLibrary) with the options every pass takes from the command
-// line and a progress bar named `name`; its problems go to stderr.
+// line (written into `opt`: the report prints them) and a progress bar named `name`; its problems go to stderr.
 template <class Options, class Pass>
-auto runLibraryPass(const Args& a, const RobotModel& robot, const SimConfig& cfg, Options opt, const char* name,
+auto runLibraryPass(const Args& a, const RobotModel& robot, const SimConfig& cfg, Options& opt, const char* name,
                     const char* unit, Pass pass) {
   opt.jobs = a.threads;
   opt.only = a.only;
