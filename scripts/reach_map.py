@@ -93,9 +93,10 @@ AT_BOUND_FRACTION = 0.02  # of the bound's width: a design entry this close to a
 
 
 def read_bounds(config_path):
-    """The planner config's bounds classes, each family's class and the class substitutions of obstacle tasks and
-    of jumps over obstacles, read from the config's flow-style lines (one key per line)."""
-    classes, families, substitutions = {}, {}, {"obstacle": {}, "over": {}}
+    """The planner config's bounds classes, each family's class and the class substitutions of obstacle tasks, of
+    jumps over obstacles and of plain tasks beyond a family's `long_bounds` distance ({family: (beyond, class)}),
+    read from the config's flow-style lines (one key per line)."""
+    classes, families, substitutions = {}, {}, {"obstacle": {}, "over": {}, "long": {}}
     section = current = sub = None
     with open(config_path) as f:
         for raw in f:
@@ -116,6 +117,9 @@ def read_bounds(config_path):
                 current[key] = json.loads(value)
             elif section == "families" and indent == 2:
                 families[key] = re.search(r"bounds:\s*(\w+)", value).group(1)
+                long_bounds = re.search(r"long_bounds:\s*\{beyond:\s*([0-9.]+),\s*bounds:\s*(\w+)\}", value)
+                if long_bounds:
+                    substitutions["long"][key] = (float(long_bounds.group(1)), long_bounds.group(2))
             elif section == "obstacle_swing" and key == "bounds" and (indent == 2 or sub == "over"):
                 substitutions["obstacle" if indent == 2 else "over"] = dict(re.findall(r"(\w+):\s*(\w+)", value))
     return classes, families, substitutions
@@ -266,6 +270,9 @@ def diagnosis(runner, results, bounds):
         cls = families[q.family]
         if q.name != q.family:
             cls = substitutions["over" if q.over else "obstacle"].get(cls, cls)
+        elif q.family in substitutions["long"] and r["planned"] is not None:
+            beyond, long_cls = substitutions["long"][q.family]
+            cls = long_cls if abs(r["planned"]) > beyond else cls
         hits = "-"
         if r["planned"] is not None:
             summary = runner.plan(q, r["planned"], r["planned_seeds"][0])

@@ -123,8 +123,11 @@ frontal_obstacle:
 
 # Families: which planar leg pushes last (phase 2) and the design bounds set.
 # Planar legs: 0 = front (sagittal) or right (frontal) pair, 3 = rear or left pair.
+# long_bounds (optional): plain tasks (no obstacle, no desk) landing more than `beyond` m along the axis use the
+# class `bounds` instead. `jump` plans front jumps up to 0.55 m and `jump_long` from 0.5 m on, so the switch lies
+# where both plan (docs/planner.md, "Long jumps").
 families:
-  front_jump: {push_last: rear, bounds: jump}
+  front_jump: {push_last: rear, bounds: jump, long_bounds: {beyond: 0.55, bounds: jump_long}}
   rear_jump: {push_last: front, bounds: jump}
   left_jump: {push_last: right, bounds: side_jump}
   right_jump: {push_last: left, bounds: side_jump}
@@ -161,6 +164,17 @@ bounds:
   jump_over:
     d: [[0.12, 0.50], [0.06, 0.40], [0.12, 0.6]]
     s1: [[-0.10, 0.15], [-0.12, 0.08], [-0.9, 0.5], [-0.8, 2.0], [-0.8, 2.0], [-10.0, 6.0]]
+    touchdown: [[0.0, 1.6], [-2.0, -0.1], [-3.0, 3.0]]
+    tuck: [0.0, 1.0]
+    shape: [-6.0, 6.0]
+    shape_rotation: [-60.0, 60.0]
+  # Plain front jumps beyond 0.55 m (families.front_jump.long_bounds): a flight of 0.36 s landing 0.7 m ahead
+  # touches down at ~1.6 m/s forward and ~2.0 m/s down, beyond `jump`'s touchdown bounds; the touchdown bounds of
+  # `jump_over` (whose 0.85 m jumps land in MuJoCo), its stance bounds, and the CoM kept from moving back in
+  # phase 1 (u1 >= 0: a backward crouch bends the pushing rear knees behind their feet into the ground).
+  jump_long:
+    d: [[0.12, 0.50], [0.06, 0.40], [0.12, 0.6]]
+    s1: [[0.0, 0.15], [-0.12, 0.08], [-0.9, 0.5], [-0.8, 2.0], [-0.8, 2.0], [-10.0, 6.0]]
     touchdown: [[0.0, 1.6], [-2.0, -0.1], [-3.0, 3.0]]
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]

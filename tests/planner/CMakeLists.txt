@@ -16,6 +16,7 @@ add_executable(test_planner
   test_trajectory_energy.cpp
   test_warm_start.cpp
   test_design_layout.cpp
+  test_long_jumps.cpp
 )
 target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 target_link_libraries(test_planner PRIVATE jump::planner GTest::gtest_main)

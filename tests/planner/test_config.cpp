@@ -56,6 +56,38 @@ TEST(PlannerConfig, ANonNumberIsRefusedNeverZero) {
       {"  flight_rotation_intervals: 12", "  flight_rotation_intervals: 12.5", "sampling.flight_rotation_intervals is not an integer"}});
 }
 
+// families.<family>.long_bounds: plain tasks beyond `beyond` take its class; obstacle tasks keep theirs.
+TEST(PlannerConfig, LongBoundsApplyToPlainTasksBeyondTheirDistance) {
+  const auto cfg = test::config();
+  const FamilyConfig& front = cfg->family(JumpFamily::kFrontJump);
+  ASSERT_FALSE(front.long_bounds_name.empty());
+  ASSERT_LT(front.long_beyond, 0.8);
+  EXPECT_EQ(cfg->boundsName(JumpFamily::kFrontJump, 0.8, false), front.long_bounds_name);
+  EXPECT_EQ(cfg->boundsName(JumpFamily::kFrontJump, front.long_beyond, false), front.bounds_name);
+  EXPECT_EQ(cfg->boundsName(JumpFamily::kFrontJump, 0.8, true), cfg->obstacle_bounds.at(front.bounds_name));
+  EXPECT_EQ(cfg->boundsName(JumpFamily::kFrontJump, 0.8, true, true), cfg->over_bounds.at(front.bounds_name));
+  EXPECT_TRUE(cfg->family(JumpFamily::kRearJump).long_bounds_name.empty());
+  EXPECT_EQ(cfg->boundsName(JumpFamily::kRearJump, -0.8, false), cfg->family(JumpFamily::kRearJump).bounds_name);
+}
+
+TEST(PlannerConfig, LongBoundsAreValidated) {
+  const std::string shipped = "  front_jump: {push_last: rear, bounds: jump, long_bounds: {beyond: 0.55, bounds: jump_long}}";
+  jump::test::expectRefusals(defaultPlannerConfigPath(), loadPlannerConfig, {
+      {shipped, "  front_jump: {push_last: rear, bounds: jump, long_bounds: {beyon: 0.55, bounds: jump_long}}",
+       "unknown key families.front_jump.long_bounds.beyon"},
+      {shipped, "  front_jump: {push_last: rear, bounds: jump, long_bounds: {beyond: far, bounds: jump_long}}",
+       "families.front_jump.long_bounds.beyond is not a number"},
+      {shipped, "  front_jump: {push_last: rear, bounds: jump, long_bounds: {beyond: 0.0, bounds: jump_long}}",
+       "families.front_jump.long_bounds.beyond"},
+      {shipped, "  front_jump: {push_last: rear, bounds: jump, long_bounds: {beyond: 0.55, bounds: jump_lng}}",
+       "families.front_jump.long_bounds.bounds: names no entry of 'bounds'"},
+      {shipped, "  front_jump: {push_last: rear, bounds: jump, long_bounds: {beyond: 0.55, bounds: yaw}}",
+       "families.front_jump.long_bounds.bounds: needs the layout of the family's class"},
+      {"  yaw_spin: {push_last: all, bounds: yaw}",
+       "  yaw_spin: {push_last: all, bounds: yaw, long_bounds: {beyond: 0.5, bounds: yaw}}",
+       "families.yaw_spin.long_bounds: yaw_spin lands where it starts"}});
+}
+
 TEST(PlannerConfig, FitnessModeNamesRoundTrip) {
   for (FitnessMode m : {FitnessMode::kPriority, FitnessMode::kFlatPenalty, FitnessMode::kFeasibilityRules})
     EXPECT_EQ(fitnessModeFromName(fitnessModeName(m)), m);

@@ -46,7 +46,7 @@ TEST(DesignLayout, TaskSetupBoundsFollowTheLayout) {
     const bool swing = task.num_obstacles > 0 || task.landing_height > 0;
     EXPECT_EQ(L.dim, task.family == JumpFamily::kYawSpin ? 10 : swing ? 23 : 18);
     ASSERT_EQ(static_cast<int>(s.lower.size()), L.dim);
-    const DesignBounds& b = cfg->boundsFor(task.family, s.obstacle_swing, s.over_obstacle);
+    const DesignBounds& b = cfg->boundsFor(task.family, task.distance, s.obstacle_swing, s.over_obstacle);
     EXPECT_EQ(s.lower[L.d2], b.d[1][0]);
     const std::vector<int> s1 = L.state1();
     EXPECT_EQ(s.upper[L.dz1], b.s1[std::find(s1.begin(), s1.end(), L.dz1) - s1.begin()][1]);

@@ -2,6 +2,7 @@
 // The planner's configuration (config/planner/default.yaml), read once and validated by
 // loadPlannerConfig (plan.h). Everything the formulation treats as a margin, a bound or a weight is here.
 #include <array>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -47,6 +48,11 @@ enum class PushPair : int { kLeg0 = 0, kLeg3 = 3, kAll = 4 };
 struct FamilyConfig {
   PushPair push_last = PushPair::kLeg3;
   std::string bounds_name;
+  // Plain tasks (no obstacle class) landing farther than long_beyond m along the axis use the class
+  // long_bounds_name (config families.<family>.long_bounds; empty = none): the two classes overlap about the
+  // switch, so no distance either plans falls between them (docs/planner.md, "Long jumps").
+  std::string long_bounds_name;
+  double long_beyond = 0;
 };
 
 struct PlannerConfig {
@@ -138,18 +144,25 @@ struct PlannerConfig {
 
   const FamilyConfig& family(JumpFamily f) const { return families[static_cast<int>(f)]; }
   const DesignBounds& boundsFor(JumpFamily f) const { return bounds.at(family(f).bounds_name); }
-  // Bounds of a task: its family's, or for an obstacle task with the obstacle swing the mapped class.
-  const DesignBounds& boundsFor(JumpFamily f, bool obstacle_task, bool over_task = false) const {
-    const std::string& name = family(f).bounds_name;
+  // The bounds class of a task landing `distance` m (signed, along the family's axis): for an obstacle task
+  // with the obstacle swing the class its family's class maps to, for a plain task landing beyond the family's
+  // long_beyond its long class, else the family's class.
+  const std::string& boundsName(JumpFamily f, double distance, bool obstacle_task, bool over_task = false) const {
+    const FamilyConfig& fc = family(f);
     if (over_task && obstacle_swing && over_enabled) {
-      const auto it = over_bounds.find(name);
-      if (it != over_bounds.end()) return bounds.at(it->second);
+      const auto it = over_bounds.find(fc.bounds_name);
+      if (it != over_bounds.end()) return it->second;
     }
     if (obstacle_task && obstacle_swing) {
-      const auto it = obstacle_bounds.find(name);
-      if (it != obstacle_bounds.end()) return bounds.at(it->second);
+      const auto it = obstacle_bounds.find(fc.bounds_name);
+      if (it != obstacle_bounds.end()) return it->second;
     }
-    return bounds.at(name);
+    if (!obstacle_task && !fc.long_bounds_name.empty() && std::abs(distance) > fc.long_beyond)
+      return fc.long_bounds_name;
+    return fc.bounds_name;
+  }
+  const DesignBounds& boundsFor(JumpFamily f, double distance, bool obstacle_task, bool over_task = false) const {
+    return bounds.at(boundsName(f, distance, obstacle_task, over_task));
   }
 };
 

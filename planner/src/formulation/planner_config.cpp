@@ -235,6 +235,22 @@ void readBoundsClasses(YamlFieldReader& r, const YAML::Node& swing, PlannerConfi
   }
 }
 
+// families.<family>.long_bounds (optional): {beyond: m, bounds: a class of the family's layout}.
+void readLongBounds(YamlFieldReader& r, const YAML::Node& n, JumpFamily fam, const PlannerConfig& cfg,
+                    FamilyConfig* fc) {
+  if (!r.has(n, "long_bounds")) return;
+  const YAML::Node lb = r.section(n, "long_bounds");
+  const std::string where = r.name(lb, "bounds");
+  if (fam == JumpFamily::kYawSpin) r.error(r.name(n, "long_bounds") + ": yaw_spin lands where it starts");
+  fc->long_beyond = r.scalar(lb, "beyond", 0.05, 5.0);
+  fc->long_bounds_name = r.text(lb, "bounds");
+  if (!cfg.bounds.count(fc->long_bounds_name))
+    r.error(where + ": names no entry of 'bounds'");
+  else if (cfg.bounds.count(fc->bounds_name) &&
+           cfg.bounds.at(fc->bounds_name).s1.size() != cfg.bounds.at(fc->long_bounds_name).s1.size())
+    r.error(where + ": needs the layout of the family's class");
+}
+
 FamilyConfig readFamily(YamlFieldReader& r, const YAML::Node& families, JumpFamily fam, const PlannerConfig& cfg) {
   const YAML::Node n = r.section(families, familyName(fam));
   FamilyConfig fc;
@@ -258,6 +274,7 @@ FamilyConfig readFamily(YamlFieldReader& r, const YAML::Node& families, JumpFami
   else if (cfg.bounds.count(fc.bounds_name) &&
            (fam == JumpFamily::kYawSpin) != (cfg.bounds.at(fc.bounds_name).s1.size() == 4))
     r.error(bounds + ": yaw_spin needs the yaw bounds layout, the others the planar one");
+  readLongBounds(r, n, fam, cfg, &fc);
   return fc;
 }
 

@@ -261,7 +261,7 @@ TaskSetup::TaskSetup(const RobotModel& r, const PlannerConfig& cfg, const JumpTa
   // Design bounds (canonical orientation).
   obstacle_swing = obstacle_task;
   layout = planar() ? DesignLayout::planar(obstacle_swing) : DesignLayout::yaw();
-  designBounds(cfg.boundsFor(t.family, obstacle_swing, over_obstacle), cfg, layout, over_obstacle, &lower, &upper);
+  designBounds(cfg.boundsFor(t.family, t.distance, obstacle_swing, over_obstacle), cfg, layout, over_obstacle, &lower, &upper);
   landed_rest = landedRest(*this);
 }
 
