@@ -168,10 +168,10 @@ bounds:
     tuck: [0.0, 1.0]
     shape: [-6.0, 6.0]
     shape_rotation: [-60.0, 60.0]
-  # Plain front jumps beyond 0.55 m (families.front_jump.long_bounds): a flight of 0.36 s landing 0.7 m ahead
-  # touches down at ~1.6 m/s forward and ~2.0 m/s down, beyond `jump`'s touchdown bounds; the touchdown bounds of
-  # `jump_over` (whose 0.85 m jumps land in MuJoCo), its stance bounds, and the CoM kept from moving back in
-  # phase 1 (u1 >= 0: a backward crouch bends the pushing rear knees behind their feet into the ground).
+  # Plain front jumps beyond 0.55 m (families.front_jump.long_bounds): from a lift-off the rear legs reach, their
+  # flight needs more than `jump`'s touchdown bounds allow (0.8 m: 0.36 s, touching down at 1.6 m/s forward and
+  # 2.0 m/s down). The bounds of `jump_over` (its 0.85 m jumps land in MuJoCo) with the CoM kept from moving back
+  # in phase 1 (u1 >= 0; down to -0.10 no seed of 1-3 plans 0.8 m). docs/planner.md, "Long jumps".
   jump_long:
     d: [[0.12, 0.50], [0.06, 0.40], [0.12, 0.6]]
     s1: [[0.0, 0.15], [-0.12, 0.08], [-0.9, 0.5], [-0.8, 2.0], [-0.8, 2.0], [-10.0, 6.0]]
