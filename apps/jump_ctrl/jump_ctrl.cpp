@@ -4,6 +4,8 @@
 //             [--exit-after-jumps N] [--can-config can.yaml] [--allow-uncertified] [--stand-up]
 //             [--jump-preset NAME] [--report FILE] [--key FILE | --insecure]
 //             [--rt-priority N] [--cpu K] [--mlockall]
+#include <sys/resource.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -185,6 +187,32 @@ jump::fsm::CommandPolicy commandPolicy(const Args& a, const jump::fsm::ProcessCo
   }
   return CommandPolicy::authenticated(jump::fsm::auth::loadKeyFile(path), pc.command_auth.timestamp_window);
 }
+
+rusage threadUsage() {
+  rusage u{};
+  getrusage(RUSAGE_THREAD, &u);
+  return u;
+}
+// The calling thread's page faults and preemptions since `start`.
+std::string usageSince(const rusage& start) {
+  const rusage now = threadUsage();
+  return std::to_string(now.ru_minflt - start.ru_minflt) + " minor / " + std::to_string(now.ru_majflt - start.ru_majflt) +
+         " major page faults, " + std::to_string(now.ru_nivcsw - start.ru_nivcsw) + " involuntary context switches";
+}
+
+// The last lines: what the loop's ticks cost and what stalled them, then the run's outcome.
+void printLoopSummary(const jump::fsm::ControllerProcess& process, const jump::fsm::JumpStatus& s, long ticks,
+                      const rusage& loop_start) {
+  const jump::fsm::LatenessHistogram &work = process.tickWork(), &stall = process.tickStall(),
+                                      &late = process.lateness();
+  std::cerr << "jump_ctrl: loop thread: tick work p50/p99/max " << work.quantile(0.5) * 1e6 << "/"
+            << work.quantile(0.99) * 1e6 << "/" << work.max() * 1e6 << " us, not running during it p99/max "
+            << stall.quantile(0.99) * 1e6 << "/" << stall.max() * 1e6 << " us, " << usageSince(loop_start) << "\n";
+  std::cerr << "jump_ctrl: stopped after " << ticks << " ticks (" << s.time << " s), state "
+            << jump::fsm::fsmStateName(s.state) << ", jumps " << s.jumps_completed << ", overruns "
+            << process.overruns() << ", tick lateness p50/p99/max " << late.quantile(0.5) * 1e6 << "/"
+            << late.quantile(0.99) * 1e6 << "/" << late.max() * 1e6 << " us\n";
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -242,12 +270,13 @@ int main(int argc, char** argv) {
     limits.stop = &g_stop;
     const std::string scheduling = jump::fsm::applyRealtime(pc.scheduling);  // throws when a call fails
     std::cerr << "jump_ctrl: " << scheduling << "\n";
+    // The worker was made before the setup, on every CPU: a pinned loop keeps its CPU to itself.
+    if (online && pc.scheduling.cpu >= 0)
+      std::cerr << "jump_ctrl: online planner " << online->keepWorkerOffCpu(pc.scheduling.cpu) << "\n";
+    const rusage loop_start = threadUsage();
     const long ticks = process.run(limits);
     const jump::fsm::JumpStatus s = controller.status();
-    std::cerr << "jump_ctrl: stopped after " << ticks << " ticks (" << s.time << " s), state "
-              << jump::fsm::fsmStateName(s.state) << ", jumps " << s.jumps_completed << ", overruns "
-              << process.overruns() << ", tick lateness p50/p99/max " << process.lateness().quantile(0.5) * 1e6 << "/"
-              << process.lateness().quantile(0.99) * 1e6 << "/" << process.lateness().max() * 1e6 << " us\n";
+    printLoopSummary(process, s, ticks, loop_start);
     if (!a.report.empty()) writeReport(a.report, s, ticks, sim);
     return 0;
   } catch (const std::exception& e) {

@@ -153,6 +153,18 @@ TEST_F(LcmProcess, FloodIsHandledBoundedPerTick) {
   EXPECT_EQ(ctrl.status().ticks, 101u);
 }
 
+// run() times every tick's own work and the part of it the thread was not running, paced or not.
+TEST_F(LcmProcess, EveryTickIsTimed) {
+  RunLimits limits;
+  limits.duration = 0.05;
+  const long ticks = process.run(limits);
+  ASSERT_GT(ticks, 0);
+  EXPECT_EQ(process.tickWork().count(), ticks);
+  EXPECT_EQ(process.tickStall().count(), ticks);
+  EXPECT_GT(process.tickWork().max(), 0.0);
+  EXPECT_LE(process.tickStall().max(), process.tickWork().max());
+}
+
 TEST(LcmMessages, TaskConversionsRoundTripAndRefuseOffAxisTargets) {
   JumpTask flip = defaultTask(JumpFamily::kLeftFlip);
   flip.distance = 0.3;

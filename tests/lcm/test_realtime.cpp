@@ -2,15 +2,19 @@
 // the process config's scheduling block.
 #include <gtest/gtest.h>
 
+#include <pthread.h>
 #include <sched.h>
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../support/config_edit.h"
@@ -66,6 +70,31 @@ TEST(Realtime, OptionsAreCheckedAndTheDefaultChangesNothing) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("sched_setaffinity"), std::string::npos) << e.what();
   }
+}
+
+// The online planner's worker is kept off the loop's CPU: every other CPU it had, never an empty set.
+TEST(Realtime, AThreadIsKeptOffTheLoopsCpu) {
+  cpu_set_t allowed;
+  ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+  int loop_cpu = 0;
+  while (!CPU_ISSET(loop_cpu, &allowed)) ++loop_cpu;
+  std::atomic<bool> done{false};
+  std::thread worker([&] { while (!done.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1)); });
+  const std::string said = keepThreadOffCpu(worker.native_handle(), loop_cpu);
+  cpu_set_t now;
+  ASSERT_EQ(pthread_getaffinity_np(worker.native_handle(), sizeof now, &now), 0);
+  cpu_set_t expected = allowed;
+  if (CPU_COUNT(&allowed) > 1) {
+    CPU_CLR(loop_cpu, &expected);
+    EXPECT_NE(said.find("off cpu " + std::to_string(loop_cpu)), std::string::npos) << said;
+    EXPECT_NE(keepThreadOffCpu(worker.native_handle(), loop_cpu).find("already"), std::string::npos);
+  } else {
+    EXPECT_NE(said.find("its only CPU"), std::string::npos) << said;
+  }
+  EXPECT_TRUE(CPU_EQUAL(&now, &expected)) << said;
+  EXPECT_THROW(keepThreadOffCpu(worker.native_handle(), -1), std::runtime_error);
+  done.store(true);
+  worker.join();
 }
 
 TEST(Realtime, ProcessConfigSchedulingBlock) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <thread>
 
 namespace jump::fsm {
@@ -41,6 +42,11 @@ ControllerProcess::~ControllerProcess() {
 }
 
 namespace {
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 std::string verdictText(auth::Verdict v, const char* what, int32_t sequence, int64_t timestamp_us, int64_t now_us,
                         double window_s) {
   std::string t = std::string(what) + " sequence " + std::to_string(sequence) + ": " + auth::verdictName(v);
@@ -227,7 +233,12 @@ long ControllerProcess::run(const RunLimits& limits) {
   long ticks = 0;
   const double t0 = ctrl_.status().time;
   while (!(limits.stop && limits.stop->load())) {
+    const auto tick_start = Clock::now();
+    const double cpu_start = threadCpuSeconds();
     step();
+    const double work = std::chrono::duration<double>(Clock::now() - tick_start).count();
+    tick_work_.add(work);
+    tick_stall_.add(work - (threadCpuSeconds() - cpu_start));
     ++ticks;
     const JumpStatus s = ctrl_.status();
     if (limits.duration > 0 && s.time - t0 >= limits.duration) break;
@@ -243,8 +254,8 @@ long ControllerProcess::run(const RunLimits& limits) {
       const double late_ms = std::chrono::duration<double, std::milli>(now - deadline).count();
       lateness_.add(late_ms * 1e-3);
       if (now - last_warning > std::chrono::duration<double>(config_.overrun_warning_interval)) {
-        std::fprintf(stderr, "jump_ctrl: control loop overrun (%ld in the last interval, latest %.3f ms late)\n",
-                     overruns_since_warning, late_ms);
+        std::fprintf(stderr, "jump_ctrl: control loop overrun at %.3f s (%ld in the last interval, latest %.3f ms late)\n",
+                     s.time, overruns_since_warning, late_ms);
         last_warning = now;
         overruns_since_warning = 0;
       }

@@ -1,5 +1,7 @@
 #include "jump_ctrl/online_planning.h"
 
+#include "jump_ctrl/realtime.h"
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/resource.h>
@@ -64,6 +66,8 @@ void OnlinePlanner::retire(OnlineResult* r) {
   // Every slot and every deferred place taken: impossible while the worker drains every few ms; keeping the
   // object alive (a leak) is safer than freeing it in the loop.
 }
+
+std::string OnlinePlanner::keepWorkerOffCpu(int cpu) { return keepThreadOffCpu(worker_.native_handle(), cpu); }
 
 void OnlinePlanner::flushRetired() {
   for (OnlineResult*& d : deferred_)

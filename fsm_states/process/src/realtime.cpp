@@ -1,5 +1,6 @@
 #include "jump_ctrl/realtime.h"
 
+#include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
 #include <unistd.h>
@@ -54,6 +55,21 @@ std::string applyRealtime(const RealtimeOptions& o) {
     done += std::string(done.empty() ? "" : ", ") + "SCHED_FIFO " + std::to_string(o.fifo_priority);
   }
   return done.empty() ? "default scheduling" : done;
+}
+
+std::string keepThreadOffCpu(pthread_t thread, int cpu) {
+  if (cpu < 0 || cpu >= CPU_SETSIZE)
+    throw std::runtime_error("cpu " + std::to_string(cpu) + " outside [0, " + std::to_string(CPU_SETSIZE - 1) + "]");
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (const int err = pthread_getaffinity_np(thread, sizeof set, &set); err != 0)
+    fail("pthread_getaffinity_np", err, "the thread is not this process's");
+  if (!CPU_ISSET(cpu, &set)) return "off cpu " + std::to_string(cpu) + " already";
+  CPU_CLR(cpu, &set);
+  if (CPU_COUNT(&set) == 0) return "on cpu " + std::to_string(cpu) + " (its only CPU)";
+  if (const int err = pthread_setaffinity_np(thread, sizeof set, &set); err != 0)
+    fail("pthread_setaffinity_np(all but cpu " + std::to_string(cpu) + ")", err, "the CPUs are outside this process's cpuset");
+  return "off cpu " + std::to_string(cpu) + " (" + std::to_string(CPU_COUNT(&set)) + " CPUs)";
 }
 
 void LatenessHistogram::add(double s) {

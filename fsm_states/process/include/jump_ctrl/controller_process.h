@@ -61,6 +61,10 @@ class ControllerProcess {
   long overruns() const { return overruns_; }
   // Wake-up lateness of the paced loop (tick start - its deadline), every tick of run() with realtime on.
   const LatenessHistogram& lateness() const { return lateness_; }
+  // Each tick's own wall time (step(), every tick of run()), and the part of it the loop's thread was not
+  // running (wall - thread CPU time: preempted, interrupted, its virtual CPU descheduled, or blocked).
+  const LatenessHistogram& tickWork() const { return tick_work_; }
+  const LatenessHistogram& tickStall() const { return tick_stall_; }
 
  private:
   void onFsmCommand(const lcm::ReceiveBuffer*, const std::string&, const fsm_command_lcmt* msg);
@@ -93,6 +97,7 @@ class ControllerProcess {
   double next_status_ = 0, next_data_ = 0, next_command_ = 0, next_estimate_ = 0;
   long overruns_ = 0;
   LatenessHistogram lateness_;
+  LatenessHistogram tick_work_, tick_stall_;
   std::optional<JumpTask> scheduled_jump_;
   // Online planning, loop side: the result being played (or last played) and the last one taken.
   OnlinePlanner* online_ = nullptr;

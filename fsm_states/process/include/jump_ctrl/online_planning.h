@@ -63,6 +63,8 @@ class OnlinePlanner {
   OnlineResult* take() { return done_.take(); }  // the next finished result (the caller owns it) or nullptr
   void retire(OnlineResult* r);                   // a result the loop is done with, freed by the worker
   const OnlineProgress& progress() const { return progress_; }
+  // Keeps the worker off the loop's CPU (keepThreadOffCpu, realtime.h); called once after the real-time setup.
+  std::string keepWorkerOffCpu(int cpu);
 
  private:
   void work();

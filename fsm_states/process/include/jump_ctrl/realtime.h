@@ -5,6 +5,8 @@
 // that does not exist) throws with the call and errno text: never ignored.
 //
 // LatenessHistogram: the loop's wake-up lateness (tick start - deadline) without allocation in the loop.
+#include <pthread.h>
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -23,6 +25,10 @@ struct RealtimeOptions {
 std::string applyRealtime(const RealtimeOptions& o);
 // The fields' ranges; "" when valid, else why not.
 std::string checkRealtimeOptions(const RealtimeOptions& o);
+// Keeps thread `thread` off `cpu` (the loop's): its affinity becomes the CPUs it may use except that one, so
+// its work never shares the loop's CPU (caches, preemption). When `cpu` is the only one it may use it stays
+// there. Throws std::runtime_error naming a failed call. Returns a one-line description.
+std::string keepThreadOffCpu(pthread_t thread, int cpu);
 
 // Histogram of non-negative durations (s): 1 us bins below 1 ms, 100 us bins below 100 ms, one overflow bin;
 // the maximum is kept exactly. Quantiles are the upper edge of the bin holding them (1 us or 100 us
