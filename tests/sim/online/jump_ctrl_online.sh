@@ -6,10 +6,15 @@
 # fast checks and the MuJoCo judge and lands within 5 cm of the target in the controller's own plant. Two runs
 # of the library's 0.425 m entry stand as long before their jump as the online run planned: one idle, one
 # beside the same planning and judging done by another process (sim_jump --online under SCHED_IDLE, as the
-# worker). On a shared 2-core machine any work beside the loop costs it overruns, and the other users' load
-# swings the counts by a factor of three between runs: the online run's median tick lateness must stay that
-# of an idle loop, and its overruns within a loose bound of the control's (docs/library.md, "Online
-# planning", has measured counts). Every process it starts is bounded (timeout, --duration) and stopped.
+# worker). The loop must keep its deadline while the worker plans: when the process may use SCHED_FIFO (a
+# probe of sched_setscheduler), every session runs with the robot's real-time setup (--rt-priority 80, the
+# last CPU, --mlockall; the worker and the other process on the other CPUs) and the online session's overruns
+# may exceed the idle one's by at most 2 per 1000 ticks (at least 10), its median tick lateness by at most
+# 10 us, its ticks' own work (p99) at most 1.5 times the idle one's (docs/library.md, "Online planning", has
+# the measured counts). Without SCHED_FIFO the sessions run at default scheduling, where the other users of a
+# shared machine swing the counts threefold: only a loose bound is checked, and the test says so. For
+# measurements: JUMP_ONLINE_SETUP=default forces that, JUMP_ONLINE_RT_OPTS replaces the real-time options.
+# Every process it starts is bounded (timeout, --duration) and stopped.
 #   jump_ctrl_online.sh BIN_DIR LIBRARY_DIR WORK_DIR PYTHON TYPES_DIR
 set -euo pipefail
 bin="$1"; lib="$2"; work="$3"; py="$4"; types="$5"
@@ -40,18 +45,41 @@ expect 3 "$py" "$root/scripts/jump_cmd.py" --types "$types" --key "$key" jump fr
 has "online planning is off"
 kill "${pids[-1]}"; wait "${pids[-1]}" || true
 
-# --- the sim back end --------------------------------------------------------------------------------------
+# --- the sim back end ---------------------------------------------------------------------------------------
+# The real-time setup when this process may use it: the loop on the last CPU, other work off it.
+ncpu="$(nproc)"
+loop_cpu=$(( ncpu - 1 ))
+other_cpus="0-$(( ncpu > 1 ? ncpu - 2 : 0 ))"
+rt_opts=()
+off_loop_cpu=()
+setup="${JUMP_ONLINE_SETUP:-rt}"
+if [ "$setup" = rt ] && ! chrt -f 1 true 2>/dev/null; then
+  echo "SKIP the strict overrun check: sched_setscheduler(SCHED_FIFO) is not permitted here (needs root or" \
+    "CAP_SYS_NICE, and real-time runtime for this cgroup); the sessions run at default scheduling"
+  setup=default
+fi
+if [ "$setup" = rt ]; then
+  read -r -a rt_opts <<< "${JUMP_ONLINE_RT_OPTS:---rt-priority 80 --cpu $loop_cpu --mlockall}"
+  [ "$ncpu" -gt 1 ] && off_loop_cpu=(taskset -c "$other_cpus")
+fi
+echo "sessions: ${rt_opts[*]:-default scheduling}"
 session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_ctrl, sent after the arm and
   local name="$1" distance="$2" pause="$3"; shift 3  # PAUSE (seconds to sleep, or `work`: the control's planning)
   timeout 150 "$bin/jump_ctrl" --backend sim --library "$lib" --allow-uncertified --realtime --stand-up \
     --key "$key" --process-config "$work/jump_ctrl.yaml" --duration 120 --exit-after-jumps 1 \
-    --report "$work/$name.yaml" > "$work/$name.out" 2>&1 &
+    --report "$work/$name.yaml" "${rt_opts[@]}" > "$work/$name.out" 2>&1 &
   local ctrl=$!
   pids+=($ctrl)
   expect 0 "${cmd[@]}" --timeout 20 wait --state BALANCE_STAND --standing
+  # Where each thread runs (the loop, the worker): class, priority, nice, allowed CPUs.
+  local proc; proc="$(pgrep -P "$ctrl" -x jump_ctrl)"  # $ctrl is timeout's pid
+  ps -L -o tid=,cls=,rtprio=,ni= -p "$proc" | while read -r tid cls rtprio ni; do
+    echo "thread $tid: class $cls, priority $rtprio, nice $ni," \
+      "CPUs $(sed -n 's/^Cpus_allowed_list:\s*//p' "/proc/$proc/task/$tid/status" 2>/dev/null)"
+  done
   sleep 0.5
   if [ "$pause" = work ]; then
-    timeout 120 chrt -i 0 "$bin/sim_jump" --library "$lib" --family front_jump --distance 0.47 --online \
+    timeout 120 "${off_loop_cpu[@]}" chrt -i 0 "$bin/sim_jump" --library "$lib" --family front_jump --distance 0.47 --online \
       --online-budget 30000 --json > "$work/control_work.json" 2> "$work/control_work.err" \
       || { cat "$work/control_work.err"; fail "the control's planning failed"; }
   else
@@ -67,6 +95,7 @@ session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_
 }
 overruns() { sed -n 's/.*, overruns \([0-9]*\),.*/\1/p' "$work/$1.out"; }
 lateness_p50() { sed -n 's|.*tick lateness p50/p99/max \([0-9.]*\)/.*|\1|p' "$work/$1.out"; }
+loop_usage() { sed -n 's/^jump_ctrl: loop thread: //p' "$work/$1.out"; }
 landing_x() { sed -n 's/^final_base_pos_W: \[\([^,]*\),.*/\1/p' "$work/$1.yaml"; }
 
 session online 0.47 0 --online
@@ -86,14 +115,30 @@ idle="$(overruns idle)"; control="$(overruns control)"; online="$(overruns onlin
 echo "landing x $x m (target 0.47); loop overruns: $idle idle, $control beside the planning in another process," \
   "$online with the planning on the worker"
 echo "median tick lateness: $(lateness_p50 idle) us idle, $(lateness_p50 online) us with the planning on the worker"
-python3 - "$x" "$idle" "$control" "$online" "$(lateness_p50 online)" <<'PY'
+for name in idle control online; do echo "loop thread ($name): $(loop_usage "$name")"; done
+work_p99() { sed -n 's|^jump_ctrl: loop thread: tick work p50/p99/max [0-9.]*/\([0-9.]*\)/.*|\1|p' "$work/$1.out"; }
+ticks() { sed -n 's/.*stopped after \([0-9]*\) ticks.*/\1/p' "$work/$1.out"; }
+python3 - "$setup" "$x" "$idle" "$control" "$online" "$(lateness_p50 idle)" "$(lateness_p50 online)" \
+  "$(work_p99 idle)" "$(work_p99 online)" "$(ticks online)" <<'PY'
 import sys
-x, idle, control, online = float(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
-p50_us = float(sys.argv[5])
+setup = sys.argv[1]
+x, idle, control, online = float(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
+idle_p50_us, online_p50_us, idle_work_p99_us, online_work_p99_us = map(float, sys.argv[6:10])
+online_ticks = int(sys.argv[10])
 assert abs(x - 0.47) < 0.05, f"landed at x {x} m, target 0.47 m"
-# The loop neither locks nor waits for the worker: its median tick starts on time (an idle loop's is 60-80 us
-# here), and the worker costs it no more overruns than the same work from another process, within the
-# machine's noise (a quiet control run counted 45 where its online run counted 446).
-assert p50_us < 250, p50_us
-assert online <= 3 * max(idle, control) + 500, (idle, control, online)
+if setup == "rt":
+    # SCHED_FIFO preempts the SCHED_IDLE worker at once and the worker runs off the loop's CPU: the loop keeps
+    # the idle loop's deadline, its median wake-up and its own tick's cost. The overruns left are wake-ups
+    # 1-2 ms late that no scheduling inside a VM prevents: idle sessions alone count up to 4 per 1000 ticks,
+    # and the online session's rate minus the idle one's ranged -3.9 to +1.5 per 1000 ticks over 25 runs
+    # (docs/library.md, "Online planning"): a slack of 2 per 1000 ticks, at least 10.
+    slack = max(10, 2 * online_ticks // 1000)
+    assert online <= idle + slack, ("online overruns above the idle loop's + slack", idle, online, slack)
+    assert online_p50_us <= idle_p50_us + 10, ("median tick lateness above the idle loop's", idle_p50_us, online_p50_us)
+    assert online_work_p99_us <= 1.5 * idle_work_p99_us, ("the tick's own work slowed", idle_work_p99_us, online_work_p99_us)
+else:
+    # Default scheduling on a shared machine: the counts swing threefold between runs (docs/library.md).
+    assert online_p50_us < 250, online_p50_us
+    assert online <= 3 * max(idle, control) + 500, (idle, control, online)
+    print("strict overrun check not run (default scheduling)")
 PY
