@@ -54,5 +54,8 @@ if(JUMP_BUILD_PLANNER)
     COMMAND ${PROJECT_SOURCE_DIR}/tests/lcm/run_in_netns.sh ${CMAKE_CURRENT_SOURCE_DIR}/online/jump_ctrl_online.sh
             $<TARGET_FILE_DIR:jump_ctrl> ${JUMP_ONLINE_LIBRARY} ${CMAKE_CURRENT_BINARY_DIR}/online/jump_ctrl
             ${PROJECT_BINARY_DIR}/venv-lcm/bin/python ${JUMP_LCM_PYTHON_DIR})
-  set_tests_properties(sim_online_jump_ctrl PROPERTIES FIXTURES_REQUIRED "online_library;lcm_python" TIMEOUT 300)
+  # Alone: it compares the loop's overruns with and without planning, and its SCHED_IDLE worker plans only on CPU
+  # time nothing else wants.
+  set_tests_properties(sim_online_jump_ctrl PROPERTIES FIXTURES_REQUIRED "online_library;lcm_python" TIMEOUT 300
+                       RUN_SERIAL TRUE)
 endif()

@@ -7,8 +7,9 @@
 # of the library's 0.425 m entry stand as long before their jump as the online run planned: one idle, one
 # beside the same planning and judging done by another process (sim_jump --online under SCHED_IDLE, as the
 # worker). The loop must keep its deadline while the worker plans: when the process may use SCHED_FIFO (a
-# probe of sched_setscheduler), every session runs with the robot's real-time setup (--rt-priority 80, the
-# last CPU, --mlockall; the worker and the other process on the other CPUs) and the online session's overruns
+# probe of sched_setscheduler), every session runs with the robot's real-time setup (--rt-priority 80,
+# --mlockall; not pinned: a worker kept off the loop's CPU of a 2-CPU machine starves at SCHED_IDLE beside any
+# other load, and pinning changed no count, docs/library.md) and the online session's overruns
 # may exceed the idle one's by at most 2 per 1000 ticks (at least 10), its median tick lateness by at most
 # 10 us, its ticks' own work (p99) at most 1.5 times the idle one's (docs/library.md, "Online planning", has
 # the measured counts). Without SCHED_FIFO the sessions run at default scheduling, where the other users of a
@@ -46,12 +47,8 @@ has "online planning is off"
 kill "${pids[-1]}"; wait "${pids[-1]}" || true
 
 # --- the sim back end ---------------------------------------------------------------------------------------
-# The real-time setup when this process may use it: the loop on the last CPU, other work off it.
-ncpu="$(nproc)"
-loop_cpu=$(( ncpu - 1 ))
-other_cpus="0-$(( ncpu > 1 ? ncpu - 2 : 0 ))"
+# The real-time setup when this process may use it.
 rt_opts=()
-off_loop_cpu=()
 setup="${JUMP_ONLINE_SETUP:-rt}"
 if [ "$setup" = rt ] && ! chrt -f 1 true 2>/dev/null; then
   echo "SKIP the strict overrun check: sched_setscheduler(SCHED_FIFO) is not permitted here (needs root or" \
@@ -59,8 +56,7 @@ if [ "$setup" = rt ] && ! chrt -f 1 true 2>/dev/null; then
   setup=default
 fi
 if [ "$setup" = rt ]; then
-  read -r -a rt_opts <<< "${JUMP_ONLINE_RT_OPTS:---rt-priority 80 --cpu $loop_cpu --mlockall}"
-  [ "$ncpu" -gt 1 ] && off_loop_cpu=(taskset -c "$other_cpus")
+  read -r -a rt_opts <<< "${JUMP_ONLINE_RT_OPTS:---rt-priority 80 --mlockall}"
 fi
 echo "sessions: ${rt_opts[*]:-default scheduling}"
 session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_ctrl, sent after the arm and
@@ -79,7 +75,7 @@ session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_
   done
   sleep 0.5
   if [ "$pause" = work ]; then
-    timeout 120 "${off_loop_cpu[@]}" chrt -i 0 "$bin/sim_jump" --library "$lib" --family front_jump --distance 0.47 --online \
+    timeout 120 chrt -i 0 "$bin/sim_jump" --library "$lib" --family front_jump --distance 0.47 --online \
       --online-budget 30000 --json > "$work/control_work.json" 2> "$work/control_work.err" \
       || { cat "$work/control_work.err"; fail "the control's planning failed"; }
   else
