@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Warm start against a cold start on held-out tasks between a library's entries (docs/library.md, "Warm start").
-# Usage: scripts/warm_start_study.sh LIBRARY_DIR [SEEDS] [BUDGET]   (defaults: 3 seeds, 60000 evaluations)
+# Usage: scripts/warm_start_study.sh LIBRARY_DIR [SEEDS] [BUDGET] [WARM_BUDGET]
+#   (defaults: 3 seeds, 60000 evaluations, the warm runs the same budget)
 # Prints one row per task and mode: median evaluations and seconds to the first feasible design over the
 # seeds, feasible runs, and the median final energy. Runs on 2 threads (results do not depend on it).
 set -euo pipefail
 lib=${1:?library directory}
 seeds=${2:-3}
 budget=${3:-60000}
+warm_budget=${4:-$budget}
 bin=${JUMP_BUILD_DIR:-build}/bin/jump_planner
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -27,11 +29,11 @@ for t in "${tasks[@]}"; do
   name=${t%%|*}
   flags=${t#*|}
   for mode in cold warm; do
-    extra=()
-    [[ $mode == warm ]] && extra=(--warm-start "$lib")
+    extra=(--budget "$budget")
+    [[ $mode == warm ]] && extra=(--budget "$warm_budget" --warm-start "$lib")
     for s in $(seq 1 "$seeds"); do
       # shellcheck disable=SC2086
-      "$bin" plan $flags --seed "$s" --budget "$budget" --threads 2 --quiet --json --out "$out" \
+      "$bin" plan $flags --seed "$s" --threads 2 --quiet --json --out "$out" \
         "${extra[@]}" >"$out/$name.$mode.$s.json" 2>/dev/null || true
     done
     python3 - "$out" "$name" "$mode" <<'PY'

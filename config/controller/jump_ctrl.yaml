@@ -26,4 +26,4 @@ command_auth:                    # docs/security.md
   timestamp_window: 0.5          # s, a command whose timestamp differs more from the controller's clock is refused
 # online_planning: true         # plan a task the library misses when jump_cmd asks (--online; docs/library.md
                                  # "Online planning"); absent: on with --backend sim, off with can and test
-online_planning_budget: 0        # evaluations of an online plan; 0 = the planner config's (solver.budget)
+online_planning_budget: 0        # evaluations of an online plan; 0 = the planner config's (warm_start.budget)

@@ -199,3 +199,13 @@ solver:
   budget: 60000             # evaluations
   population: 0             # 0 = the solver's own rule (L-SHADE 18 D, DE/SaDE 10 D)
   stagnation: 0             # evaluations without improvement before stopping (0 = off)
+
+# Warm-started plans (`jump_planner plan --warm-start LIBDIR`; docs/library.md "Warm start"): a small population
+# around the designs of the library's entries nearest the task, the interpolant of the two nearest first.
+# Optional section (without it: 8 designs, the solver's population, half of it within 5 % of them).
+warm_start:
+  count: 3                  # nearest entries whose designs seed it (--warm-start-count overrides)
+  population: 8             # initial population (0 = the solver's rule)
+  seeded_fraction: 1.0      # part of it seeded from the designs (the rest uniform random)
+  spread: [0.001, 0.02]     # scatter radius about a design, fraction of each bound range: log-uniform in this range
+  budget: 15000             # evaluations when no --budget is given (0 = solver.budget)

@@ -60,13 +60,14 @@ struct PlanArgs {
   int threads = 0;
   bool json = false, quiet = false, write_infeasible = false;
   std::string warm_start_dir;
-  int warm_start_count = 8;
+  int warm_start_count = 0;  // 0 = the config's warm_start.count
 };
 
 void addPlanOptions(CLI::App& app, PlanArgs& a) {
   jump::cli::addTaskFlags(app, &a.task_flags);
   app.add_option("--solver", a.solver, "optimiser: de, sade, lshade, jso, or an NLopt one (default: the config's)");
-  app.add_option("--budget", a.budget, "fitness evaluations (default: the config's)")->check(jump::cli::nonNegative());
+  app.add_option("--budget", a.budget, "fitness evaluations (default: the config's; warm_start.budget when warm-started)")
+      ->check(jump::cli::nonNegative());
   app.add_option("--seed", a.seed, "random seed; a run is reproducible from it whatever the thread count");
   app.add_option("--threads", a.threads, "worker threads (0 = all cores)")->check(jump::cli::nonNegative());
   app.add_option("--fitness-mode", a.fitness_mode, "priority | flat_penalty | feasibility_rules (default: the config's)");
@@ -80,8 +81,9 @@ void addPlanOptions(CLI::App& app, PlanArgs& a) {
   app.add_flag("--quiet", a.quiet, "no progress on stderr");
   app.add_option("--warm-start", a.warm_start_dir,
                  "library directory: seed the population with the designs of its entries nearest the task");
-  app.add_option("--warm-start-count", a.warm_start_count, "how many of the nearest entries seed it (default 8)")
-      ->check(jump::cli::range(1, 1000));
+  app.add_option("--warm-start-count", a.warm_start_count,
+                 "how many of the nearest entries seed it (default: the config's warm_start.count)")
+      ->check(jump::cli::range(0, 1000));
   app.add_flag("--write-infeasible", a.write_infeasible,
                "also write the best design's trajectory when it is infeasible (its index record says feasible: false)");
 }
@@ -180,7 +182,7 @@ int runPlanCommand(int argc, char** argv) {
   opt.keep_infeasible_trajectory = a.write_infeasible;
   opt.seed = a.seed;
   opt.threads = a.threads;
-  const long total = a.budget > 0 ? a.budget : defaultBudget(*cfg, task);
+  const long total = a.budget > 0 ? a.budget : defaultBudget(*cfg, task, !opt.initial_designs.empty());
   auto last = std::chrono::steady_clock::now();
   if (!a.quiet) {
     opt.progress = [&](const ConvergencePoint& p) {

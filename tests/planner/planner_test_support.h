@@ -1,5 +1,5 @@
 #pragma once
-// Shared fixtures of the planner tests: the shipped robot and planner configs, random designs.
+// Shared fixtures of the planner tests: the shipped robot and planner configs, plan options, random designs.
 #include <memory>
 #include <random>
 #include <string>
@@ -7,6 +7,7 @@
 
 #include "jump/robot_model.h"
 #include "jump/trajectory.h"
+#include "jump_planner/plan.h"
 #include "jump_planner/planner_config.h"
 #include "formulation/jump_problem.h"
 
@@ -14,6 +15,8 @@ namespace jump::planner::test {
 
 const RobotModel& robot();
 std::shared_ptr<const PlannerConfig> config();
+// Plan options of the planner tests: L-SHADE, the config's fitness mode, 2 threads.
+PlanOptions lshadeOptions(long budget, uint64_t seed);
 // Uniform random designs within the problem's bounds.
 std::vector<std::vector<double>> randomDesigns(const Problem& p, int n, uint64_t seed);
 // The shipped planner config's text (config/planner/default.yaml), to edit into an invalid one.

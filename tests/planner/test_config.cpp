@@ -47,6 +47,14 @@ TEST(PlannerConfig, AMisspeltKeyIsRefusedByItsPath) {
        "unknown key families.yaw_spinn"}});
 }
 
+TEST(PlannerConfig, TheWarmStartSectionIsCheckedLikeTheRest) {
+  jump::test::expectRefusals(defaultPlannerConfigPath(), loadPlannerConfig, {
+      {"  population: 8 ", "  population: 4 ", "warm_start.population: 0 (the solver's rule) or at least 8"},
+      {"  spread: [0.001, 0.02]", "  spread: [0.02, 0.001]", "warm_start.spread"},
+      {"  seeded_fraction: 1.0", "  seeded_fraction: 1.0\n  seeded_fractoin: 1.0",
+       "unknown key warm_start.seeded_fractoin"}});
+}
+
 TEST(PlannerConfig, ANonNumberIsRefusedNeverZero) {
   jump::test::expectRefusals(defaultPlannerConfigPath(), loadPlannerConfig, {
       {"  f_zmin: 1.0", "  f_zmin: one", "margins.f_zmin is not a number"},

@@ -22,6 +22,16 @@ std::shared_ptr<const PlannerConfig> config() {
   return c;
 }
 
+PlanOptions lshadeOptions(long budget, uint64_t seed) {
+  PlanOptions o;
+  o.solver = "lshade";
+  o.budget = budget;
+  o.seed = seed;
+  o.threads = 2;
+  o.fitness_mode = config()->mode;
+  return o;
+}
+
 std::vector<std::vector<double>> randomDesigns(const Problem& p, int n, uint64_t seed) {
   std::mt19937_64 gen(seed);
   std::vector<std::vector<double>> xs(n, std::vector<double>(p.dimension()));

@@ -1,6 +1,7 @@
 // Warm start from a library: which designs seed the population, and that seeding carries a known design in.
 #include <gtest/gtest.h>
 
+#include "jump_planner/online_plan.h"
 #include "jump_planner/plan.h"
 #include "planner_test_support.h"
 
@@ -44,12 +45,7 @@ TEST(WarmStart, NearestEntriesOfTheFamilyAndLayoutFirstTheirInterpolationAhead) 
 TEST(WarmStart, AFeasibleDesignSeededIsFeasibleInTheFirstGeneration) {
   // Plan a front jump cold, then the same task warm-started from its own design: feasible from the initial
   // population on (a cold start needs thousands of evaluations), whatever the thread count.
-  PlanOptions o;
-  o.solver = "lshade";
-  o.budget = 30000;
-  o.seed = 3;
-  o.threads = 2;
-  o.fitness_mode = test::config()->mode;
+  const PlanOptions o = test::lshadeOptions(30000, 3);
   const JumpTask task = defaultTask(JumpFamily::kFrontJump);
   const PlanResult cold = planJump(test::robot(), test::config(), task, o);
   ASSERT_TRUE(cold.feasible);
@@ -62,10 +58,39 @@ TEST(WarmStart, AFeasibleDesignSeededIsFeasibleInTheFirstGeneration) {
   const PlanResult warm = planJump(test::robot(), test::config(), task, w);
   EXPECT_GE(warm.optimizer.evaluations_to_first_feasible, 1);
   EXPECT_LE(warm.optimizer.evaluations_to_first_feasible, 500);
-  EXPECT_LE(warm.energy_j, cold.energy_j + 1e-9);
+  // The run keeps the seeded design's coarse-grid energy or betters it; the fine-grid energy reported may differ
+  // from the coarse one by a hair.
+  EXPECT_LE(warm.energy_j, cold.energy_j * 1.001);
   w.threads = 1;
   const PlanResult one = planJump(test::robot(), test::config(), task, w);
   EXPECT_EQ(one.design, warm.design);
+}
+
+TEST(WarmStart, AHeldOutTaskIsFeasibleWithinABudgetTooSmallForAColdStart) {
+  // A two-entry library of front jumps planned cold (0.3 and 0.42 m); the 0.36 m jump between them, with the
+  // shipped warm_start section, is feasible within 1500 evaluations (a cold start needs ~25 000,
+  // docs/library.md "Warm start"), the same design on 1 and 2 threads.
+  const PlanOptions o = test::lshadeOptions(30000, 3);
+  LibraryIndex index;
+  for (double distance : {0.3, 0.42}) {
+    JumpTask t = defaultTask(JumpFamily::kFrontJump);
+    t.distance = distance;
+    const PlanResult r = planJump(test::robot(), test::config(), t, o);
+    ASSERT_TRUE(r.feasible) << distance;
+    index.entries.push_back(r.toLibraryEntry(t, "front_" + std::to_string(distance), "front.traj"));
+  }
+  JumpTask held_out = defaultTask(JumpFamily::kFrontJump);
+  held_out.distance = 0.36;
+  PlanOptions small = o;
+  small.budget = 1500;
+  EXPECT_FALSE(planJump(test::robot(), test::config(), held_out, small).feasible);
+  small.initial_designs = libraryWarmStart(test::robot(), test::config(), index, held_out, small.fitness_mode, 0);
+  ASSERT_EQ(small.initial_designs.size(), 3u);  // the interpolant and both entries (warm_start.count 3)
+  const PlanResult warm = planJump(test::robot(), test::config(), held_out, small);
+  EXPECT_TRUE(warm.feasible);
+  EXPECT_GE(warm.optimizer.evaluations_to_first_feasible, 1);
+  small.threads = 1;
+  EXPECT_EQ(planJump(test::robot(), test::config(), held_out, small).design, warm.design);
 }
 
 }  // namespace

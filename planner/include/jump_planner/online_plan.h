@@ -27,7 +27,7 @@ struct FastCheckLimits {
 
 struct OnlinePlanOptions {
   PlanOptions plan;           // solver, budget, seed, threads, progress; initial_designs are filled here
-  int warm_start_count = 8;
+  int warm_start_count = 0;  // nearest entries that seed the population (0 = the config's warm_start.count)
   FastCheckLimits limits;
 };
 

@@ -26,9 +26,15 @@ struct OptimizerSettings {
   int threads = 0;                     // 0 = all hardware threads
   std::function<void(const ConvergencePoint&)> progress;  // optional, called once per generation
   // Warm start (DE variants): these designs replace the first individuals of the initial population (clamped
-  // into the bounds, at most half the population; designs of another dimension are ignored). NLopt's solvers
-  // ignore them.
+  // into the bounds; designs of another dimension are ignored), the next ones up to warm_seeded_fraction of
+  // the population are scattered about them. NLopt's solvers ignore them.
   std::vector<std::vector<double>> initial_designs;
+  // The warm-started population (used only with initial_designs): its size (0 = the solver's rule), the part of
+  // it seeded from the designs (the rest uniform random), and the range of the scatter radius about them
+  // (fraction of each bound range; each scattered individual draws its radius log-uniformly from it).
+  int warm_population = 0;
+  double warm_seeded_fraction = 0.5;
+  double warm_spread_min = 0.05, warm_spread_max = 0.05;
 };
 
 struct OptimizerResult {

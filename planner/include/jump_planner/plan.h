@@ -75,9 +75,10 @@ FinalDesignChoice chooseFinalDesign(const OptimizerResult& run, const std::funct
 std::unique_ptr<Problem> makeJumpProblem(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config,
                                          const JumpTask& task, FitnessMode mode = FitnessMode::kPriority);
 
-// The evaluation budget planJump uses when PlanOptions::budget is 0: the config's, times
-// obstacle_swing.budget_factor for sagittal tasks with obstacles or a raised landing surface.
-long defaultBudget(const PlannerConfig& config, const JumpTask& task);
+// The evaluation budget planJump uses when PlanOptions::budget is 0: the config's (warm_start.budget for a
+// warm-started plan when it is set), times obstacle_swing.budget_factor for planar tasks with obstacles or a
+// raised landing surface.
+long defaultBudget(const PlannerConfig& config, const JumpTask& task, bool warm_start = false);
 
 // Warm start from a library: the optimal designs of the `count` feasible entries nearest the task (same family
 // and obstacle layout; normalised task features with the selector's scales, docs/library.md), nearest first,

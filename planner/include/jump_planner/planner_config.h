@@ -136,6 +136,15 @@ struct PlannerConfig {
   int population = 0;
   long stagnation = 0;
 
+  // Warm-started plans (optional section `warm_start`; docs/library.md "Warm start"): the initial population
+  // (0 = the solver's rule), the part of it seeded from the library's designs, the range of their scatter
+  // radius (fraction of each bound range) and the budget when none is given (0 = the cold one).
+  int warm_count = 8;  // nearest library entries whose designs seed it
+  int warm_population = 0;
+  double warm_seeded_fraction = 0.5;
+  double warm_spread_min = 0.05, warm_spread_max = 0.05;
+  long warm_budget = 0;
+
   const FamilyConfig& family(JumpFamily f) const { return families[static_cast<int>(f)]; }
   const DesignBounds& boundsFor(JumpFamily f) const { return bounds.at(family(f).bounds_name); }
   // Bounds of a task: its family's, or for an obstacle task with the obstacle swing the mapped class.

@@ -13,12 +13,12 @@
 
 namespace jump::planner {
 
-long defaultBudget(const PlannerConfig& config, const JumpTask& task) {
+long defaultBudget(const PlannerConfig& config, const JumpTask& task, bool warm_start) {
+  const long budget = warm_start && config.warm_budget > 0 ? config.warm_budget : config.budget;
   const bool obstacle_task = task.num_obstacles > 0 || task.landing_height > 0;
   // Obstacle tasks of every planar family (sagittal and frontal), not the yaw spin.
-  if (!(config.obstacle_swing && obstacle_task && task.family != JumpFamily::kYawSpin))
-    return config.budget;
-  return std::max(1L, std::lround(static_cast<double>(config.budget) * config.obstacle_budget_factor));
+  if (!(config.obstacle_swing && obstacle_task && task.family != JumpFamily::kYawSpin)) return budget;
+  return std::max(1L, std::lround(static_cast<double>(budget) * config.obstacle_budget_factor));
 }
 
 PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
@@ -32,12 +32,17 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   JumpProblem problem(robot, config, task, options.fitness_mode);
 
   OptimizerSettings settings;
-  settings.max_evaluations = options.budget > 0 ? options.budget : defaultBudget(*config, task);
+  const bool warm_start = !options.initial_designs.empty();
+  settings.max_evaluations = options.budget > 0 ? options.budget : defaultBudget(*config, task, warm_start);
   settings.seed = options.seed;
   settings.threads = options.threads;
   settings.stagnation_evaluations = config->stagnation;
   settings.progress = options.progress;
   settings.initial_designs = options.initial_designs;
+  settings.warm_population = config->warm_population;
+  settings.warm_seeded_fraction = config->warm_seeded_fraction;
+  settings.warm_spread_min = config->warm_spread_min;
+  settings.warm_spread_max = config->warm_spread_max;
 
   PlanResult r;
   r.solver = optimizer->name();

@@ -269,6 +269,21 @@ void readSolver(YamlFieldReader& r, const YAML::Node& root, PlannerConfig* cfg) 
   cfg->stagnation = static_cast<long>(r.integer(n, "stagnation", 0, 1000000000LL, cfg->stagnation));
 }
 
+// Optional section: config copies without it plan warm starts with the solver's own population.
+void readWarmStart(YamlFieldReader& r, const YAML::Node& root, PlannerConfig* cfg) {
+  if (!r.has(root, "warm_start")) return;
+  const YAML::Node n = r.section(root, "warm_start");
+  cfg->warm_count = static_cast<int>(r.integer(n, "count", 1, 1000, cfg->warm_count));
+  cfg->warm_population = static_cast<int>(r.integer(n, "population", 0, 100000, cfg->warm_population));
+  if (cfg->warm_population > 0 && cfg->warm_population < 8)
+    r.error(r.name(n, "population") + ": 0 (the solver's rule) or at least 8");
+  cfg->warm_seeded_fraction = r.scalar(n, "seeded_fraction", 0.0, 1.0);
+  const std::array<double, 2> spread = r.pair(n, "spread", 1e-6, 1.0, YamlFieldReader::PairOrder::kNotAbove);
+  cfg->warm_spread_min = spread[0];
+  cfg->warm_spread_max = spread[1];
+  cfg->warm_budget = static_cast<long>(r.integer(n, "budget", 0, 1000000000LL, cfg->warm_budget));
+}
+
 }  // namespace
 
 std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) {
@@ -294,6 +309,7 @@ std::shared_ptr<const PlannerConfig> loadPlannerConfig(const std::string& path) 
   const YAML::Node families = r.section(root, "families");
   for (int f = 0; f < kNumFamilies; ++f) cfg->families[f] = readFamily(r, families, static_cast<JumpFamily>(f), *cfg);
   readSolver(r, root, cfg.get());
+  readWarmStart(r, root, cfg.get());
   r.rejectUnknownKeys();
   r.finish();
   return cfg;

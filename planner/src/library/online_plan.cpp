@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include "jump_planner/planner_config.h"
+
 #include "jump/trajectory_plausibility.h"
 
 namespace jump::planner {
@@ -10,8 +12,9 @@ namespace jump::planner {
 std::vector<std::vector<double>> libraryWarmStart(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config,
                                                   const LibraryIndex& library, const JumpTask& task,
                                                   FitnessMode mode, int count) {
+  const int designs = count > 0 ? count : config->warm_count;
   const int dimension = makeJumpProblem(robot, std::move(config), task, mode)->dimension();
-  return warmStartDesigns(library, task, dimension, count);
+  return warmStartDesigns(library, task, dimension, designs);
 }
 
 namespace {

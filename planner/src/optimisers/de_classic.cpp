@@ -11,13 +11,13 @@ class ClassicDe : public Optimizer {
   std::string name() const override { return "de"; }
   OptimizerResult minimize(const Problem& p, const OptimizerSettings& s) override {
     const int D = p.dimension();
-    const int NP = prm_.population > 0 ? prm_.population : 10 * D;
+    const int NP = initialPopulationSize(prm_.population > 0 ? prm_.population : 10 * D, s);
     const auto& lo = p.lowerBounds();
     const auto& hi = p.upperBounds();
     RunTracker tr(p, s);
     ParallelEvaluator ev(p, s.threads);
     Population pop;
-    initPopulation(p, NP, s.seed, ev, tr, &pop, s.initial_designs);
+    initPopulation(p, NP, s, ev, tr, &pop);
     std::vector<double> trials(pop.x.size());
     std::vector<Evaluation> te;
     for (uint64_t g = 1; !tr.shouldStop(); ++g) {

@@ -1,6 +1,7 @@
 #pragma once
 // Population helpers shared by the DE variants (de_classic.cpp, de_sade.cpp, de_lshade.cpp).
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -30,33 +31,40 @@ struct Population {
   }
 };
 
-constexpr double kWarmStartSpread = 0.05;  // fraction of each bound range (initPopulation)
+// Initial population size: the solver's rule `rule_np`, or the warm start's when designs seed it.
+inline int initialPopulationSize(int rule_np, const OptimizerSettings& s) {
+  return !s.initial_designs.empty() && s.warm_population > 0 ? s.warm_population : rule_np;
+}
 
 // Uniform random population, individual i from its own stream (seed, 0, i), the first ones replaced by the
 // warm-start designs (OptimizerSettings::initial_designs); evaluated and recorded.
-inline void initPopulation(const Problem& p, int NP, uint64_t seed, ParallelEvaluator& ev, RunTracker& tr,
-                           Population* pop, const std::vector<std::vector<double>>& initial_designs = {}) {
+inline void initPopulation(const Problem& p, int NP, const OptimizerSettings& s, ParallelEvaluator& ev,
+                           RunTracker& tr, Population* pop) {
   pop->D = p.dimension();
   pop->x.assign(static_cast<size_t>(NP) * pop->D, 0.0);
   const auto& lo = p.lowerBounds();
   const auto& hi = p.upperBounds();
   for (int i = 0; i < NP; ++i) {
-    Rng rng(seed, 0, static_cast<uint64_t>(i));
+    Rng rng(s.seed, 0, static_cast<uint64_t>(i));
     for (int j = 0; j < pop->D; ++j) pop->row(i)[j] = rng.uniform(lo[j], hi[j]);
   }
-  // Warm start: the designs themselves, then the rest of the first half of the population scattered around
-  // them in turn (uniform within +-kWarmStartSpread of each bound range): a neighbouring task's optimum is
-  // rarely feasible for this one, its neighbourhood often is.
+  // Warm start: the designs themselves, then the rest of the seeded part scattered around them in turn
+  // (uniform within +-r of each bound range, r log-uniform in the spread range: near and far at once): a
+  // neighbouring task's optimum is rarely feasible for this one, its neighbourhood often is.
   std::vector<const std::vector<double>*> designs;
-  for (const auto& d : initial_designs)
+  for (const auto& d : s.initial_designs)
     if (d.size() == static_cast<size_t>(pop->D)) designs.push_back(&d);
-  const int seeded = designs.empty() ? 0 : NP / 2;
+  const int seeded = designs.empty() ? 0
+                                     : std::clamp(static_cast<int>(std::lround(s.warm_seeded_fraction * NP)),
+                                                  std::min<int>(NP, static_cast<int>(designs.size())), NP);
   for (int i = 0; i < seeded; ++i) {
     const std::vector<double>& d = *designs[i % designs.size()];
     const bool exact = i < static_cast<int>(designs.size());
-    Rng rng(seed, 1, static_cast<uint64_t>(i));
+    Rng rng(s.seed, 1, static_cast<uint64_t>(i));
+    const double radius =
+        exact ? 0.0 : s.warm_spread_min * std::pow(s.warm_spread_max / s.warm_spread_min, rng.uniform());
     for (int j = 0; j < pop->D; ++j) {
-      const double spread = exact ? 0.0 : kWarmStartSpread * (hi[j] - lo[j]);
+      const double spread = radius * (hi[j] - lo[j]);
       pop->row(i)[j] = std::clamp(d[j] + rng.uniform(-spread, spread), lo[j], hi[j]);
     }
   }

@@ -44,16 +44,17 @@ class Shade : public Optimizer {
   OptimizerResult minimize(const Problem& p, const OptimizerSettings& s) override {
     const int D = p.dimension();
     const bool jso = v_.jso;
-    const int NP0 = prm_.population > 0 ? prm_.population
-                    : jso            ? static_cast<int>(std::round(25.0 * std::log(D) * std::sqrt(D)))
-                                     : 18 * D;
+    const int NP0 = initialPopulationSize(prm_.population > 0 ? prm_.population
+                                          : jso ? static_cast<int>(std::round(25.0 * std::log(D) * std::sqrt(D)))
+                                                : 18 * D,
+                                          s);
     const int NPmin = 4;
     const double max_nfe = static_cast<double>(s.max_evaluations);
 
     RunTracker tr(p, s);
     ParallelEvaluator ev(p, s.threads);
     Population pop;
-    initPopulation(p, NP0, s.seed, ev, tr, &pop, s.initial_designs);
+    initPopulation(p, NP0, s, ev, tr, &pop);
     ShadeRun run;
     run.D = D;
     run.jso = jso;

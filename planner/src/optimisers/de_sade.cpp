@@ -37,11 +37,12 @@ class Sade : public Optimizer {
   explicit Sade(DeParameters prm) : prm_(prm) {}
   std::string name() const override { return "sade"; }
   OptimizerResult minimize(const Problem& p, const OptimizerSettings& s) override {
-    const int NP = prm_.population > 0 ? prm_.population : std::max(50, 5 * p.dimension());
+    const int NP =
+        initialPopulationSize(prm_.population > 0 ? prm_.population : std::max(50, 5 * p.dimension()), s);
     RunTracker tr(p, s);
     ParallelEvaluator ev(p, s.threads);
     Population pop;
-    initPopulation(p, NP, s.seed, ev, tr, &pop, s.initial_designs);
+    initPopulation(p, NP, s, ev, tr, &pop);
     std::vector<double> trials(pop.x.size());
     std::vector<Evaluation> te;
     SadeMemory mem;
