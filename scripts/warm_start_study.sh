@@ -44,7 +44,7 @@ ff = [r for r in rows if r["evaluations_to_first_feasible"] >= 0]
 med = lambda v: statistics.median(v) if v else float("nan")
 print(f"{name:<11} {mode:<5} {len([r for r in rows if r['feasible']]):>4}/{len(rows):<4} "
       f"{med([r['evaluations_to_first_feasible'] for r in ff]):>10.0f} "
-      f"{med([r['seconds_to_first_feasible'] for r in ff]):>9.2f} "
+      f"{med([r['seconds_to_first_feasible'] for r in ff]):>9.3f} "
       f"{med([r['energy_j'] for r in rows if r['feasible']]):>9.2f}")
 PY
   done

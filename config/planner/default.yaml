@@ -209,3 +209,5 @@ warm_start:
   seeded_fraction: 1.0      # part of it seeded from the designs (the rest uniform random)
   spread: [0.001, 0.02]     # scatter radius about a design, fraction of each bound range: log-uniform in this range
   budget: 15000             # evaluations when no --budget is given (0 = solver.budget)
+  patience: 3000            # nothing feasible after this many evaluations: the rest plans cold (0 = off); without
+                            # --budget the cold run gets solver.budget's rest

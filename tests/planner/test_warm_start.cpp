@@ -33,6 +33,11 @@ TEST(WarmStart, NearestEntriesOfTheFamilyAndLayoutFirstTheirInterpolationAhead) 
   EXPECT_NEAR(d[0][1], 3.5, 1e-12);
   EXPECT_EQ(d[1], (std::vector<double>{3, 3}));
   EXPECT_EQ(d[2], (std::vector<double>{4, 5}));
+  // Beyond the farthest entry: extrapolated along the line from b to it (0.65 m: a quarter of their spacing on).
+  task.distance = 0.65;
+  const auto beyond = warmStartDesigns(index, task, 2, 2);
+  EXPECT_NEAR(beyond[0][0], 6.5, 1e-9);
+  EXPECT_NEAR(beyond[0][1], 6.25, 1e-9);
   // A task the library holds: its own design first, no interpolation.
   task.distance = 0.3;
   EXPECT_EQ(warmStartDesigns(index, task, 2, 1).front(), (std::vector<double>{3, 3}));
@@ -91,6 +96,20 @@ TEST(WarmStart, AHeldOutTaskIsFeasibleWithinABudgetTooSmallForAColdStart) {
   EXPECT_GE(warm.optimizer.evaluations_to_first_feasible, 1);
   small.threads = 1;
   EXPECT_EQ(planJump(test::robot(), test::config(), held_out, small).design, warm.design);
+}
+
+TEST(WarmStart, DesignsThatLeadNowhereHandTheBudgetToAColdRun) {
+  // A warm start from the bounds' lower corner finds nothing feasible within warm_start.patience evaluations;
+  // the rest of the budget plans cold and finds the plan.
+  ASSERT_GT(test::config()->warm_patience, 0);
+  const JumpTask task = defaultTask(JumpFamily::kFrontJump);
+  PlanOptions o = test::lshadeOptions(30000, 3);
+  o.initial_designs = {makeJumpProblem(test::robot(), test::config(), task, o.fitness_mode)->lowerBounds()};
+  const PlanResult r = planJump(test::robot(), test::config(), task, o);
+  EXPECT_TRUE(r.feasible);
+  EXPECT_EQ(r.evaluations, 30000);
+  EXPECT_GT(r.optimizer.evaluations_to_first_feasible, test::config()->warm_patience);
+  EXPECT_EQ(r.optimizer.stop_reason, "budget");
 }
 
 }  // namespace

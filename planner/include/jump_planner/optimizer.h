@@ -22,6 +22,7 @@ struct OptimizerSettings {
   long max_evaluations = 60000;
   double target_fitness = -1e300;      // stop when best fitness <= target
   long stagnation_evaluations = 0;     // stop after this many evaluations without improvement (0 = off)
+  long feasible_patience = 0;          // DE variants: stop ("patience") when nothing is feasible after this many (0 = off)
   uint64_t seed = 1;
   int threads = 0;                     // 0 = all hardware threads
   std::function<void(const ConvergencePoint&)> progress;  // optional, called once per generation
@@ -48,7 +49,7 @@ struct OptimizerResult {
   // The best design at every improvement while feasible (on the optimisation's grid), oldest first; the last
   // one is best_x. planJump falls back along it when best_x fails the final check on the fine grid.
   std::vector<std::vector<double>> feasible_trail;
-  std::string stop_reason;                 // "budget", "target", "stagnation", or a solver's message
+  std::string stop_reason;                 // "budget", "target", "stagnation", "patience", or a solver's message
 };
 
 class Optimizer {

@@ -80,9 +80,11 @@ std::unique_ptr<Problem> makeJumpProblem(const RobotModel& robot, std::shared_pt
 // raised landing surface.
 long defaultBudget(const PlannerConfig& config, const JumpTask& task, bool warm_start = false);
 
-// Warm start from a library: the optimal designs of the `count` feasible entries nearest the task (same family
-// and obstacle layout; normalised task features with the selector's scales, docs/library.md), nearest first,
-// ties by id. Entries whose design is not of `dimension` (another problem layout) are skipped.
+// Warm start from a library: `count` designs, for a task the library does not hold first the two nearest
+// entries' designs interpolated (or extrapolated) at the task's place on the line between them, then the optimal
+// designs of the feasible entries nearest the task (same family and obstacle layout; normalised task features
+// with the selector's scales, docs/library.md), nearest first, ties by id. Entries whose design is not of
+// `dimension` (another problem layout) are skipped.
 std::vector<std::vector<double>> warmStartDesigns(const LibraryIndex& index, const JumpTask& task, int dimension,
                                                   int count);
 

@@ -144,6 +144,7 @@ struct PlannerConfig {
   double warm_seeded_fraction = 0.5;
   double warm_spread_min = 0.05, warm_spread_max = 0.05;
   long warm_budget = 0;
+  long warm_patience = 0;  // evaluations without a feasible design after which the rest of the budget goes cold
 
   const FamilyConfig& family(JumpFamily f) const { return families[static_cast<int>(f)]; }
   const DesignBounds& boundsFor(JumpFamily f) const { return bounds.at(family(f).bounds_name); }

@@ -21,6 +21,68 @@ long defaultBudget(const PlannerConfig& config, const JumpTask& task, bool warm_
   return std::max(1L, std::lround(static_cast<double>(budget) * config.obstacle_budget_factor));
 }
 
+namespace {
+
+// `later` appended to `first` (its counts and times offset by first's): one result for both runs.
+OptimizerResult appendRun(OptimizerResult first, const OptimizerResult& later) {
+  const long n0 = first.evaluations;
+  const double s0 = first.seconds;
+  if (later.evaluations_to_first_feasible >= 0 && first.evaluations_to_first_feasible < 0) {
+    first.evaluations_to_first_feasible = n0 + later.evaluations_to_first_feasible;
+    first.seconds_to_first_feasible = s0 + later.seconds_to_first_feasible;
+  }
+  for (ConvergencePoint p : later.history) {
+    if (!first.history.empty() && !(p.best_fitness < first.history.back().best_fitness)) continue;
+    p.evaluations += n0;
+    p.seconds += s0;
+    first.history.push_back(p);
+  }
+  if (first.best_x.empty() || later.best.fitness < first.best.fitness) {
+    first.best_x = later.best_x;
+    first.best = later.best;
+  }
+  first.feasible_trail.insert(first.feasible_trail.end(), later.feasible_trail.begin(), later.feasible_trail.end());
+  first.evaluations = n0 + later.evaluations;
+  first.seconds = s0 + later.seconds;
+  first.stop_reason = later.stop_reason;
+  return first;
+}
+
+// A warm-started run that finds nothing feasible within `patience` evaluations hands the rest of
+// `total_budget` to a cold run of the same seed: designs too far from the task cost `patience` evaluations.
+OptimizerResult minimizeWarmOrCold(Optimizer& optimizer, const Problem& problem, const OptimizerSettings& settings,
+                                   long patience, long total_budget) {
+  if (settings.initial_designs.empty() || patience <= 0 || patience >= settings.max_evaluations)
+    return optimizer.minimize(problem, settings);
+  OptimizerSettings warm = settings;
+  warm.feasible_patience = patience;
+  OptimizerResult result = optimizer.minimize(problem, warm);
+  if (result.stop_reason != "patience") return result;
+  OptimizerSettings cold = settings;
+  cold.initial_designs.clear();
+  cold.max_evaluations = std::max(1L, total_budget - result.evaluations);
+  return appendRun(std::move(result), optimizer.minimize(problem, cold));
+}
+
+// The optimiser's settings of a plan: budget, seed, threads, stops and the warm start's population.
+OptimizerSettings optimizerSettings(const PlannerConfig& config, const JumpTask& task, const PlanOptions& options) {
+  OptimizerSettings settings;
+  const bool warm_start = !options.initial_designs.empty();
+  settings.max_evaluations = options.budget > 0 ? options.budget : defaultBudget(config, task, warm_start);
+  settings.seed = options.seed;
+  settings.threads = options.threads;
+  settings.stagnation_evaluations = config.stagnation;
+  settings.progress = options.progress;
+  settings.initial_designs = options.initial_designs;
+  settings.warm_population = config.warm_population;
+  settings.warm_seeded_fraction = config.warm_seeded_fraction;
+  settings.warm_spread_min = config.warm_spread_min;
+  settings.warm_spread_max = config.warm_spread_max;
+  return settings;
+}
+
+}  // namespace
+
 PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig> config, const JumpTask& task,
                     const PlanOptions& options) {
   if (!config) throw std::invalid_argument("planJump: no planner config");
@@ -31,23 +93,13 @@ PlanResult planJump(const RobotModel& robot, std::shared_ptr<const PlannerConfig
   auto optimizer = makeOptimizer(options.solver.empty() ? config->default_solver : options.solver);
   JumpProblem problem(robot, config, task, options.fitness_mode);
 
-  OptimizerSettings settings;
-  const bool warm_start = !options.initial_designs.empty();
-  settings.max_evaluations = options.budget > 0 ? options.budget : defaultBudget(*config, task, warm_start);
-  settings.seed = options.seed;
-  settings.threads = options.threads;
-  settings.stagnation_evaluations = config->stagnation;
-  settings.progress = options.progress;
-  settings.initial_designs = options.initial_designs;
-  settings.warm_population = config->warm_population;
-  settings.warm_seeded_fraction = config->warm_seeded_fraction;
-  settings.warm_spread_min = config->warm_spread_min;
-  settings.warm_spread_max = config->warm_spread_max;
-
+  const OptimizerSettings settings = optimizerSettings(*config, task, options);
   PlanResult r;
   r.solver = optimizer->name();
   r.seed = options.seed;
-  r.optimizer = optimizer->minimize(problem, settings);
+  // Falling back cold, a plan of the default budget gets the cold default (a far warm start must not fail the plan).
+  const long total_budget = options.budget > 0 ? options.budget : defaultBudget(*config, task, false);
+  r.optimizer = minimizeWarmOrCold(*optimizer, problem, settings, config->warm_patience, total_budget);
   r.evaluations = r.optimizer.evaluations;
   r.seconds = r.optimizer.seconds;
   r.design = r.optimizer.best_x;

@@ -282,6 +282,7 @@ void readWarmStart(YamlFieldReader& r, const YAML::Node& root, PlannerConfig* cf
   cfg->warm_spread_min = spread[0];
   cfg->warm_spread_max = spread[1];
   cfg->warm_budget = static_cast<long>(r.integer(n, "budget", 0, 1000000000LL, cfg->warm_budget));
+  cfg->warm_patience = static_cast<long>(r.integer(n, "patience", 0, 1000000000LL, cfg->warm_patience));
 }
 
 }  // namespace

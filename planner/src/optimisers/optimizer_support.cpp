@@ -124,6 +124,11 @@ bool RunTracker::shouldStop() {
     result_.stop_reason = "stagnation";
     return true;
   }
+  if (settings_.feasible_patience > 0 && result_.evaluations_to_first_feasible < 0 &&
+      result_.evaluations >= settings_.feasible_patience) {
+    result_.stop_reason = "patience";
+    return true;
+  }
   return false;
 }
 
