@@ -15,9 +15,9 @@ trap 'rm -rf "$out"' EXIT
 # Held out: between the small library's entries (config/library/small.yaml), never equal to one.
 tasks=(
   "front_jump|--family front_jump --distance 0.36"
-  "rear_jump|--family rear_jump --distance -0.3"
-  "left_jump|--family left_jump --distance 0.3"
-  "right_jump|--family right_jump --distance -0.3"
+  "rear_jump|--family rear_jump --distance -0.35"
+  "left_jump|--family left_jump --distance 0.34"
+  "right_jump|--family right_jump --distance -0.35"
   "yaw_spin|--family yaw_spin --rotation 2.356"
   "back_flip|--family back_flip --distance -0.1"
   "front_flip|--family front_flip --distance 0.25"
