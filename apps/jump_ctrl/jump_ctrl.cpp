@@ -163,9 +163,12 @@ std::unique_ptr<jump::fsm::OnlinePlanner> makeOnlinePlanner(const Args& a, const
   setup.budget = pc.online_planning.budget;
   setup.judge = a.backend == "sim";
   setup.controller_config = a.config;
+  // A SCHED_FIFO loop preempts a normal worker on waking: the worker may then keep a share of a busy computer.
+  const auto priority = pc.scheduling.fifo_priority > 0 ? jump::fsm::WorkerPriority::kBackground
+                                                        : jump::fsm::WorkerPriority::kIdle;
   std::cerr << "jump_ctrl: online planning on (" << (setup.judge ? "fast checks and the MuJoCo judge" : "fast checks")
-            << ")\n";
-  return std::make_unique<jump::fsm::OnlinePlanner>(jump::fsm::makeOnlinePlanFunction(setup));
+            << "; worker " << jump::fsm::workerPriorityName(priority) << ")\n";
+  return std::make_unique<jump::fsm::OnlinePlanner>(jump::fsm::makeOnlinePlanFunction(setup), priority);
 #else
   (void)model, (void)library;
   throw std::runtime_error("online_planning: this jump_ctrl was built without the planner (JUMP_BUILD_PLANNER)");

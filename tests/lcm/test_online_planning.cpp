@@ -5,6 +5,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <sched.h>
+
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -139,6 +141,18 @@ TEST(OnlinePlanner, AThrowingPlanBecomesAFailedResult) {
   EXPECT_EQ(r->request.sequence, 3u);
   EXPECT_NE(r->message.find("no planner config"), std::string::npos) << r->message;
   planner.retire(r);
+}
+
+TEST(OnlinePlanner, TheWorkerYieldsAsAskedAndNeverBecomesRealTime) {
+  // kIdle for a loop at default scheduling; kBackground beside a SCHED_FIFO loop, which preempts it on waking,
+  // so that the worker still plans on a busy computer (a SCHED_IDLE worker there starves).
+  const auto none = [](const OnlineRequest&, OnlineProgress*) { return std::unique_ptr<OnlineResult>(); };
+  OnlinePlanner idle(none), background(none, WorkerPriority::kBackground);
+  ASSERT_TRUE(waitUntil([&] { return idle.workerPolicy() >= 0 && background.workerPolicy() >= 0; }));
+  EXPECT_EQ(idle.workerPolicy(), SCHED_IDLE);
+  EXPECT_EQ(idle.workerNice(), 19);
+  EXPECT_EQ(background.workerPolicy(), SCHED_OTHER);
+  EXPECT_EQ(background.workerNice(), 10);
 }
 
 // ---- The controller process with an online planner (memq://, the test back end, the synthetic hops) ----

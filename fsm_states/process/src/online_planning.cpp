@@ -25,22 +25,31 @@ const char* onlineStateName(OnlineState s) {
 
 namespace {
 
-// The worker must never compete with the loop. SCHED_IDLE: it runs only on CPU time nothing else wants, and
-// the loop's wake-up preempts it at once (at nice 19 under SCHED_OTHER the waking loop can wait milliseconds
-// for it, and a SCHED_FIFO process's threads would inherit FIFO). Nice 19 as well, for kernels without
-// SCHED_IDLE. The planner runs on this thread (one planner thread).
-void lowerWorkerPriority() {
+// The worker must never compete with the loop, and never becomes real-time (it is made before the loop's
+// real-time setup; a SCHED_FIFO process's threads would inherit FIFO). kIdle: SCHED_IDLE runs only on CPU time
+// nothing else wants and the loop's wake-up preempts it at once (at nice 19 under SCHED_OTHER a loop at
+// default scheduling can wait milliseconds for it); nice 19 as well, for kernels without SCHED_IDLE. kBackground:
+// SCHED_OTHER at nice 10, for a SCHED_FIFO loop, which preempts any SCHED_OTHER thread on waking, while the
+// worker keeps a share beside the computer's other work. The planner runs on this thread (one planner thread).
+void lowerWorkerPriority(WorkerPriority priority) {
   sched_param none{};
-  if (pthread_setschedparam(pthread_self(), SCHED_IDLE, &none) != 0 &&
+  const bool idle = priority == WorkerPriority::kIdle;
+  if ((!idle || pthread_setschedparam(pthread_self(), SCHED_IDLE, &none) != 0) &&
       pthread_setschedparam(pthread_self(), SCHED_OTHER, &none) != 0)
     std::fprintf(stderr, "jump_ctrl: online planner: cannot leave the loop's scheduling class\n");
-  if (setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 19) != 0)
-    std::fprintf(stderr, "jump_ctrl: online planner: cannot set nice 19\n");
+  const int nice = idle ? 19 : 10;
+  if (setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice) != 0)
+    std::fprintf(stderr, "jump_ctrl: online planner: cannot set nice %d\n", nice);
 }
 
 }  // namespace
 
-OnlinePlanner::OnlinePlanner(OnlinePlanFunction plan) : plan_(std::move(plan)) {
+const char* workerPriorityName(WorkerPriority p) {
+  return p == WorkerPriority::kIdle ? "SCHED_IDLE, nice 19" : "SCHED_OTHER, nice 10";
+}
+
+OnlinePlanner::OnlinePlanner(OnlinePlanFunction plan, WorkerPriority priority)
+    : plan_(std::move(plan)), priority_(priority) {
   worker_ = std::thread([this] { work(); });
 }
 
@@ -97,7 +106,9 @@ void OnlinePlanner::serve() {
 }
 
 void OnlinePlanner::work() {
-  lowerWorkerPriority();
+  lowerWorkerPriority(priority_);
+  worker_nice_.store(getpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid))));
+  worker_policy_.store(sched_getscheduler(0));
   while (!stop_.load()) {
     retired_.drain();
     if (busy_.load(std::memory_order_acquire)) serve();

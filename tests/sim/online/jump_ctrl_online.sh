@@ -5,13 +5,13 @@
 # default) a 0.47 m front jump the library misses, planned on the worker from `jump_cmd --online`, passes the
 # fast checks and the MuJoCo judge and lands within 5 cm of the target in the controller's own plant. Two runs
 # of the library's 0.425 m entry stand as long before their jump as the online run planned: one idle, one
-# beside the same planning and judging done by another process (sim_jump --online under SCHED_IDLE, as the
-# worker). The loop must keep its deadline while the worker plans: when the process may use SCHED_FIFO (a
+# beside the same planning and judging done by another process (sim_jump --online at the worker's
+# scheduling). The loop must keep its deadline while the worker plans: when the process may use SCHED_FIFO (a
 # probe of sched_setscheduler), every session runs with the robot's real-time setup (--rt-priority 80,
-# --mlockall; not pinned: a worker kept off the loop's CPU of a 2-CPU machine starves at SCHED_IDLE beside any
-# other load, and pinning changed no count, docs/library.md) and the online session's overruns
+# --mlockall; not pinned, which changed no count, docs/library.md; the worker then at SCHED_OTHER nice 10,
+# which the FIFO loop preempts, so that it plans on a busy machine too) and the online session's overruns
 # may exceed the idle one's by at most 2 per 1000 ticks (at least 10), its median tick lateness by at most
-# 10 us, its ticks' own work (p99) at most 1.5 times the idle one's (docs/library.md, "Online planning", has
+# 10 us, its ticks' own work (p99) at most 1.5 times the idle one's or 500 us (docs/library.md, "Online planning", has
 # the measured counts). Without SCHED_FIFO the sessions run at default scheduling, where the other users of a
 # shared machine swing the counts threefold: only a loose bound is checked, and the test says so. For
 # measurements: JUMP_ONLINE_SETUP=default forces that, JUMP_ONLINE_RT_OPTS replaces the real-time options.
@@ -49,6 +49,7 @@ kill "${pids[-1]}"; wait "${pids[-1]}" || true
 # --- the sim back end ---------------------------------------------------------------------------------------
 # The real-time setup when this process may use it.
 rt_opts=()
+worker_sched=(chrt -i 0)  # the other process plans as the worker does (docs/library.md, "Online planning")
 setup="${JUMP_ONLINE_SETUP:-rt}"
 if [ "$setup" = rt ] && ! chrt -f 1 true 2>/dev/null; then
   echo "SKIP the strict overrun check: sched_setscheduler(SCHED_FIFO) is not permitted here (needs root or" \
@@ -57,6 +58,7 @@ if [ "$setup" = rt ] && ! chrt -f 1 true 2>/dev/null; then
 fi
 if [ "$setup" = rt ]; then
   read -r -a rt_opts <<< "${JUMP_ONLINE_RT_OPTS:---rt-priority 80 --mlockall}"
+  worker_sched=(nice -n 10)
 fi
 echo "sessions: ${rt_opts[*]:-default scheduling}"
 session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_ctrl, sent after the arm and
@@ -75,7 +77,7 @@ session() {  # session NAME DISTANCE PAUSE [--online]: one jump on a fresh jump_
   done
   sleep 0.5
   if [ "$pause" = work ]; then
-    timeout 120 chrt -i 0 "$bin/sim_jump" --library "$lib" --family front_jump --distance 0.47 --online \
+    timeout 120 "${worker_sched[@]}" "$bin/sim_jump" --library "$lib" --family front_jump --distance 0.47 --online \
       --online-budget 30000 --json > "$work/control_work.json" 2> "$work/control_work.err" \
       || { cat "$work/control_work.err"; fail "the control's planning failed"; }
   else
@@ -123,7 +125,7 @@ idle_p50_us, online_p50_us, idle_work_p99_us, online_work_p99_us = map(float, sy
 online_ticks = int(sys.argv[10])
 assert abs(x - 0.47) < 0.05, f"landed at x {x} m, target 0.47 m"
 if setup == "rt":
-    # SCHED_FIFO preempts the SCHED_IDLE worker at once and the worker runs off the loop's CPU: the loop keeps
+    # SCHED_FIFO preempts the SCHED_OTHER worker at once: the loop keeps
     # the idle loop's deadline, its median wake-up and its own tick's cost. The overruns left are wake-ups
     # 1-2 ms late that no scheduling inside a VM prevents: idle sessions alone count up to 4 per 1000 ticks,
     # and the online session's rate minus the idle one's ranged -3.9 to +1.5 per 1000 ticks over 25 runs
@@ -131,7 +133,9 @@ if setup == "rt":
     slack = max(10, 2 * online_ticks // 1000)
     assert online <= idle + slack, ("online overruns above the idle loop's + slack", idle, online, slack)
     assert online_p50_us <= idle_p50_us + 10, ("median tick lateness above the idle loop's", idle_p50_us, online_p50_us)
-    assert online_work_p99_us <= 1.5 * idle_work_p99_us, ("the tick's own work slowed", idle_work_p99_us, online_work_p99_us)
+    # The tick's own work may slow while the worker plans on the other vCPU (shared core and memory: p99 112 ->
+    # 181 us beside two busy threads), but must keep half the 1 ms period free.
+    assert online_work_p99_us <= max(1.5 * idle_work_p99_us, 500), ("the tick's own work slowed", idle_work_p99_us, online_work_p99_us)
 else:
     # Default scheduling on a shared machine: the counts swing threefold between runs (docs/library.md).
     assert online_p50_us < 250, online_p50_us

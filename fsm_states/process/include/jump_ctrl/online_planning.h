@@ -49,10 +49,19 @@ struct OnlineProgress {
 // text becomes a failed result.
 using OnlinePlanFunction = std::function<std::unique_ptr<OnlineResult>(const OnlineRequest&, OnlineProgress*)>;
 
+// How the worker yields the CPU to the loop (docs/library.md, "Online planning").
+enum class WorkerPriority {
+  kIdle,        // SCHED_IDLE at nice 19: CPU time nothing else wants (a loop at default scheduling); starves on a
+                // busy computer
+  kBackground,  // SCHED_OTHER at nice 10: a small fair share beside other work; for a SCHED_FIFO loop, whose
+                // wake-up preempts it at once
+};
+const char* workerPriorityName(WorkerPriority p);
+
 class OnlinePlanner {
  public:
-  // Starts the worker: normal (not real-time) scheduling at nice 19, so the loop keeps its deadline.
-  explicit OnlinePlanner(OnlinePlanFunction plan);
+  // Starts the worker, which lowers itself to `priority` (never real-time), so the loop keeps its deadline.
+  explicit OnlinePlanner(OnlinePlanFunction plan, WorkerPriority priority = WorkerPriority::kIdle);
   ~OnlinePlanner();  // cancels a plan in progress, joins the worker, frees every result
   OnlinePlanner(const OnlinePlanner&) = delete;
   OnlinePlanner& operator=(const OnlinePlanner&) = delete;
@@ -65,6 +74,9 @@ class OnlinePlanner {
   const OnlineProgress& progress() const { return progress_; }
   // Keeps the worker off the loop's CPU (keepThreadOffCpu, realtime.h); called once after the real-time setup.
   std::string keepWorkerOffCpu(int cpu);
+  // The worker's scheduling policy and nice as it set them (-1 / 0 until it has started).
+  int workerPolicy() const { return worker_policy_.load(); }
+  int workerNice() const { return worker_nice_.load(); }
 
  private:
   void work();
@@ -72,6 +84,8 @@ class OnlinePlanner {
   void flushRetired();
 
   OnlinePlanFunction plan_;
+  WorkerPriority priority_;
+  std::atomic<int> worker_policy_{-1}, worker_nice_{0};
   OnlineRequest request_;      // written by the loop while !busy_, read by the worker while busy_
   std::atomic<bool> busy_{false};
   std::atomic<bool> stop_{false};
